@@ -1,0 +1,137 @@
+"""The mesh container (`CourseMesh`), its bounding box and the HW#21 fit matrix.
+
+`CourseMesh` holds `points` (n, 3) float64, `normals` (n, 3) float64 and `faces`
+(m, 3) int64, 0-based.  Its arrays are read-only: change geometry by assigning
+a new `points` array, which marks the normals stale so that they are recomputed
+(with `weighting`) the next time they are read.  Normals are therefore never
+returned stale after the points change.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = ["CourseMesh", "bounding_box", "fit_matrix", "DEFAULT_MARGIN"]
+
+DEFAULT_MARGIN = 0.05
+
+
+def _frozen(a: np.ndarray, dtype, name: str, cols: int = 3) -> np.ndarray:
+    a = np.ascontiguousarray(a, dtype=dtype)
+    if a.ndim != 2 or a.shape[1] != cols:
+        raise ValueError(f"{name} must have shape (k, {cols}), got {a.shape}")
+    a = a.view()
+    a.flags.writeable = False
+    return a
+
+
+class CourseMesh:
+    """A triangle mesh with per-vertex normals, as the course format stores it.
+
+    Attributes besides the arrays: `index_base` (0 or 1, what the file used),
+    `normals_given` (the file had a normal section), `warnings` (what the reader
+    noticed), `path` (the file it came from, or None) and `weighting` (how
+    normals are recomputed when missing or stale).
+    """
+
+    def __init__(self, points, faces, normals=None, *, index_base: int = 0,
+                 normals_given: bool | None = None, warnings=None, path=None,
+                 weighting: str = "angle"):
+        self._points = _frozen(points, np.float64, "points")
+        self._faces = _frozen(faces, np.int64, "faces")
+        self.weighting = weighting
+        self.index_base = index_base
+        self.path = path
+        self.warnings = list(warnings or [])
+        if normals is None:
+            self._normals = None
+            self.normals_given = False if normals_given is None else normals_given
+        else:
+            n = _frozen(normals, np.float64, "normals")
+            if n.shape != self._points.shape:
+                raise ValueError(f"normals shape {n.shape} != points shape {self._points.shape}")
+            self._normals = n
+            self.normals_given = True if normals_given is None else normals_given
+
+    # -- arrays ---------------------------------------------------------------
+    @property
+    def points(self) -> np.ndarray:
+        return self._points
+
+    @points.setter
+    def points(self, value) -> None:
+        value = _frozen(value, np.float64, "points")
+        if value.shape != self._points.shape:
+            raise ValueError(f"new points shape {value.shape} != {self._points.shape}")
+        self._points = value
+        self._normals = None  # stale: recomputed on next read
+
+    @property
+    def faces(self) -> np.ndarray:
+        return self._faces
+
+    @property
+    def normals(self) -> np.ndarray:
+        if self._normals is None:
+            from .normals import vertex_normals
+            self._normals = _frozen(vertex_normals(self._points, self._faces, self.weighting),
+                                    np.float64, "normals")
+        return self._normals
+
+    @normals.setter
+    def normals(self, value) -> None:
+        value = _frozen(value, np.float64, "normals")
+        if value.shape != self._points.shape:
+            raise ValueError(f"normals shape {value.shape} != points shape {self._points.shape}")
+        self._normals = value
+
+    @property
+    def n_points(self) -> int:
+        return int(self._points.shape[0])
+
+    @property
+    def n_faces(self) -> int:
+        return int(self._faces.shape[0])
+
+    def copy(self) -> "CourseMesh":
+        return CourseMesh(self._points.copy(), self._faces.copy(),
+                          None if self._normals is None else self._normals.copy(),
+                          index_base=self.index_base, normals_given=self.normals_given,
+                          warnings=self.warnings, path=self.path, weighting=self.weighting)
+
+    def __repr__(self) -> str:
+        src = f" from {self.path}" if self.path else ""
+        return f"<CourseMesh {self.n_points} points, {self.n_faces} faces{src}>"
+
+
+def bounding_box(points) -> tuple[np.ndarray, np.ndarray]:
+    """Return (center, lengths) of the axis-aligned bounding box of `points`."""
+    p = np.asarray(points, dtype=np.float64)
+    if p.ndim != 2 or p.shape[1] != 3 or p.shape[0] == 0:
+        raise ValueError("bounding_box needs a non-empty (n, 3) array of points")
+    lo = p.min(axis=0)
+    hi = p.max(axis=0)
+    return (lo + hi) / 2.0, hi - lo
+
+
+def fit_matrix(points, aspect: float = 1.0, margin: float = DEFAULT_MARGIN) -> np.ndarray:
+    """4x4 model matrix placing the box of `points` inside the [-1, 1] cube.
+
+    The scale is uniform in model space (a sphere stays a sphere on screen) and
+    then corrected for the window's aspect ratio (width / height): with identity
+    view and projection the whole box lies inside the window, leaving `margin`
+    (a fraction of the half-size) free on the tightest side.
+    """
+    if not aspect > 0 or not np.isfinite(aspect):
+        raise ValueError(f"aspect must be a positive number, got {aspect!r}")
+    if not 0 <= margin < 1:
+        raise ValueError(f"margin must be in [0, 1), got {margin!r}")
+    center, lengths = bounding_box(points)
+    ax = 1.0 / aspect if aspect > 1 else 1.0      # shrink x in a wide window
+    ay = aspect if aspect < 1 else 1.0            # shrink y in a tall window
+    extent = max(lengths[0] * ax, lengths[1] * ay, lengths[2])
+    s = 2.0 * (1.0 - margin) / extent if extent > 0 else 1.0
+    m = np.diag([s * ax, s * ay, s, 1.0])
+    m[:3, 3] = -m[:3, :3] @ center
+    return m
