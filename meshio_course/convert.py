@@ -1,0 +1,182 @@
+"""Bridges to PyVista/VTK and meshio: `to_polydata`, `from_polydata`, `load_any`, `save_any`.
+
+Formats are recognised by content, not by extension (`sniff`).  Importing this module
+registers the `course` format with meshio (`meshio.read(path, file_format="course")`).
+Every write goes to a temporary file in the target folder and is then renamed.
+"""
+from __future__ import annotations
+
+import os
+import struct
+import tempfile
+
+import numpy as np
+
+from .format import CourseFormatError, read, sniff_wavefront, write
+from .mesh import CourseMesh
+
+__all__ = ["to_polydata", "from_polydata", "sniff", "load_any", "save_any", "FORMATS",
+           "format_for_path", "register_meshio"]
+
+# output formats: name -> file extension used for the temporary file
+FORMATS = {"course": ".obj", "obj": ".obj", "ply": ".ply", "stl": ".stl", "vtp": ".vtp", "vtk": ".vtk"}
+_EXT_FORMAT = {".ply": "ply", ".stl": "stl", ".vtp": "vtp", ".vtk": "vtk", ".obj": "obj",
+               ".course": "course", ".txt": "course"}
+
+
+def to_polydata(mesh: CourseMesh):
+    """A pyvista.PolyData of the mesh whose active point normals are `mesh.normals`."""
+    import pyvista as pv
+    poly = pv.PolyData.from_regular_faces(np.asarray(mesh.points), np.asarray(mesh.faces))
+    poly.point_data["Normals"] = np.asarray(mesh.normals)
+    poly.point_data.active_normals_name = "Normals"
+    return poly
+
+
+def from_polydata(poly, path=None) -> CourseMesh:
+    """A CourseMesh from any vtkPolyData/pyvista mesh (triangulated; active normals kept)."""
+    import pyvista as pv
+    poly = pv.wrap(poly)
+    if not isinstance(poly, pv.PolyData):
+        poly = poly.extract_surface()
+    if poly.n_cells and not poly.is_all_triangles:
+        poly = poly.triangulate()
+    if poly.n_lines or poly.n_verts:
+        poly = poly.extract_cells_by_type(pv.CellType.TRIANGLE).extract_surface()
+    faces = poly.regular_faces if poly.n_cells else np.zeros((0, 3), np.int64)
+    vtk_normals = poly.GetPointData().GetNormals()
+    normals = None
+    if vtk_normals is not None:
+        normals = np.asarray(poly.point_data[vtk_normals.GetName()], dtype=np.float64)
+        length = np.linalg.norm(normals, axis=1)
+        bad = ~np.isfinite(length) | (length == 0)
+        if bad.any():
+            normals = None        # recomputed with angle weights below, for all vertices
+        else:
+            normals = normals / length[:, None]
+    return CourseMesh(np.asarray(poly.points, dtype=np.float64), faces, normals,
+                      path=os.fspath(path) if path else None)
+
+
+def sniff(path) -> str:
+    """The format of `path` by its content: course, obj, ply, stl, vtp or vtk."""
+    path = os.fspath(path)
+    try:
+        size = os.path.getsize(path)
+        with open(path, "rb") as f:
+            head = f.read(4096)
+    except OSError as e:
+        raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}") from None
+    if head.startswith(b"\xef\xbb\xbf"):
+        head = head[3:]
+    stripped = head.lstrip()
+    if head.startswith(b"ply"):
+        return "ply"
+    if stripped.startswith(b"<?xml") or stripped.startswith(b"<VTKFile"):
+        return "vtp"
+    if head.startswith(b"# vtk DataFile"):
+        return "vtk"
+    if len(head) >= 84:
+        (count,) = struct.unpack("<I", head[80:84])
+        if size == 84 + 50 * count:
+            return "stl"
+    if stripped[:5].lower() == b"solid" and b"facet" in head:
+        return "stl"
+    if sniff_wavefront(head):
+        return "obj"
+    return "course"
+
+
+def _vtk_reader(fmt: str):
+    import vtk
+    return {"ply": vtk.vtkPLYReader, "stl": vtk.vtkSTLReader, "obj": vtk.vtkOBJReader,
+            "vtp": vtk.vtkXMLPolyDataReader, "vtk": vtk.vtkPolyDataReader}[fmt]()
+
+
+def load_any(path, *, progress=None, index_base=None) -> CourseMesh:
+    """Read a mesh in any supported format, recognised by content."""
+    path = os.fspath(path)
+    fmt = sniff(path)
+    if fmt == "course":
+        return read(path, progress=progress, index_base=index_base)
+    import pyvista as pv
+    reader = _vtk_reader(fmt)
+    reader.SetFileName(path)
+    reader.Update()
+    out = reader.GetOutput()
+    if out is None or out.GetNumberOfPoints() == 0:
+        raise CourseFormatError(path, None, None, f"no points could be read (read as {fmt.upper()})")
+    if fmt == "stl":
+        out = pv.wrap(out).clean()       # STL repeats each corner: weld them
+    mesh = from_polydata(out, path)
+    if progress is not None:
+        progress(1, 1)
+    return mesh
+
+
+def format_for_path(path, explicit: str | None = None) -> str:
+    """Output format: `explicit`, or from the extension (.obj means Wavefront OBJ)."""
+    if explicit:
+        if explicit not in FORMATS:
+            raise ValueError(f"unknown output format {explicit!r}; known: {', '.join(FORMATS)}")
+        return explicit
+    ext = os.path.splitext(os.fspath(path))[1].lower()
+    if ext not in _EXT_FORMAT:
+        raise ValueError(f"{path}: cannot tell the output format from the extension {ext!r}; "
+                         f"use one of {', '.join(sorted(_EXT_FORMAT))} or --to")
+    return _EXT_FORMAT[ext]
+
+
+def save_any(path, mesh: CourseMesh, fmt: str | None = None) -> None:
+    """Write `mesh` as `fmt` (default: by extension), atomically."""
+    path = os.fspath(path)
+    fmt = format_for_path(path, fmt)
+    if fmt == "course":
+        write(path, mesh)
+        return
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".convert-", suffix=FORMATS[fmt], dir=folder)
+    os.close(fd)
+    try:
+        to_polydata(mesh).save(tmp)
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+# -- meshio plugin -------------------------------------------------------------------
+def _meshio_read(filename):
+    import meshio
+    mesh = read(filename)
+    return meshio.Mesh(np.asarray(mesh.points), [("triangle", np.asarray(mesh.faces))],
+                       point_data={"Normals": np.asarray(mesh.normals)})
+
+
+def _meshio_write(filename, mesh):
+    faces = [c.data for c in mesh.cells if c.type == "triangle"]
+    if not faces:
+        raise ValueError("the course format stores triangles only; this mesh has none")
+    normals = None
+    for key in ("Normals", "normals", "obj:vn"):
+        if key in mesh.point_data and np.shape(mesh.point_data[key]) == np.shape(mesh.points):
+            normals = mesh.point_data[key]
+            break
+    write(filename, CourseMesh(mesh.points[:, :3], np.concatenate(faces), normals))
+
+
+def register_meshio() -> bool:
+    """Register the `course` format with meshio; False when meshio is not installed."""
+    try:
+        import meshio
+    except ImportError:
+        return False
+    meshio.register_format("course", [".course"], _meshio_read, {"course": _meshio_write})
+    return True
+
+
+register_meshio()

@@ -1,0 +1,380 @@
+"""The course mesh format: `read`, `write` and `CourseFormatError`.
+
+The format (the lecture's `teapot.obj`): a header `n m`, then n vertex lines
+`x y z`, n normal lines (optional), and m face lines `i j k`.  Tokens are
+separated by any whitespace; `#` and `//` start comments to the end of the line.
+The whole file is streamed in chunks through a compiled tokenizer (`_scan`), so
+memory stays near the size of the arrays and a progress callback can cancel.
+"""
+from __future__ import annotations
+
+import os
+import tempfile
+
+import numpy as np
+
+from . import _scan
+from .mesh import CourseMesh
+
+__all__ = ["read", "write", "CourseFormatError", "ReadCancelled", "sniff_wavefront"]
+
+CHUNK = 8 << 20
+_SLOW_CAP = 1 << 16
+_WAVEFRONT_KEYWORDS = {b"v", b"vn", b"vt", b"vp", b"f", b"o", b"g", b"s", b"l",
+                       b"mtllib", b"usemtl"}
+# normals whose length differs from 1 by more than this are normalised (the format
+# carries about 6 significant digits, so smaller deviations are rounding, not data)
+UNIT_TOLERANCE = 1e-5
+
+
+class CourseFormatError(ValueError):
+    """Bad course-format input: carries `path`, `line`, `col` and `message`."""
+
+    def __init__(self, path, line, col, message):
+        self.path = os.fspath(path) if path is not None else "<input>"
+        self.line = line
+        self.col = col
+        self.message = message
+        where = self.path
+        if line is not None:
+            where += f":{line}"
+            if col is not None:
+                where += f":{col}"
+        super().__init__(f"{where}: {message}")
+
+
+class ReadCancelled(Exception):
+    """The progress callback asked the reader to stop."""
+
+
+def _first_word(head: bytes) -> bytes:
+    for raw in head.splitlines():
+        line = raw.split(b"#", 1)[0].split(b"//", 1)[0].strip()
+        if line:
+            return line.split()[0]
+    return b""
+
+
+def sniff_wavefront(head: bytes) -> bool:
+    """True when the first meaningful word of `head` is a Wavefront OBJ keyword."""
+    return _first_word(head) in _WAVEFRONT_KEYWORDS
+
+
+def _looks_binary(head: bytes) -> int:
+    """Offset of the first byte that makes `head` binary, or -1 when it looks like text."""
+    nul = head.find(b"\x00")
+    if nul >= 0:
+        return nul
+    sample = head[:4096]
+    if not sample:
+        return -1
+    arr = np.frombuffer(sample, dtype=np.uint8)
+    odd = (arr < 9) | ((arr > 13) & (arr < 32)) | (arr == 127)
+    if odd.mean() > 0.05:
+        return int(np.argmax(odd))
+    try:
+        sample.decode("utf-8")
+    except UnicodeDecodeError as e:
+        if e.start < len(sample) - 4:  # a cut multi-byte character at the end is fine
+            return e.start
+    return -1
+
+
+def _describe(k: int, n: int, m: int, with_normals: bool | None) -> str:
+    """What body token number k is (for messages)."""
+    axes = "xyz"
+    if k < 3 * n:
+        return f"coordinate {axes[k % 3]} of vertex {k // 3}"
+    k -= 3 * n
+    if with_normals and k < 3 * n:
+        return f"component {axes[k % 3]} of normal {k // 3}"
+    if with_normals:
+        k -= 3 * n
+    return f"index {k % 3 + 1} of face {k // 3}"
+
+
+class _Reader:
+    def __init__(self, path, progress):
+        self.path = os.fspath(path)
+        self.progress = progress
+
+    # -- errors -------------------------------------------------------------
+    def _whole(self) -> np.ndarray:
+        with open(self.path, "rb") as f:
+            data = f.read()
+        if data.startswith(b"\xef\xbb\xbf"):
+            data = b"   " + data[3:]
+        return np.frombuffer(data, dtype=np.uint8)
+
+    def error_at_token(self, body_index: int, message: str, show=True):
+        buf = self._whole()
+        line, col, start, end = _scan.locate_token(buf, body_index + 2)
+        if show:
+            text = bytes(buf[start:min(end, start + 24)]).decode("utf-8", "replace")
+            message = f"{message}, found '{text}'"
+        return CourseFormatError(self.path, int(line), int(col), message)
+
+    def error_at_offset(self, offset: int, message: str):
+        buf = self._whole()
+        line, col = _scan.locate_offset(buf, offset)
+        return CourseFormatError(self.path, int(line), int(col), message)
+
+    def error_at_end(self, message: str):
+        buf = self._whole()
+        line, col = _scan.locate_offset(buf, buf.shape[0])
+        return CourseFormatError(self.path, int(line), None, message)
+
+    # -- streaming ------------------------------------------------------------
+    def chunks(self, f, first: bytes, total: int):
+        """Yield (array, done_bytes) pieces ending on a line break (the last: at EOF)."""
+        carry = first
+        done = 0
+        while True:
+            data = f.read(CHUNK)
+            buf = carry + data
+            if not data:
+                if buf:
+                    done += len(buf)
+                    yield buf, done
+                return
+            cut = max(buf.rfind(b"\n"), buf.rfind(b"\r")) + 1
+            if cut == 0:          # a line longer than a chunk: read on
+                carry = buf
+                continue
+            carry = buf[cut:]
+            done += cut
+            yield buf[:cut], done
+
+    def read(self, index_base):
+        path = self.path
+        try:
+            total = os.path.getsize(path)
+            f = open(path, "rb")
+        except OSError as e:
+            raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}") from None
+        with f:
+            first = f.read(CHUNK)
+            offset0 = 0
+            if first.startswith(b"\xef\xbb\xbf"):
+                first = b"   " + first[3:]    # keep byte offsets = columns
+            if not first.strip():
+                raise CourseFormatError(path, 1, 1, "empty file: expected a header line 'n m' "
+                                        "(number of vertices and faces)")
+            bad = _looks_binary(first)
+            if bad >= 0:
+                raise self.error_at_offset(bad, "binary data: expected a course mesh text file "
+                                           "(a line 'n m' followed by numbers)")
+            if sniff_wavefront(first):
+                raise CourseFormatError(path, None, None,
+                                        "this is a Wavefront OBJ file (v/vn/f lines), not the course "
+                                        "format ('n m' then numbers); convert it with "
+                                        "'course-mesh convert' or read it with meshio_course.load_any")
+            stream = self.chunks(f, first, total)
+            # the header: two non-negative integers
+            head = np.zeros(2)
+            state = _State(head, stop=2)
+            piece, done = next(stream)
+            arr = np.frombuffer(piece, dtype=np.uint8)
+            pos = state.run(self, arr, 0, base_index=-2, describe=lambda k: "header")
+            if state.count < 2:
+                # the header may straddle... only when the first piece is tiny; read on
+                for piece2, done in stream:
+                    piece = piece[pos:] + piece2
+                    arr = np.frombuffer(piece, dtype=np.uint8)
+                    pos = state.run(self, arr, 0, base_index=-2, describe=lambda k: "header")
+                    if state.count >= 2:
+                        break
+            if state.count < 2:
+                raise CourseFormatError(path, 1, 1, "expected a header line 'n m' (number of "
+                                        f"vertices and faces), found {state.count} number(s)")
+            for k in range(2):
+                v = head[k]
+                if state.kinds_bad(k) or not (np.isfinite(v) and v >= 0 and v == int(v)):
+                    what = "number of vertices n" if k == 0 else "number of faces m"
+                    raise self.error_at_token(k - 2, f"header: expected a non-negative integer "
+                                              f"({what})")
+            n, m = int(head[0]), int(head[1])
+            short, full = 3 * n + 3 * m, 6 * n + 3 * m
+            # a file of B bytes holds at most B/2 + 1 numbers: never allocate beyond that
+            cap = min(full, total // 2 + 1)
+            out = np.empty(cap, dtype=np.float64)
+            body = _State(out, stop=np.iinfo(np.int64).max, marks=(3 * n, 6 * n))
+            describe = lambda k: _describe(k, n, m, None)  # noqa: E731
+            body.run(self, arr, pos, base_index=0, describe=describe)
+            self.report(done, total)
+            for piece, done in stream:
+                body.run(self, np.frombuffer(piece, dtype=np.uint8), 0, base_index=0,
+                         describe=describe)
+                self.report(done, total)
+        count = body.count
+        if count == full:
+            with_normals = True
+        elif count == short:
+            with_normals = False
+        else:
+            if count < short:
+                msg = (f"not enough numbers for {n} vertices and {m} faces: expected {full} "
+                       f"(with normals) or {short} (without) after the header, found {count}")
+                raise self.error_at_end(msg)
+            if count > full:
+                raise self.error_at_token(full, f"extra data after the {m} faces: expected "
+                                          f"{full} numbers after the header, found {count}")
+            raise self.error_at_end(f"expected {full} numbers after the header (with normals) or "
+                                    f"{short} (without) for {n} vertices and {m} faces, "
+                                    f"found {count}")
+        return self.build(out, n, m, with_normals, body, index_base)
+
+    def report(self, done, total):
+        if self.progress is not None and self.progress(done, total) is False:
+            raise ReadCancelled(self.path)
+
+    # -- validation -----------------------------------------------------------
+    def build(self, out, n, m, with_normals, body, index_base):
+        warnings = []
+        points = out[:3 * n].reshape(n, 3)
+        bad = ~np.isfinite(points)
+        if bad.any():
+            k = int(np.argmax(bad.ravel()))
+            kind = "NaN" if np.isnan(points.ravel()[k]) else "infinite"
+            raise self.error_at_token(k, f"{kind} {_describe(k, n, m, with_normals)}: "
+                                      "expected a finite number")
+        fstart = 6 * n if with_normals else 3 * n
+        nonint = body.marks[3] if with_normals else body.marks[2]
+        if nonint >= 0:
+            raise self.error_at_token(int(nonint), f"{_describe(int(nonint), n, m, with_normals)}: "
+                                      "expected an integer vertex index")
+        fvals = out[fstart:fstart + 3 * m]
+        badpos, lo, hi = _scan.index_stats(fvals)
+        if badpos >= 0:
+            raise self.error_at_token(fstart + int(badpos), f"{_describe(fstart + int(badpos), n, m, with_normals)}: "
+                                      "expected an integer vertex index")
+        if index_base is None:
+            if m == 0 or lo == 0:
+                base = 0
+            elif lo == 1 and hi == n:
+                base = 1
+            else:
+                base = 0
+                warnings.append(f"index base unclear (smallest index {lo:.0f}, largest {hi:.0f}, "
+                                f"{n} vertices): read as 0-based")
+        elif index_base in (0, 1):
+            base = index_base
+        else:
+            raise ValueError(f"index_base must be 0, 1 or None, got {index_base!r}")
+        if m and (lo - base < 0 or hi - base >= n):
+            rel = fvals - base
+            k = int(np.argmax((rel < 0) | (rel >= n)))
+            expect = (f"expected {base}..{n - 1 + base} ({base}-based)" if n
+                      else "the file has no vertices")
+            raise self.error_at_token(fstart + k, f"face {k // 3}: vertex index out of range: "
+                                      + expect)
+        _scan.to_indices_inplace(fvals, base)
+        faces = fvals.view(np.int64).reshape(m, 3)
+        repeated = int(np.count_nonzero((faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2])
+                                        | (faces[:, 0] == faces[:, 2])))
+        if repeated:
+            warnings.append(f"{repeated} face(s) repeat a vertex index (degenerate, kept)")
+        normals = None
+        if with_normals:
+            normals = out[3 * n:6 * n].reshape(n, 3)
+            with np.errstate(invalid="ignore", over="ignore"):
+                length = np.sqrt(np.einsum("ij,ij->i", normals, normals))
+            broken = ~np.isfinite(length) | (length == 0) | ~np.isfinite(normals).all(axis=1)
+            off = ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)
+            if off.any():
+                normals[off] /= length[off, None]
+                warnings.append(f"{int(off.sum())} normal(s) were not unit length (normalised)")
+            if broken.any():
+                from .normals import vertex_normals
+                normals[broken] = vertex_normals(points, faces, "angle")[broken]
+                warnings.append(f"{int(broken.sum())} normal(s) were zero, NaN or infinite "
+                                "(recomputed with angle weights)")
+        return CourseMesh(points, faces, normals, index_base=base, normals_given=with_normals,
+                          warnings=warnings, path=self.path, weighting="angle")
+
+
+class _State:
+    """Tokenizer state carried across chunks."""
+
+    def __init__(self, out, stop, marks=(0, 0)):
+        self.out = out
+        self.stop = stop
+        self.count = 0
+        self.marks = np.array([marks[0], marks[1], -1, -1], dtype=np.int64)
+        self.slow_idx = np.empty(_SLOW_CAP, dtype=np.int64)
+        self.slow_start = np.empty(_SLOW_CAP, dtype=np.int64)
+        self.slow_end = np.empty(_SLOW_CAP, dtype=np.int64)
+
+    def kinds_bad(self, k):
+        return self.marks[2] >= 0 and self.marks[2] <= k
+
+    def run(self, reader, arr, pos, base_index, describe):
+        end = arr.shape[0]
+        while True:
+            status, pos, self.count, n_slow, err = _scan.scan(
+                arr, pos, end, self.out, self.count, self.stop, _scan._POW10,
+                self.slow_idx, self.slow_start, self.slow_end, 0, self.marks)
+            cap = self.out.shape[0]
+            for j in range(n_slow):
+                k = self.slow_idx[j]
+                if k < cap:
+                    self.out[k] = float(bytes(arr[self.slow_start[j]:self.slow_end[j]]))
+            if status == _scan.BAD_TOKEN:
+                k = self.count + base_index
+                what = describe(k) if k >= 0 else "header"
+                # where the bad token starts, from the start of the whole file
+                text_end = err
+                while text_end < end and not (arr[text_end] == 32 or 9 <= arr[text_end] <= 13):
+                    text_end += 1
+                text = bytes(arr[err:min(text_end, err + 24)]).decode("utf-8", "replace")
+                raise reader.error_at_token(k, f"{what}: expected a number, found '{text}'",
+                                            show=False)
+            if status != _scan.SLOW_FULL:
+                return pos
+
+
+def read(path, *, index_base=None, progress=None) -> CourseMesh:
+    """Read a course-format mesh.
+
+    index_base: None (detect: 1-based when the indices run from 1 to n, else 0-based),
+    0 or 1.  progress: optional callable(done_bytes, total_bytes); returning False
+    cancels the read with ReadCancelled.  Raises CourseFormatError on bad input.
+    """
+    return _Reader(path, progress).read(index_base)
+
+
+def _format_rows(a: np.ndarray, fmt: str, out, rows=65536):
+    line = " ".join([fmt] * a.shape[1]) + "\n"
+    for i in range(0, a.shape[0], rows):
+        block = a[i:i + rows]
+        out.write((line * block.shape[0]) % tuple(block.ravel().tolist()))
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def write(path, mesh, *, precision: int = 6, normals: bool = True) -> None:
+    """Write `mesh` in the course format, 0-based, `precision` significant digits.
+
+    Written to a temporary file in the same folder and renamed, so a failed write
+    never leaves a partial file behind.
+    """
+    path = os.fspath(path)
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".course-", suffix=".tmp", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="ascii", newline="\n") as f:
+            f.write(f"{mesh.n_points} {mesh.n_faces}\n")
+            _format_rows(mesh.points, f"%.{precision}g", f)
+            if normals:
+                _format_rows(mesh.normals, f"%.{precision}g", f)
+            _format_rows(mesh.faces, "%d", f)
+        os.chmod(tmp, 0o666 & ~_umask())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
