@@ -12,7 +12,7 @@ import tempfile
 
 import numpy as np
 
-from .format import CourseFormatError, read, sniff_wavefront, write
+from .format import UNIT_TOLERANCE, CourseFormatError, read, sniff_wavefront, write
 from .mesh import CourseMesh
 
 __all__ = ["to_polydata", "from_polydata", "sniff", "load_any", "save_any", "FORMATS",
@@ -47,13 +47,14 @@ def from_polydata(poly, path=None) -> CourseMesh:
     vtk_normals = poly.GetPointData().GetNormals()
     normals = None
     if vtk_normals is not None:
-        normals = np.asarray(poly.point_data[vtk_normals.GetName()], dtype=np.float64)
+        normals = np.array(poly.point_data[vtk_normals.GetName()], dtype=np.float64)
         length = np.linalg.norm(normals, axis=1)
         bad = ~np.isfinite(length) | (length == 0)
         if bad.any():
             normals = None        # recomputed with angle weights below, for all vertices
         else:
-            normals = normals / length[:, None]
+            off = np.abs(length - 1.0) > UNIT_TOLERANCE
+            normals[off] /= length[off, None]
     return CourseMesh(np.asarray(poly.points, dtype=np.float64), faces, normals,
                       path=os.fspath(path) if path else None)
 
@@ -107,7 +108,7 @@ def load_any(path, *, progress=None, index_base=None) -> CourseMesh:
     if out is None or out.GetNumberOfPoints() == 0:
         raise CourseFormatError(path, None, None, f"no points could be read (read as {fmt.upper()})")
     if fmt == "stl":
-        out = pv.wrap(out).clean()       # STL repeats each corner: weld them
+        out = pv.wrap(out).clean(polys_to_lines=False)   # STL repeats each corner: weld them
     mesh = from_polydata(out, path)
     if progress is not None:
         progress(1, 1)
@@ -138,7 +139,11 @@ def save_any(path, mesh: CourseMesh, fmt: str | None = None) -> None:
     fd, tmp = tempfile.mkstemp(prefix=".convert-", suffix=FORMATS[fmt], dir=folder)
     os.close(fd)
     try:
-        to_polydata(mesh).save(tmp)
+        poly = to_polydata(mesh)
+        if fmt == "ply":          # vtkPLYWriter writes float32 normals only
+            poly.point_data["Normals"] = np.asarray(mesh.normals, dtype=np.float32)
+            poly.point_data.active_normals_name = "Normals"
+        poly.save(tmp, recompute_normals=False)  # keep winding and normals
         mask = os.umask(0)
         os.umask(mask)
         os.chmod(tmp, 0o666 & ~mask)

@@ -1,0 +1,149 @@
+"""VTK/meshio bridges, content sniffing, the convert round-trips and the `course-mesh` CLI."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import meshio_course as mc
+from meshio_course import convert
+from meshio_course.cli import main as cli_main
+
+
+@pytest.fixture(scope="module")
+def teapot(teapot_path):
+    return mc.read(teapot_path)
+
+
+def run_cli(*args):
+    return subprocess.run([sys.executable, "-m", "meshio_course.cli", *map(str, args)],
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_polydata_has_the_mesh_normals_active(teapot):
+    poly = convert.to_polydata(teapot)
+    vtk_normals = poly.GetPointData().GetNormals()
+    assert vtk_normals is not None and vtk_normals.GetNumberOfTuples() == teapot.n_points
+    from vtk.util.numpy_support import vtk_to_numpy
+    np.testing.assert_array_equal(vtk_to_numpy(vtk_normals), teapot.normals)
+    np.testing.assert_array_equal(poly.regular_faces, teapot.faces)
+    back = convert.from_polydata(poly)
+    np.testing.assert_array_equal(back.points, teapot.points)
+    np.testing.assert_array_equal(back.faces, teapot.faces)
+    np.testing.assert_allclose(back.normals, teapot.normals, atol=1e-12)
+
+
+def test_from_polydata_triangulates_quads():
+    import pyvista as pv
+    plane = pv.Plane(i_resolution=3, j_resolution=2)
+    m = convert.from_polydata(plane)
+    assert m.n_faces == 12 and m.n_points == plane.n_points
+
+
+@pytest.mark.parametrize("fmt", ["ply", "stl", "vtp", "vtk", "obj"])
+def test_convert_round_trip_through_each_format(tmp_path, teapot_path, teapot, fmt):
+    # the extension lies on purpose: formats are recognised by content
+    out = tmp_path / f"teapot_{fmt}.dat"
+    r = run_cli("convert", teapot_path, out, "--to", fmt)
+    assert r.returncode == 0, r.stderr
+    assert convert.sniff(out) == fmt
+    back_path = tmp_path / "back.obj"
+    r = run_cli("convert", out, back_path, "--to", "course")
+    assert r.returncode == 0, r.stderr
+    back = mc.read(back_path)
+    # STL has no shared vertices: the 32 faces the collapsed rows make degenerate are lost
+    assert back.n_faces == teapot.n_faces - (32 if fmt == "stl" else 0)
+    # same geometry: every original point is present (STL may reorder), same box
+    c0, l0 = mc.bounding_box(teapot.points)
+    c1, l1 = mc.bounding_box(back.points)
+    np.testing.assert_allclose(c1, c0, atol=1e-3)
+    np.testing.assert_allclose(l1, l0, rtol=1e-5)
+    if fmt in ("ply", "vtp", "vtk", "obj"):        # these keep point order and normals
+        np.testing.assert_allclose(back.points, teapot.points, rtol=1e-5, atol=1e-4)
+        np.testing.assert_array_equal(back.faces, teapot.faces)
+        np.testing.assert_allclose(back.normals, teapot.normals, atol=1e-5)
+
+
+def test_meshio_plugin_reads_and_writes_course(tmp_path, teapot_path, teapot):
+    import meshio
+    m = meshio.read(teapot_path, file_format="course")
+    np.testing.assert_array_equal(m.cells_dict["triangle"], teapot.faces)
+    np.testing.assert_allclose(m.point_data["Normals"], teapot.normals)
+    meshio.write(tmp_path / "x.course", m, file_format="course")
+    assert mc.read(tmp_path / "x.course").n_faces == teapot.n_faces
+
+
+def test_info_prints_exactly_the_four_report_lines(teapot_path, teapot):
+    r = run_cli("info", teapot_path)
+    assert r.returncode == 0 and r.stderr == ""
+    lo, hi = teapot.points.min(axis=0), teapot.points.max(axis=0)
+    c, ln = (lo + hi) / 2, hi - lo
+    expect = [f"Center: ({c[0]:.6g}, {c[1]:.6g}, {c[2]:.6g})",
+              f"Box length in x-direction: {ln[0]:.6g}",
+              f"Box length in y-direction: {ln[1]:.6g}",
+              f"Box length in z-direction: {ln[2]:.6g}"]
+    assert r.stdout.splitlines() == expect
+
+
+def test_info_json_and_check(teapot_path):
+    r = run_cli("info", teapot_path, "--json", "--check")
+    data = json.loads(r.stdout)
+    assert data["n_points"] == 529 and data["n_faces"] == 1024 and len(data["center"]) == 3
+    check = data["check"]
+    assert check["faces_repeating_an_index"] == 32           # the collapsed lid and bottom rows
+    assert check["non_manifold_edges"] == 0 and check["unused_vertices"] == 0
+    assert check["faces_wound_against_normals"] == 0.0
+
+
+def test_check_detects_flipped_faces_and_unused_vertices(tmp_path, teapot):
+    faces = np.asarray(teapot.faces).copy()
+    faces[:256] = faces[:256, ::-1]
+    pts = np.vstack([teapot.points, [[0, 0, 0]]])
+    nrm = np.vstack([teapot.normals, [[0, 0, 1]]])
+    mc.write(tmp_path / "bad.obj", mc.CourseMesh(pts, faces, nrm))
+    r = run_cli("info", tmp_path / "bad.obj", "--check")
+    assert "unused vertices: 1" in r.stdout
+    valid = 1024 - 32                     # the collapsed rows' faces have no winding
+    assert f"faces wound against normals: {100 * 256 / valid:.1f}%" in r.stdout
+
+
+@pytest.mark.parametrize("content, fragment", [
+    ("", "empty file"), ("3 x\n", "expected a number"), ("\x00\x01binary\xff", "binary"),
+    ("1 0\n1 2\n", "not enough numbers"),
+])
+def test_bad_input_exits_2_with_one_line(tmp_path, content, fragment):
+    path = tmp_path / "bad.obj"
+    path.write_text(content)
+    r = run_cli("info", path)
+    assert r.returncode == 2 and r.stdout == ""
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"course-mesh: error: {path}")
+    assert fragment in lines[0] and "Traceback" not in r.stderr
+
+
+def test_error_line_has_file_line_col(tmp_path, capsys):
+    path = tmp_path / "bad.obj"
+    path.write_text("1 0\n0 zz 0\n")
+    assert cli_main(["info", str(path)]) == 2
+    assert capsys.readouterr().err.strip() == (
+        f"course-mesh: error: {path}:2:3: coordinate y of vertex 0: expected a number, found 'zz'")
+
+
+def test_convert_refuses_unknown_extension_before_reading(tmp_path, teapot_path):
+    r = run_cli("convert", teapot_path, tmp_path / "x.unknown")
+    assert r.returncode == 2 and "--to" in r.stderr
+    assert not (tmp_path / "x.unknown").exists()
+
+
+def test_meshio_course_imports_without_qt_or_vtk():
+    code = ("import sys, meshio_course; m = meshio_course.read(sys.argv[1]); "
+            "bad = [k for k in sys.modules if k.split('.')[0] in ('PySide6', 'vtk', 'vtkmodules', 'pyvista')]; "
+            "print(bad)")
+    from pathlib import Path
+    teapot = Path(__file__).resolve().parent.parent / "resources" / "teapot.obj"
+    r = subprocess.run([sys.executable, "-c", code, str(teapot)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "[]"
