@@ -125,25 +125,40 @@ class _Reader:
         return CourseFormatError(self.path, int(line), None, message)
 
     # -- streaming ------------------------------------------------------------
-    def chunks(self, f, first: bytes, total: int):
-        """Yield (array, done_bytes) pieces ending on a line break (the last: at EOF)."""
-        carry = first
+    def chunks(self, f, total):
+        """Yield (uint8 view, done_bytes) pieces ending on a line break (the last: at EOF).
+
+        One reusable buffer: each view is only valid until the next piece is asked for.
+        """
+        buf = bytearray(min(CHUNK, total + 4096))
+        keep = 0                   # bytes of an unfinished line carried to the front
         done = 0
+        first = True
         while True:
-            data = f.read(CHUNK)
-            buf = carry + data
-            if not data:
-                if buf:
-                    done += len(buf)
-                    yield buf, done
+            if keep == len(buf):   # a line longer than the buffer: move to a bigger one
+                bigger = bytearray(2 * len(buf))
+                bigger[:keep] = buf
+                buf = bigger
+            got = f.readinto(memoryview(buf)[keep:])
+            size = keep + got
+            arr = np.frombuffer(buf, dtype=np.uint8, count=size)
+            if first and size >= 3 and bytes(arr[:3]) == b"\xef\xbb\xbf":
+                buf[:3] = b"   "  # the byte-order mark: blank it, keeping offsets = columns
+            first = False
+            if got == 0:
+                if size:
+                    done += size
+                    yield arr, done
                 return
-            cut = max(buf.rfind(b"\n"), buf.rfind(b"\r")) + 1
-            if cut == 0:          # a line longer than a chunk: read on
-                carry = buf
+            cut = max(buf.rfind(b"\n", 0, size), buf.rfind(b"\r", 0, size)) + 1
+            if cut == 0:
+                keep = size
                 continue
-            carry = buf[cut:]
             done += cut
-            yield buf[:cut], done
+            yield arr[:cut], done
+            rest = size - cut
+            buf[:rest] = buf[cut:size]
+            keep = rest
 
     def read(self, index_base):
         path = self.path
@@ -153,37 +168,30 @@ class _Reader:
         except OSError as e:
             raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}") from None
         with f:
-            first = f.read(CHUNK)
-            offset0 = 0
-            if first.startswith(b"\xef\xbb\xbf"):
-                first = b"   " + first[3:]    # keep byte offsets = columns
-            if not first.strip():
+            head_bytes = f.read(65536)
+            f.seek(0)
+            if head_bytes.startswith(b"\xef\xbb\xbf"):
+                head_bytes = b"   " + head_bytes[3:]
+            if not head_bytes.strip():
                 raise CourseFormatError(path, 1, 1, "empty file: expected a header line 'n m' "
                                         "(number of vertices and faces)")
-            bad = _looks_binary(first)
+            bad = _looks_binary(head_bytes)
             if bad >= 0:
                 raise self.error_at_offset(bad, "binary data: expected a course mesh text file "
                                            "(a line 'n m' followed by numbers)")
-            if sniff_wavefront(first):
+            if sniff_wavefront(head_bytes):
                 raise CourseFormatError(path, None, None,
                                         "this is a Wavefront OBJ file (v/vn/f lines), not the course "
                                         "format ('n m' then numbers); convert it with "
                                         "'course-mesh convert' or read it with meshio_course.load_any")
-            stream = self.chunks(f, first, total)
-            # the header: two non-negative integers
+            stream = self.chunks(f, total)
+            piece, done = next(stream)
+            # the header: two non-negative integers (the first piece ends on a line break,
+            # so it holds the header unless comments fill more than a whole buffer)
             head = np.zeros(2)
             state = _State(head, stop=2)
-            piece, done = next(stream)
-            arr = np.frombuffer(piece, dtype=np.uint8)
+            arr = piece
             pos = state.run(self, arr, 0, base_index=-2, describe=lambda k: "header")
-            if state.count < 2:
-                # the header may straddle... only when the first piece is tiny; read on
-                for piece2, done in stream:
-                    piece = piece[pos:] + piece2
-                    arr = np.frombuffer(piece, dtype=np.uint8)
-                    pos = state.run(self, arr, 0, base_index=-2, describe=lambda k: "header")
-                    if state.count >= 2:
-                        break
             if state.count < 2:
                 raise CourseFormatError(path, 1, 1, "expected a header line 'n m' (number of "
                                         f"vertices and faces), found {state.count} number(s)")
@@ -343,8 +351,8 @@ def read(path, *, index_base=None, progress=None) -> CourseMesh:
     return _Reader(path, progress).read(index_base)
 
 
-def _format_rows(a: np.ndarray, fmt: str, out, rows=65536):
-    line = " ".join([fmt] * a.shape[1]) + "\n"
+def _format_rows(a: np.ndarray, fmt: str, out, rows=65536, prefix=""):
+    line = prefix + " ".join([fmt] * a.shape[1]) + "\n"
     for i in range(0, a.shape[0], rows):
         block = a[i:i + rows]
         out.write((line * block.shape[0]) % tuple(block.ravel().tolist()))

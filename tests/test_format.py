@@ -329,3 +329,16 @@ def test_teapot_faces_wound_outward(teapot_path):
     for k in range(3):
         np.add.at(votes, faces[:, k], np.einsum("ij,ij->i", fn, exact[faces[:, k]]))
     assert (votes[ok] > 0).all()
+
+
+def test_chunk_boundaries_do_not_change_the_result(tmp_path, teapot_path, monkeypatch):
+    import meshio_course.format as fmt
+    whole = mc.read(teapot_path)
+    text = "# comment that spans // the buffer\n" + teapot_path.read_text().replace("\n", "  \r\n")
+    path = write_text(tmp_path, text)
+    for chunk in (7, 64, 1000):          # lines longer than the buffer, and tokens across it
+        monkeypatch.setattr(fmt, "CHUNK", chunk)
+        m = mc.read(path)
+        np.testing.assert_array_equal(m.points, whole.points)
+        np.testing.assert_array_equal(m.faces, whole.faces)
+        np.testing.assert_array_equal(m.normals, whole.normals)

@@ -1,0 +1,139 @@
+"""Reader benchmark: meshio_course.read against VTK's vtkOBJReader on the same geometry.
+
+Generates, in a temporary folder, Newell's teapot at 160x160 samples per patch
+(1.64M triangles) as a course file and as a Wavefront OBJ (v, vn, f), then times in
+this one process, median of 5: `read`, `read` + `to_polydata`, and vtkOBJReader.
+Peak memory is measured in a fresh process per reader (VmHWM above the
+interpreter's baseline after imports and a warm-up read).  Targets (issue 2): read >= 2.0x faster than
+vtkOBJReader, read + to_polydata >= 1.5x, peak memory <= 2x the file size.
+
+    python benchmarks/bench_reader.py [--steps 160] [--repeat 5]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+import meshio_course as mc
+from meshio_course.format import _format_rows
+from meshio_course.teapot import build_teapot
+
+PEAK_SCRIPT = r"""
+import json, sys, os
+which, path, warm = sys.argv[1], sys.argv[2], sys.argv[3]
+def hwm_kb():   # this process's resident high-water mark (ru_maxrss would carry the parent's)
+    for line in open("/proc/self/status"):
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1])
+if which == "vtk":
+    import vtk
+    def run():
+        r = vtk.vtkOBJReader(); r.SetFileName(path); r.Update(); return r.GetOutput()
+    r = vtk.vtkOBJReader(); r.SetFileName(warm); r.Update()
+else:
+    import meshio_course as mc
+    from meshio_course.convert import to_polydata
+    mc.read(warm)
+    to_polydata(mc.read(warm))
+    run = (lambda: mc.read(path)) if which == "read" else (lambda: to_polydata(mc.read(path)))
+base = hwm_kb()
+out = run()
+peak = hwm_kb()
+print(json.dumps({"base_kb": base, "peak_kb": peak}))
+"""
+
+
+def write_wavefront(path, mesh):
+    with open(path, "w") as f:
+        f.write("# teapot, same geometry as the course file\n")
+        _format_rows(mesh.points, "%.6g", f, prefix="v ")
+        _format_rows(mesh.normals, "%.6g", f, prefix="vn ")
+        corners = np.repeat(np.asarray(mesh.faces) + 1, 2, axis=1)     # f a//a b//b c//c
+        for i in range(0, len(corners), 65536):
+            block = corners[i:i + 65536]
+            f.write(("f %d//%d %d//%d %d//%d\n" * len(block)) % tuple(block.ravel().tolist()))
+
+
+def median_time(fn, repeat):
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def peak_memory(which, path, warm):
+    r = subprocess.run([sys.executable, "-c", PEAK_SCRIPT, which, path, warm],
+                       capture_output=True, text=True, check=True)
+    d = json.loads(r.stdout.strip().splitlines()[-1])
+    return (d["peak_kb"] - d["base_kb"]) * 1024
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--steps", type=int, default=160)
+    ap.add_argument("--repeat", type=int, default=5)
+    args = ap.parse_args(argv)
+    import vtk
+    from meshio_course.convert import to_polydata
+
+    with tempfile.TemporaryDirectory() as tmp:
+        t = time.perf_counter()
+        mesh = build_teapot(args.steps)
+        course = os.path.join(tmp, "teapot.course")
+        wave = os.path.join(tmp, "teapot_wavefront.obj")
+        warm = os.path.join(tmp, "warm.course")
+        mc.write(course, mesh)
+        write_wavefront(wave, mesh)
+        mc.write(warm, build_teapot(2))
+        size = os.path.getsize(course)
+        print(f"teapot {args.steps}x{args.steps} per patch: {mesh.n_points} points, "
+              f"{mesh.n_faces} triangles; course file {size / 1e6:.1f} MB, Wavefront "
+              f"{os.path.getsize(wave) / 1e6:.1f} MB (generated in {time.perf_counter() - t:.1f} s)")
+
+        mc.read(warm)                     # compile / load the cached kernels first
+        to_polydata(mc.read(warm))
+
+        def vtk_read():
+            r = vtk.vtkOBJReader()
+            r.SetFileName(wave)
+            r.Update()
+            return r.GetOutput()
+
+        check = mc.read(course)
+        assert check.n_faces == mesh.n_faces
+        t_read = median_time(lambda: mc.read(course), args.repeat)
+        t_poly = median_time(lambda: to_polydata(mc.read(course)), args.repeat)
+        t_vtk = median_time(vtk_read, args.repeat)
+        out = vtk_read()
+        assert out.GetNumberOfCells() == mesh.n_faces
+
+        m_read = peak_memory("read", course, warm)
+        m_poly = peak_memory("poly", course, warm)
+        m_vtk = peak_memory("vtk", wave, warm)
+
+    rows = [("meshio_course.read", t_read, m_read), ("read + to_polydata", t_poly, m_poly),
+            ("vtkOBJReader", t_vtk, m_vtk)]
+    print(f"\n{'reader':<22}{'median s':>10}{'Mtri/s':>9}{'peak MB':>10}{'x file':>8}")
+    for name, t, mem in rows:
+        print(f"{name:<22}{t:>10.3f}{mesh.n_faces / t / 1e6:>9.1f}{mem / 1e6:>10.1f}{mem / size:>8.2f}")
+    r1, r2 = t_vtk / t_read, t_vtk / t_poly
+    print(f"\nspeed-up vs vtkOBJReader: read {r1:.2f}x (target >= 2.0), "
+          f"read + to_polydata {r2:.2f}x (target >= 1.5)")
+    print(f"peak memory of read: {m_read / size:.2f}x the file size (target <= 2.0)")
+    met = r1 >= 2.0 and r2 >= 1.5 and m_read <= 2 * size
+    print("targets met" if met else "targets NOT met")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
