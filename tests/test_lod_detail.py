@@ -1,0 +1,125 @@
+"""Level of detail (clustering, cache) and adaptive tessellation (the chosen level meets the bound)."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from app.lod import LodCache, cluster, lod_target
+from meshio_course.teapot import tessellate_teapot
+
+
+@pytest.fixture(scope="module")
+def big_teapot():
+    from meshio_course.normals import vertex_normals
+    points, faces, _ = tessellate_teapot(48)          # 147k triangles
+    return points, faces, vertex_normals(points, faces, "angle")
+
+
+def test_lod_target_only_for_meshes_large_for_the_viewport():
+    assert lod_target(1024, (800, 600)) is None
+    target = lod_target(2_000_000, (800, 600))
+    assert target is not None and target < 200_000
+    # a smaller window asks for fewer triangles
+    assert lod_target(2_000_000, (400, 300)) < target
+
+
+def test_cluster_hits_the_budget_and_keeps_the_shape(big_teapot):
+    points, faces, normals = big_teapot
+    p, f, n = cluster(points, faces, normals, 20_000)
+    assert 0.7 * 20_000 <= len(f) <= 1.3 * 20_000
+    assert f.min() >= 0 and f.max() < len(p)
+    assert not ((f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])).any()
+    np.testing.assert_allclose(np.linalg.norm(n, axis=1), 1.0, atol=1e-12)
+    lo, hi = points.min(0), points.max(0)
+    size = (hi - lo).max()
+    np.testing.assert_allclose(p.min(0), lo, atol=0.02 * size)
+    np.testing.assert_allclose(p.max(0), hi, atol=0.02 * size)
+    # every stand-in vertex lies near the original surface: its nearest original point is close
+    sample = p[:: max(1, len(p) // 300)]
+    d = np.array([np.linalg.norm(points - s, axis=1).min() for s in sample])
+    assert d.max() < 0.01 * size
+    # and faces keep their orientation: stand-in face normals agree with the clustered normals
+    fn = np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]])
+    agree = np.einsum("ij,ij->i", fn, n[f].sum(1)) > 0
+    assert agree.mean() > 0.97
+
+
+def test_cache_computes_once_in_the_background(big_teapot):
+    points, faces, normals = big_teapot
+    cache = LodCache()
+    calls = []
+    try:
+        assert cache.request("k", points, faces, normals, 10_000, done=calls.append) is None
+        first = cache.wait("k", timeout=60)
+        assert first is not None
+        import time
+        for _ in range(100):
+            if calls:
+                break
+            time.sleep(0.01)
+        assert calls == ["k"]
+        again = cache.request("k", points, faces, normals, 10_000, done=calls.append)
+        assert again is not None and again[1] is cache.get("k")[1]
+        assert calls == ["k"]
+    finally:
+        cache.close()
+
+
+# -- adaptive tessellation ----------------------------------------------------------------
+
+def _independent_error(a, b, edge):
+    """Mean and max |a - b|/255 over pixels covered in both, `edge` px away from uncovered ones
+    and from large depth steps: written separately from app.detail on purpose."""
+    cov = (a[..., 3] > 0) & (b[..., 3] > 0)
+    inner = cov.copy()
+    for dy in range(-edge, edge + 1):
+        for dx in range(-edge, edge + 1):
+            shifted = np.zeros_like(cov)
+            ys = slice(max(dy, 0), cov.shape[0] + min(dy, 0))
+            yd = slice(max(-dy, 0), cov.shape[0] + min(-dy, 0))
+            xs = slice(max(dx, 0), cov.shape[1] + min(dx, 0))
+            xd = slice(max(-dx, 0), cov.shape[1] + min(-dx, 0))
+            shifted[yd, xd] = cov[ys, xs]
+            inner &= shifted
+    d = np.abs(a[..., :3].astype(float) - b[..., :3].astype(float))[inner] / 255.0
+    return d.mean(), d.max(), inner
+
+
+@pytest.mark.parametrize("name, state_fields", [
+    ("sphere-uv", {}),
+    ("sphere-uv", {"light_position": (-3.0, 1.0, 2.0), "shininess": 80.0}),
+    ("ellipsoid-uv", {"camera": "orbit", "camera_position": (2.0, 3.0, 4.0)}),
+])
+def test_chosen_level_meets_the_bound_and_is_the_coarsest(name, state_fields):
+    from app.detail import MAX_TOL, MEAN_TOL, choose_level, mesher
+    from app.oracle import model_matrix_for
+    from app.render import render_image
+    from app.state import ShadingState
+    state = ShadingState(**state_fields)
+    size = (240, 180)
+    choice = choose_level(name, state, size)
+    levels = [r["level"] for r in choice.rows]
+    assert choice.level == levels[-1] and choice.rows[-1]["ok"]
+    assert all(not r["ok"] for r in choice.rows[:-1])
+    # check the chosen level and the one below it again, by an independent path
+    make = mesher(name)
+    ref = make(choice.reference)
+    model = model_matrix_for(np.asarray(ref.points), state, size[0] / size[1])
+    ref_img = render_image(ref, state, size, transparent=True, model_matrix=model)
+    img = render_image(make(choice.level), state, size, transparent=True, model_matrix=model)
+    mean, worst, inner = _independent_error(img, ref_img, 2)
+    assert inner.sum() > 1000
+    assert mean <= MEAN_TOL and worst <= MAX_TOL + 1e-9
+    if len(levels) > 1:
+        coarser = render_image(make(levels[-2]), state, size, transparent=True, model_matrix=model)
+        m2, w2, _ = _independent_error(coarser, ref_img, 2)
+        assert m2 > MEAN_TOL or w2 > MAX_TOL
+
+
+def test_teapot_level_needs_more_detail_when_bigger_on_screen():
+    from app.detail import choose_level
+    from app.state import ShadingState
+    small = choose_level("teapot", ShadingState(), (120, 90), levels=[4, 8, 16, 32])
+    large = choose_level("teapot", ShadingState(), (320, 240), levels=[4, 8, 16, 32])
+    assert small.level <= large.level
+    assert "coarsest" in large.reason or "no level" in large.reason
