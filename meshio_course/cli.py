@@ -1,6 +1,7 @@
 """`course-mesh`: the HW#21 report (`info`), validation (`info --check`) and `convert`.
 
-Other subcommands (`normal`, `bench`) are registered by `meshio_course.cli_normals`.
+Other subcommands (`normal`, `bench`) are registered by `meshio_course.cli_normals`;
+`bench render` is the one command that reaches into `app` (imported only when it runs).
 Bad input exits 2 with one line on stderr: `course-mesh: error: FILE:LINE:COL: message`.
 """
 from __future__ import annotations
@@ -103,6 +104,15 @@ def _cmd_convert(args) -> int:
     return 0
 
 
+def _cmd_bench_render(args) -> int:
+    # rendering lives in app/; this command is its one door from course-mesh
+    import os
+    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    from app.bench_render import run
+    run(getattr(args, "out", None) or "docs")
+    return 0
+
+
 def _base(text):
     if text not in ("0", "1"):
         raise argparse.ArgumentTypeError("expected 0 or 1")
@@ -130,6 +140,7 @@ def build_parser() -> argparse.ArgumentParser:
     except ImportError:
         cli_normals = None
     if cli_normals is not None:
+        cli_normals.BENCHES.setdefault("render", _cmd_bench_render)
         cli_normals.register(sub)
     return ap
 

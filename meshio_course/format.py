@@ -9,16 +9,23 @@ memory stays near the size of the arrays and a progress callback can cancel.
 from __future__ import annotations
 
 import os
+import re
 import tempfile
 
 import numpy as np
 
-from . import _scan
 from .mesh import CourseMesh
 
 __all__ = ["read", "write", "CourseFormatError", "ReadCancelled", "sniff_wavefront"]
 
 CHUNK = 8 << 20
+# files up to this size are tokenised without the compiled kernel (it costs ~0.5 s to load)
+SMALL_FILE = 1 << 20
+_COMMENT = re.compile(rb"(?:#|//)[^\r\n]*")
+_NUMBER = re.compile(rb"[+-]?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|(?i:infinity|inf|nan))")
+_INTEGER = re.compile(rb"[+-]?\d+")
+_ONLY_NUMBER_CHARS = re.compile(rb"[0-9eE.+\-\s]*")
+_NOT_INTEGER_CHARS = re.compile(rb"[^0-9+\-\s]")
 _SLOW_CAP = 1 << 16
 _WAVEFRONT_KEYWORDS = {b"v", b"vn", b"vt", b"vp", b"f", b"o", b"g", b"s", b"l",
                        b"mtllib", b"usemtl"}
@@ -108,6 +115,7 @@ class _Reader:
 
     def error_at_token(self, body_index: int, message: str, show=True):
         buf = self._whole()
+        from . import _scan
         line, col, start, end = _scan.locate_token(buf, body_index + 2)
         if show:
             text = bytes(buf[start:min(end, start + 24)]).decode("utf-8", "replace")
@@ -115,11 +123,13 @@ class _Reader:
         return CourseFormatError(self.path, int(line), int(col), message)
 
     def error_at_offset(self, offset: int, message: str):
+        from . import _scan
         buf = self._whole()
         line, col = _scan.locate_offset(buf, offset)
         return CourseFormatError(self.path, int(line), int(col), message)
 
     def error_at_end(self, message: str):
+        from . import _scan
         buf = self._whole()
         line, col = _scan.locate_offset(buf, buf.shape[0])
         return CourseFormatError(self.path, int(line), None, message)
@@ -184,37 +194,13 @@ class _Reader:
                                         "this is a Wavefront OBJ file (v/vn/f lines), not the course "
                                         "format ('n m' then numbers); convert it with "
                                         "'course-mesh convert' or read it with meshio_course.load_any")
-            stream = self.chunks(f, total)
-            piece, done = next(stream)
-            # the header: two non-negative integers (the first piece ends on a line break,
-            # so it holds the header unless comments fill more than a whole buffer)
-            head = np.zeros(2)
-            state = _State(head, stop=2)
-            arr = piece
-            pos = state.run(self, arr, 0, base_index=-2, describe=lambda k: "header")
-            if state.count < 2:
-                raise CourseFormatError(path, 1, 1, "expected a header line 'n m' (number of "
-                                        f"vertices and faces), found {state.count} number(s)")
-            for k in range(2):
-                v = head[k]
-                if state.kinds_bad(k) or not (np.isfinite(v) and v >= 0 and v == int(v)):
-                    what = "number of vertices n" if k == 0 else "number of faces m"
-                    raise self.error_at_token(k - 2, f"header: expected a non-negative integer "
-                                              f"({what})")
-            n, m = int(head[0]), int(head[1])
-            short, full = 3 * n + 3 * m, 6 * n + 3 * m
-            # a file of B bytes holds at most B/2 + 1 numbers: never allocate beyond that
-            cap = min(full, total // 2 + 1)
-            out = np.empty(cap, dtype=np.float64)
-            body = _State(out, stop=np.iinfo(np.int64).max, marks=(3 * n, 6 * n))
-            describe = lambda k: _describe(k, n, m, None)  # noqa: E731
-            body.run(self, arr, pos, base_index=0, describe=describe)
-            self.report(done, total)
-            for piece, done in stream:
-                body.run(self, np.frombuffer(piece, dtype=np.uint8), 0, base_index=0,
-                         describe=describe)
-                self.report(done, total)
-        count = body.count
+            self.compiled = total > SMALL_FILE
+            if not self.compiled:
+                n, m, out, count, nonint = self.scan_small(f.read())
+                self.report(total, total)
+            else:
+                n, m, out, count, nonint = self.scan_stream(f, total)
+        short, full = 3 * n + 3 * m, 6 * n + 3 * m
         if count == full:
             with_normals = True
         elif count == short:
@@ -230,14 +216,94 @@ class _Reader:
             raise self.error_at_end(f"expected {full} numbers after the header (with normals) or "
                                     f"{short} (without) for {n} vertices and {m} faces, "
                                     f"found {count}")
-        return self.build(out, n, m, with_normals, body, index_base)
+        return self.build(out, n, m, with_normals, nonint, index_base)
+
+    def header(self, head, head_nonint):
+        """(n, m) from the two header values, or the error that names the bad one."""
+        for k in range(2):
+            v = head[k]
+            if head_nonint(k) or not (np.isfinite(v) and v >= 0 and v == int(v)):
+                what = "number of vertices n" if k == 0 else "number of faces m"
+                raise self.error_at_token(k - 2, f"header: expected a non-negative integer ({what})")
+        return int(head[0]), int(head[1])
+
+    def no_header(self, count):
+        return CourseFormatError(self.path, 1, 1, "expected a header line 'n m' (number of "
+                                 f"vertices and faces), found {count} number(s)")
+
+    def scan_stream(self, f, total):
+        """Large files: the compiled tokenizer over one reusable buffer, chunk by chunk."""
+        stream = self.chunks(f, total)
+        piece, done = next(stream)
+        # the header: two non-negative integers (the first piece ends on a line break,
+        # so it holds the header unless comments fill more than a whole buffer)
+        head = np.zeros(2)
+        state = _State(head, stop=2)
+        pos = state.run(self, piece, 0, base_index=-2, describe=lambda k: "header")
+        if state.count < 2:
+            raise self.no_header(state.count)
+        n, m = self.header(head, state.kinds_bad)
+        # a file of B bytes holds at most B/2 + 1 numbers: never allocate beyond that
+        out = np.empty(min(6 * n + 3 * m, total // 2 + 1), dtype=np.float64)
+        body = _State(out, stop=np.iinfo(np.int64).max, marks=(3 * n, 6 * n))
+        describe = lambda k: _describe(k, n, m, None)  # noqa: E731
+        body.run(self, piece, pos, base_index=0, describe=describe)
+        self.report(done, total)
+        for piece, done in stream:
+            body.run(self, piece, 0, base_index=0, describe=describe)
+            self.report(done, total)
+        marks = body.marks
+
+        def nonint(start):
+            return int(marks[2] if start == 3 * n else marks[3])
+        return n, m, out, body.count, nonint
+
+    def scan_small(self, data: bytes):
+        """Small files: bytes.split and float(), with no compiled kernel to load.
+
+        Accepts exactly what the compiled tokenizer accepts (`_NUMBER`); the rare
+        file with other characters is checked token by token.
+        """
+        if data.startswith(b"\xef\xbb\xbf"):
+            data = b"   " + data[3:]
+        if b"#" in data or b"//" in data:
+            data = _COMMENT.sub(b" ", data)
+        tokens = data.split()
+        if _ONLY_NUMBER_CHARS.fullmatch(data) is None:
+            bad = next((k for k, t in enumerate(tokens) if _NUMBER.fullmatch(t) is None), None)
+        else:
+            bad = None
+        try:
+            values = np.array([float(t) for t in (tokens if bad is None else tokens[:bad])],
+                              dtype=np.float64)
+        except ValueError:
+            bad = next(k for k, t in enumerate(tokens) if _NUMBER.fullmatch(t) is None)
+            values = np.array([float(t) for t in tokens[:bad]], dtype=np.float64)
+        if bad is not None and bad < 2 or len(values) < 2:
+            if bad is not None and bad < 2:
+                raise self.error_at_token(bad - 2, "header: expected a number")
+            raise self.no_header(len(values))
+        n, m = self.header(values[:2], lambda k: _INTEGER.fullmatch(tokens[k]) is None)
+        if bad is not None:
+            k = bad - 2
+            raise self.error_at_token(k, f"{_describe(k, n, m, None)}: expected a number",
+                                      )
+        body = tokens[2:]
+
+        def nonint(start):
+            faces = b" ".join(body[start:start + 3 * m])
+            if _NOT_INTEGER_CHARS.search(faces) is None:
+                return -1
+            return start + next(k for k, t in enumerate(body[start:start + 3 * m])
+                                if _INTEGER.fullmatch(t) is None)
+        return n, m, values[2:], len(body), nonint
 
     def report(self, done, total):
         if self.progress is not None and self.progress(done, total) is False:
             raise ReadCancelled(self.path)
 
     # -- validation -----------------------------------------------------------
-    def build(self, out, n, m, with_normals, body, index_base):
+    def build(self, out, n, m, with_normals, nonint, index_base):
         warnings = []
         points = out[:3 * n].reshape(n, 3)
         bad = ~np.isfinite(points)
@@ -247,12 +313,12 @@ class _Reader:
             raise self.error_at_token(k, f"{kind} {_describe(k, n, m, with_normals)}: "
                                       "expected a finite number")
         fstart = 6 * n if with_normals else 3 * n
-        nonint = body.marks[3] if with_normals else body.marks[2]
-        if nonint >= 0:
-            raise self.error_at_token(int(nonint), f"{_describe(int(nonint), n, m, with_normals)}: "
+        bad = nonint(fstart)
+        if bad >= 0:
+            raise self.error_at_token(bad, f"{_describe(bad, n, m, with_normals)}: "
                                       "expected an integer vertex index")
         fvals = out[fstart:fstart + 3 * m]
-        badpos, lo, hi = _scan.index_stats(fvals)
+        badpos, lo, hi = _index_stats(fvals, self.compiled)
         if badpos >= 0:
             raise self.error_at_token(fstart + int(badpos), f"{_describe(fstart + int(badpos), n, m, with_normals)}: "
                                       "expected an integer vertex index")
@@ -276,8 +342,7 @@ class _Reader:
                       else "the file has no vertices")
             raise self.error_at_token(fstart + k, f"face {k // 3}: vertex index out of range: "
                                       + expect)
-        _scan.to_indices_inplace(fvals, base)
-        faces = fvals.view(np.int64).reshape(m, 3)
+        faces = _to_indices(fvals, base, self.compiled).reshape(m, 3)
         repeated = int(np.count_nonzero((faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2])
                                         | (faces[:, 0] == faces[:, 2])))
         if repeated:
@@ -301,6 +366,27 @@ class _Reader:
                           warnings=warnings, path=self.path, weighting="angle")
 
 
+def _index_stats(values, compiled: bool):
+    """(first non-integral position or -1, min, max) of the float64 face values."""
+    if compiled:
+        from . import _scan
+        return _scan.index_stats(values)
+    if values.size == 0:
+        return -1, np.inf, -np.inf
+    bad = np.flatnonzero(~((values == np.floor(values)) & (np.abs(values) < 9.0e15)))
+    return (int(bad[0]) if bad.size else -1), float(values.min()), float(values.max())
+
+
+def _to_indices(values, base: int, compiled: bool) -> np.ndarray:
+    """int64 indices minus `base` in the float64 buffer's own memory (no second array)."""
+    if compiled:
+        from . import _scan
+        _scan.to_indices_inplace(values, base)
+    else:
+        values.view(np.int64)[:] = values.astype(np.int64) - base
+    return values.view(np.int64)
+
+
 class _State:
     """Tokenizer state carried across chunks."""
 
@@ -317,6 +403,7 @@ class _State:
         return self.marks[2] >= 0 and self.marks[2] <= k
 
     def run(self, reader, arr, pos, base_index, describe):
+        from . import _scan
         end = arr.shape[0]
         while True:
             status, pos, self.count, n_slow, err = _scan.scan(

@@ -14,6 +14,16 @@ TETRA_POINTS = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
 TETRA_FACES = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
 
 
+@pytest.fixture(autouse=True, params=["python", "compiled"])
+def tokenizer(request, monkeypatch):
+    """Every test runs through both tokenizers: Python's split/float for small files and
+    the compiled streaming kernel for large ones (forced here by a zero size threshold)."""
+    import meshio_course.format as fmt
+    if request.param == "compiled":
+        monkeypatch.setattr(fmt, "SMALL_FILE", -1)
+    return request.param
+
+
 def tetra_text(base=0, normals=True, sep="\n"):
     rows = ["4 4"] + [" ".join(f"{x:g}" for x in p) for p in TETRA_POINTS]
     if normals:
