@@ -1,13 +1,17 @@
 """Bridges to PyVista/VTK and meshio: `to_polydata`, `from_polydata`, `load_any`, `save_any`.
 
 Formats are recognised by content, not by extension (`sniff`).  Importing this module
-registers the `course` format with meshio (`meshio.read(path, file_format="course")`).
+registers the `course` format with meshio (`meshio.read(path, file_format="course")`),
+at once if meshio is loaded, else the moment it is imported.
 Every write goes to a temporary file in the target folder and is then renamed.
 """
 from __future__ import annotations
 
+import importlib.abc
+import importlib.util
 import os
 import struct
+import sys
 import tempfile
 
 import numpy as np
@@ -184,4 +188,27 @@ def register_meshio() -> bool:
     return True
 
 
-register_meshio()
+class _RegisterWhenImported(importlib.abc.MetaPathFinder):
+    """Registers the plugin the moment meshio is imported, so that importing this module
+    does not import meshio (60 ms of a headless render) for those who never use it."""
+
+    def find_spec(self, name, path=None, target=None):
+        if name != "meshio":
+            return None
+        sys.meta_path.remove(self)
+        spec = importlib.util.find_spec("meshio")
+        if spec is None or spec.loader is None:
+            return spec
+        run = spec.loader.exec_module
+
+        def exec_module(module):
+            run(module)
+            register_meshio()
+        spec.loader.exec_module = exec_module
+        return spec
+
+
+if "meshio" in sys.modules:
+    register_meshio()
+elif not any(isinstance(f, _RegisterWhenImported) for f in sys.meta_path):
+    sys.meta_path.insert(0, _RegisterWhenImported())
