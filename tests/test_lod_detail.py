@@ -123,3 +123,49 @@ def test_teapot_level_needs_more_detail_when_bigger_on_screen():
     large = choose_level("teapot", ShadingState(), (320, 240), levels=[4, 8, 16, 32])
     assert small.level <= large.level
     assert "coarsest" in large.reason or "no level" in large.reason
+
+
+# -- the scene switches the stand-in in and out --------------------------------------------
+
+def test_scene_uses_the_stand_in_only_while_interacting(big_teapot):
+    from meshio_course.mesh import CourseMesh
+    from app.render import HeadlessView, render_image
+    from app.state import ShadingState
+    points, faces, normals = big_teapot
+    mesh = CourseMesh(points, faces, normals)
+    state = ShadingState()
+    size = (200, 150)
+    with HeadlessView(state, size) as view:
+        scene = view.scene
+        scene.set_mesh(mesh)
+        before = view.grab()
+        assert scene.wait_for_lod(timeout=120)
+        assert not scene.lod_shown                        # computed, but not used while still
+        scene.set_interacting(True)
+        assert scene.lod_shown
+        assert scene._poly.GetNumberOfCells() < len(faces) / 5
+        moving = view.grab()
+        # the stand-in looks like the teapot: same place, similar shading
+        cover_full, cover_lod = before.sum(2) > before[0, 0].sum(), moving.sum(2) > moving[0, 0].sum()
+        assert (cover_full != cover_lod).mean() < 0.02
+        state.ks = 0.2                                    # a slider drag while interacting
+        assert scene.lod_shown
+        scene.set_interacting(False)
+        assert not scene.lod_shown
+        still = view.grab()
+    # the still frame is the full-mesh render, pixel for pixel
+    state_full = state.copy()
+    reference = render_image(mesh, state_full, size)
+    np.testing.assert_array_equal(still, reference)
+    assert not np.array_equal(moving, before)
+
+
+def test_small_meshes_never_get_a_stand_in(teapot_path):
+    import meshio_course as mc
+    from app.render import HeadlessView
+    from app.state import ShadingState
+    with HeadlessView(ShadingState(), (200, 150)) as view:
+        view.scene.set_mesh(mc.read(teapot_path))
+        assert not view.scene.wait_for_lod(timeout=5)
+        view.scene.set_interacting(True)
+        assert not view.scene.lod_shown
