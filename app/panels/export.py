@@ -1,0 +1,145 @@
+"""File > Export Screenshot...: size or scale, transparent background, PNG/JPEG/TIFF.
+
+The picture comes from `app.render.render_image` and is written by
+`app.render.save_image` (temporary file, then rename): the very code of the
+headless `shading-lab render`, so the two agree pixel for pixel.  An existing
+file is never replaced unless "Replace an existing file" is ticked (the Browse
+dialog asks as well).
+"""
+from __future__ import annotations
+
+import os
+
+from PySide6 import QtCore, QtWidgets
+
+__all__ = ["ExportDialog", "export_screenshot", "ExportError", "FORMATS"]
+
+FORMATS = {"PNG": ".png", "JPEG": ".jpg", "TIFF": ".tif"}
+_EXTENSIONS = {".png": "PNG", ".jpg": "JPEG", ".jpeg": "JPEG", ".tif": "TIFF", ".tiff": "TIFF"}
+
+
+class ExportError(Exception):
+    """One-line reason an export did not happen."""
+
+
+def export_screenshot(mesh, state, path: str, size: tuple[int, int], scale: int = 1,
+                      transparent: bool = False, overwrite: bool = False) -> str:
+    """Render `mesh` in `state` headlessly and write it to `path`; returns the path."""
+    from ..render import render_image, save_image
+    path = os.fspath(path)
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in _EXTENSIONS:
+        raise ExportError(f"{path}: unknown image type '{ext}'; use .png, .jpg or .tif")
+    if os.path.exists(path) and not overwrite:
+        raise ExportError(f"{path} exists; tick 'Replace an existing file' to overwrite it")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise ExportError(f"{path}: folder {folder} does not exist")
+    if transparent and _EXTENSIONS[ext] == "JPEG":
+        raise ExportError(f"{path}: JPEG has no transparency; choose PNG or TIFF")
+    if mesh is None:
+        raise ExportError("no model is loaded")
+    try:
+        image = render_image(mesh, state, tuple(int(v) for v in size), scale=int(scale), transparent=transparent)
+        save_image(path, image)
+    except (OSError, ValueError, RuntimeError) as e:
+        text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise ExportError(text if path in text else f"{path}: {text}") from None
+    return path
+
+
+class ExportDialog(QtWidgets.QDialog):
+    """Asks for the file, size, scale, background and format; `exported(path)` after writing."""
+
+    exported = QtCore.Signal(str)
+
+    def __init__(self, mesh, state, size: tuple[int, int], folder: str, parent: QtWidgets.QWidget | None = None):
+        super().__init__(parent)
+        self.setWindowTitle("Export Screenshot")
+        self.mesh, self.state = mesh, state
+        self.file_dialog: QtWidgets.QFileDialog | None = None
+        form = QtWidgets.QFormLayout(self)
+        self.path = QtWidgets.QLineEdit(os.path.join(folder, "shading-lab.png"))
+        browse = QtWidgets.QPushButton("Browse...")
+        browse.clicked.connect(self.browse)
+        row = QtWidgets.QHBoxLayout()
+        row.addWidget(self.path, 1)
+        row.addWidget(browse)
+        form.addRow("file", row)
+        self.format = QtWidgets.QComboBox()
+        self.format.addItems(list(FORMATS))
+        self.format.currentTextChanged.connect(self._format_chosen)
+        self.path.textChanged.connect(self._path_edited)
+        form.addRow("format", self.format)
+        self.width_spin, self.height_spin = QtWidgets.QSpinBox(), QtWidgets.QSpinBox()
+        for s, v in ((self.width_spin, size[0]), (self.height_spin, size[1])):
+            s.setRange(16, 8192)
+            s.setValue(max(16, int(v)))
+        size_row = QtWidgets.QHBoxLayout()
+        size_row.addWidget(self.width_spin)
+        size_row.addWidget(QtWidgets.QLabel("x"))
+        size_row.addWidget(self.height_spin)
+        form.addRow("size (pixels)", size_row)
+        self.scale = QtWidgets.QSpinBox()
+        self.scale.setRange(1, 8)
+        self.scale.setSuffix(" x")
+        form.addRow("scale", self.scale)
+        self.transparent = QtWidgets.QCheckBox("transparent background")
+        form.addRow("", self.transparent)
+        self.overwrite = QtWidgets.QCheckBox("Replace an existing file")
+        form.addRow("", self.overwrite)
+        self.error_label = QtWidgets.QLabel("")
+        self.error_label.setStyleSheet("color: #d33;")
+        self.error_label.setWordWrap(True)
+        form.addRow(self.error_label)
+        buttons = QtWidgets.QDialogButtonBox(QtWidgets.QDialogButtonBox.StandardButton.Save
+                                             | QtWidgets.QDialogButtonBox.StandardButton.Cancel)
+        buttons.accepted.connect(self.accept)
+        buttons.rejected.connect(self.reject)
+        self.buttons = buttons
+        form.addRow(buttons)
+
+    def _format_chosen(self, name: str) -> None:
+        root, ext = os.path.splitext(self.path.text())
+        if _EXTENSIONS.get(ext.lower()) != name:
+            self.path.blockSignals(True)
+            self.path.setText(root + FORMATS[name])
+            self.path.blockSignals(False)
+        self.transparent.setEnabled(name != "JPEG")
+        if name == "JPEG":
+            self.transparent.setChecked(False)
+
+    def _path_edited(self, text: str) -> None:
+        name = _EXTENSIONS.get(os.path.splitext(text)[1].lower())
+        if name and name != self.format.currentText():
+            self.format.blockSignals(True)
+            self.format.setCurrentText(name)
+            self.format.blockSignals(False)
+            self.transparent.setEnabled(name != "JPEG")
+
+    def browse(self) -> QtWidgets.QFileDialog:
+        dlg = QtWidgets.QFileDialog(self, "Export Screenshot", self.path.text(),
+                                    "PNG (*.png);;JPEG (*.jpg *.jpeg);;TIFF (*.tif *.tiff)")
+        dlg.setOption(QtWidgets.QFileDialog.Option.DontUseNativeDialog, True)
+        dlg.setAcceptMode(QtWidgets.QFileDialog.AcceptMode.AcceptSave)
+        dlg.fileSelected.connect(self._browsed)
+        dlg.finished.connect(dlg.deleteLater)
+        self.file_dialog = dlg
+        dlg.open()
+        return dlg
+
+    def _browsed(self, path: str) -> None:
+        self.path.setText(path)
+        if os.path.exists(path):  # the save dialog asked the user already
+            self.overwrite.setChecked(True)
+
+    def accept(self) -> None:
+        try:
+            path = export_screenshot(self.mesh, self.state, self.path.text(),
+                                     (self.width_spin.value(), self.height_spin.value()),
+                                     self.scale.value(), self.transparent.isChecked(), self.overwrite.isChecked())
+        except ExportError as e:
+            self.error_label.setText(str(e))
+            return
+        self.exported.emit(path)
+        super().accept()

@@ -1,0 +1,231 @@
+"""Overlay actors drawn over the shaded surface: the lecture's vectors at a picked point,
+vertex-normal glyphs, the bounding box, and the normal-error heat map.
+
+The overlay owns its own actors in the view's renderer and never touches the
+scene's surface actor.  Everything is drawn in scene (world) coordinates, the
+frame the oracle and the light live in: model points go through the scene's
+model matrix, normals through its inverse transpose.  Overlay actors are unlit
+so their colours read the same whatever the lighting.
+"""
+from __future__ import annotations
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkFiltersSources import vtkArrowSource, vtkSphereSource
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
+
+__all__ = ["Overlay", "VECTOR_COLORS", "exact_normals"]
+
+# the lecture's four vectors: l toward the light, v toward the viewer, n the normal, r the reflector
+VECTOR_COLORS = {"l": (1.0, 0.85, 0.1), "v": (0.2, 0.9, 1.0), "n": (0.3, 1.0, 0.3), "r": (1.0, 0.3, 0.9)}
+
+
+def _transform_points(m: np.ndarray, p: np.ndarray) -> np.ndarray:
+    return p @ m[:3, :3].T + m[:3, 3]
+
+
+def _transform_normals(m: np.ndarray, n: np.ndarray) -> np.ndarray:
+    it = np.linalg.inv(m[:3, :3]).T
+    out = n @ it.T
+    length = np.linalg.norm(out, axis=1, keepdims=True)
+    return np.divide(out, length, out=np.zeros_like(out), where=length > 0)
+
+
+def _lines_polydata(a: np.ndarray, b: np.ndarray) -> vtkPolyData:
+    k = a.shape[0]
+    pts = np.empty((2 * k, 3))
+    pts[0::2], pts[1::2] = a, b
+    vp = vtkPoints()
+    vp.SetData(numpy_to_vtk(pts, deep=True))
+    conn = np.arange(2 * k, dtype=np.int64)
+    offsets = np.arange(0, 2 * k + 1, 2, dtype=np.int64)
+    cells = vtkCellArray()
+    cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=True), numpy_to_vtkIdTypeArray(conn, deep=True))
+    pd = vtkPolyData()
+    pd.SetPoints(vp)
+    pd.SetLines(cells)
+    return pd
+
+
+def _actor(source_or_data, color, line_width: float | None = None) -> vtkActor:
+    mapper = vtkPolyDataMapper()
+    if isinstance(source_or_data, vtkPolyData):
+        mapper.SetInputData(source_or_data)
+    else:
+        mapper.SetInputConnection(source_or_data.GetOutputPort())
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    prop = actor.GetProperty()
+    prop.SetColor(*color)
+    prop.LightingOff()
+    if line_width:
+        prop.SetLineWidth(line_width)
+    actor.PickableOff()
+    return actor
+
+
+def exact_normals(points) -> tuple[np.ndarray | None, str]:
+    """Exact unit normals at the mesh's vertices where the surface is known, else (None, why).
+
+    Known: a sphere (every point at the same distance from the box centre, to 1e-3)
+    and the course teapot (the points of the Bezier tessellation, normals from the
+    patches' derivatives).
+    """
+    p = np.asarray(points, dtype=np.float64)
+    lo, hi = p.min(axis=0), p.max(axis=0)
+    c = (lo + hi) / 2
+    r = np.linalg.norm(p - c, axis=1)
+    if r.mean() > 0 and r.std() / r.mean() < 1e-3:
+        return (p - c) / r[:, None], "sphere"
+    try:
+        from meshio_course.teapot import tessellate_teapot
+        for steps in (4, 3, 5, 6, 8):
+            tp, _, ex = tessellate_teapot(steps)
+            if tp.shape == p.shape and np.allclose(tp, p, atol=1e-3 * float(np.ptp(p))):
+                length = np.linalg.norm(ex, axis=1, keepdims=True)
+                n = np.divide(ex, length, out=np.full_like(ex, np.nan), where=length > 0)
+                return n, "Bezier teapot"
+            if tp.shape[0] > p.shape[0]:
+                break
+    except Exception:  # noqa: BLE001 -- no teapot module or patches: not analytic then
+        pass
+    return None, "no analytic surface is known for this mesh"
+
+
+class Overlay:
+    """The overlay actors of one view's renderer."""
+
+    def __init__(self, renderer):
+        self.renderer = renderer
+        self.actors: dict[str, list] = {"vectors": [], "normals": [], "box": [], "error": []}
+        self.probe: dict | None = None
+        self.error_stats: dict | None = None
+
+    def _clear(self, kind: str) -> None:
+        for a in self.actors[kind]:
+            self.renderer.RemoveActor(a)
+        self.actors[kind] = []
+
+    def _add(self, kind: str, actor) -> None:
+        self.renderer.AddActor(actor)
+        self.actors[kind].append(actor)
+
+    def clear(self) -> None:
+        for kind in self.actors:
+            self._clear(kind)
+        self.probe = None
+
+    # -- the lecture's vectors -----------------------------------------------------
+    def show_vectors(self, probe: dict | None, length: float = 0.35) -> None:
+        """Arrows l, v, n, r at p (a probe from app.oracle.probe), in scene coordinates."""
+        self._clear("vectors")
+        self.probe = probe
+        if probe is None:
+            return
+        p = np.asarray(probe["p"], dtype=float)
+        ball = vtkSphereSource()
+        ball.SetCenter(*p)
+        ball.SetRadius(0.02)
+        ball.SetThetaResolution(12)
+        ball.SetPhiResolution(12)
+        self._add("vectors", _actor(ball, (1.0, 1.0, 1.0)))
+        for name, color in VECTOR_COLORS.items():
+            d = np.asarray(probe.get(name, (0, 0, 0)), dtype=float)
+            norm = float(np.linalg.norm(d))
+            if not np.isfinite(norm) or norm == 0:
+                continue
+            self._add("vectors", self._arrow(p, d / norm, length, color))
+
+    @staticmethod
+    def _arrow(start, direction, length, color) -> vtkActor:
+        src = vtkArrowSource()
+        src.SetTipResolution(16)
+        src.SetShaftResolution(12)
+        src.SetShaftRadius(0.02)
+        src.SetTipRadius(0.06)
+        src.SetTipLength(0.25)
+        actor = _actor(src, color)
+        # the arrow source points along +x from 0 to 1: rotate +x onto direction, scale, move
+        x = np.asarray(direction, dtype=float)
+        helper = np.array([0.0, 0.0, 1.0]) if abs(x[2]) < 0.9 else np.array([0.0, 1.0, 0.0])
+        y = np.cross(helper, x)
+        y /= np.linalg.norm(y)
+        z = np.cross(x, y)
+        m = np.eye(4)
+        m[:3, 0], m[:3, 1], m[:3, 2] = x * length, y * length, z * length
+        m[:3, 3] = start
+        from vtkmodules.vtkCommonMath import vtkMatrix4x4
+        vm = vtkMatrix4x4()
+        for i in range(4):
+            for j in range(4):
+                vm.SetElement(i, j, float(m[i, j]))
+        actor.SetUserMatrix(vm)
+        return actor
+
+    # -- vertex normals, box, error --------------------------------------------------
+    def show_normals(self, on: bool, points=None, normals=None, model_matrix=None, length: float = 0.06) -> None:
+        self._clear("normals")
+        if not on or points is None:
+            return
+        m = np.asarray(model_matrix, dtype=float)
+        a = _transform_points(m, np.asarray(points, dtype=float))
+        n = _transform_normals(m, np.asarray(normals, dtype=float))
+        self._add("normals", _actor(_lines_polydata(a, a + length * n), (0.3, 1.0, 0.3), 1.5))
+
+    def show_box(self, on: bool, points=None, model_matrix=None) -> None:
+        self._clear("box")
+        if not on or points is None:
+            return
+        p = np.asarray(points, dtype=float)
+        lo, hi = p.min(axis=0), p.max(axis=0)
+        corners = np.array([[(lo, hi)[(k >> i) & 1][i] for i in range(3)] for k in range(8)])
+        edges = [(a, b) for a in range(8) for b in range(a + 1, 8) if bin(a ^ b).count("1") == 1]
+        c = _transform_points(np.asarray(model_matrix, dtype=float), corners)
+        a = np.array([c[i] for i, _ in edges])
+        b = np.array([c[j] for _, j in edges])
+        self._add("box", _actor(_lines_polydata(a, b), (0.9, 0.9, 0.9), 1.0))
+
+    def show_error(self, on: bool, points=None, normals=None, model_matrix=None) -> dict | None:
+        """Vertices coloured by the angle between the shaded normal and the exact one
+        (blue 0 deg .. red >= 10 deg), where the surface is analytic (see `exact_normals`).
+
+        Returns {"surface", "max_deg", "mean_deg"} or {"surface": None, "why": ...}.
+        """
+        self._clear("error")
+        self.error_stats = None
+        if not on or points is None:
+            return None
+        exact, why = exact_normals(points)
+        if exact is None:
+            self.error_stats = {"surface": None, "why": why}
+            return self.error_stats
+        n = np.asarray(normals, dtype=float)
+        ok = np.all(np.isfinite(exact), axis=1)
+        cos = np.clip(np.einsum("ij,ij->i", n, np.nan_to_num(exact)), -1, 1)
+        deg = np.degrees(np.arccos(cos))
+        deg[~ok] = 0.0
+        t = np.clip(deg / 10.0, 0, 1)
+        rgb = (255 * np.stack([t, 0.2 * (1 - t), 1 - t], axis=1)).astype(np.uint8)
+        pts = _transform_points(np.asarray(model_matrix, dtype=float), np.asarray(points, dtype=float))
+        k = pts.shape[0]
+        vp = vtkPoints()
+        vp.SetData(numpy_to_vtk(pts, deep=True))
+        verts = vtkCellArray()
+        verts.SetData(numpy_to_vtkIdTypeArray(np.arange(k + 1, dtype=np.int64), deep=True),
+                      numpy_to_vtkIdTypeArray(np.arange(k, dtype=np.int64), deep=True))
+        pd = vtkPolyData()
+        pd.SetPoints(vp)
+        pd.SetVerts(verts)
+        arr = numpy_to_vtk(rgb, deep=True)
+        arr.SetName("error")
+        pd.GetPointData().SetScalars(arr)
+        actor = _actor(pd, (1, 1, 1))
+        actor.GetMapper().SetColorModeToDirectScalars()
+        actor.GetProperty().SetPointSize(6)
+        actor.GetProperty().SetRenderPointsAsSpheres(True)
+        self._add("error", actor)
+        self.error_stats = {"surface": why, "max_deg": float(deg[ok].max()) if ok.any() else 0.0,
+                            "mean_deg": float(deg[ok].mean()) if ok.any() else 0.0}
+        return self.error_stats

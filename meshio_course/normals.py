@@ -1,0 +1,789 @@
+"""Face and vertex normals, crease splitting and orientation (issue 3).
+
+Owns `face_normals`, `vertex_normals` (weightings `constant`, `area`, `angle`,
+`max`), `vertex_normals_report` / `NormalsReport`, `split_creases`, `orient` /
+`OrientReport` and `edge_report`.  Kernels are numba-compiled on first use and
+cached on disk (`cache=True`), so only the very first run pays the compile.
+
+Vertex normal of v: n(v) = sum_T a_T n(T) / |sum_T a_T n(T)| over the faces T
+around v, with a_T = 1 (constant), area(T) (area), the corner angle (angle) or
+sin(angle)/(|e1||e2|) (max, Max 1999; exact for points on a sphere).
+
+Numerics (one rule each; nothing returned is ever NaN or Inf):
+* Frame: coordinates are converted to float64 (float32 input too) and every
+  triangle is computed from its edge vectors p1-p0, p2-p0, i.e. in a frame local
+  to that triangle, then scaled by one exact power of two chosen from the
+  bounding box.  Results therefore do not depend on an offset (1e6, 1e8) nor on
+  the absolute size (1e-6 .. 1e100) of the mesh beyond the input's own rounding.
+* Degenerate face (zero area, including a zero-length edge; test is relative:
+  |e1 x e2| <= 1e-13 * longest_edge^2) and repeated index (i == j etc.): the
+  face is skipped for every weighting and counted (`degenerate_faces`,
+  `repeated_index_faces`).  Angles come from atan2(|e1 x e2|, e1.e2), never
+  acos, so slivers (aspect ratio 1e6) and short edges give finite weights.
+* Isolated vertex (touched by no valid face): normal = unit vector from the
+  bounding-box centre to the vertex, +z when it sits on the centre; flagged in
+  `NormalsReport.isolated`.
+* Cancelled normal (|sum a_T n(T)| <= 1e-6 * sum |a_T n(T)|, e.g. neighbouring
+  faces wound oppositely): normal = unit normal of the incident face with the
+  largest weight; flagged in `NormalsReport.cancelled`.  The report also counts
+  `inconsistent_edges` (manifold edges whose two faces disagree); `orient()` is
+  the remedy.
+* Non-manifold edge (shared by more than two faces): normals still use every
+  incident face (the formula is per vertex); counted in `nonmanifold_edges`.
+* Stale normals: these functions are pure; `CourseMesh` drops its normals
+  whenever `points` is assigned, so they are recomputed on the next read.
+"""
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+from numba import njit, prange, get_num_threads
+
+__all__ = ["WEIGHTINGS", "face_normals", "vertex_normals", "vertex_normals_report",
+           "NormalsReport", "split_creases", "orient", "OrientReport", "edge_report",
+           "EdgeReport", "warm_up"]
+
+WEIGHTINGS = ("constant", "area", "angle", "max")
+
+DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (longest edge)^2: zero area
+CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
+
+# face status codes
+FACE_OK, FACE_DEGENERATE, FACE_REPEATED = 0, 1, 2
+# vertex status codes
+VERT_OK, VERT_ISOLATED, VERT_CANCELLED = 0, 1, 2
+
+
+# --------------------------------------------------------------------------- input
+def _prepare(points, faces):
+    p = np.asarray(points)
+    if p.ndim != 2 or p.shape[1] != 3:
+        raise ValueError(f"points must have shape (n, 3), got {p.shape}")
+    if not np.issubdtype(p.dtype, np.number):
+        raise ValueError(f"points must be numeric, got dtype {p.dtype}")
+    p = np.ascontiguousarray(p, dtype=np.float64)
+    f = np.asarray(faces)
+    if f.size == 0:
+        f = f.reshape(0, 3)
+    if f.ndim != 2 or f.shape[1] != 3:
+        raise ValueError(f"faces must have shape (m, 3), got {f.shape}")
+    if f.dtype.kind not in "iu":
+        if f.dtype.kind == "f" and np.all(f == np.round(f)):
+            f = f.astype(np.int64)
+        else:
+            raise ValueError(f"faces must hold integer indices, got dtype {f.dtype}")
+    f = np.ascontiguousarray(f, dtype=np.int64)
+    n = p.shape[0]
+    bad_face, bad_point = _check(p, f)
+    if bad_face >= 0:
+        found = [int(x) for x in f[bad_face] if not 0 <= x < n][0]
+        raise ValueError(f"face {bad_face} index out of range: found {found}, "
+                         f"expected 0..{n - 1}")
+    if bad_point >= 0:
+        raise ValueError(f"points must be finite: point {bad_point} is {p[bad_point].tolist()}")
+    return p, f
+
+
+@njit(cache=True, nogil=True)
+def _check(p, f):
+    """(first face with an index out of range, first non-finite point), -1 when none."""
+    n = p.shape[0]
+    bad_face = -1
+    for t in range(f.shape[0]):
+        if not (0 <= f[t, 0] < n and 0 <= f[t, 1] < n and 0 <= f[t, 2] < n):
+            bad_face = t
+            break
+    bad_point = -1
+    for i in range(n):
+        if not (math.isfinite(p[i, 0]) and math.isfinite(p[i, 1]) and math.isfinite(p[i, 2])):
+            bad_point = i
+            break
+    return bad_face, bad_point
+
+
+@njit(cache=True, nogil=True)
+def _bbox(p):
+    lo = np.empty(3)
+    hi = np.empty(3)
+    for c in range(3):
+        lo[c] = p[0, c]
+        hi[c] = p[0, c]
+    for i in range(1, p.shape[0]):
+        for c in range(3):
+            x = p[i, c]
+            if x < lo[c]:
+                lo[c] = x
+            elif x > hi[c]:
+                hi[c] = x
+    return lo, hi
+
+
+def _frame(p):
+    """(centre, scale): bbox centre and an exact power of two taking the bbox diagonal near 1."""
+    if p.shape[0] == 0:
+        return np.zeros(3), 1.0
+    lo, hi = _bbox(p)
+    centre = (lo + hi) / 2.0
+    diag = float(np.sqrt(np.sum(((hi - lo) / 2.0) ** 2))) * 2.0
+    if not diag > 0 or not np.isfinite(diag):
+        return centre, 1.0
+    return centre, math.ldexp(1.0, -math.frexp(diag)[1])
+
+
+# --------------------------------------------------------------------------- kernels
+# The corner weights of one face, given |e1 x e2| (cn), the squared edge lengths and
+# the two corner dot products; the face's contribution at corner c is w_c * (e1 x e2).
+@njit(cache=True, inline="always")
+def _w_constant(cn, l01, l02, l12, d0, d1):
+    w = 1.0 / cn
+    return w, w, w
+
+
+@njit(cache=True, inline="always")
+def _w_area(cn, l01, l02, l12, d0, d1):
+    return 1.0, 1.0, 1.0
+
+
+# atan on [0, 1]: Cephes' rational approximation (range reduced at 0.66 through
+# pi/4), within 2 ulp of math.atan; about twice as fast as libm's atan2 here.
+_AP = (-8.750608600031904122785e-1, -1.615753718733365076637e1, -7.500855792314704667340e1,
+       -1.228866684490136173410e2, -6.485021904942025371773e1)
+_AQ = (2.485846490142306297962e1, 1.650270098316988542046e2, 4.328810604912902668951e2,
+       4.853903996359136964868e2, 1.945506571482613964425e2)
+_MOREBITS = 6.123233995736765886130e-17
+
+
+@njit(cache=True, inline="always")
+def _atan01(x):
+    big = x > 0.66
+    xr = (x - 1.0) / (x + 1.0) if big else x
+    z = xr * xr
+    num = (((_AP[0] * z + _AP[1]) * z + _AP[2]) * z + _AP[3]) * z + _AP[4]
+    den = ((((z + _AQ[0]) * z + _AQ[1]) * z + _AQ[2]) * z + _AQ[3]) * z + _AQ[4]
+    r = xr * (z * num / den) + xr
+    return (math.pi / 4 + 0.5 * _MOREBITS + r) if big else r
+
+
+@njit(cache=True, inline="always")
+def _atan2p(y, x):
+    """atan2(y, x) for y >= 0, in [0, pi]."""
+    ax = abs(x)
+    if y <= ax:
+        a = _atan01(y / ax) if ax > 0 else 0.0
+    else:
+        a = math.pi / 2 - _atan01(ax / y)
+    return math.pi - a if x < 0 else a
+
+
+@njit(cache=True, inline="always")
+def _w_angle(cn, l01, l02, l12, d0, d1):
+    a0 = _atan2p(cn, d0)                     # atan2 form, never acos: exact for needles
+    a1 = _atan2p(cn, d1)
+    a2 = max(math.pi - a0 - a1, 0.0)
+    w = 1.0 / cn
+    return a0 * w, a1 * w, a2 * w
+
+
+@njit(cache=True, inline="always")
+def _w_max(cn, l01, l02, l12, d0, d1):
+    # sin(angle) / (|e1| |e2|) * unit normal = (e1 x e2) / (|e1|^2 |e2|^2)
+    return 1.0 / (l01 * l02), 1.0 / (l01 * l12), 1.0 / (l12 * l02)
+
+
+_MODE = {w: i for i, w in enumerate(WEIGHTINGS)}
+
+
+@njit(cache=True, inline="always")
+def _weights_mode(mode, cn, l01, l02, l12, d0, d1):
+    if mode == 0:
+        return _w_constant(cn, l01, l02, l12, d0, d1)
+    if mode == 1:
+        return _w_area(cn, l01, l02, l12, d0, d1)
+    if mode == 2:
+        return _w_angle(cn, l01, l02, l12, d0, d1)
+    return _w_max(cn, l01, l02, l12, d0, d1)
+
+
+@njit(cache=True, inline="always")
+def _geometry(p, i, j, k, s):
+    ax = (p[j, 0] - p[i, 0]) * s
+    ay = (p[j, 1] - p[i, 1]) * s
+    az = (p[j, 2] - p[i, 2]) * s
+    bx = (p[k, 0] - p[i, 0]) * s
+    by = (p[k, 1] - p[i, 1]) * s
+    bz = (p[k, 2] - p[i, 2]) * s
+    cx = ay * bz - az * by
+    cy = az * bx - ax * bz
+    cz = ax * by - ay * bx
+    cn = math.sqrt(cx * cx + cy * cy + cz * cz)
+    l01 = ax * ax + ay * ay + az * az
+    l02 = bx * bx + by * by + bz * bz
+    dx = bx - ax
+    dy = by - ay
+    dz = bz - az
+    l12 = dx * dx + dy * dy + dz * dz
+    d0 = ax * bx + ay * by + az * bz                 # e01 . e02, corner 0
+    d1 = -(ax * dx + ay * dy + az * dz)              # e10 . e12, corner 1
+    ok = (i != j) and (j != k) and (i != k) and cn > DEGENERATE_TOL * max(l01, l02, l12)
+    return ok, cx, cy, cz, cn, l01, l02, l12, d0, d1
+
+
+@njit(cache=True, nogil=True)
+def _accumulate_range(p, faces, s, mode, acc, f0, f1):
+    """Add faces f0..f1 into acc (n, 4): xyz = sum w (e1 x e2), [3] = sum w |e1 x e2|.
+    Returns how many faces were skipped."""
+    bad = 0
+    for f in range(f0, f1):
+        i = faces[f, 0]
+        j = faces[f, 1]
+        k = faces[f, 2]
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+        if not ok:
+            bad += 1
+            continue
+        w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
+        acc[i, 0] += w0 * cx
+        acc[i, 1] += w0 * cy
+        acc[i, 2] += w0 * cz
+        acc[i, 3] += w0 * cn
+        acc[j, 0] += w1 * cx
+        acc[j, 1] += w1 * cy
+        acc[j, 2] += w1 * cz
+        acc[j, 3] += w1 * cn
+        acc[k, 0] += w2 * cx
+        acc[k, 1] += w2 * cy
+        acc[k, 2] += w2 * cz
+        acc[k, 3] += w2 * cn
+    return bad
+
+
+@njit(cache=True)
+def _face_status(p, faces, s):
+    m = faces.shape[0]
+    status = np.zeros(m, np.uint8)
+    for f in range(m):
+        i = faces[f, 0]
+        j = faces[f, 1]
+        k = faces[f, 2]
+        if i == j or j == k or i == k:
+            status[f] = FACE_REPEATED
+            continue
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+        if not ok:
+            status[f] = FACE_DEGENERATE
+    return status
+
+
+@njit(cache=True, nogil=True)
+def _finalize_slow(x, y, z, w, out, v, vstatus, p, centre):
+    """Finalize one vertex off the fast path: rescaled, cancelled or isolated.  Returns
+    1 when the vertex is flagged."""
+    m = max(abs(x), abs(y), abs(z))
+    if w > 0.0 and m > 0.0:
+        x /= m
+        y /= m
+        z /= m
+        ln = math.sqrt(x * x + y * y + z * z)
+        if ln * m > CANCEL_TOL * w:
+            out[v, 0] = x / ln
+            out[v, 1] = y / ln
+            out[v, 2] = z / ln
+            return 0
+    if w > 0.0:
+        vstatus[v] = VERT_CANCELLED      # filled by _fix_cancelled
+        out[v, 0] = 0.0
+        out[v, 1] = 0.0
+        out[v, 2] = 1.0
+        return 1
+    vstatus[v] = VERT_ISOLATED
+    x = p[v, 0] - centre[0]
+    y = p[v, 1] - centre[1]
+    z = p[v, 2] - centre[2]
+    m = max(abs(x), abs(y), abs(z))
+    if m > 0.0:
+        x /= m
+        y /= m
+        z /= m
+        ln = math.sqrt(x * x + y * y + z * z)
+        out[v, 0] = x / ln
+        out[v, 1] = y / ln
+        out[v, 2] = z / ln
+    else:
+        out[v, 0] = 0.0
+        out[v, 1] = 0.0
+        out[v, 2] = 1.0
+    return 1
+
+
+@njit(cache=True)
+def _vertex_normals_serial(p, faces, s, mode, centre):
+    n = p.shape[0]
+    out = np.empty((n, 3), np.float64)
+    vstatus = np.zeros(n, np.uint8)
+    acc = np.zeros((n, 4), np.float64)
+    bad = _accumulate_range(p, faces, s, mode, acc, 0, faces.shape[0])
+    flagged = 0
+    for v in range(n):
+        x = acc[v, 0]
+        y = acc[v, 1]
+        z = acc[v, 2]
+        w = acc[v, 3]
+        ln2 = x * x + y * y + z * z
+        if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:     # fast path: no over/underflow
+            ln = math.sqrt(ln2)
+            if ln > CANCEL_TOL * w:
+                inv = 1.0 / ln
+                out[v, 0] = x * inv
+                out[v, 1] = y * inv
+                out[v, 2] = z * inv
+                continue
+        flagged += _finalize_slow(x, y, z, w, out, v, vstatus, p, centre)
+    return out, vstatus, bad, flagged
+
+
+@njit(cache=True, parallel=True)
+def _vertex_normals_par(p, faces, s, mode, centre, nchunks):
+    """Each of nchunks threads accumulates a slice of the faces into its own buffer."""
+    n = p.shape[0]
+    m = faces.shape[0]
+    out = np.empty((n, 3), np.float64)
+    vstatus = np.zeros(n, np.uint8)
+    accs = np.empty((nchunks, n, 4), np.float64)
+    bads = np.zeros(nchunks, np.int64)
+    for t in prange(nchunks):
+        a = accs[t]
+        a[:] = 0.0
+        bads[t] = _accumulate_range(p, faces, s, mode, a, (m * t) // nchunks, (m * (t + 1)) // nchunks)
+    flags = np.zeros(n, np.uint8)
+    for v in prange(n):
+        x = accs[0, v, 0]
+        y = accs[0, v, 1]
+        z = accs[0, v, 2]
+        w = accs[0, v, 3]
+        for t in range(1, nchunks):
+            x += accs[t, v, 0]
+            y += accs[t, v, 1]
+            z += accs[t, v, 2]
+            w += accs[t, v, 3]
+        ln2 = x * x + y * y + z * z
+        done = False
+        if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:
+            ln = math.sqrt(ln2)
+            if ln > CANCEL_TOL * w:
+                inv = 1.0 / ln
+                out[v, 0] = x * inv
+                out[v, 1] = y * inv
+                out[v, 2] = z * inv
+                done = True
+        if not done:
+            flags[v] = _finalize_slow(x, y, z, w, out, v, vstatus, p, centre)
+    return out, vstatus, bads.sum(), int(flags.sum())
+
+
+@njit(cache=True)
+def _fix_cancelled(p, faces, s, mode, vstatus, out):
+    """Cancelled vertices take the unit normal of their heaviest incident face."""
+    n = p.shape[0]
+    best = np.full(n, -1.0)
+    for f in range(faces.shape[0]):
+        i = faces[f, 0]
+        j = faces[f, 1]
+        k = faces[f, 2]
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+        if not ok:
+            continue
+        w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
+        for c in range(3):
+            v = faces[f, c]
+            if vstatus[v] != VERT_CANCELLED:
+                continue
+            w = (w0 if c == 0 else (w1 if c == 1 else w2)) * cn
+            if w > best[v]:
+                best[v] = w
+                out[v, 0] = cx / cn
+                out[v, 1] = cy / cn
+                out[v, 2] = cz / cn
+
+
+@njit(cache=True)
+def _face_normals_kernel(p, faces, s):
+    m = faces.shape[0]
+    out = np.zeros((m, 3), np.float64)
+    for f in range(m):
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, faces[f, 0], faces[f, 1], faces[f, 2], s)
+        if ok:
+            out[f, 0] = cx / cn
+            out[f, 1] = cy / cn
+            out[f, 2] = cz / cn
+    return out
+
+
+# --------------------------------------------------------------------------- public API
+def face_normals(points, faces) -> np.ndarray:
+    """Unit face normals (m, 3) float64, right-hand rule on (i, j, k).
+
+    A degenerate face (zero area or a repeated index) has no normal: its row is
+    (0, 0, 0), the only non-unit rows this returns.
+    """
+    p, f = _prepare(points, faces)
+    _, s = _frame(p)
+    return _face_normals_kernel(p, f, s)
+
+
+# Meshes with fewer faces run the serial kernel (a thread launch costs more than
+# it saves there); set to a huge number to force serial everywhere.
+PARALLEL_MIN_FACES = 200_000
+
+
+def _threads_for(m):
+    if m < PARALLEL_MIN_FACES:
+        return 1
+    return max(1, int(get_num_threads()))
+
+
+def _compute(points, faces, weighting, want_status=False):
+    if weighting not in _MODE:
+        raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
+    p, f = _prepare(points, faces)
+    centre, s = _frame(p)
+    wfn = _MODE[weighting]
+    nt = _threads_for(f.shape[0])
+    if nt > 1:
+        with warnings.catch_warnings():   # numba probing an old TBB: harmless, falls back to OpenMP
+            warnings.filterwarnings("ignore", message=".*TBB.*")
+            out, vstatus, bad, flagged = _vertex_normals_par(p, f, s, wfn, centre, nt)
+    else:
+        out, vstatus, bad, flagged = _vertex_normals_serial(p, f, s, wfn, centre)
+    if flagged and (vstatus == VERT_CANCELLED).any():
+        _fix_cancelled(p, f, s, wfn, vstatus, out)
+    status = _face_status(p, f, s) if want_status else None
+    return p, f, out, status, vstatus
+
+
+def vertex_normals(points, faces, weighting: str = "angle", *, report: bool = False):
+    """Unit vertex normals (n, 3) float64, always finite (see the module's rules).
+
+    `weighting` is one of `constant`, `area`, `angle`, `max`.  With
+    `report=True` returns `(normals, NormalsReport)`.
+    """
+    if report:
+        return vertex_normals_report(points, faces, weighting)
+    return _compute(points, faces, weighting)[2]
+
+
+@dataclass
+class EdgeReport:
+    """Edge census: boundary (1 face), manifold (2), non-manifold (>2), and manifold
+    edges whose two faces traverse them in the same direction (inconsistent winding)."""
+    boundary_edges: int = 0
+    manifold_edges: int = 0
+    nonmanifold_edges: int = 0
+    inconsistent_edges: int = 0
+
+
+@dataclass
+class NormalsReport:
+    """What `vertex_normals` met on the way; see the module docstring for the rules."""
+    weighting: str
+    n_points: int
+    n_faces: int
+    degenerate_faces: int = 0          # zero area (skipped)
+    repeated_index_faces: int = 0      # i == j, j == k or i == k (skipped)
+    skipped: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))   # face ids
+    isolated: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # vertex ids
+    cancelled: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # vertex ids
+    boundary_edges: int = 0
+    nonmanifold_edges: int = 0
+    inconsistent_edges: int = 0
+
+    @property
+    def ok(self) -> bool:
+        return not (self.degenerate_faces or self.repeated_index_faces or len(self.isolated)
+                    or len(self.cancelled) or self.nonmanifold_edges or self.inconsistent_edges)
+
+    def lines(self) -> list[str]:
+        out = []
+        if self.degenerate_faces:
+            out.append(f"{self.degenerate_faces} zero-area face(s) skipped")
+        if self.repeated_index_faces:
+            out.append(f"{self.repeated_index_faces} face(s) with a repeated index skipped")
+        if len(self.isolated):
+            out.append(f"{len(self.isolated)} vertex(es) touched by no valid face: "
+                       "radial fallback normal")
+        if len(self.cancelled):
+            out.append(f"{len(self.cancelled)} vertex normal(s) cancelled: heaviest face's "
+                       "normal used; run orient() to fix the winding")
+        if self.inconsistent_edges:
+            out.append(f"{self.inconsistent_edges} edge(s) between oppositely wound faces "
+                       "(orient() fixes them)")
+        if self.nonmanifold_edges:
+            out.append(f"{self.nonmanifold_edges} non-manifold edge(s) (more than two faces)")
+        return out
+
+
+def _edges_sorted(f, n):
+    """Undirected edge keys of all 3m corners, their sort order and direction flags."""
+    a = f[:, [0, 1, 2]].ravel()
+    b = f[:, [1, 2, 0]].ravel()
+    lo = np.minimum(a, b)
+    hi = np.maximum(a, b)
+    key = lo * np.int64(n) + hi
+    order = np.argsort(key, kind="stable")
+    return key, order, (a < b)
+
+
+def edge_report(points, faces) -> EdgeReport:
+    """Count boundary, manifold, non-manifold and inconsistently wound edges.
+
+    Faces with a repeated index are ignored.
+    """
+    p, f = _prepare(points, faces)
+    return _edge_report(f, p.shape[0])
+
+
+def _edge_report(f, n):
+    ok = (f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])
+    f = f[ok]
+    if f.shape[0] == 0:
+        return EdgeReport()
+    key, order, fwd = _edges_sorted(f, n)
+    ks = key[order]
+    start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
+    count = np.diff(np.r_[start, ks.size])
+    rep = EdgeReport(boundary_edges=int((count == 1).sum()),
+                     manifold_edges=int((count == 2).sum()),
+                     nonmanifold_edges=int((count > 2).sum()))
+    two = start[count == 2]
+    d = fwd[order]
+    rep.inconsistent_edges = int((d[two] == d[two + 1]).sum())
+    return rep
+
+
+def vertex_normals_report(points, faces, weighting: str = "angle"):
+    """`(normals, NormalsReport)`: `vertex_normals` plus counts of every failure case."""
+    p, f, out, status, vstatus = _compute(points, faces, weighting, want_status=True)
+    e = _edge_report(f, p.shape[0])
+    rep = NormalsReport(weighting=weighting, n_points=p.shape[0], n_faces=f.shape[0],
+                        degenerate_faces=int((status == FACE_DEGENERATE).sum()),
+                        repeated_index_faces=int((status == FACE_REPEATED).sum()),
+                        skipped=np.flatnonzero(status != FACE_OK),
+                        isolated=np.flatnonzero(vstatus == VERT_ISOLATED),
+                        cancelled=np.flatnonzero(vstatus == VERT_CANCELLED),
+                        boundary_edges=e.boundary_edges, nonmanifold_edges=e.nonmanifold_edges,
+                        inconsistent_edges=e.inconsistent_edges)
+    return out, rep
+
+
+# --------------------------------------------------------------------------- orient
+@dataclass
+class OrientReport:
+    """What `orient` did: faces flipped (ids into the input), components, and what it could not fix."""
+    flipped: np.ndarray
+    components: int
+    closed_components: int
+    inverted_components: int          # closed components turned outward by the volume test
+    non_orientable_components: int    # e.g. a Moebius strip: some edge stays inconsistent
+    nonmanifold_edges: int
+
+    @property
+    def n_flipped(self) -> int:
+        return int(len(self.flipped))
+
+
+@njit(cache=True)
+def _orient_bfs(m, adj_ptr, adj_face, adj_same):
+    """Propagate a consistent winding across manifold edges.
+
+    adj_same[k] is True when the neighbour traverses the shared edge in the same
+    direction (so its flip parity differs).  Returns (flip, component, conflicts).
+    """
+    flip = np.zeros(m, np.bool_)
+    comp = np.full(m, -1, np.int64)
+    conflict = np.zeros(m, np.bool_)
+    stack = np.empty(m, np.int64)
+    nc = 0
+    for seed in range(m):
+        if comp[seed] >= 0:
+            continue
+        comp[seed] = nc
+        top = 0
+        stack[top] = seed
+        top += 1
+        while top > 0:
+            top -= 1
+            f = stack[top]
+            for k in range(adj_ptr[f], adj_ptr[f + 1]):
+                g = adj_face[k]
+                want = flip[f] ^ adj_same[k]
+                if comp[g] < 0:
+                    comp[g] = nc
+                    flip[g] = want
+                    stack[top] = g
+                    top += 1
+                elif flip[g] != want:
+                    conflict[f] = True
+        nc += 1
+    return flip, comp, nc, conflict
+
+
+def orient(points, faces):
+    """Make the winding consistent across manifold edges, outward on closed surfaces.
+
+    Returns `(new_faces, OrientReport)`.  Per connected component (through
+    manifold edges), faces are flipped to agree with the component's first face;
+    a closed component (no boundary edges) with negative signed volume is then
+    flipped as a whole.  Non-manifold edges do not connect faces; faces with a
+    repeated index are left as they are.
+    """
+    p, f = _prepare(points, faces)
+    n, m = p.shape[0], f.shape[0]
+    if m == 0:
+        return f.copy(), OrientReport(np.zeros(0, np.int64), 0, 0, 0, 0, 0)
+    valid = (f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])
+    key, order, fwd = _edges_sorted(f, n)
+    corner_face = np.repeat(np.arange(m), 3)
+    ok_corner = valid[corner_face]
+    order = order[ok_corner[order]]
+    ks = key[order]
+    if ks.size:
+        start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
+        count = np.diff(np.r_[start, ks.size])
+    else:
+        start = count = np.zeros(0, np.int64)
+    two = start[count == 2]
+    fa = corner_face[order[two]]
+    fb = corner_face[order[two + 1]]
+    same = fwd[order[two]] == fwd[order[two + 1]]
+    # symmetric CSR adjacency
+    src = np.r_[fa, fb]
+    dst = np.r_[fb, fa]
+    sm = np.r_[same, same]
+    o = np.argsort(src, kind="stable")
+    src, dst, sm = src[o], dst[o], sm[o]
+    ptr = np.zeros(m + 1, np.int64)
+    np.cumsum(np.bincount(src, minlength=m), out=ptr[1:])
+    flip, comp, nc, conflict = _orient_bfs(m, ptr, dst, sm)
+    # boundary per component: an edge with one face
+    one = start[count == 1]
+    has_boundary = np.zeros(nc, bool)
+    has_boundary[comp[corner_face[order[one]]]] = True
+    non_orientable = np.zeros(nc, bool)
+    non_orientable[comp[conflict]] = True
+    nf = f.copy()
+    nf[flip] = nf[flip][:, [0, 2, 1]]
+    # signed volume per closed component (in a local frame, float64)
+    centre, s = _frame(p)
+    q = (p - centre) * s
+    a, b, c = q[nf[:, 0]], q[nf[:, 1]], q[nf[:, 2]]
+    vol6 = np.einsum("ij,ij->i", a, np.cross(b, c))
+    vol6[~valid] = 0.0
+    cvol = np.bincount(comp, weights=vol6, minlength=nc)
+    closed = ~has_boundary & ~non_orientable
+    invert = closed & (cvol < 0)
+    inv_faces = invert[comp] & valid
+    nf[inv_faces] = nf[inv_faces][:, [0, 2, 1]]
+    final_flip = (flip ^ inv_faces) & valid
+    nonman = int((count > 2).sum())
+    return nf, OrientReport(flipped=np.flatnonzero(final_flip), components=int(nc),
+                            closed_components=int(closed.sum()),
+                            inverted_components=int(invert.sum()),
+                            non_orientable_components=int(non_orientable.sum()),
+                            nonmanifold_edges=nonman)
+
+
+# --------------------------------------------------------------------------- creases
+@njit(cache=True)
+def _find(parent, x):
+    r = x
+    while parent[r] != r:
+        r = parent[r]
+    while parent[x] != r:
+        nx = parent[x]
+        parent[x] = r
+        x = nx
+    return r
+
+
+@njit(cache=True)
+def _union_corners(parent, ca, cb):
+    for k in range(ca.shape[0]):
+        ra = _find(parent, ca[k])
+        rb = _find(parent, cb[k])
+        if ra != rb:
+            if ra < rb:
+                parent[rb] = ra
+            else:
+                parent[ra] = rb
+
+
+def split_creases(points, faces, feature_angle: float = 30.0):
+    """Duplicate vertices along edges sharper than `feature_angle` (degrees).
+
+    An edge is sharp when the angle between its two faces' normals exceeds
+    `feature_angle`; boundary and non-manifold edges also separate.  Edges of a
+    degenerate face count as smooth (it has no normal).  Returns
+    `(new_points, new_faces, mapping)` where `mapping[i]` is the input vertex that
+    new vertex i copies; vertices used by no face are kept once.
+    """
+    if not np.isfinite(feature_angle) or not 0 <= feature_angle <= 180:
+        raise ValueError(f"feature_angle must be in [0, 180] degrees, got {feature_angle!r}")
+    p, f = _prepare(points, faces)
+    n, m = p.shape[0], f.shape[0]
+    fn = face_normals(p, f)
+    degenerate = ~np.any(fn != 0, axis=1)
+    key, order, fwd = _edges_sorted(f, n)
+    corner_face = np.repeat(np.arange(m), 3)
+    ks = key[order]
+    if ks.size:
+        start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
+        count = np.diff(np.r_[start, ks.size])
+    else:
+        start = count = np.zeros(0, np.int64)
+    two = start[count == 2]
+    c1, c2 = order[two], order[two + 1]          # corner ids = 3*face + local index
+    f1, f2 = corner_face[c1], corner_face[c2]
+    cosang = np.einsum("ij,ij->i", fn[f1], fn[f2])
+    smooth = (cosang >= np.cos(np.radians(feature_angle)) - 1e-12) | degenerate[f1] | degenerate[f2]
+    c1, c2 = c1[smooth], c2[smooth]
+    # corner c is the edge (a=f[c], b=f[next(c)]); pair the matching vertex corners
+    nxt = lambda c: (c // 3) * 3 + (c % 3 + 1) % 3
+    fr = f.ravel()
+    same_start = fr[c1] == fr[c2]
+    a1, b1 = c1, nxt(c1)
+    a2 = np.where(same_start, c2, nxt(c2))
+    b2 = np.where(same_start, nxt(c2), c2)
+    parent = np.arange(3 * m, dtype=np.int64)
+    _union_corners(parent, np.r_[a1, b1], np.r_[a2, b2])
+    roots = _all_roots(parent)
+    # new vertex per distinct root; keep unused vertices too
+    uniq, inv = np.unique(roots, return_inverse=True)
+    mapping = fr[uniq]
+    new_faces = inv.reshape(m, 3).astype(np.int64)
+    used = np.zeros(n, bool)
+    used[fr] = True
+    unused = np.flatnonzero(~used)
+    if unused.size:
+        mapping = np.r_[mapping, unused]
+    return p[mapping].copy(), new_faces, mapping.astype(np.int64)
+
+
+@njit(cache=True)
+def _all_roots(parent):
+    out = np.empty(parent.shape[0], np.int64)
+    for c in range(parent.shape[0]):
+        out[c] = _find(parent, c)
+    return out
+
+
+def warm_up() -> None:
+    """Compile (or load from the on-disk cache) every kernel on a tiny mesh."""
+    p = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    t = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    for w in WEIGHTINGS:
+        vertex_normals(p, t, w)
+    face_normals(p, t)
+    orient(p, t)
+    split_creases(p, t, 30.0)

@@ -1,0 +1,28 @@
+"""Level of detail in the window: dragging a slider draws the stand-in, letting go the full mesh."""
+from __future__ import annotations
+
+import numpy as np
+from PySide6 import QtCore
+
+from meshio_course.mesh import CourseMesh
+from meshio_course.normals import vertex_normals
+from meshio_course.teapot import tessellate_teapot
+
+
+def test_slider_drag_switches_the_stand_in_in_and_out(window, qtbot):
+    points, faces, _ = tessellate_teapot(40)                 # 102k triangles
+    window.view.set_mesh(CourseMesh(points, faces, vertex_normals(points, faces, "angle")))
+    scene = window.view.scene
+    assert scene.wait_for_lod(timeout=120)
+    still = window.view.image()
+    slider = window.panel.sliders["ks"].slider
+    slider.sliderPressed.emit()                              # the user grabs the handle
+    assert scene.lod_shown
+    assert "level of detail" in window.status_frame.text()
+    slider.setValue(200)                                     # and drags it
+    assert window.state.ks == 0.2 and scene.lod_shown
+    slider.sliderReleased.emit()
+    assert not scene.lod_shown
+    assert "level of detail" not in window.status_frame.text()
+    assert scene._poly.GetNumberOfCells() == len(faces)
+    assert not np.array_equal(window.view.image(), still)    # ks changed the full-mesh picture
