@@ -328,6 +328,8 @@ class ShadingScene:
         self.gouraud_actor.SetVisibility(has_mesh and g)
         if st.interpolation == "flat":
             self.property.SetInterpolationToFlat()
+            if self._shown is not None:
+                self._shown.ensure_cell_normals()
         else:
             self.property.SetInterpolationToPhong()
         for a in (self.actor, self.gouraud_actor):
@@ -392,6 +394,8 @@ class ShadingScene:
 
     def _show(self, surface) -> None:
         self._shown = surface
+        if self.state.interpolation == "flat":
+            surface.ensure_cell_normals()
         self._mapper.SetInputData(surface.poly)
         self._gmapper.SetInputData(surface.gpoly)
 
@@ -470,10 +474,10 @@ class ShadingScene:
 
     def _update_gouraud(self) -> None:
         s = self._shown
-        if s is None or s.pw is None:
+        if s is None or s.model is None:
             return
         eye = self.eye()
-        col = vertex_colours(s.pw, s.nw, self.state, eye)
+        col = vertex_colours(*s.world(), self.state, eye)
         rgb = np.rint(col * 255.0).astype(np.uint8)
         arr = numpy_to_vtk(rgb, deep=True)
         arr.SetName("GouraudColors")
@@ -484,40 +488,64 @@ class ShadingScene:
 
 class _Surface:
     """One drawable version of the surface: its arrays, the lit and the Gouraud vtkPolyData
-    (sharing points and cells), and its world-space copies for the per-vertex formula."""
+    (sharing points and cells, which VTK reads in place from the NumPy arrays), and what
+    only some modes need, made on first use: face normals (flat) and world-space copies
+    of points and normals (the per-vertex formula of gouraud).  A 10M-triangle mesh thus
+    costs its arrays, the cell offsets and one array of pre-scaled normals."""
 
     def __init__(self, points, faces, normals):
-        self.points, self.faces, self.normals = points, faces, normals
-        m = faces.shape[0]
+        self.points = np.ascontiguousarray(points, dtype=np.float64)
+        self.faces = np.ascontiguousarray(faces, dtype=np.int64)
+        self.normals = normals
+        m = self.faces.shape[0]
         pts = vtkPoints()
-        pts.SetData(numpy_to_vtk(np.ascontiguousarray(points, dtype=np.float64), deep=True))
+        pts.SetData(numpy_to_vtk(self.points, deep=False))
         cells = vtkCellArray()
         offsets = np.arange(0, 3 * m + 1, 3, dtype=np.int64)
-        cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=True),
-                      numpy_to_vtkIdTypeArray(np.ascontiguousarray(faces, dtype=np.int64).ravel(), deep=True))
-        p = points
-        fn = _unit_rows(np.cross(p[faces[:, 1]] - p[faces[:, 0]], p[faces[:, 2]] - p[faces[:, 0]]))
+        cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=False),
+                      numpy_to_vtkIdTypeArray(self.faces.reshape(-1), deep=False))
+        self._keep = (offsets,)
         self.poly, self.gpoly = vtkPolyData(), vtkPolyData()
         for poly in (self.poly, self.gpoly):
             poly.SetPoints(pts)
             poly.SetPolys(cells)
-        cn = numpy_to_vtk(fn, deep=True)
-        cn.SetName("Normals")
-        self.poly.GetCellData().SetNormals(cn)
-        self.pw = self.nw = None
+        self.model = None
+        self._world = None
+        self.has_cell_normals = False
         self.eye_used = None
         self.key = None
 
+    def ensure_cell_normals(self) -> None:
+        """Each face's geometric normal as cell data (what `flat` shades with)."""
+        if self.has_cell_normals:
+            return
+        p, f = self.points, self.faces
+        fn = _unit_rows(np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]]))
+        cn = numpy_to_vtk(fn, deep=True)
+        cn.SetName("Normals")
+        self.poly.GetCellData().SetNormals(cn)
+        self.poly.Modified()
+        self.has_cell_normals = True
+
     def place(self, M: np.ndarray) -> None:
-        """Follow the model matrix: normals pre-scaled for VTK's normal matrix, world copies."""
+        """Follow the model matrix: normals pre-scaled so that VTK's normal matrix (the
+        inverse transpose of M) maps them to unit vectors."""
         N = np.linalg.inv(M[:3, :3]).T
-        nw = self.normals @ N.T
-        length = np.linalg.norm(nw, axis=1, keepdims=True)
+        length = np.linalg.norm(np.einsum("ij,kj->ik", self.normals, N), axis=1)
         length[length <= 1e-300] = 1.0
-        scaled = numpy_to_vtk(self.normals / length, deep=True)
+        scaled = numpy_to_vtk(self.normals / length[:, None], deep=True)
         scaled.SetName("Normals")
         self.poly.GetPointData().SetNormals(scaled)
         self.poly.Modified()
-        self.pw = self.points @ M[:3, :3].T + M[:3, 3]
-        self.nw = nw / length
+        self.model = M
+        self._world = None
         self.eye_used = None
+
+    def world(self):
+        """(points, unit normals) in world space, for the per-vertex formula."""
+        if self._world is None:
+            M = self.model
+            N = np.linalg.inv(M[:3, :3]).T
+            pw = np.einsum("ij,kj->ik", self.points, M[:3, :3]) + M[:3, 3]
+            self._world = (pw, _unit_rows(np.einsum("ij,kj->ik", self.normals, N)))
+        return self._world
