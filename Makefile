@@ -28,8 +28,10 @@ sysdeps:
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing >/dev/null; \
 	fi
 
+# With no display, shading-lab says so, writes build/teapot.png and prints the HW#21 report.
 run: $(STAMP)
-	$(BIN)/shading-lab resources/teapot.obj
+	@mkdir -p build
+	$(BIN)/shading-lab resources/teapot.obj -o build/teapot.png
 
 test: sysdeps $(STAMP)
 	$(BIN)/python -m pytest -q

@@ -166,5 +166,4 @@ def run(out_dir="docs", log=print) -> list[str]:
 
 
 if __name__ == "__main__":
-    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
     run()

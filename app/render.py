@@ -3,7 +3,7 @@
 Owned here: offscreen pictures of a mesh under a ShadingState through the same
 `ShadingScene` the window uses, and the `shading-lab render FILE -o out.png`
 command.  No Qt is imported on this path (nor PyVista: it costs start-up time).
-Offscreen VTK: the command selects EGL (VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow)
+Offscreen VTK: every HeadlessView selects EGL (VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow)
 unless the environment already names a window class; no multisampling, no FXAA
 (exact pixels; software OpenGL pays ~5x for 4x multisampling).
 """
@@ -36,6 +36,8 @@ class HeadlessView:
 
     def __init__(self, state: ShadingState, size=(800, 600), *, transparent: bool = False,
                  fxaa: bool = False):
+        # offscreen needs no display: EGL, unless the environment names a window class
+        os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
         from vtkmodules.vtkRenderingCore import vtkRenderWindow
         from .scene import ShadingScene
         w, h = int(size[0]), int(size[1])
@@ -168,7 +170,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         args = build_parser().parse_args(argv)

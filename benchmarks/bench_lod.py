@@ -19,13 +19,10 @@ import sys
 import tempfile
 import time
 
-os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
-
-import numpy as np  # noqa: E402
+import numpy as np
 
 LARGE_SCRIPT = r"""
 import json, os, sys, time
-os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 def hwm():
     for line in open("/proc/self/status"):
         if line.startswith("VmHWM:"):

@@ -106,8 +106,6 @@ def _cmd_convert(args) -> int:
 
 def _cmd_bench_render(args) -> int:
     # rendering lives in app/; this command is its one door from course-mesh
-    import os
-    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
     from app.bench_render import run
     run(getattr(args, "out", None) or "docs")
     return 0
