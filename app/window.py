@@ -26,6 +26,7 @@ from pathlib import Path
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from .loading import LoadError, MeshLoader, read_mesh
+from .panels.widgets import file_dialog
 from .settings import AppSettings
 from .state import ShadingState
 
@@ -126,6 +127,14 @@ class MainWindow(QtWidgets.QMainWindow):
         self.panel.message.connect(lambda t: self.statusBar().showMessage(t, 5000))
         self.panel.error.connect(self.show_error)
         self.panel.interacting.connect(self._interacting)
+        from .panels.detail import SurfacePanel  # exact surfaces at an automatic or fixed detail (issue 6)
+        self.surface = SurfacePanel(self)
+        self.addDockWidget(QtCore.Qt.DockWidgetArea.LeftDockWidgetArea, self.surface)
+        self.surface.shown.connect(lambda _m: self.readout.show_probe(None))
+        self.surface.shown.connect(lambda _m: self._update_status())
+        self.surface.shown.connect(self.mesh_changed)
+        self.surface.message.connect(lambda t: self.statusBar().showMessage(t, 10000))
+        self.surface.error.connect(self.show_error)
 
         # -- loading ---------------------------------------------------------------------------
         self.loader = MeshLoader(self)
@@ -171,6 +180,7 @@ class MainWindow(QtWidgets.QMainWindow):
         v.addSeparator()
         v.addAction(self.panel.toggleViewAction())
         v.addAction(self.readout.toggleViewAction())
+        v.addAction(self.surface.toggleViewAction())
 
     def _rebuild_recent(self) -> None:
         self.recent_menu.clear()
@@ -228,14 +238,7 @@ class MainWindow(QtWidgets.QMainWindow):
 
     # -- files -----------------------------------------------------------------------------------------
     def open_dialog(self) -> QtWidgets.QFileDialog:
-        dlg = QtWidgets.QFileDialog(self, "Open mesh", self.settings.last_folder(), OPEN_FILTERS)
-        dlg.setOption(QtWidgets.QFileDialog.Option.DontUseNativeDialog, True)
-        dlg.setFileMode(QtWidgets.QFileDialog.FileMode.ExistingFile)
-        dlg.fileSelected.connect(self.open_path)
-        dlg.finished.connect(dlg.deleteLater)
-        self.file_dialog = dlg
-        dlg.open()
-        return dlg
+        return file_dialog(self, "Open mesh", self.settings.last_folder(), OPEN_FILTERS, self.open_path)
 
     def open_path(self, path) -> bool:
         """Open `path`: at once when small, else in the background. False if it failed at once."""

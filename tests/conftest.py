@@ -7,8 +7,6 @@ suite starts its own Xvfb on a free display number and stops it at the end.
 from __future__ import annotations
 
 import os
-import shutil
-import subprocess
 import sys
 
 import pytest
@@ -17,40 +15,14 @@ os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 os.environ.setdefault("PYVISTA_OFF_SCREEN", "true")
 os.environ.setdefault("QT_QPA_PLATFORM", "xcb")
 
-_XVFB = None
-
-
-def _start_xvfb():
-    global _XVFB
-    exe = shutil.which("Xvfb")
-    if exe is None:
-        return None
-    r, w = os.pipe()
-    proc = subprocess.Popen([exe, "-displayfd", str(w), "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
-                            pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    os.close(w)
-    with os.fdopen(r) as f:
-        number = f.readline().strip()
-    if not number:
-        proc.kill()
-        return None
-    _XVFB = proc
-    os.environ["DISPLAY"] = f":{number}"
-    return proc
-
 
 def pytest_configure(config):
     if not os.environ.get("DISPLAY"):
-        _start_xvfb()
-
-
-def pytest_unconfigure(config):
-    if _XVFB is not None:
-        _XVFB.terminate()
+        from app.snapshot import ensure_display   # the same private Xvfb the screenshot uses
         try:
-            _XVFB.wait(5)
-        except subprocess.TimeoutExpired:
-            _XVFB.kill()
+            ensure_display("1280x1024x24")
+        except RuntimeError:
+            pass            # no Xvfb: the Qt tests skip, saying why
 
 
 @pytest.fixture(scope="session")

@@ -12,6 +12,8 @@ import os
 
 from PySide6 import QtCore, QtWidgets
 
+from .widgets import file_dialog
+
 __all__ = ["ExportDialog", "export_screenshot", "ExportError", "FORMATS"]
 
 FORMATS = {"PNG": ".png", "JPEG": ".jpg", "TIFF": ".tif"}
@@ -118,15 +120,9 @@ class ExportDialog(QtWidgets.QDialog):
             self.transparent.setEnabled(name != "JPEG")
 
     def browse(self) -> QtWidgets.QFileDialog:
-        dlg = QtWidgets.QFileDialog(self, "Export Screenshot", self.path.text(),
-                                    "PNG (*.png);;JPEG (*.jpg *.jpeg);;TIFF (*.tif *.tiff)")
-        dlg.setOption(QtWidgets.QFileDialog.Option.DontUseNativeDialog, True)
-        dlg.setAcceptMode(QtWidgets.QFileDialog.AcceptMode.AcceptSave)
-        dlg.fileSelected.connect(self._browsed)
-        dlg.finished.connect(dlg.deleteLater)
-        self.file_dialog = dlg
-        dlg.open()
-        return dlg
+        return file_dialog(self, "Export Screenshot", self.path.text(),
+                           "PNG (*.png);;JPEG (*.jpg *.jpeg);;TIFF (*.tif *.tiff)", self._browsed,
+                           save=True)
 
     def _browsed(self, path: str) -> None:
         self.path.setText(path)

@@ -14,7 +14,7 @@ from PySide6 import QtCore, QtWidgets
 
 from ..state import (CAMERAS, INTERPOLATIONS, NORMALS_SOURCES, PRESETS, REPRESENTATIONS, TERMS,
                      ShadingState, ShadingStateError)
-from .widgets import ColorButton, SliderSpin
+from .widgets import ColorButton, SliderSpin, file_dialog
 
 __all__ = ["LightingPanel"]
 
@@ -275,20 +275,10 @@ class LightingPanel(QtWidgets.QDockWidget):
         return True
 
     def _json_dialog(self, save: bool) -> QtWidgets.QFileDialog:
-        dlg = QtWidgets.QFileDialog(self, "Save shading state" if save else "Load shading state",
-                                    os.getcwd(), "Shading state (*.json);;All files (*)")
-        dlg.setOption(QtWidgets.QFileDialog.Option.DontUseNativeDialog, True)
-        if save:
-            dlg.setAcceptMode(QtWidgets.QFileDialog.AcceptMode.AcceptSave)
-            dlg.setDefaultSuffix("json")
-            dlg.fileSelected.connect(self.save_state_file)
-        else:
-            dlg.setFileMode(QtWidgets.QFileDialog.FileMode.ExistingFile)
-            dlg.fileSelected.connect(self.load_state_file)
-        dlg.finished.connect(dlg.deleteLater)
-        self.file_dialog = dlg
-        dlg.open()
-        return dlg
+        return file_dialog(self, "Save shading state" if save else "Load shading state", os.getcwd(),
+                           "Shading state (*.json);;All files (*)",
+                           self.save_state_file if save else self.load_state_file,
+                           save=save, suffix="json")
 
     def save_state_dialog(self) -> QtWidgets.QFileDialog:
         return self._json_dialog(True)

@@ -136,3 +136,22 @@ class ColorButton(QtWidgets.QPushButton):
         rgb = (round(c.redF(), 4), round(c.greenF(), 4), round(c.blueF(), 4))
         self.setColor(rgb)
         self.colorChanged.emit(rgb)
+
+
+def file_dialog(parent, title: str, folder: str, filters: str, on_selected, *, save: bool = False,
+                suffix: str | None = None) -> QtWidgets.QFileDialog:
+    """Open a non-blocking Qt file dialog (tests answer it through `parent.file_dialog`);
+    `on_selected(path)` runs when the user picks a file."""
+    dlg = QtWidgets.QFileDialog(parent, title, folder, filters)
+    dlg.setOption(QtWidgets.QFileDialog.Option.DontUseNativeDialog, True)
+    if save:
+        dlg.setAcceptMode(QtWidgets.QFileDialog.AcceptMode.AcceptSave)
+        if suffix:
+            dlg.setDefaultSuffix(suffix)
+    else:
+        dlg.setFileMode(QtWidgets.QFileDialog.FileMode.ExistingFile)
+    dlg.fileSelected.connect(on_selected)
+    dlg.finished.connect(dlg.deleteLater)
+    parent.file_dialog = dlg
+    dlg.open()
+    return dlg
