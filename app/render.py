@@ -27,6 +27,21 @@ def save_image(path, image) -> None:
     _save_image(path, image)
 
 
+def _offscreen_window():
+    """An offscreen render window that needs no display: EGL.  Inside a running Qt program
+    (whose views draw through GLX on the same display) an offscreen X window instead, since
+    Qt making its own GLX context current between two of our frames leaves an EGL context
+    drawing garbage, while VTK's X window takes its context back before every frame."""
+    qt = sys.modules.get("PySide6.QtWidgets")
+    app = qt.QApplication.instance() if qt is not None else None
+    if app is not None and os.environ.get("DISPLAY") and app.topLevelWidgets():
+        from vtkmodules.vtkRenderingOpenGL2 import vtkXOpenGLRenderWindow
+        return vtkXOpenGLRenderWindow()
+    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+    return vtkRenderWindow()
+
+
 class HeadlessView:
     """An offscreen render window holding one ShadingScene; reusable across pictures.
 
@@ -36,16 +51,13 @@ class HeadlessView:
 
     def __init__(self, state: ShadingState, size=(800, 600), *, transparent: bool = False,
                  fxaa: bool = False):
-        # offscreen needs no display: EGL, unless the environment names a window class
-        os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
-        from vtkmodules.vtkRenderingCore import vtkRenderWindow
         from .scene import ShadingScene
         w, h = int(size[0]), int(size[1])
         if w < 1 or h < 1 or w > 16384 or h > 16384:
             raise ValueError(f"image size must be between 1x1 and 16384x16384, got {w}x{h}")
         self.size = (w, h)
         self.transparent = bool(transparent)
-        win = vtkRenderWindow()
+        win = _offscreen_window()
         win.SetOffScreenRendering(1)
         win.SetMultiSamples(0)
         if self.transparent:

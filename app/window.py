@@ -130,9 +130,6 @@ class MainWindow(QtWidgets.QMainWindow):
         from .panels.detail import SurfacePanel  # exact surfaces at an automatic or fixed detail (issue 6)
         self.surface = SurfacePanel(self)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.LeftDockWidgetArea, self.surface)
-        self.surface.shown.connect(lambda _m: self.readout.show_probe(None))
-        self.surface.shown.connect(lambda _m: self._update_status())
-        self.surface.shown.connect(self.mesh_changed)
         self.surface.message.connect(lambda t: self.statusBar().showMessage(t, 10000))
         self.surface.error.connect(self.show_error)
 
@@ -260,29 +257,37 @@ class MainWindow(QtWidgets.QMainWindow):
             return False
         return self._loaded(mesh, path)
 
-    def _loaded(self, mesh, path: str) -> bool:
-        t0 = time.perf_counter()
+    def show_mesh(self, mesh, title: str) -> None:
+        """Put `mesh` on screen (the view and the 2x2 view). If the scene refuses it, the
+        previous model stays and the error propagates."""
         try:
             self.view.set_mesh(mesh)
             if self.quad is not None:
                 self.quad.set_mesh(mesh)
+        except Exception:
+            if self.quad is not None and self.view.mesh is not None:
+                self.quad.set_mesh(self.view.mesh)
+            raise
+        self.setWindowTitle(f"Shading Lab - {title}")
+        self.readout.show_probe(None)
+        self._update_status()
+        self.mesh_changed.emit(mesh)
+
+    def _loaded(self, mesh, path: str) -> bool:
+        t0 = time.perf_counter()
+        try:
+            self.show_mesh(mesh, os.path.basename(path))
         except Exception as e:  # noqa: BLE001 -- the scene refused it: keep the previous model
             text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
             self.show_error(text if path in text else f"{path}: {text}")
-            if self.quad is not None and self.view.mesh is not None:
-                self.quad.set_mesh(self.view.mesh)
             return False
         self.current_path = path
-        self.setWindowTitle(f"Shading Lab - {os.path.basename(path)}")
         self.settings.set_last_folder(os.path.dirname(path))
         self.settings.add_recent_file(path)
         self._rebuild_recent()
-        self.readout.show_probe(None)
-        self._update_status()
         warnings = [f"{os.path.basename(path)}: {w}" for w in getattr(mesh, "warnings", []) or []]
         self.statusBar().showMessage("; ".join(warnings) if warnings else
                                      f"opened {path} ({1000 * (time.perf_counter() - t0):.0f} ms to show)", 8000)
-        self.mesh_changed.emit(mesh)
         return True
 
     def reload(self) -> bool:
