@@ -14,11 +14,13 @@ milliseconds).  It emits `loaded(mesh, path)`, `failed(message, path)` or
 """
 from __future__ import annotations
 
-import inspect
 import os
 import threading
 
 from PySide6 import QtCore, QtWidgets
+
+from meshio_course import ReadCancelled
+from meshio_course.convert import load_any
 
 __all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
 
@@ -29,16 +31,6 @@ class LoadError(Exception):
     """A file could not be loaded; str() is the one-line message for the user."""
 
 
-def _cancelled_type():
-    try:
-        from meshio_course import ReadCancelled
-        return ReadCancelled
-    except ImportError:  # the reader without cancellation: nothing to catch
-        class _Never(Exception):
-            pass
-        return _Never
-
-
 def _one_line(path: str, exc: BaseException) -> str:
     text = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
     name = os.path.basename(path)
@@ -47,49 +39,16 @@ def _one_line(path: str, exc: BaseException) -> str:
     return text
 
 
-def _accepts_progress(func) -> bool:
-    try:
-        params = inspect.signature(func).parameters
-    except (TypeError, ValueError):
-        return False
-    return "progress" in params or any(p.kind is p.VAR_KEYWORD for p in params.values())
-
-
-def _is_course_file(path: str) -> bool:
-    """Whether the course reader should take this file (the format is judged by content)."""
-    try:
-        from meshio_course import convert
-    except ImportError:
-        return True
-    for name in ("detect_format", "sniff_format", "sniff"):
-        f = getattr(convert, name, None)
-        if callable(f):
-            try:
-                return str(f(path)).lower() in ("course", "course mesh", "meshio_course")
-            except Exception:
-                return False
-    return False
-
-
 def read_mesh(path, progress=None):
     """Read any supported mesh file into a CourseMesh; LoadError on failure."""
     path = os.fspath(path)
-    Cancelled = _cancelled_type()
     if not os.path.exists(path):
         raise LoadError(f"{path}: no such file")
     if os.path.isdir(path):
         raise LoadError(f"{path}: is a folder, not a mesh file")
     try:
-        import meshio_course
-        from meshio_course import convert
-        load_any = getattr(convert, "load_any", None)
-        if load_any is not None and _accepts_progress(load_any):
-            mesh = load_any(path, progress=progress)
-        elif load_any is not None and not _is_course_file(path):
-            mesh = load_any(path)
-        else:
-            mesh = meshio_course.read(path, progress=progress)
-    except Cancelled:
+        mesh = load_any(path, progress=progress)
+    except ReadCancelled:
         raise
     except LoadError:
         raise
@@ -99,7 +58,7 @@ def read_mesh(path, progress=None):
         raise LoadError(f"{path}: the file is nested too deeply to read") from None
     except Exception as e:  # noqa: BLE001 -- the user sees one line, never a traceback
         raise LoadError(_one_line(path, e)) from None
-    if getattr(mesh, "n_points", 1) == 0 or getattr(mesh, "n_faces", 1) == 0:
+    if mesh.n_points == 0 or mesh.n_faces == 0:
         raise LoadError(f"{path}: the file holds no triangles")
     return mesh
 
@@ -121,14 +80,13 @@ class _Worker(QtCore.QObject):
 
     @QtCore.Slot()
     def run(self) -> None:
-        Cancelled = _cancelled_type()
         try:
             if self.cancel_flag.is_set():
-                raise Cancelled("cancelled")
+                raise ReadCancelled("cancelled")
             mesh = read_mesh(self.path, progress=self._progress)
             if self.cancel_flag.is_set():
-                raise Cancelled("cancelled")
-        except Cancelled:
+                raise ReadCancelled("cancelled")
+        except ReadCancelled:
             self.cancelled.emit()
         except LoadError as e:
             self.failed.emit(str(e))

@@ -25,31 +25,18 @@ from pathlib import Path
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
+from meshio_course.cli import report_lines
+
 from .loading import LoadError, MeshLoader, read_mesh
 from .panels.widgets import file_dialog
 from .settings import AppSettings
 from .state import ShadingState
 
-__all__ = ["MainWindow", "main", "display_available", "report_lines", "DEFAULT_MESH", "OPEN_FILTERS"]
+__all__ = ["MainWindow", "main", "display_available", "DEFAULT_MESH", "OPEN_FILTERS"]
 
 DEFAULT_MESH = Path(__file__).resolve().parent.parent / "resources" / "teapot.obj"
 OPEN_FILTERS = ("Course meshes (*.obj *.txt *.mesh *.course);;Wavefront OBJ (*.obj);;PLY (*.ply);;"
                 "STL (*.stl);;VTK PolyData (*.vtp);;All files (*)")
-
-
-def report_lines(mesh) -> list[str]:
-    """The HW#21 report (the lead's `meshio_course.cli.report_lines` where present)."""
-    try:
-        from meshio_course.cli import report_lines as lead_report
-        return list(lead_report(mesh))
-    except (ImportError, AttributeError):
-        pass
-    from meshio_course.mesh import bounding_box
-    c, lengths = bounding_box(mesh.points)
-    lines = ["Center: ({:.6g}, {:.6g}, {:.6g})".format(*c)]
-    for axis, length in zip("xyz", lengths):
-        lines.append(f"Box length in {axis}-direction: {length:.6g}")
-    return lines
 
 
 def display_available() -> tuple[bool, str]:
