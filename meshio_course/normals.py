@@ -16,7 +16,7 @@ Numerics (one rule each; nothing returned is ever NaN or Inf):
   bounding box.  Results therefore do not depend on an offset (1e6, 1e8) nor on
   the absolute size (1e-6 .. 1e100) of the mesh beyond the input's own rounding.
 * Degenerate face (zero area, including a zero-length edge; test is relative:
-  |e1 x e2| <= 1e-13 * longest_edge^2) and repeated index (i == j etc.): the
+  |e1 x e2| <= 1e-13 (|e1|^2 + |e2|^2), e1, e2 the edges from the first corner) and repeated index (i == j etc.): the
   face is skipped for every weighting and counted (`degenerate_faces`,
   `repeated_index_faces`).  Angles come from atan2(|e1 x e2|, e1.e2), never
   acos, so slivers (aspect ratio 1e6) and short edges give finite weights.
@@ -35,12 +35,15 @@ Numerics (one rule each; nothing returned is ever NaN or Inf):
 """
 from __future__ import annotations
 
+import itertools
 import math
-import warnings
+import os
+import threading
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit, prange, get_num_threads
+from numba import njit
 
 __all__ = ["WEIGHTINGS", "face_normals", "vertex_normals", "vertex_normals_report",
            "NormalsReport", "split_creases", "orient", "OrientReport", "edge_report",
@@ -48,8 +51,11 @@ __all__ = ["WEIGHTINGS", "face_normals", "vertex_normals", "vertex_normals_repor
 
 WEIGHTINGS = ("constant", "area", "angle", "max")
 
-DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (longest edge)^2: zero area
+DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (|e1|^2 + |e2|^2): zero area
 CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
+
+_BLOCK = 65536           # faces per work item of the parallel path
+_VBLOCK = 65536          # vertices per work item of its reduction
 
 # face status codes
 FACE_OK, FACE_DEGENERATE, FACE_REPEATED = 0, 1, 2
@@ -58,7 +64,7 @@ VERT_OK, VERT_ISOLATED, VERT_CANCELLED = 0, 1, 2
 
 
 # --------------------------------------------------------------------------- input
-def _prepare(points, faces):
+def _prepare(points, faces, check_faces=True):
     p = np.asarray(points)
     if p.ndim != 2 or p.shape[1] != 3:
         raise ValueError(f"points must have shape (n, 3), got {p.shape}")
@@ -76,56 +82,84 @@ def _prepare(points, faces):
         else:
             raise ValueError(f"faces must hold integer indices, got dtype {f.dtype}")
     f = np.ascontiguousarray(f, dtype=np.int64)
-    n = p.shape[0]
-    bad_face, bad_point = _check(p, f)
-    if bad_face >= 0:
-        found = [int(x) for x in f[bad_face] if not 0 <= x < n][0]
-        raise ValueError(f"face {bad_face} index out of range: found {found}, "
-                         f"expected 0..{n - 1}")
-    if bad_point >= 0:
-        raise ValueError(f"points must be finite: point {bad_point} is {p[bad_point].tolist()}")
+    if check_faces:
+        bad_face = _check_faces(f, p.shape[0])
+        if bad_face >= 0:
+            _raise_range(f, p.shape[0], bad_face)
     return p, f
 
 
+def _raise_range(f, n, bad_face):
+    found = [int(x) for x in f[bad_face] if not 0 <= x < n][0]
+    raise ValueError(f"face {bad_face} index out of range: found {found}, expected 0..{n - 1}")
+
+
 @njit(cache=True, nogil=True)
-def _check(p, f):
-    """(first face with an index out of range, first non-finite point), -1 when none."""
-    n = p.shape[0]
-    bad_face = -1
+def _check_faces(f, n):
+    """The first face with an index out of 0..n-1, or -1."""
     for t in range(f.shape[0]):
         if not (0 <= f[t, 0] < n and 0 <= f[t, 1] < n and 0 <= f[t, 2] < n):
-            bad_face = t
-            break
-    bad_point = -1
-    for i in range(n):
-        if not (math.isfinite(p[i, 0]) and math.isfinite(p[i, 1]) and math.isfinite(p[i, 2])):
-            bad_point = i
-            break
-    return bad_face, bad_point
+            return t
+    return -1
+
+
 
 
 @njit(cache=True, nogil=True)
 def _bbox(p):
-    lo = np.empty(3)
-    hi = np.empty(3)
-    for c in range(3):
-        lo[c] = p[0, c]
-        hi[c] = p[0, c]
-    for i in range(1, p.shape[0]):
-        for c in range(3):
-            x = p[i, c]
-            if x < lo[c]:
-                lo[c] = x
-            elif x > hi[c]:
-                hi[c] = x
-    return lo, hi
+    """(lo, hi, first non-finite point or -1) in one pass."""
+    lo = np.full(3, np.inf)
+    hi = np.full(3, -np.inf)
+    for i in range(p.shape[0]):
+        x = p[i, 0]
+        y = p[i, 1]
+        z = p[i, 2]
+        if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
+            return lo, hi, i
+        lo[0] = min(lo[0], x)
+        hi[0] = max(hi[0], x)
+        lo[1] = min(lo[1], y)
+        hi[1] = max(hi[1], y)
+        lo[2] = min(lo[2], z)
+        hi[2] = max(hi[2], z)
+    return lo, hi, -1
+
+
+def _scale_of(p):
+    """An exact power of two taking the size of a sample of the points near 1 (it only
+    guards against over- and underflow, so a sample is enough)."""
+    if p.shape[0] == 0:
+        return 1.0
+    q = p[:: max(1, p.shape[0] // 4096)]
+    lo, hi = q.min(axis=0), q.max(axis=0)
+    diag = float(np.max(hi - lo))
+    if not diag > 0 or not np.isfinite(diag):
+        return 1.0
+    return math.ldexp(1.0, -math.frexp(diag)[1])
+
+
+def _fix_isolated(p, out, vstatus):
+    """Isolated vertices: the unit vector from the bounding-box centre, +z on the centre."""
+    iso = np.flatnonzero(vstatus == VERT_ISOLATED)
+    if iso.size == 0:
+        return
+    centre, _ = _frame(p)
+    d = p[iso] - centre
+    m = np.max(np.abs(d), axis=1, keepdims=True)
+    ok = m[:, 0] > 0
+    d = np.where(ok[:, None], d / np.where(m > 0, m, 1.0), 0.0)
+    ln = np.linalg.norm(d, axis=1, keepdims=True)
+    out[iso] = np.where(ok[:, None], d / np.where(ln > 0, ln, 1.0), [0.0, 0.0, 1.0])
 
 
 def _frame(p):
-    """(centre, scale): bbox centre and an exact power of two taking the bbox diagonal near 1."""
+    """(centre, scale): bbox centre and an exact power of two taking the bbox diagonal near 1.
+    Raises ValueError for a non-finite point."""
     if p.shape[0] == 0:
         return np.zeros(3), 1.0
-    lo, hi = _bbox(p)
+    lo, hi, bad = _bbox(p)
+    if bad >= 0:
+        raise ValueError(f"points must be finite: point {bad} is {p[bad].tolist()}")
     centre = (lo + hi) / 2.0
     diag = float(np.sqrt(np.sum(((hi - lo) / 2.0) ** 2))) * 2.0
     if not diag > 0 or not np.isfinite(diag):
@@ -227,19 +261,67 @@ def _geometry(p, i, j, k, s):
     l12 = dx * dx + dy * dy + dz * dz
     d0 = ax * bx + ay * by + az * bz                 # e01 . e02, corner 0
     d1 = -(ax * dx + ay * dy + az * dz)              # e10 . e12, corner 1
-    ok = (i != j) and (j != k) and (i != k) and cn > DEGENERATE_TOL * max(l01, l02, l12)
+    # zero area, relative to the edges (a repeated index gives cn = 0 exactly)
+    ok = cn > DEGENERATE_TOL * (l01 + l02)
     return ok, cx, cy, cz, cn, l01, l02, l12, d0, d1
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
+def _accumulate_area(p, faces, s, acc, f0, f1):
+    """`_accumulate_range` for area weights, written out lean."""
+    bad = 0
+    n = p.shape[0]
+    fa = faces[f0:f1]      # a slice: the loop index is provably >= 0 (no wraparound checks)
+    for f in range(fa.shape[0]):
+        i = fa[f, 0]
+        j = fa[f, 1]
+        k = fa[f, 2]
+        if not (0 <= i < n and 0 <= j < n and 0 <= k < n):
+            return -1 - (f0 + f)
+        ax = (p[j, 0] - p[i, 0]) * s
+        ay = (p[j, 1] - p[i, 1]) * s
+        az = (p[j, 2] - p[i, 2]) * s
+        bx = (p[k, 0] - p[i, 0]) * s
+        by = (p[k, 1] - p[i, 1]) * s
+        bz = (p[k, 2] - p[i, 2]) * s
+        cx = ay * bz - az * by
+        cy = az * bx - ax * bz
+        cz = ax * by - ay * bx
+        cn = math.sqrt(cx * cx + cy * cy + cz * cz)
+        if not cn > DEGENERATE_TOL * (ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz):
+            bad += 1
+            continue
+        acc[i, 0] += cx
+        acc[i, 1] += cy
+        acc[i, 2] += cz
+        acc[i, 3] += cn
+        acc[j, 0] += cx
+        acc[j, 1] += cy
+        acc[j, 2] += cz
+        acc[j, 3] += cn
+        acc[k, 0] += cx
+        acc[k, 1] += cy
+        acc[k, 2] += cz
+        acc[k, 3] += cn
+    return bad
+
+
+@njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
 def _accumulate_range(p, faces, s, mode, acc, f0, f1):
     """Add faces f0..f1 into acc (n, 4): xyz = sum w (e1 x e2), [3] = sum w |e1 x e2|.
-    Returns how many faces were skipped."""
+    Returns how many faces were skipped, or -1 - f for the first face f with an index
+    out of range (nothing after it is added)."""
     bad = 0
-    for f in range(f0, f1):
-        i = faces[f, 0]
-        j = faces[f, 1]
-        k = faces[f, 2]
+    n = p.shape[0]
+    if mode == 1:                                 # area: the lean loop (the most used one)
+        return _accumulate_area(p, faces, s, acc, f0, f1)
+    fa = faces[f0:f1]      # a slice: the loop index is provably >= 0 (no wraparound checks)
+    for f in range(fa.shape[0]):
+        i = fa[f, 0]
+        j = fa[f, 1]
+        k = fa[f, 2]
+        if not (0 <= i < n and 0 <= j < n and 0 <= k < n):
+            return -1 - (f0 + f)                         # index out of range: the caller raises
         ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
         if not ok:
             bad += 1
@@ -298,23 +380,10 @@ def _finalize_slow(x, y, z, w, out, v, vstatus, p, centre):
         out[v, 1] = 0.0
         out[v, 2] = 1.0
         return 1
-    vstatus[v] = VERT_ISOLATED
-    x = p[v, 0] - centre[0]
-    y = p[v, 1] - centre[1]
-    z = p[v, 2] - centre[2]
-    m = max(abs(x), abs(y), abs(z))
-    if m > 0.0:
-        x /= m
-        y /= m
-        z /= m
-        ln = math.sqrt(x * x + y * y + z * z)
-        out[v, 0] = x / ln
-        out[v, 1] = y / ln
-        out[v, 2] = z / ln
-    else:
-        out[v, 0] = 0.0
-        out[v, 1] = 0.0
-        out[v, 2] = 1.0
+    vstatus[v] = VERT_ISOLATED           # filled by _fix_isolated
+    out[v, 0] = 0.0
+    out[v, 1] = 0.0
+    out[v, 2] = 1.0
     return 1
 
 
@@ -325,6 +394,8 @@ def _vertex_normals_serial(p, faces, s, mode, centre):
     vstatus = np.zeros(n, np.uint8)
     acc = np.zeros((n, 4), np.float64)
     bad = _accumulate_range(p, faces, s, mode, acc, 0, faces.shape[0])
+    if bad < 0:
+        return out, vstatus, bad, 0
     flagged = 0
     for v in range(n):
         x = acc[v, 0]
@@ -344,32 +415,23 @@ def _vertex_normals_serial(p, faces, s, mode, centre):
     return out, vstatus, bad, flagged
 
 
-@njit(cache=True, parallel=True)
-def _vertex_normals_par(p, faces, s, mode, centre, nchunks):
-    """Each of nchunks threads accumulates a slice of the faces into its own buffer."""
-    n = p.shape[0]
-    m = faces.shape[0]
-    out = np.empty((n, 3), np.float64)
-    vstatus = np.zeros(n, np.uint8)
-    accs = np.empty((nchunks, n, 4), np.float64)
-    bads = np.zeros(nchunks, np.int64)
-    for t in prange(nchunks):
-        a = accs[t]
-        a[:] = 0.0
-        bads[t] = _accumulate_range(p, faces, s, mode, a, (m * t) // nchunks, (m * (t + 1)) // nchunks)
-    flags = np.zeros(n, np.uint8)
-    for v in prange(n):
+@njit(cache=True, nogil=True)
+def _reduce_range(accs, out, vstatus, p, centre, v0, v1):
+    """Sum the per-thread buffers for vertices v0..v1 and normalise; returns the number
+    of flagged vertices."""
+    nt = accs.shape[0]
+    flagged = 0
+    for v in range(max(v0, 0), min(v1, out.shape[0])):
         x = accs[0, v, 0]
         y = accs[0, v, 1]
         z = accs[0, v, 2]
         w = accs[0, v, 3]
-        for t in range(1, nchunks):
+        for t in range(1, nt):
             x += accs[t, v, 0]
             y += accs[t, v, 1]
             z += accs[t, v, 2]
             w += accs[t, v, 3]
         ln2 = x * x + y * y + z * z
-        done = False
         if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:
             ln = math.sqrt(ln2)
             if ln > CANCEL_TOL * w:
@@ -377,10 +439,63 @@ def _vertex_normals_par(p, faces, s, mode, centre, nchunks):
                 out[v, 0] = x * inv
                 out[v, 1] = y * inv
                 out[v, 2] = z * inv
-                done = True
-        if not done:
-            flags[v] = _finalize_slow(x, y, z, w, out, v, vstatus, p, centre)
-    return out, vstatus, bads.sum(), int(flags.sum())
+                continue
+        flagged += _finalize_slow(x, y, z, w, out, v, vstatus, p, centre)
+    return flagged
+
+
+_POOL = None
+_POOL_LOCK = threading.Lock()
+
+
+def _pool(workers):
+    global _POOL
+    with _POOL_LOCK:
+        if _POOL is None or _POOL._max_workers < workers:
+            from concurrent.futures import ThreadPoolExecutor
+            _POOL = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="normals")
+        return _POOL
+
+
+def _run_blocks(nthreads, nblocks, job):
+    """Run job(thread, block) for every block; threads take the next free block (so a
+    thread the OS preempts just does fewer).  The calling thread works too."""
+    counter = itertools.count()
+
+    def worker(t):
+        while True:
+            b = next(counter)          # atomic under the GIL
+            if b >= nblocks:
+                return
+            job(t, b)
+    futures = [_pool(nthreads - 1).submit(worker, t) for t in range(1, nthreads)]
+    worker(0)
+    for fut in futures:
+        fut.result()
+
+
+def _vertex_normals_par(p, faces, s, mode, centre, nthreads):
+    """Parallel version of `_vertex_normals_serial`: Python threads run the nogil
+    kernels on blocks of faces, each into its own buffer, then on blocks of vertices."""
+    n, m = p.shape[0], faces.shape[0]
+    out = np.empty((n, 3), np.float64)
+    vstatus = np.zeros(n, np.uint8)
+    accs = np.zeros((nthreads, n, 4), np.float64)
+    nb = (m + _BLOCK - 1) // _BLOCK
+    bads = np.zeros(max(nb, 1), np.int64)
+
+    def acc_job(t, b):
+        bads[b] = _accumulate_range(p, faces, s, mode, accs[t], b * _BLOCK, min(m, (b + 1) * _BLOCK))
+    _run_blocks(nthreads, nb, acc_job)
+    if bads.min() < 0:
+        return out, vstatus, int(bads[bads < 0].max()), 0
+    nvb = (n + _VBLOCK - 1) // _VBLOCK
+    flags = np.zeros(max(nvb, 1), np.int64)
+
+    def red_job(t, b):
+        flags[b] = _reduce_range(accs, out, vstatus, p, centre, b * _VBLOCK, (b + 1) * _VBLOCK)
+    _run_blocks(nthreads, nvb, red_job)
+    return out, vstatus, int(bads.sum()), int(flags.sum())
 
 
 @njit(cache=True)
@@ -438,27 +553,62 @@ def face_normals(points, faces) -> np.ndarray:
 PARALLEL_MIN_FACES = 200_000
 
 
-def _threads_for(m):
-    if m < PARALLEL_MIN_FACES:
+FORCE_THREADS = None     # an int overrides the choice (benchmarks)
+THREADS = max(1, min(8, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
+                   else (os.cpu_count() or 1)))
+
+
+_RATE = {}               # (weighting mode, threads) -> smoothed seconds per face, big meshes
+_CALLS = [0]
+
+
+def _threads_for(m, mode=1):
+    """Threads for a mesh of m faces: 1 below PARALLEL_MIN_FACES; above it, whichever of
+    serial and THREADS threads has been faster on this machine lately (each is tried
+    first, then the slower one again every 8th call).  On a shared machine a preempted
+    worker can make the parallel path slower than the serial one, so this is measured,
+    not assumed."""
+    if FORCE_THREADS:
+        return int(FORCE_THREADS)
+    if m < PARALLEL_MIN_FACES or THREADS == 1:
         return 1
-    return max(1, int(get_num_threads()))
+    for t in (THREADS, 1):
+        if (mode, t) not in _RATE:
+            return t
+    best, other = sorted((THREADS, 1), key=lambda t: _RATE[mode, t])
+    _CALLS[0] += 1
+    return other if _CALLS[0] % 8 == 0 else best
+
+
+def _record(mode, threads, m, seconds):
+    if m >= PARALLEL_MIN_FACES and not FORCE_THREADS:
+        r = seconds / m
+        k = (mode, threads)
+        _RATE[k] = r if k not in _RATE else 0.7 * _RATE[k] + 0.3 * r
 
 
 def _compute(points, faces, weighting, want_status=False):
     if weighting not in _MODE:
         raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
-    p, f = _prepare(points, faces)
-    centre, s = _frame(p)
-    wfn = _MODE[weighting]
-    nt = _threads_for(f.shape[0])
+    p, f = _prepare(points, faces, check_faces=False)    # the kernels check the indices
+    s = _scale_of(p)
+    centre = np.zeros(3)
+    mode = _MODE[weighting]
+    nt = _threads_for(f.shape[0], mode)
+    t0 = time.perf_counter()
     if nt > 1:
-        with warnings.catch_warnings():   # numba probing an old TBB: harmless, falls back to OpenMP
-            warnings.filterwarnings("ignore", message=".*TBB.*")
-            out, vstatus, bad, flagged = _vertex_normals_par(p, f, s, wfn, centre, nt)
+        out, vstatus, bad, flagged = _vertex_normals_par(p, f, s, mode, centre, nt)
     else:
-        out, vstatus, bad, flagged = _vertex_normals_serial(p, f, s, wfn, centre)
+        out, vstatus, bad, flagged = _vertex_normals_serial(p, f, s, mode, centre)
+    _record(mode, nt, f.shape[0], time.perf_counter() - t0)
+    if bad < 0:
+        _raise_range(f, p.shape[0], -1 - bad)
+    if bad or flagged:
+        _frame(p)                          # raises for a non-finite point (skipped or isolated)
+    if flagged:
+        _fix_isolated(p, out, vstatus)
     if flagged and (vstatus == VERT_CANCELLED).any():
-        _fix_cancelled(p, f, s, wfn, vstatus, out)
+        _fix_cancelled(p, f, s, mode, vstatus, out)
     status = _face_status(p, f, s) if want_status else None
     return p, f, out, status, vstatus
 
