@@ -48,11 +48,17 @@ baselines: $(STAMP)
 screenshot: sysdeps $(STAMP)
 	$(BIN)/python -m app.snapshot docs/window.png
 
-bench: $(STAMP)
+# The benchmarks against their peers (the `bench` extra; Open3D needs libusb) and the charts.
+bench: sysdeps $(STAMP)
+	$(MAKE) --no-print-directory sysdeps SYSPKGS=libusb-1.0-0
 	$(BIN)/python -m pip install -q -e '.[bench]'
 	$(BIN)/python benchmarks/bench_reader.py
-	$(BIN)/python benchmarks/bench_normals.py
+	$(BIN)/python benchmarks/bench_normals.py --md docs/normals_benchmark.md
+	$(BIN)/course-mesh bench normals
 	$(BIN)/python benchmarks/bench_screenshot.py
+	$(BIN)/python benchmarks/bench_gui.py
+	$(BIN)/python benchmarks/bench_lod.py
+	$(BIN)/course-mesh bench render
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache
