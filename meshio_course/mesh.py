@@ -1,4 +1,4 @@
-"""The mesh container (`CourseMesh`), its bounding box and the HW#21 fit matrix.
+"""The mesh container (`CourseMesh`), its bounding box, the HW#21 fit matrix, and welding.
 
 `CourseMesh` holds `points` (n, 3) float64, `normals` (n, 3) float64 and `faces`
 (m, 3) int64, 0-based.  Its arrays are read-only: change geometry by assigning
@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["CourseMesh", "bounding_box", "fit_matrix", "DEFAULT_MARGIN"]
+__all__ = ["CourseMesh", "bounding_box", "fit_matrix", "weld", "DEFAULT_MARGIN"]
 
 DEFAULT_MARGIN = 0.05
 
@@ -135,3 +135,21 @@ def fit_matrix(points, aspect: float = 1.0, margin: float = DEFAULT_MARGIN) -> n
     m = np.diag([s * ax, s * ay, s, 1.0])
     m[:3, 3] = -m[:3, :3] @ center
     return m
+
+
+def weld(points, rel_tol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
+    """Merge points that agree to `rel_tol` of the largest coordinate.
+
+    Returns (first, ids): the welded points are points[first], in order of first
+    appearance, and input point i becomes welded point ids[i].
+    """
+    p = np.asarray(points, dtype=np.float64)
+    if p.shape[0] == 0:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    scale = float(np.abs(p).max()) or 1.0
+    keys = np.round(p / (scale * rel_tol)).astype(np.int64)
+    _, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+    order = np.argsort(first)
+    rank = np.empty_like(order)
+    rank[order] = np.arange(order.size)
+    return first[order], rank[inverse.ravel()]

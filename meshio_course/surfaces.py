@@ -23,8 +23,11 @@ from functools import cached_property
 
 import numpy as np
 
+from .mesh import weld
+from .teapot import COURSE_ROTATION, to_course_frame
+
 __all__ = ["SurfaceError", "NoNormalError", "ImplicitSurface", "ParametricSurface",
-           "BezierSurface", "BUILTINS", "builtin", "icosphere", "TEAPOT_SCALE", "TEAPOT_OFFSET"]
+           "BezierSurface", "BUILTINS", "builtin", "icosphere"]
 
 
 class SurfaceError(ValueError):
@@ -450,9 +453,6 @@ def _grid_tessellate(evaluate, u_range, v_range, nu, nv, periodic_u, periodic_v,
 
 
 # --------------------------------------------------------------------------- teapot
-TEAPOT_SCALE = 28.42557
-TEAPOT_OFFSET = np.array([0.83082, -39.87568, -1.10804])
-_R = np.array([[1.0, 0, 0], [0, 0, 1.0], [0, -1.0, 0]])   # (x, y, z) -> (x, z, -y)
 
 
 class BezierSurface:
@@ -488,7 +488,7 @@ class BezierSurface:
             for k in np.flatnonzero(singular.ravel()):
                 n[k] = self._limit(patch, float(ub.ravel()[k]), float(vb.ravel()[k]))
             n = n.reshape(c.shape)
-        return n @ _R.T if course else n
+        return n @ COURSE_ROTATION.T if course else n
 
     def _limit(self, patch, u0, v0):
         surf = ParametricSurface.__new__(ParametricSurface)
@@ -513,24 +513,14 @@ class BezierSurface:
             nrm.append(self.normal(pi, uv[:, 0], uv[:, 1], course=False))
             base += p.shape[0]
         p = np.concatenate(pts)
-        f = np.concatenate(faces)
-        n = np.concatenate(nrm)
-        # weld: quantise at 1e-9 of the size
-        diag = float(np.linalg.norm(p.max(0) - p.min(0)))
-        key = np.round(p / (1e-9 * diag)).astype(np.int64)
-        _, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
-        order = np.argsort(first)
-        remap = np.empty_like(order)
-        remap[order] = np.arange(order.size)
-        inv = remap[inv.ravel()]
-        p = p[first[order]]
-        n = n[first[order]]
-        f = inv[f]
+        first, ids = weld(p)
+        p, n = p[first], np.concatenate(nrm)[first]
+        f = ids[np.concatenate(faces)]
         keep = (f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])
         f = f[keep]
         if course:
-            p = TEAPOT_SCALE * p @ _R.T + TEAPOT_OFFSET
-            n = n @ _R.T
+            p = to_course_frame(p)
+            n = n @ COURSE_ROTATION.T
         return p, f, n
 
 

@@ -16,7 +16,7 @@ import sys
 import numpy as np
 
 from .bezier import TEAPOT_PATCHES, evaluate, read_patches
-from .mesh import CourseMesh
+from .mesh import CourseMesh, weld
 
 __all__ = ["COURSE_SCALE", "COURSE_OFFSET", "to_course_frame", "tessellate_teapot", "main"]
 
@@ -53,14 +53,9 @@ def tessellate_teapot(steps: int = 4, path=TEAPOT_PATCHES, weld_tol: float = 1e-
         centre_normals.append(np.cross(sv_c, su_c))
     samples = np.concatenate(samples)
     exact = np.concatenate(exact)
-    # weld: equal points (to weld_tol of the model size) share the first-emitted index
-    keys = np.round(samples / (np.abs(control).max() * weld_tol)).astype(np.int64)
-    _, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
-    order = np.argsort(first)
-    rank = np.empty_like(order)
-    rank[order] = np.arange(order.size)
-    ids = rank[inverse.ravel()]
-    pts = samples[first[order]]
+    # equal points (to weld_tol of the model size) share the first-emitted index
+    first, ids = weld(samples, weld_tol)
+    pts = samples[first]
     per_patch = (steps + 1) ** 2
     faces = []
     for k in range(len(patches)):
@@ -75,7 +70,7 @@ def tessellate_teapot(steps: int = 4, path=TEAPOT_PATCHES, weld_tol: float = 1e-
         if np.sum(np.einsum("ij,ij->i", cell_e, centre_normals[k])) < 0:
             tri = tri[:, ::-1]
         faces.append(tri)
-    ex = exact[first[order]] @ COURSE_ROTATION.T
+    ex = exact[first] @ COURSE_ROTATION.T
     return to_course_frame(pts), np.concatenate(faces), ex
 
 
@@ -83,7 +78,10 @@ def build_teapot(steps: int = 4, path=TEAPOT_PATCHES) -> CourseMesh:
     """The course teapot as a CourseMesh with angle-weighted vertex normals."""
     from .normals import vertex_normals
     points, faces, _ = tessellate_teapot(steps, path)
-    return CourseMesh(points, faces, vertex_normals(points, faces, "angle"))
+    normals = vertex_normals(points, faces, "angle")
+    # components that are zero by symmetry come out as rounding noise (1e-16): write 0
+    normals[np.abs(normals) < 1e-12] = 0.0
+    return CourseMesh(points, faces, normals)
 
 
 def main(argv=None) -> int:
