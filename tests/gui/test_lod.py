@@ -26,3 +26,17 @@ def test_slider_drag_switches_the_stand_in_in_and_out(window, qtbot):
     assert "level of detail" not in window.status_frame.text()
     assert scene._poly.GetNumberOfCells() == len(faces)
     assert not np.array_equal(window.view.image(), still)    # ks changed the full-mesh picture
+
+
+def test_camera_drag_switches_the_stand_in_in_and_out(window, qtbot):
+    points, faces, _ = tessellate_teapot(40)
+    window.view.set_mesh(CourseMesh(points, faces, vertex_normals(points, faces, "angle")))
+    window.state.camera = "orbit"                            # course mode has no camera drag
+    scene = window.view.scene
+    assert scene.wait_for_lod(timeout=120)
+    style = window.view.plotter.iren.interactor.GetInteractorStyle()
+    style.InvokeEvent("StartInteractionEvent")               # what the trackball sends on press
+    assert scene.lod_shown
+    style.InvokeEvent("EndInteractionEvent")                 # ... and on release
+    assert not scene.lod_shown
+    assert scene._poly.GetNumberOfCells() == len(faces)
