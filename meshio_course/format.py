@@ -88,10 +88,12 @@ def _looks_binary(head: bytes) -> int:
 
 
 def _describe(k: int, n: int, m: int, with_normals: bool | None) -> str:
-    """What body token number k is (for messages)."""
+    """What body token number k is (for messages); with_normals None: not known yet."""
     axes = "xyz"
     if k < 3 * n:
         return f"coordinate {axes[k % 3]} of vertex {k // 3}"
+    if with_normals is None:      # the section is known only once all numbers are counted
+        return f"number {k + 1} after the header (a normal component or a face index)"
     k -= 3 * n
     if with_normals and k < 3 * n:
         return f"component {axes[k % 3]} of normal {k // 3}"
@@ -286,8 +288,7 @@ class _Reader:
         n, m = self.header(values[:2], lambda k: _INTEGER.fullmatch(tokens[k]) is None)
         if bad is not None:
             k = bad - 2
-            raise self.error_at_token(k, f"{_describe(k, n, m, None)}: expected a number",
-                                      )
+            raise self.error_at_token(k, f"{_describe(k, n, m, None)}: expected a number")
         body = tokens[2:]
 
         def nonint(start):
