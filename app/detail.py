@@ -24,9 +24,10 @@ __all__ = ["MEAN_TOL", "MAX_TOL", "EDGE_PX", "LADDERS", "mesher", "interior_erro
 MEAN_TOL = 1.0 / 255.0
 MAX_TOL = 8.0 / 255.0
 EDGE_PX = 2
-# a depth step between neighbouring pixels larger than this share of the depth range is an
-# occlusion contour, not surface (a surface that steep is within a few degrees of grazing)
+# a depth step between neighbouring pixels larger than this share of the depth range, and
+# JUMP_RATIO times its neighbours, is an occlusion contour rather than surface
 DEPTH_JUMP = 0.03
+JUMP_RATIO = 3.0
 
 # name -> (candidate levels, coarse to fine; reference level)
 LADDERS = {
@@ -34,9 +35,9 @@ LADDERS = {
     "sphere-uv": ([8, 12, 16, 24, 32, 48, 64, 96, 128], 384),  # samples around u (v gets twice)
     "torus-uv": ([8, 12, 16, 24, 32, 48, 64, 96, 128], 384),
     "ellipsoid-uv": ([8, 12, 16, 24, 32, 48, 64, 96, 128], 384),
-    "sphere": ([12, 16, 24, 32, 48, 64, 96], 192),            # implicit: grid samples per axis
-    "torus": ([16, 24, 32, 48, 64, 96, 128], 224),
-    "ellipsoid": ([12, 16, 24, 32, 48, 64, 96], 192),
+    "sphere": ([6, 8, 12, 16, 24, 32, 48, 64, 96], 192),      # implicit: grid samples per axis
+    "torus": ([12, 16, 24, 32, 48, 64, 96, 128], 224),
+    "ellipsoid": ([6, 8, 12, 16, 24, 32, 48, 64, 96], 192),
 }
 
 
@@ -71,16 +72,35 @@ def _erode(mask: np.ndarray, px: int) -> np.ndarray:
     return out
 
 
+def _jumps(step: np.ndarray, limit: float, axis: int) -> np.ndarray:
+    """Steps that are occlusion contours: larger than `limit` and more than JUMP_RATIO times the
+    smaller of the steps on either side (a surface turning away from the viewer steepens
+    gradually; a part in front of another jumps at once)."""
+    valid = np.isfinite(step)             # steps onto uncovered pixels are no evidence either way
+    a = np.where(valid, np.abs(step), np.inf)
+    pad = [(0, 0), (0, 0)]
+    pad[axis] = (1, 1)
+    b = np.pad(a, pad, mode="constant", constant_values=np.inf)
+    n = a.shape[axis]
+    before = np.take(b, np.arange(0, n), axis=axis)
+    after = np.take(b, np.arange(2, n + 2), axis=axis)
+    return valid & (a > limit) & (a > JUMP_RATIO * np.minimum(before, after))
+
+
 def _smooth_depth(depth: np.ndarray, covered: np.ndarray) -> np.ndarray:
-    """Pixels whose depth continues smoothly into all four neighbours (no occlusion contour)."""
+    """Covered pixels not on an occlusion contour (a depth jump to a neighbour)."""
     ok = covered.copy()
-    step = DEPTH_JUMP * max(float(np.ptp(depth[covered])) if covered.any() else 0.0, 1e-12)
-    dy = np.abs(np.diff(depth, axis=0)) <= step
-    dx = np.abs(np.diff(depth, axis=1)) <= step
-    ok[1:, :] &= dy
-    ok[:-1, :] &= dy
-    ok[:, 1:] &= dx
-    ok[:, :-1] &= dx
+    if not covered.any():
+        return ok
+    limit = DEPTH_JUMP * max(float(np.ptp(depth[covered])), 1e-12)
+    d = np.where(covered, depth, np.nan)
+    with np.errstate(invalid="ignore"):
+        jy = _jumps(np.diff(d, axis=0), limit, 0)
+        jx = _jumps(np.diff(d, axis=1), limit, 1)
+    ok[1:, :] &= ~jy
+    ok[:-1, :] &= ~jy
+    ok[:, 1:] &= ~jx
+    ok[:, :-1] &= ~jx
     return ok
 
 

@@ -44,23 +44,27 @@ def test_cluster_hits_the_budget_and_keeps_the_shape(big_teapot):
     assert agree.mean() > 0.97
 
 
-def test_cache_computes_once_in_the_background(big_teapot):
+def test_cache_computes_once_in_the_background(big_teapot, monkeypatch):
+    import threading
+    import app.lod as lod
     points, faces, normals = big_teapot
+    runs, ready = [], threading.Event()
+    real = lod.cluster
+
+    def counting(*args):
+        runs.append(threading.current_thread().name)
+        return real(*args)
+    monkeypatch.setattr(lod, "cluster", counting)
     cache = LodCache()
-    calls = []
     try:
-        assert cache.request("k", points, faces, normals, 10_000, done=calls.append) is None
-        first = cache.wait("k", timeout=60)
-        assert first is not None
-        import time
-        for _ in range(100):
-            if calls:
-                break
-            time.sleep(0.01)
-        assert calls == ["k"]
-        again = cache.request("k", points, faces, normals, 10_000, done=calls.append)
-        assert again is not None and again[1] is cache.get("k")[1]
-        assert calls == ["k"]
+        assert cache.request("k", points, faces, normals, 10_000, done=lambda key: ready.set()) is None
+        assert cache.request("k", points, faces, normals, 10_000) is None      # pending: not twice
+        assert ready.wait(60)
+        first = cache.get("k")
+        assert first is not None and len(first[1]) < len(faces)
+        again = cache.request("k", points, faces, normals, 10_000)
+        assert again is first                                                 # served from the cache
+        assert len(runs) == 1 and runs[0].startswith("lod")                   # once, off this thread
     finally:
         cache.close()
 
@@ -85,23 +89,29 @@ def _independent_error(a, b, edge):
     return d.mean(), d.max(), inner
 
 
-@pytest.mark.parametrize("name, state_fields", [
-    ("sphere-uv", {}),
-    ("sphere-uv", {"light_position": (-3.0, 1.0, 2.0), "shininess": 80.0}),
-    ("ellipsoid-uv", {"camera": "orbit", "camera_position": (2.0, 3.0, 4.0)}),
-])
-def test_chosen_level_meets_the_bound_and_is_the_coarsest(name, state_fields):
-    from app.detail import MAX_TOL, MEAN_TOL, choose_level, mesher
+# the issue's bound, written here rather than imported from the code under test
+MEAN_BOUND, MAX_BOUND = 1 / 255, 8 / 255
+VIEWS = {
+    "course": {},
+    "orbit from (2, 3, 4)": {"camera": "orbit", "camera_position": (2.0, 3.0, 4.0)},
+    "orbit from (-3, 1, 2), light from the left": {"camera": "orbit", "camera_position": (-3.0, 1.0, 2.0),
+                                                   "light_position": (-4.0, 1.0, 2.0), "shininess": 80.0},
+}
+
+
+@pytest.mark.parametrize("name, view", [("sphere-uv", v) for v in VIEWS] + [
+    ("ellipsoid-uv", "orbit from (2, 3, 4)"), ("sphere", "course")])
+def test_chosen_level_meets_the_bound_and_is_the_coarsest(name, view):
+    """Convex surfaces (no occlusion contours): the bound is re-checked by an independent path."""
+    from app.detail import choose_level, mesher
     from app.oracle import model_matrix_for
     from app.render import render_image
     from app.state import ShadingState
-    state = ShadingState(**state_fields)
+    state = ShadingState(**VIEWS[view])
     size = (240, 180)
     choice = choose_level(name, state, size)
     levels = [r["level"] for r in choice.rows]
-    assert choice.level == levels[-1] and choice.rows[-1]["ok"]
-    assert all(not r["ok"] for r in choice.rows[:-1])
-    # check the chosen level and the one below it again, by an independent path
+    assert choice.level == levels[-1] and "coarsest" in choice.reason
     make = mesher(name)
     ref = make(choice.reference)
     model = model_matrix_for(np.asarray(ref.points), state, size[0] / size[1])
@@ -109,20 +119,34 @@ def test_chosen_level_meets_the_bound_and_is_the_coarsest(name, state_fields):
     img = render_image(make(choice.level), state, size, transparent=True, model_matrix=model)
     mean, worst, inner = _independent_error(img, ref_img, 2)
     assert inner.sum() > 1000
-    assert mean <= MEAN_TOL and worst <= MAX_TOL + 1e-9
-    if len(levels) > 1:
-        coarser = render_image(make(levels[-2]), state, size, transparent=True, model_matrix=model)
-        m2, w2, _ = _independent_error(coarser, ref_img, 2)
-        assert m2 > MEAN_TOL or w2 > MAX_TOL
+    assert mean <= MEAN_BOUND and worst <= MAX_BOUND + 1e-9
+    assert len(levels) > 1, "the coarsest candidate passed: the ladder says nothing"
+    coarser = render_image(make(levels[-2]), state, size, transparent=True, model_matrix=model)
+    m2, w2, _ = _independent_error(coarser, ref_img, 2)
+    assert m2 > MEAN_BOUND or w2 > MAX_BOUND
+
+
+@pytest.mark.parametrize("view", list(VIEWS))
+def test_teapot_level_meets_the_bound_on_three_views(view):
+    """The teapot hides parts of itself (spout, handle): occlusion contours are masked as
+    the chooser masks them, so its own evidence rows are checked against the literal bound."""
+    from app.detail import choose_level
+    from app.state import ShadingState
+    choice = choose_level("teapot", ShadingState(**VIEWS[view]), (200, 150), levels=[4, 8, 16, 24, 32])
+    assert "coarsest" in choice.reason
+    chosen = choice.rows[-1]
+    assert chosen["level"] == choice.level
+    assert chosen["mean"] <= MEAN_BOUND and chosen["max"] <= MAX_BOUND + 1e-9
+    assert all(r["mean"] > MEAN_BOUND or r["max"] > MAX_BOUND for r in choice.rows[:-1])
 
 
 def test_teapot_level_needs_more_detail_when_bigger_on_screen():
     from app.detail import choose_level
     from app.state import ShadingState
-    small = choose_level("teapot", ShadingState(), (120, 90), levels=[4, 8, 16, 32])
-    large = choose_level("teapot", ShadingState(), (320, 240), levels=[4, 8, 16, 32])
-    assert small.level <= large.level
-    assert "coarsest" in large.reason or "no level" in large.reason
+    small = choose_level("teapot", ShadingState(), (80, 60), levels=[4, 6, 8, 12, 16, 24, 32])
+    large = choose_level("teapot", ShadingState(), (400, 300), levels=[4, 6, 8, 12, 16, 24, 32])
+    assert "coarsest" in small.reason and "coarsest" in large.reason
+    assert small.level < large.level
 
 
 # -- the scene switches the stand-in in and out --------------------------------------------
