@@ -184,7 +184,8 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
-        args = build_parser().parse_args(argv)
+        from meshio_course.cli import glue_negative_values
+        args = build_parser().parse_args(glue_negative_values(argv))
         size = _parse_size(args.size)
         if not (args.scale > 0 and args.scale * max(size) <= 16384):
             raise _Usage(f"--scale: expected a positive number keeping the picture under 16384 px, got {args.scale:g}")

@@ -225,6 +225,8 @@ class ShadingState:
             raise ShadingStateError(f"{path}: cannot read: {e.strerror}") from None
         except json.JSONDecodeError as e:
             raise ShadingStateError(f"{path}:{e.lineno}:{e.colno}: not valid JSON: {e.msg}") from None
+        except UnicodeDecodeError:
+            raise ShadingStateError(f"{path}: not a JSON text file (binary data)") from None
         try:
             return cls.from_dict(data)
         except ShadingStateError as e:

@@ -25,7 +25,7 @@ from pathlib import Path
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-from meshio_course.cli import report_lines
+from meshio_course.cli import OneLineParser, glue_negative_values, report_lines
 
 from .loading import LoadError, MeshLoader, read_mesh
 from .panels.widgets import file_dialog
@@ -405,29 +405,34 @@ def _free_name(path: Path) -> Path:
 
 
 def headless(path: str, output: str | None, why: str) -> int:
-    """No display: say so, write the headless render, print the HW#21 report."""
-    print(f"shading-lab: {why}; writing the headless render instead of opening the window")
+    """No display: say so (stderr), write the headless render, print the HW#21 report (stdout)."""
+    print(f"shading-lab: {why}; writing the headless render instead of opening the window",
+          file=sys.stderr)
     try:
         mesh = read_mesh(path)
     except LoadError as e:
-        print(f"shading-lab: {e}", file=sys.stderr)
+        print(f"shading-lab: error: {e}", file=sys.stderr)
         return 2
     from .render import render_image, save_image
     out = Path(output) if output else _free_name(Path.cwd() / (Path(path).stem + ".png"))
     try:
         save_image(str(out), render_image(mesh, ShadingState(), (800, 600)))
     except (OSError, ValueError, RuntimeError) as e:
-        print(f"shading-lab: {out}: cannot write the render: {str(e).splitlines()[0] if str(e) else e}",
-              file=sys.stderr)
+        text = str(e).splitlines()[0] if str(e) else type(e).__name__
+        print(f"shading-lab: error: {text if str(out) in text else f'{out}: {text}'}", file=sys.stderr)
         return 2
-    print(f"wrote {out}")
-    for line in report_lines(mesh):
-        print(line)
+    print(f"shading-lab: wrote {out}", file=sys.stderr)
+    try:
+        for line in report_lines(mesh):
+            print(line)
+        sys.stdout.flush()
+    except BrokenPipeError:       # `shading-lab | head -2`: the reader left; not an error
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
     return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="shading-lab", description="Shading Lab: the Phong model on a mesh, live.",
+    p = OneLineParser(prog="shading-lab", description="Shading Lab: the Phong model on a mesh, live.",
                                 epilog="`shading-lab render FILE -o out.png ...` renders without a window.")
     p.add_argument("file", nargs="?", default=str(DEFAULT_MESH),
                    help="mesh to open (course format, OBJ, PLY, STL, VTP); default: the bundled teapot")
@@ -437,7 +442,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    args = build_parser().parse_args(list(sys.argv[1:] if argv is None else argv))
+    args = build_parser().parse_args(glue_negative_values(list(sys.argv[1:] if argv is None else argv)))
     ok, why = display_available()
     if not ok:
         return headless(args.file, args.output, why)

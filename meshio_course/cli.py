@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 
 import numpy as np
@@ -15,7 +16,28 @@ import numpy as np
 from .format import CourseFormatError, ReadCancelled
 from .mesh import CourseMesh, bounding_box
 
-__all__ = ["main", "report_lines", "report_dict", "check_mesh"]
+__all__ = ["main", "report_lines", "report_dict", "check_mesh", "OneLineParser", "glue_negative_values"]
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse that reports a usage error in one line (`PROG: error: ...`), exit 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+
+_NEGATIVE = re.compile(r"^-\.?\d")
+
+
+def glue_negative_values(argv):
+    """`--at -1,0,0` -> `--at=-1,0,0`: argparse takes a value that starts with '-' for an option."""
+    out = []
+    for a in argv:
+        if out and out[-1].startswith("--") and "=" not in out[-1] and _NEGATIVE.match(a):
+            out[-1] = f"{out[-1]}={a}"
+        else:
+            out.append(a)
+    return out
 
 
 def report_lines(mesh: CourseMesh) -> list[str]:
@@ -118,7 +140,7 @@ def _base(text):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="course-mesh", description="Course mesh format tools.")
+    ap = OneLineParser(prog="course-mesh", description="Course mesh format tools.")
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
     p = sub.add_parser("info", help="the HW#21 report: bounding-box centre and lengths")
     p.add_argument("file")
@@ -145,7 +167,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     ap = build_parser()
-    args = ap.parse_args(argv)
+    args = ap.parse_args(glue_negative_values(sys.argv[1:] if argv is None else list(argv)))
     try:
         return args.func(args)
     except (CourseFormatError, ValueError, OSError) as e:
@@ -158,6 +180,10 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("course-mesh: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:       # `course-mesh info FILE | head -1`: the reader left
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
 
 
 if __name__ == "__main__":

@@ -10,13 +10,13 @@ from __future__ import annotations
 import importlib.abc
 import importlib.util
 import os
+import re
 import struct
 import sys
-import tempfile
 
 import numpy as np
 
-from .format import UNIT_TOLERANCE, CourseFormatError, read, sniff_wavefront, write
+from .format import UNIT_TOLERANCE, CourseFormatError, atomic_path, read, sniff_wavefront, write
 from .mesh import CourseMesh
 
 __all__ = ["to_polydata", "from_polydata", "sniff", "load_any", "save_any", "FORMATS",
@@ -98,6 +98,82 @@ def _vtk_reader(fmt: str):
             "vtp": vtk.vtkXMLPolyDataReader, "vtk": vtk.vtkPolyDataReader}[fmt]()
 
 
+def _run_reader(fmt: str, path: str):
+    """Run VTK's reader for `fmt`.  What VTK says while reading (errors and warnings, from the
+    reader or from the helpers it uses) is caught instead of printed, and any of it turns
+    into one CourseFormatError: a reader that complains has not read the whole file."""
+    from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow, vtkStringOutputWindow
+    reader = _vtk_reader(fmt)
+    reader.SetFileName(path)
+    previous = vtkOutputWindow.GetInstance()
+    previous.Register(None)             # keep it alive while ours stands in
+    caught = vtkStringOutputWindow()
+    verbosity = vtkLogger.GetCurrentVerbosityCutoff()
+    vtkOutputWindow.SetInstance(caught)
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+    try:
+        reader.Update()
+    finally:
+        vtkOutputWindow.SetInstance(previous)
+        vtkLogger.SetStderrVerbosity(verbosity)
+    said = [block.split("\n", 1)[1] for block in caught.GetOutput().split("\n\n")
+            if "\n" in block.strip("\n") and ("ERROR" in block or "Warning" in block)]
+    if said:
+        text = " ".join(said[0].split())
+        text = re.sub(r"^\w+ \(0x[0-9a-f]+\): ", "", text)       # drop "vtkSTLReader (0x..): "
+        raise CourseFormatError(path, None, None, f"cannot be read as {fmt.upper()}: {text[:200]}")
+    return reader.GetOutput()
+
+
+_PLY_SIZES = {"char": 1, "int8": 1, "uchar": 1, "uint8": 1, "short": 2, "int16": 2, "ushort": 2,
+              "uint16": 2, "int": 4, "int32": 4, "uint": 4, "uint32": 4, "float": 4, "float32": 4,
+              "double": 8, "float64": 8}
+
+
+def _check_ply(path: str) -> None:
+    """Refuse a PLY file shorter than its header announces (checked before VTK reads it)."""
+    with open(path, "rb") as f:
+        data = f.read(1 << 16)
+        end = data.find(b"end_header")
+        if end < 0:
+            raise CourseFormatError(path, None, None, "PLY header without 'end_header'")
+        body_start = data.index(b"\n", end) + 1 if b"\n" in data[end:] else len(data)
+        header = data[:end].decode("ascii", "replace").split("\n")
+        f.seek(0, os.SEEK_END)
+        size = f.tell()
+    fmt, elements = "ascii", []
+    for line in header:
+        w = line.split()
+        if not w:
+            continue
+        if w[0] == "format" and len(w) > 1:
+            fmt = w[1]
+        elif w[0] == "element" and len(w) == 3:
+            elements.append([w[1], int(w[2]) if w[2].isdigit() else 0, 0])
+        elif w[0] == "property" and elements:
+            e = elements[-1]
+            if len(w) >= 5 and w[1] == "list":
+                least = 3 if e[0] == "face" else 0       # a face has at least three corners
+                e[2] += _PLY_SIZES.get(w[2], 1) + least * _PLY_SIZES.get(w[3], 1)
+            elif len(w) >= 3:
+                e[2] += _PLY_SIZES.get(w[1], 1)
+    counts = ", ".join(f"{n} '{name}'" for name, n, _ in elements) + " elements"
+    if fmt.startswith("binary"):
+        need = sum(n * b for _, n, b in elements)
+        have = size - body_start
+        if have < need:
+            raise CourseFormatError(path, None, None, f"truncated PLY: the header announces {counts} "
+                                    f"(at least {need} bytes), the file has {have} after the header")
+    else:
+        with open(path, "rb") as f:
+            f.seek(body_start)
+            lines = sum(1 for line in f if line.strip())
+        need = sum(n for _, n, _ in elements)
+        if lines < need:
+            raise CourseFormatError(path, None, None, f"truncated PLY: the header announces {counts} "
+                                    f"({need} lines), the file has {lines}")
+
+
 def load_any(path, *, progress=None, index_base=None) -> CourseMesh:
     """Read a mesh in any supported format, recognised by content."""
     path = os.fspath(path)
@@ -105,15 +181,17 @@ def load_any(path, *, progress=None, index_base=None) -> CourseMesh:
     if fmt == "course":
         return read(path, progress=progress, index_base=index_base)
     import pyvista as pv
-    reader = _vtk_reader(fmt)
-    reader.SetFileName(path)
-    reader.Update()
-    out = reader.GetOutput()
+    if fmt == "ply":
+        _check_ply(path)          # VTK's PLY reader crashes on a truncated binary file
+    out = _run_reader(fmt, path)
     if out is None or out.GetNumberOfPoints() == 0:
         raise CourseFormatError(path, None, None, f"no points could be read (read as {fmt.upper()})")
     if fmt == "stl":
         out = pv.wrap(out).clean(polys_to_lines=False)   # STL repeats each corner: weld them
-    mesh = from_polydata(out, path)
+    try:
+        mesh = from_polydata(out, path)
+    except ValueError as e:
+        raise CourseFormatError(path, None, None, f"{e} (read as {fmt.upper()})") from None
     if progress is not None:
         progress(1, 1)
     return mesh
@@ -139,23 +217,12 @@ def save_any(path, mesh: CourseMesh, fmt: str | None = None) -> None:
     if fmt == "course":
         write(path, mesh)
         return
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".convert-", suffix=FORMATS[fmt], dir=folder)
-    os.close(fd)
-    try:
+    with atomic_path(path, FORMATS[fmt]) as tmp:
         poly = to_polydata(mesh)
         if fmt == "ply":          # vtkPLYWriter writes float32 normals only
             poly.point_data["Normals"] = np.asarray(mesh.normals, dtype=np.float32)
             poly.point_data.active_normals_name = "Normals"
         poly.save(tmp, recompute_normals=False)  # keep winding and normals
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 # -- meshio plugin -------------------------------------------------------------------

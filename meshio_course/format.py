@@ -8,6 +8,7 @@ memory stays near the size of the arrays and a progress callback can cancel.
 """
 from __future__ import annotations
 
+import contextlib
 import os
 import re
 import tempfile
@@ -215,9 +216,10 @@ class _Reader:
             if count > full:
                 raise self.error_at_token(full, f"extra data after the {m} faces: expected "
                                           f"{full} numbers after the header, found {count}")
-            raise self.error_at_end(f"expected {full} numbers after the header (with normals) or "
-                                    f"{short} (without) for {n} vertices and {m} faces, "
-                                    f"found {count}")
+            raise self.error_at_token(short, f"expected {full} numbers after the header (with "
+                                      f"normals) or {short} (without) for {n} vertices and {m} "
+                                      f"faces, found {count}: number {short + 1}, here, is the first "
+                                      "beyond the count without normals", show=False)
         return self.build(out, n, m, with_normals, nonint, index_base)
 
     def header(self, head, head_nonint):
@@ -446,10 +448,28 @@ def _format_rows(a: np.ndarray, fmt: str, out, rows=65536, prefix=""):
         out.write((line * block.shape[0]) % tuple(block.ravel().tolist()))
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+@contextlib.contextmanager
+def atomic_path(path: str, suffix: str):
+    """Yield a temporary path beside `path`; on success it is renamed onto `path` (with the
+    permissions a new file gets), on failure removed.  OSErrors name `path`, not the
+    temporary file."""
+    folder = os.path.dirname(os.path.abspath(path))
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=".shading-lab-", suffix=suffix, dir=folder)
+        os.close(fd)
+    except OSError as e:
+        raise OSError(e.errno, f"cannot write here: {e.strerror}", path) from None
+    try:
+        yield tmp
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)
+        os.replace(tmp, path)
+    except OSError as e:
+        raise OSError(e.errno, e.strerror, path) from None
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
 
 
 def write(path, mesh, *, precision: int = 6, normals: bool = True) -> None:
@@ -459,18 +479,10 @@ def write(path, mesh, *, precision: int = 6, normals: bool = True) -> None:
     never leaves a partial file behind.
     """
     path = os.fspath(path)
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".course-", suffix=".tmp", dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="ascii", newline="\n") as f:
+    with atomic_path(path, ".tmp") as tmp:
+        with open(tmp, "w", encoding="ascii", newline="\n") as f:
             f.write(f"{mesh.n_points} {mesh.n_faces}\n")
             _format_rows(mesh.points, f"%.{precision}g", f)
             if normals:
                 _format_rows(mesh.normals, f"%.{precision}g", f)
             _format_rows(mesh.faces, "%d", f)
-        os.chmod(tmp, 0o666 & ~_umask())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise

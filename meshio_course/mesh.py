@@ -40,6 +40,11 @@ class CourseMesh:
                  weighting: str = "angle"):
         self._points = _frozen(points, np.float64, "points")
         self._faces = _frozen(faces, np.int64, "faces")
+        n, f = self._points.shape[0], self._faces
+        if f.size and (f.min() < 0 or f.max() >= n):
+            k = int(np.argmax(((f < 0) | (f >= n)).any(axis=1)))
+            raise ValueError(f"face {k}: vertex index out of range: found {f[k].tolist()}, "
+                             f"expected 0..{n - 1}" if n else f"face {k}: the mesh has no vertices")
         self.weighting = weighting
         self.index_base = index_base
         self.path = path

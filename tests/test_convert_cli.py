@@ -147,3 +147,52 @@ def test_meshio_course_imports_without_qt_or_vtk():
     r = subprocess.run([sys.executable, "-c", code, str(teapot)], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "[]"
+
+
+def _bad_vtk_files(folder):
+    import pyvista as pv
+    sphere = folder / "sphere.ply"
+    pv.Sphere().save(sphere)
+    pv.Sphere().save(folder / "sphere.vtk")
+    files = {"truncated binary PLY": (sphere.read_bytes()[:3000], "truncated PLY"),
+             "truncated legacy VTK": ((folder / "sphere.vtk").read_bytes()[:9000], "cannot be read as VTK"),
+             "PLY face past the vertices": (
+                 b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                 b"property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                 b"0 0 0\n1 0 0\n0 1 0\n3 0 1 99\n", "out of range"),
+             "ASCII PLY missing its lines": (
+                 b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                 b"property float z\nend_header\n0 0 0\n", "truncated PLY"),
+             "corrupt STL": (b"solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0 zz\n", "cannot be read as STL")}
+    return files
+
+
+def test_broken_files_of_other_formats_get_one_line_and_no_vtk_log(tmp_path):
+    for label, (content, fragment) in _bad_vtk_files(tmp_path).items():
+        path = tmp_path / "broken.dat"          # the format is recognised by content
+        path.write_bytes(content)
+        for args in (("info", path, "--check"), ("convert", path, tmp_path / "out.course")):
+            r = run_cli(*args)
+            assert r.returncode == 2, (label, r.stdout, r.stderr)
+            lines = r.stderr.strip().splitlines()
+            assert len(lines) == 1 and lines[0].startswith(f"course-mesh: error: {path}"), (label, r.stderr)
+            assert fragment in lines[0], (label, lines[0])
+        assert not (tmp_path / "out.course").exists()
+
+
+def test_write_errors_name_the_users_path_not_a_temporary_file(tmp_path, teapot_path):
+    target = tmp_path / "no such folder" / "out.ply"
+    r = run_cli("convert", teapot_path, target)
+    assert r.returncode == 2
+    assert str(target) in r.stderr and ".shading-lab-" not in r.stderr
+    r = run_cli("convert", teapot_path, tmp_path, "--to", "ply")      # a folder, not a file
+    assert r.returncode == 2 and f"{tmp_path}: Is a directory" in r.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_negative_values_and_usage_errors_on_one_line():
+    r = run_cli("normal", "--implicit", "x**2 + y**2 + z**2 - 1", "--at", "-1,0,0")
+    assert r.returncode == 0 and "gradient: (-2, 0, 0)" in r.stdout
+    r = run_cli("convert", "a.obj", "b.obj", "--to", "nosuch")
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
+    assert "invalid choice: 'nosuch'" in r.stderr

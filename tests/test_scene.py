@@ -77,7 +77,9 @@ def test_set_mesh_failure_keeps_the_previous_mesh():
     sc = ShadingScene(ShadingState())
     good = uv_sphere(12, 6)
     sc.set_mesh(good)
-    bad = CourseMesh(np.zeros((3, 3)), np.array([[0, 1, 5]]), np.zeros((3, 3)))
+    with pytest.raises(ValueError):          # the container itself refuses a face past the points
+        CourseMesh(np.zeros((3, 3)), np.array([[0, 1, 5]]), np.zeros((3, 3)))
+    bad = CourseMesh(np.full((3, 3), np.nan), np.array([[0, 1, 2]]), np.zeros((3, 3)))
     with pytest.raises(ValueError):
         sc.set_mesh(bad)
     assert sc.mesh is good

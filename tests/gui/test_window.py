@@ -158,14 +158,15 @@ def test_no_display_prints_one_line_render_and_report(tmp_path, teapot_path):
     r = subprocess.run([sys.executable, "-m", "app.main", str(teapot_path)], cwd=tmp_path, env=env,
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
-    lines = r.stdout.splitlines()
-    assert "no display" in lines[0] and "headless render" in lines[0]
+    notes = r.stderr.splitlines()            # the notices on stderr, the report alone on stdout
+    assert "no display" in notes[0] and "headless render" in notes[0]
     out = tmp_path / "teapot.png"
-    assert lines[1] == f"wrote {out}" and out.stat().st_size > 1000
+    assert notes[1] == f"shading-lab: wrote {out}" and out.stat().st_size > 1000
+    lines = r.stdout.splitlines()
     n, _ = header_counts(teapot_path)
     pts = np.loadtxt(teapot_path, skiprows=1, max_rows=n)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     c, L = (lo + hi) / 2, hi - lo
-    assert lines[2] == "Center: ({:.6g}, {:.6g}, {:.6g})".format(*c)
-    assert lines[3:6] == [f"Box length in {a}-direction: {v:.6g}" for a, v in zip("xyz", L)]
+    assert lines == ["Center: ({:.6g}, {:.6g}, {:.6g})".format(*c)] + [
+        f"Box length in {a}-direction: {v:.6g}" for a, v in zip("xyz", L)]
     assert "Traceback" not in r.stderr
