@@ -22,7 +22,9 @@ def pytest_configure(config):
         try:
             ensure_display("1280x1024x24")
         except RuntimeError:
-            pass            # no Xvfb: the Qt tests skip, saying why
+            if os.environ.get("CI"):
+                raise       # CI installs Xvfb (make test): skipping the Qt tests would hide that
+            # elsewhere the Qt tests skip, saying why
 
 
 @pytest.fixture(scope="session")

@@ -352,3 +352,24 @@ def test_chunk_boundaries_do_not_change_the_result(tmp_path, teapot_path, monkey
         np.testing.assert_array_equal(m.points, whole.points)
         np.testing.assert_array_equal(m.faces, whole.faces)
         np.testing.assert_array_equal(m.normals, whole.normals)
+
+
+def test_a_large_read_reports_rising_progress_and_stops_when_told(tmp_path, monkeypatch):
+    import meshio_course.format as fmt
+    from meshio_course.teapot import build_teapot
+    monkeypatch.setattr(fmt, "CHUNK", 1 << 16)               # many chunks from a 1.6 MB file
+    path = tmp_path / "big.obj"
+    mc.write(path, build_teapot(24))
+    total = os.path.getsize(path)
+    assert total > fmt.SMALL_FILE or fmt.SMALL_FILE < 0      # streamed, chunk by chunk
+    seen = []
+    mc.read(path, progress=lambda done, size: seen.append(done))
+    assert len(seen) > 10 and seen == sorted(seen) and seen[-1] == total
+    calls = []
+
+    def stop_after_three(done, size):
+        calls.append(done)
+        return len(calls) < 3
+    with pytest.raises(mc.ReadCancelled):
+        mc.read(path, progress=stop_after_three)
+    assert len(calls) == 3 and calls[-1] < total / 4          # it stopped, it did not read on

@@ -111,8 +111,8 @@ def test_probe_explains_the_rendered_pixel():
     for k in ("n", "l", "v"):
         assert np.linalg.norm(pr[k]) == pytest.approx(1.0)
     assert pr["r"] == pytest.approx(2 * np.dot(pr["l"], pr["n"]) * pr["n"] - pr["l"])
-    assert pr["ambient"] + pr["diffuse"] + pr["specular"] == pytest.approx(pr["color"], abs=1e-12) \
-        or pr["color"].max() == 1.0
+    total = np.asarray(pr["ambient"]) + np.asarray(pr["diffuse"]) + np.asarray(pr["specular"])
+    assert np.clip(total, 0.0, 1.0) == pytest.approx(pr["color"], abs=1e-12)   # the terms add up
     assert oracle.probe(s, st, (64, 48), 0, 0) is None                  # background corner
     assert oracle.probe(s, st, (64, 48), 99, 0) is None                 # outside the picture
     g = oracle.probe(s, ShadingState(interpolation="gouraud"), (64, 48), 30, 20)

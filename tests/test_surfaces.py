@@ -126,8 +126,6 @@ def test_teapot_collapsed_rows_get_vertical_limit_normals():
 def test_teapot_tessellation_matches_the_course_file(teapot_path):
     p, f, n = S.builtin("teapot").tessellate(4, course=True)
     assert p.shape == (529, 3)
-    if not teapot_path.exists():
-        pytest.skip("resources/teapot.obj not generated yet")
     tok = teapot_path.read_text().split()
     cnt = int(tok[0])
     q = np.array(tok[2:2 + 3 * cnt], float).reshape(-1, 3)
@@ -234,7 +232,6 @@ def test_cli_errors_are_one_line_value_errors(argv, match):
 
 
 def test_course_mesh_exits_2_with_one_line(python_exe):
-    pytest.importorskip("meshio_course.cli")
     r = subprocess.run([python_exe, "-c", "import sys; from meshio_course.cli import main; "
                         "sys.exit(main(sys.argv[1:]))", "normal", "--implicit", "x**2 + (y",
                         "--at", "0,0,0"], capture_output=True, text=True, timeout=120)

@@ -43,14 +43,15 @@ def test_slider_moves_state_vtk_and_pixels(window, name, position, expected, vtk
 
 def test_ka_brightens_the_unlit_side_by_ka_la(window):
     """Only ambient light reaches a pixel the light does not see: its value is ka*La*colour."""
-    window.state.update(light_position=(0.0, 0.0, -10.0), ks=0.0)   # light behind: the front is unlit
+    # light behind: the front is unlit; a coloured La shows the mapping keeps it (VTK drops it)
+    window.state.update(light_position=(0.0, 0.0, -10.0), ks=0.0, la=(1.0, 0.6, 0.3))
     view = window.view
     for ka in (0.2, 0.8):
         window.panel.sliders["ka"].spin.setValue(ka)
         frame = view.image()
         h, w, _ = frame.shape
         centre = frame[h // 2 - 3:h // 2 + 3, w // 2 - 3:w // 2 + 3].reshape(-1, 3).astype(float)
-        expected = 255 * ka * np.asarray(window.state.color)
+        expected = 255 * ka * np.asarray(window.state.la) * np.asarray(window.state.color)
         assert np.abs(centre - expected).max() <= 2.0, (ka, centre.mean(axis=0), expected)
 
 
