@@ -14,18 +14,21 @@ def test_slider_drag_switches_the_stand_in_in_and_out(window, qtbot):
     window.view.set_mesh(CourseMesh(points, faces, vertex_normals(points, faces, "angle")))
     scene = window.view.scene
     assert scene.wait_for_lod(timeout=120)
-    still = window.view.image()
     slider = window.panel.sliders["ks"].slider
+    slider.setValue(200)                                     # ks 0.2, still: the full mesh
+    full = window.view.image()
     slider.sliderPressed.emit()                              # the user grabs the handle
     assert scene.lod_shown
     assert "level of detail" in window.status_frame.text()
-    slider.setValue(200)                                     # and drags it
+    slider.setValue(300)                                     # drags it, and back
+    slider.setValue(200)
     assert window.state.ks == 0.2 and scene.lod_shown
+    moving = window.view.image()
+    assert not np.array_equal(moving, full)                  # what is drawn is the stand-in
     slider.sliderReleased.emit()
     assert not scene.lod_shown
     assert "level of detail" not in window.status_frame.text()
-    assert scene._poly.GetNumberOfCells() == len(faces)
-    assert not np.array_equal(window.view.image(), still)    # ks changed the full-mesh picture
+    np.testing.assert_array_equal(window.view.image(), full)  # still: the full mesh, pixel for pixel
 
 
 def test_camera_drag_switches_the_stand_in_in_and_out(window, qtbot):
