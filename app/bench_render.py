@@ -44,6 +44,7 @@ def render_cost(size=(800, 600), steps=TEAPOT_STEPS, log=print):
     rows = []
     state = ShadingState(camera="orbit")
     with HeadlessView(state, size) as view:
+        view.scene.lod_enabled = False     # stand-ins are made here, not behind the timing's back
         for k in steps:
             points, faces, _ = tessellate_teapot(k)
             normals = vertex_normals(points, faces, "angle")
