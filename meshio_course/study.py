@@ -396,14 +396,7 @@ def _chart_speed(rows, path):
                        c=_COLORS[r["weighting"]], marker=_MARKERS.get(r["library"], "o"),
                        alpha=0.8, edgecolors="k" if r["library"] == "project" else "none",
                        linewidths=0.6)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        _log_ticks(ax)
-        ax.set_title(fam, fontsize=10)
-        ax.set_xlabel("time per million triangles (s)", fontsize=8)
-        ax.set_ylabel("mean angular error (deg)", fontsize=8)
-        ax.tick_params(labelsize=7)
-        ax.grid(True, which="both", alpha=0.2)
+        _style_panel(ax, fam, "time per million triangles (s)", "mean angular error (deg)")
     for ax in list(axes.flat)[len(fams):]:
         ax.axis("off")
     handles = [Line2D([], [], ls="", marker="o", color=c, label=w) for w, c in _COLORS.items()]
@@ -416,6 +409,18 @@ def _chart_speed(rows, path):
     fig.tight_layout(rect=(0, 0.05, 1, 0.96))
     _savefig_atomic(fig, path)
     plt.close(fig)
+
+
+def _style_panel(ax, title, xlabel, ylabel):
+    """One log-log panel of a chart grid, styled alike in both charts."""
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    _log_ticks(ax)
+    ax.set_title(title, fontsize=10)
+    ax.set_xlabel(xlabel, fontsize=8)
+    ax.set_ylabel(ylabel, fontsize=8)
+    ax.tick_params(labelsize=7)
+    ax.grid(True, which="both", alpha=0.2)
 
 
 def _chart_convergence(rows, path):
@@ -434,14 +439,7 @@ def _chart_convergence(rows, path):
             h = [r["edge"] for r in rs]
             ax.plot(h, [max(r["mean"], 1e-12) for r in rs], "-o", color=c, ms=3, label=f"{w} mean")
             ax.plot(h, [max(r["max"], 1e-12) for r in rs], "--", color=c, lw=0.8, label=f"{w} max")
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        _log_ticks(ax)
-        ax.set_title(fam, fontsize=10)
-        ax.set_xlabel("mean edge length", fontsize=8)
-        ax.set_ylabel("angular error (deg)", fontsize=8)
-        ax.tick_params(labelsize=7)
-        ax.grid(True, which="both", alpha=0.2)
+        _style_panel(ax, fam, "mean edge length", "angular error (deg)")
     for ax in list(axes.flat)[len(fams):]:
         ax.axis("off")
     h, l = axes.flat[0].get_legend_handles_labels()
