@@ -118,3 +118,38 @@ def test_probe_explains_the_rendered_pixel():
     g = oracle.probe(s, ShadingState(interpolation="gouraud"), (64, 48), 30, 20)
     gi, _ = oracle.render(s, ShadingState(interpolation="gouraud"), (64, 48))
     assert g["color"] == pytest.approx(gi[20, 30])
+
+
+def test_oblique_quad_interpolates_normals_at_the_ray_hit_point():
+    """Perspective-correct interpolation, checked by ray casting: for a pixel, the point the
+    eye's ray hits on an oblique quad and the normal blended there in world space must be
+    what the oracle reports (screen-linear weights would give other normals)."""
+    pts = np.array([[-1.0, -1.0, -1.0], [1.0, -1.0, 1.0], [1.0, 1.0, 1.0], [-1.0, 1.0, -1.0]])  # z = x
+    faces = np.array([[0, 1, 2], [0, 2, 3]])
+    normals = np.array([[0, 0, 1], [1, 0, 0], [0, 1, 0], [-1, 0, 1]], float)
+    normals /= np.linalg.norm(normals, axis=1)[:, None]
+    mesh = CourseMesh(pts, faces, normals)
+    eye = np.array([0.0, 0.0, 4.0])
+    st = ShadingState(camera="orbit", camera_position=tuple(eye))
+    w = h = 81
+    half = math.tan(math.radians(oracle.ORBIT_VIEW_ANGLE / 2))
+    checked = 0
+    for x, y in [(20, 40), (60, 40), (40, 20), (33, 55), (55, 28), (47, 61)]:
+        pr = oracle.probe(mesh, st, (w, h), x, y, model_matrix=np.eye(4))
+        assert pr is not None
+        xn, yn = (x + 0.5) / w * 2 - 1, 1 - (y + 0.5) / h * 2
+        d = np.array([xn * half, yn * half, -1.0])              # camera frame = world frame here
+        t = (eye[0] - eye[2]) / (d[2] - d[0])                   # the plane z = x
+        hit = eye + t * d
+        np.testing.assert_allclose(pr["p"], hit, atol=1e-9)
+        for tri in faces:                                       # barycentrics of the hit, in 3D
+            a, b, c = pts[tri]
+            m = np.c_[b - a, c - a]
+            uv, *_ = np.linalg.lstsq(m, hit - a, rcond=None)
+            bary = np.r_[1 - uv.sum(), uv]
+            if (bary >= -1e-9).all():
+                n = bary @ normals[tri]
+                np.testing.assert_allclose(pr["n"], n / np.linalg.norm(n), atol=1e-9)
+                checked += 1
+                break
+    assert checked == 6
