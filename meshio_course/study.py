@@ -379,14 +379,20 @@ def _grid(n):
     return (n + cols - 1) // cols, cols
 
 
-def _chart_speed(rows, path):
+def _panels(rows):
+    """(pyplot, figure, axes, families): one panel per mesh family present in `rows`."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.lines import Line2D
     fams = [f for f in FAMILIES if any(r["family"] == f for r in rows)]
     nr, nc = _grid(len(fams))
     fig, axes = plt.subplots(nr, nc, figsize=(4.2 * nc, 3.6 * nr), squeeze=False)
+    return plt, fig, axes, fams
+
+
+def _chart_speed(rows, path):
+    from matplotlib.lines import Line2D
+    plt, fig, axes, fams = _panels(rows)
     for ax, fam in zip(axes.flat, fams):
         rs = [r for r in rows if r["family"] == fam]
         sizes = sorted({r["faces"] for r in rs})
@@ -424,12 +430,7 @@ def _style_panel(ax, title, xlabel, ylabel):
 
 
 def _chart_convergence(rows, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fams = [f for f in FAMILIES if any(r["family"] == f for r in rows)]
-    nr, nc = _grid(len(fams))
-    fig, axes = plt.subplots(nr, nc, figsize=(4.2 * nc, 3.6 * nr), squeeze=False)
+    plt, fig, axes, fams = _panels(rows)
     for ax, fam in zip(axes.flat, fams):
         for w, c in _COLORS.items():
             rs = sorted([r for r in rows if r["family"] == fam and r["library"] == "project"
