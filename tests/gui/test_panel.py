@@ -143,3 +143,49 @@ def test_light_position_and_wireframe(window):
     r = p.representation
     r.setCurrentIndex(r.findData("wireframe"))
     assert window.view.scene.property.GetRepresentation() == 1   # VTK_WIREFRAME
+
+
+@pytest.mark.parametrize("name, rgb", [("la", (0, 0, 255)), ("ld", (255, 128, 0)), ("ls", (0, 255, 0))])
+def test_light_colour_pickers_set_the_light_and_the_picture(window, name, rgb):
+    """La, Ld and Ls through their colour dialogs: the state takes the colour and the picture
+    still follows the formula (the oracle), so VTK got each light colour where it belongs."""
+    window.state.update(ka=0.4)                   # make the ambient term visible too
+    before = window.view.image()
+    dlg = window.panel.colors[name].open_dialog()
+    dlg.setCurrentColor(QtGui.QColor(*rgb))
+    dlg.accept()
+    assert getattr(window.state, name) == pytest.approx(tuple(c / 255 for c in rgb), abs=1e-3)
+    after = _check_picture(window.view)
+    assert np.abs(after.astype(int) - before.astype(int)).max() > 10
+
+
+@pytest.mark.parametrize("axis, value", [(1, -2.5), (2, 0.5)])
+def test_light_y_and_z_spin_boxes(window, axis, value):
+    window.panel.light_spins[axis].setValue(value)
+    assert window.state.light_position[axis] == value
+    assert window.view.scene.light.GetPosition()[axis] == value
+    _check_picture(window.view)
+
+
+def test_directional_light_and_crease_angle(window):
+    p = window.panel
+    p.light_kind.setCurrentIndex(p.light_kind.findData(False))
+    assert window.state.light_positional is False
+    assert not window.view.scene.light.GetPositional()
+    _check_picture(window.view)
+    cells = window.view.scene._poly.GetNumberOfPoints()
+    p.crease.setValue(40.0)                       # the spout and handle seams split
+    assert window.state.crease_angle == 40.0
+    assert window.view.scene._poly.GetNumberOfPoints() > cells
+    _check_picture(window.view)
+
+
+@pytest.mark.parametrize("field, value", [("interpolation", "phong"), ("normals_source", "area"),
+                                          ("normals_source", "angle"), ("normals_source", "max")])
+def test_other_choices_match_the_oracle(window, field, value):
+    combo = window.panel.combos[field]
+    if getattr(window.state, field) == value:     # start elsewhere so that the choice changes
+        combo.setCurrentIndex(combo.findData("flat" if field == "interpolation" else "constant"))
+    combo.setCurrentIndex(combo.findData(value))
+    assert getattr(window.state, field) == value
+    _check_picture(window.view)
