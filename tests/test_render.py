@@ -133,3 +133,19 @@ def test_shading_lab_render_process_exit_codes(tmp_path):
     r = subprocess.run(exe + [str(TEAPOT), "-o", str(tmp_path / "t.gif")], capture_output=True, text=True,
                        timeout=120)
     assert r.returncode == 2 and r.stderr.startswith("shading-lab: error:") and "Traceback" not in r.stderr
+
+
+def test_command_options_scale_transparent_and_negative_light(tmp_path, capsys):
+    """--kd, --ks, --light with a negative component, --interp, --scale and --transparent from the
+    command line give the picture render_image gives for the same state."""
+    import meshio_course
+    out = tmp_path / "b.png"
+    rc, _ = _run([str(TEAPOT), "-o", str(out), "--size", "64x48", "--scale", "1.5", "--transparent",
+                  "--kd", "0.3", "--ks", "0.9", "--light", "-2,1,3", "--interp", "gouraud"], capsys)
+    assert rc == 0
+    got = np.asarray(Image.open(out))
+    assert got.shape == (72, 96, 4)
+    assert got[0, 0, 3] == 0 and got[36, 48, 3] == 255          # background clear, teapot opaque
+    state = ShadingState(kd=0.3, ks=0.9, light_position=(-2.0, 1.0, 3.0), interpolation="gouraud")
+    expect = render.render_image(meshio_course.read(TEAPOT), state, (64, 48), 1.5, transparent=True)
+    assert (got == expect).all()
