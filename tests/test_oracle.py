@@ -57,9 +57,20 @@ def test_shininess_zero_means_a_full_highlight_on_the_lit_side():
 
 
 def test_light_on_the_point_is_defined():
-    st = ShadingState(light_position=(0.0, 0.0, 0.0))
-    c = oracle.shade(P0, N0, st)
-    assert np.isfinite(c).all()
+    """A light sitting on the point: l = n by definition, so the diffuse term is full and
+    r = n, the specular term (n.v)^shininess."""
+    p = np.array([[0.3, 0.2, 0.9]])
+    n = np.array([[0.0, 0.6, 0.8]])
+    st = ShadingState(light_position=tuple(p[0]), camera_position=(0.0, 0.0, 5.0), shininess=8.0,
+                      la=(0.5, 0.5, 1.0), ld=(1.0, 0.8, 0.6), ls=(0.3, 1.0, 1.0))
+    d = oracle.shade(p, n, st, split=True)
+    Ka, Kd, Ks = (np.asarray(k) for k in st.coefficients())
+    v = np.array([0.0, 0.0, 5.0]) - p[0]
+    v /= np.linalg.norm(v)
+    np.testing.assert_allclose(d["l"][0], n[0])
+    np.testing.assert_allclose(d["ambient"][0], Ka * np.asarray(st.la))
+    np.testing.assert_allclose(d["diffuse"][0], Kd * np.asarray(st.ld))
+    np.testing.assert_allclose(d["specular"][0], Ks * np.asarray(st.ls) * (n[0] @ v) ** 8)
 
 
 def _square(z=0.0, half=0.5):
