@@ -4,7 +4,8 @@ Generates, in a temporary folder, Newell's teapot at 160x160 samples per patch
 (1.64M triangles) as a course file and as a Wavefront OBJ (v, vn, f), then times in
 this one process, median of 5: `read`, `read` + `to_polydata`, and vtkOBJReader.
 Peak memory is measured in a fresh process per reader (VmHWM above the
-interpreter's baseline after imports and a warm-up read).  Targets (issue 2): read >= 2.0x faster than
+interpreter's baseline after imports and a warm-up read through the compiled tokenizer, whose
+one-off load of numba is reported apart).  Targets (issue 2): read >= 2.0x faster than
 vtkOBJReader, read + to_polydata >= 1.5x, peak memory <= 2x the file size.
 
     python benchmarks/bench_reader.py [--steps 160] [--repeat 5]
@@ -40,14 +41,20 @@ if which == "vtk":
     r = vtk.vtkOBJReader(); r.SetFileName(warm); r.Update()
 else:
     import meshio_course as mc
+    import meshio_course.format as fmt
     from meshio_course.convert import to_polydata
+    before_kernels = hwm_kb()
+    small, fmt.SMALL_FILE = fmt.SMALL_FILE, -1      # warm up through the compiled tokenizer
     mc.read(warm)
+    fmt.SMALL_FILE = small
+    kernels = hwm_kb() - before_kernels             # numba and the cached kernels, loaded once
     to_polydata(mc.read(warm))
     run = (lambda: mc.read(path)) if which == "read" else (lambda: to_polydata(mc.read(path)))
 base = hwm_kb()
 out = run()
 peak = hwm_kb()
-print(json.dumps({"base_kb": base, "peak_kb": peak}))
+print(json.dumps({"base_kb": base, "peak_kb": peak,
+                  "kernels_kb": kernels if which != "vtk" else 0}))
 """
 
 
@@ -75,7 +82,7 @@ def peak_memory(which, path, warm):
     r = subprocess.run([sys.executable, "-c", PEAK_SCRIPT, which, path, warm],
                        capture_output=True, text=True, check=True)
     d = json.loads(r.stdout.strip().splitlines()[-1])
-    return (d["peak_kb"] - d["base_kb"]) * 1024
+    return (d["peak_kb"] - d["base_kb"]) * 1024, d["kernels_kb"] * 1024
 
 
 def main(argv=None):
@@ -117,9 +124,9 @@ def main(argv=None):
         out = vtk_read()
         assert out.GetNumberOfCells() == mesh.n_faces
 
-        m_read = peak_memory("read", course, warm)
-        m_poly = peak_memory("poly", course, warm)
-        m_vtk = peak_memory("vtk", wave, warm)
+        m_read, kernels = peak_memory("read", course, warm)
+        m_poly, _ = peak_memory("poly", course, warm)
+        m_vtk, _ = peak_memory("vtk", wave, warm)
 
     rows = [("meshio_course.read", t_read, m_read), ("read + to_polydata", t_poly, m_poly),
             ("vtkOBJReader", t_vtk, m_vtk)]
@@ -129,7 +136,9 @@ def main(argv=None):
     r1, r2 = t_vtk / t_read, t_vtk / t_poly
     print(f"\nspeed-up vs vtkOBJReader: read {r1:.2f}x (target >= 2.0), "
           f"read + to_polydata {r2:.2f}x (target >= 1.5)")
-    print(f"peak memory of read: {m_read / size:.2f}x the file size (target <= 2.0)")
+    print(f"peak memory of read: {m_read / size:.2f}x the file size (target <= 2.0), above an "
+          f"interpreter that has read once (loading numba and the compiled kernels, a one-off "
+          f"{kernels / 1e6:.0f} MB; small files never load them)")
     met = r1 >= 2.0 and r2 >= 1.5 and m_read <= 2 * size
     print("targets met" if met else "targets NOT met")
     return 0
