@@ -12,7 +12,7 @@ import os
 import statistics
 import time
 
-import numpy as np
+from meshio_course.files import atomic_path
 
 __all__ = ["frame_times", "render_cost", "tessellation_error", "run"]
 
@@ -76,16 +76,14 @@ def tessellation_error(size=(400, 300), names=("teapot", "sphere-uv"), log=print
 
 
 def _atomic_text(path, text):
-    tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    with atomic_path(path, ".md") as tmp:
+        with open(tmp, "w", encoding="utf-8") as f:
+            f.write(text)
 
 
 def _atomic_figure(fig, path):
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, path)
+    with atomic_path(path, ".png") as tmp:
+        fig.savefig(tmp, dpi=110)
 
 
 def run(out_dir="docs", log=print) -> list[str]:

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import os
 import struct
-import tempfile
 import zlib
 
 import numpy as np
+
+from meshio_course.files import atomic_path
 
 __all__ = ["save_image", "ImageSaveError", "FORMATS", "format_for", "encode_png"]
 
@@ -43,33 +44,20 @@ def save_image(path, image: np.ndarray, *, quality: int = 95) -> None:
         raise ImageSaveError(f"{path}: expected an (h, w, 3 or 4) uint8 image, got {a.dtype} {a.shape}")
     if a.shape[2] == 4 and not keeps_alpha:
         raise ImageSaveError(f"{path}: {fmt} cannot store transparency; use .png or .tiff")
-    folder = os.path.dirname(os.path.abspath(path))
     if os.path.isdir(path):
         raise ImageSaveError(f"{path}: is a folder, not a file name")
     try:
-        fd, tmp = tempfile.mkstemp(prefix=".shading-lab-", suffix=os.path.splitext(path)[1], dir=folder)
+        with atomic_path(path, os.path.splitext(path)[1]) as tmp:
+            with open(tmp, "wb") as f:
+                if fmt == "PNG":
+                    f.write(encode_png(a))
+                else:
+                    from PIL import Image
+                    img = Image.fromarray(np.ascontiguousarray(a), "RGBA" if a.shape[2] == 4 else "RGB")
+                    img.save(f, format=fmt, **({"quality": quality} if fmt == "JPEG" else {}))
     except OSError as e:
-        raise ImageSaveError(f"{path}: cannot write here: {e.strerror or e}") from None
-    try:
-        with os.fdopen(fd, "wb") as f:
-            if fmt == "PNG":
-                f.write(encode_png(a))
-            else:
-                from PIL import Image
-                img = Image.fromarray(np.ascontiguousarray(a), "RGBA" if a.shape[2] == 4 else "RGB")
-                img.save(f, format=fmt, **({"quality": quality} if fmt == "JPEG" else {}))
-        try:
-            mode = 0o666 & ~_umask()
-            os.chmod(tmp, mode)
-        except OSError:
-            pass
-        os.replace(tmp, path)
-    except OSError as e:
-        _discard(tmp)
-        raise ImageSaveError(f"{path}: cannot write: {e.strerror or e}") from None
-    except BaseException:
-        _discard(tmp)
-        raise
+        text = e.strerror or str(e)
+        raise ImageSaveError(f"{path}: {text if text.startswith('cannot') else 'cannot write: ' + text}") from None
 
 
 def encode_png(a: np.ndarray, level: int = 1) -> bytes:
@@ -94,15 +82,3 @@ def encode_png(a: np.ndarray, level: int = 1) -> bytes:
     return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr)
             + chunk(b"IDAT", zlib.compress(raw.tobytes(), level)) + chunk(b"IEND", b""))
 
-
-def _umask() -> int:
-    m = os.umask(0)
-    os.umask(m)
-    return m
-
-
-def _discard(tmp: str) -> None:
-    try:
-        os.unlink(tmp)
-    except OSError:
-        pass

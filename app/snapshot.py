@@ -100,15 +100,10 @@ def main(argv=None) -> int:
         pixmap = win.grab()
         out = os.path.abspath(args.output)
         os.makedirs(os.path.dirname(out), exist_ok=True)
-        fd, part = tempfile.mkstemp(prefix=".snapshot-", suffix=".png", dir=os.path.dirname(out))
-        os.close(fd)
-        try:
+        from meshio_course.files import atomic_path
+        with atomic_path(out, ".png") as part:
             if not pixmap.save(part, "PNG"):
                 raise OSError(f"{out}: cannot write the PNG")
-            os.replace(part, out)
-        finally:
-            if os.path.exists(part):
-                os.unlink(part)
         win.close()
         app.processEvents()
     print(f"wrote {out} ({pixmap.width()}x{pixmap.height()})")

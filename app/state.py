@@ -14,7 +14,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import tempfile
 from typing import Any, Callable, Iterable
 
 __all__ = ["ShadingState", "ShadingStateError", "FIELDS", "PRESETS",
@@ -202,17 +201,10 @@ class ShadingState:
 
     def save(self, path: str | os.PathLike) -> None:
         """Write the state as JSON atomically (temporary file, then rename)."""
-        path = os.fspath(path)
-        folder = os.path.dirname(os.path.abspath(path))
-        fd, tmp = tempfile.mkstemp(prefix=".state-", suffix=".json", dir=folder)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
+        from meshio_course.files import atomic_path
+        with atomic_path(path, ".json") as tmp:
+            with open(tmp, "w", encoding="utf-8") as f:
                 f.write(self.to_json() + "\n")
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> "ShadingState":

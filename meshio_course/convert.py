@@ -16,7 +16,8 @@ import sys
 
 import numpy as np
 
-from .format import UNIT_TOLERANCE, CourseFormatError, atomic_path, read, sniff_wavefront, write
+from .files import atomic_path
+from .format import UNIT_TOLERANCE, CourseFormatError, read, sniff_wavefront, write
 from .mesh import CourseMesh
 
 __all__ = ["to_polydata", "from_polydata", "sniff", "load_any", "save_any", "FORMATS",

@@ -8,13 +8,12 @@ memory stays near the size of the arrays and a progress callback can cancel.
 """
 from __future__ import annotations
 
-import contextlib
 import os
 import re
-import tempfile
 
 import numpy as np
 
+from .files import atomic_path
 from .mesh import CourseMesh
 
 __all__ = ["read", "write", "CourseFormatError", "ReadCancelled", "sniff_wavefront"]
@@ -446,30 +445,6 @@ def _format_rows(a: np.ndarray, fmt: str, out, rows=65536, prefix=""):
     for i in range(0, a.shape[0], rows):
         block = a[i:i + rows]
         out.write((line * block.shape[0]) % tuple(block.ravel().tolist()))
-
-
-@contextlib.contextmanager
-def atomic_path(path: str, suffix: str):
-    """Yield a temporary path beside `path`; on success it is renamed onto `path` (with the
-    permissions a new file gets), on failure removed.  OSErrors name `path`, not the
-    temporary file."""
-    folder = os.path.dirname(os.path.abspath(path))
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=".shading-lab-", suffix=suffix, dir=folder)
-        os.close(fd)
-    except OSError as e:
-        raise OSError(e.errno, f"cannot write here: {e.strerror}", path) from None
-    try:
-        yield tmp
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, path)
-    except OSError as e:
-        raise OSError(e.errno, e.strerror, path) from None
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 def write(path, mesh, *, precision: int = 6, normals: bool = True) -> None:

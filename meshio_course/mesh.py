@@ -8,7 +8,6 @@ returned stale after the points change.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 
 import numpy as np
 

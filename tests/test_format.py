@@ -90,7 +90,7 @@ def test_float_parsing_matches_python_on_random_tokens(tmp_path):
     fmts = ["%.17g", "%.6g", "%.3e", "%.20f", "%r"]
     tokens = [(fmts[i % len(fmts)] % v) if fmts[i % len(fmts)] != "%r" else repr(float(v))
               for i, v in enumerate(vals)]
-    text = f"1000 0\n" + "\n".join(" ".join(tokens[i:i + 3]) for i in range(0, 3000, 3)) + "\n"
+    text = "1000 0\n" + "\n".join(" ".join(tokens[i:i + 3]) for i in range(0, 3000, 3)) + "\n"
     m = mc.read(write_text(tmp_path, text))
     np.testing.assert_array_equal(m.points.ravel(), np.array([float(t) for t in tokens]))
 

@@ -1,7 +1,6 @@
 """Headless rendering: render_image, atomic save_image, and `shading-lab render`."""
 from __future__ import annotations
 
-import json
 import os
 import subprocess
 import sys

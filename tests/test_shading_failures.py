@@ -12,14 +12,11 @@ import numpy as np
 import pytest
 
 try:
-    from tests.test_shading_common import (compare_with_oracle, erode, hemisphere_bowl, interior,
-                                           save_failure, uv_sphere)
+    from tests.test_shading_common import compare_with_oracle, erode, hemisphere_bowl, interior, uv_sphere
 except ImportError:
-    from test_shading_common import (compare_with_oracle, erode, hemisphere_bowl, interior,
-                                     save_failure, uv_sphere)
+    from test_shading_common import compare_with_oracle, erode, hemisphere_bowl, interior, uv_sphere
 
 from app import oracle
-from app.render import render_image
 from app.state import ShadingState
 from meshio_course.mesh import CourseMesh, fit_matrix
 

@@ -7,7 +7,6 @@ import argparse
 import io
 import math
 import subprocess
-import sys
 
 import numpy as np
 import pytest

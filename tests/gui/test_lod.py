@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import numpy as np
-from PySide6 import QtCore
 
 from meshio_course.mesh import CourseMesh
 from meshio_course.normals import vertex_normals

@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from PySide6 import QtGui, QtWidgets
+from PySide6 import QtGui
 
 from app.state import PRESETS, ShadingState
 
