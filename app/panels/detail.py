@@ -31,13 +31,13 @@ __all__ = ["SurfacePanel", "SURFACE_LABELS", "AUTOMATIC"]
 AUTOMATIC = "automatic"
 
 SURFACE_LABELS = {
-    "teapot": "teapot (Newell's Bezier patches)",
-    "sphere-uv": "sphere (parametric u, v)",
-    "torus-uv": "torus (parametric u, v)",
-    "ellipsoid-uv": "ellipsoid 1:2:3 (parametric u, v)",
+    "teapot": "teapot (Bezier)",
+    "sphere-uv": "sphere (u, v)",
+    "torus-uv": "torus (u, v)",
+    "ellipsoid-uv": "ellipsoid (u, v)",
     "sphere": "sphere (implicit)",
     "torus": "torus (implicit)",
-    "ellipsoid": "ellipsoid 1:2:3 (implicit)",
+    "ellipsoid": "ellipsoid (implicit)",
 }
 
 
@@ -84,6 +84,8 @@ class SurfacePanel(QtWidgets.QDockWidget):
         for combo in (self.surface, self.detail):   # long item texts must not widen the dock
             combo.setSizeAdjustPolicy(QtWidgets.QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
             combo.setMinimumContentsLength(12)
+        self.surface.setToolTip("an exact surface: Newell's Bezier teapot, or a parametric (u, v) or "
+                                "implicit sphere, torus or ellipsoid 1:2:3")
         self.detail.setToolTip("automatic: the coarsest level whose picture at this window size and view "
                                "differs from a much finer one by at most 1/255 mean and 8/255 max")
         buttons = QtWidgets.QWidget()
@@ -141,7 +143,7 @@ class SurfacePanel(QtWidgets.QDockWidget):
             keep = min(ladder, key=lambda lv: abs(lv - int(keep)))
         self.detail.blockSignals(True)
         self.detail.clear()
-        self.detail.addItem("automatic (coarsest that looks exact)", AUTOMATIC)
+        self.detail.addItem("automatic", AUTOMATIC)
         for lv in ladder:
             self.detail.addItem(level_label(name, lv), lv)
         self.detail.setCurrentIndex(max(self.detail.findData(keep), 0))
