@@ -14,9 +14,13 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersSources import vtkArrowSource, vtkSphereSource
+from vtkmodules.vtkCommonCore import vtkLookupTable
+from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 
-__all__ = ["Overlay", "VECTOR_COLORS", "exact_normals"]
+__all__ = ["Overlay", "VECTOR_COLORS", "exact_normals", "ERROR_RANGE_DEG"]
+
+ERROR_RANGE_DEG = 10.0      # the heat map's red end: errors at or above this many degrees
 
 # the lecture's four vectors: l toward the light, v toward the viewer, n the normal, r the reflector
 VECTOR_COLORS = {"l": (1.0, 0.85, 0.1), "v": (0.2, 0.9, 1.0), "n": (0.3, 1.0, 0.3), "r": (1.0, 0.3, 0.9)}
@@ -187,9 +191,12 @@ class Overlay:
         b = np.array([c[j] for _, j in edges])
         self._add("box", _actor(_lines_polydata(a, b), (0.9, 0.9, 0.9), 1.0))
 
-    def show_error(self, on: bool, points=None, normals=None, model_matrix=None) -> dict | None:
-        """Vertices coloured by the angle between the shaded normal and the exact one
-        (blue 0 deg .. red >= 10 deg), where the surface is analytic (see `exact_normals`).
+    def show_error(self, on: bool, points=None, normals=None, model_matrix=None,
+                   faces=None) -> dict | None:
+        """The surface coloured by the angle between the shaded normal and the exact one
+        (blue 0 deg .. red >= ERROR_RANGE_DEG, with a colour bar), where the surface is
+        analytic (see `exact_normals`); drawn just in front of the shaded surface.
+        Without `faces`, the vertices are drawn as coloured points instead.
 
         Returns {"surface", "max_deg", "mean_deg"} or {"surface": None, "why": ...}.
         """
@@ -206,26 +213,56 @@ class Overlay:
         cos = np.clip(np.einsum("ij,ij->i", n, np.nan_to_num(exact)), -1, 1)
         deg = np.degrees(np.arccos(cos))
         deg[~ok] = 0.0
-        t = np.clip(deg / 10.0, 0, 1)
-        rgb = (255 * np.stack([t, 0.2 * (1 - t), 1 - t], axis=1)).astype(np.uint8)
         pts = _transform_points(np.asarray(model_matrix, dtype=float), np.asarray(points, dtype=float))
         k = pts.shape[0]
         vp = vtkPoints()
         vp.SetData(numpy_to_vtk(pts, deep=True))
-        verts = vtkCellArray()
-        verts.SetData(numpy_to_vtkIdTypeArray(np.arange(k + 1, dtype=np.int64), deep=True),
-                      numpy_to_vtkIdTypeArray(np.arange(k, dtype=np.int64), deep=True))
+        cells = vtkCellArray()
         pd = vtkPolyData()
         pd.SetPoints(vp)
-        pd.SetVerts(verts)
-        arr = numpy_to_vtk(rgb, deep=True)
-        arr.SetName("error")
+        if faces is not None and len(faces):
+            f = np.ascontiguousarray(faces, dtype=np.int64)
+            cells.SetData(numpy_to_vtkIdTypeArray(np.arange(0, 3 * len(f) + 1, 3, dtype=np.int64), deep=True),
+                          numpy_to_vtkIdTypeArray(f.ravel(), deep=True))
+            pd.SetPolys(cells)
+        else:
+            cells.SetData(numpy_to_vtkIdTypeArray(np.arange(k + 1, dtype=np.int64), deep=True),
+                          numpy_to_vtkIdTypeArray(np.arange(k, dtype=np.int64), deep=True))
+            pd.SetVerts(cells)
+        arr = numpy_to_vtk(np.ascontiguousarray(deg), deep=True)
+        arr.SetName("normal error (deg)")
         pd.GetPointData().SetScalars(arr)
+        lut = vtkLookupTable()
+        lut.SetRange(0.0, ERROR_RANGE_DEG)
+        lut.SetHueRange(0.667, 0.0)            # blue .. red
+        lut.SetAboveRangeColor(1.0, 0.0, 0.0, 1.0)
+        lut.UseAboveRangeColorOn()
+        lut.Build()
         actor = _actor(pd, (1, 1, 1))
-        actor.GetMapper().SetColorModeToDirectScalars()
-        actor.GetProperty().SetPointSize(6)
-        actor.GetProperty().SetRenderPointsAsSpheres(True)
+        mapper = actor.GetMapper()
+        mapper.SetLookupTable(lut)
+        mapper.SetScalarRange(0.0, ERROR_RANGE_DEG)
+        mapper.SetScalarModeToUsePointData()
+        mapper.ScalarVisibilityOn()
+        mapper.SetResolveCoincidentTopologyToPolygonOffset()
+        mapper.SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -2.0)   # win over the surface
+        if faces is None:
+            actor.GetProperty().SetPointSize(6)
+            actor.GetProperty().SetRenderPointsAsSpheres(True)
         self._add("error", actor)
+        bar = vtkScalarBarActor()
+        bar.SetLookupTable(lut)
+        bar.SetTitle("deg")
+        bar.SetNumberOfLabels(3)
+        bar.SetMaximumWidthInPixels(70)
+        bar.SetPosition(0.87, 0.1)
+        bar.SetWidth(0.08)
+        bar.SetHeight(0.45)
+        bar.UnconstrainedFontSizeOn()
+        bar.GetTitleTextProperty().SetFontSize(12)
+        bar.GetLabelTextProperty().SetFontSize(11)
+        self.renderer.AddActor(bar)
+        self.actors["error"].append(bar)
         self.error_stats = {"surface": why, "max_deg": float(deg[ok].max()) if ok.any() else 0.0,
                             "mean_deg": float(deg[ok].mean()) if ok.any() else 0.0}
         return self.error_stats

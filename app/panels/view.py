@@ -200,12 +200,12 @@ class SceneView(QtWidgets.QWidget):
             self.overlay.show_box(False)
             self.overlay.show_error(False)
             return
-        points, _, normals = geo
+        points, faces, normals = geo
         m = np.asarray(self.scene.model_matrix, dtype=float)
         self.overlay.show_normals(flags["normals"], points, normals, m,
                                   length=float(np.clip(4.0 / np.sqrt(max(len(points), 1)), 0.02, 0.15)))
         self.overlay.show_box(flags["box"], points, m)
-        self.overlay.show_error(flags["error"], points, normals, m)
+        self.overlay.show_error(flags["error"], points, normals, m, faces)
 
     # -- picking --------------------------------------------------------------------------------
     def pick(self, x: float, y: float) -> dict | None:

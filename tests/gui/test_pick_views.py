@@ -127,6 +127,9 @@ def test_error_heat_map_on_a_sphere_is_zero_for_exact_normals(window, sphere_pat
     window.panel.overlay_boxes["error"].setChecked(True)
     stats = window.view.overlay.error_stats
     assert stats["surface"] == "sphere" and stats["max_deg"] < 1e-3
+    surface, bar = window.view.overlay.actors["error"]          # a coloured surface and its colour bar
+    assert surface.GetMapper().GetInput().GetNumberOfPolys() == window.view.mesh.n_faces
+    assert bar.GetLookupTable().GetRange() == (0.0, 10.0)
     window.panel.normals_source.setCurrentIndex(window.panel.normals_source.findData("constant"))
     assert window.view.overlay.error_stats["max_deg"] > 0.1
 
