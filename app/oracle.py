@@ -1,29 +1,9 @@
 """The independent oracle: a NumPy z-buffer rasteriser that evaluates the lecture's Phong formula.
 
-Owned here: the reference picture every VTK rendering is tested against, the
-per-pixel explanation the GUI shows (`probe`), and the definitions both the
-oracle and the VTK scene share (no VTK, no Qt imported):
-
-* `shading_geometry(mesh, state)`: the points, faces and unit vertex normals that
-  are shaded (normals source, crease splitting, repair of bad normals);
-* `model_matrix_for(points, state, aspect)`: the model matrix of each camera mode;
-* `orbit_view(eye)` / `orbit_projection(...)`: the orbit camera's conventions.
-
-The formula, per colour channel, in world (scene) coordinates:
-
-    I = Ka La + Kd Ld max(l.n, 0) + Ks Ls max(r.v, 0)^shininess,   r = 2 (l.n) n - l,
-
-with the specular term 0 where l.n <= 0 and 0^0 taken as 1 (shininess 0: the
-highlight fills the lit side).  l = (q - p)/|q - p| for a positional light
-(l = n when p sits on the light) or q/|q| for a directional one ("from q toward
-the origin"; +z when q = 0); v = (c - p)/|c - p| with c = `camera_position`.
-Points go through the model matrix M, normals through its inverse transpose.
-
-Cameras.  `course`: identity view and projection, up to the depth flip
-F = diag(1, 1, -1, 1): NDC = F M p, so larger z is nearer the viewer (an identity
-projection alone would make OpenGL's depth test keep the farthest fragment).
-`orbit`: perspective, vertical field of view 30 degrees, looking from c at the
-origin with +y up (+z up when c lies on the y axis), M = fit_matrix(points, 1).
+Owned here: the reference picture every VTK rendering is tested against and the
+per-pixel explanation the window shows (`probe`).  It uses only the core: the formula
+(`core.phong`), the cameras (`core.camera`) and what is shaded (`core.geometry`); no
+VTK, no Qt, and nothing of the VTK scene.
 
 Interpolation.  `phong`: n = normalize(sum b_i n_i) per pixel with
 perspective-correct barycentrics b_i; `flat`: the face's geometric normal (from
@@ -37,161 +17,13 @@ the orbit camera are skipped (no near-plane clipping).
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-__all__ = ["render", "render_details", "probe", "shade", "rasterize", "shading_geometry", "model_matrix_for",
-           "orbit_view", "orbit_projection", "ORBIT_VIEW_ANGLE", "DEPTH_FLIP"]
+from .core.camera import DEPTH_FLIP, model_matrix_for, orbit_clipping, orbit_projection, orbit_view
+from .core.geometry import normals_to_world, points_to_world, shading_geometry, unit
+from .core.phong import shade
 
-ORBIT_VIEW_ANGLE = 30.0
-DEPTH_FLIP = np.diag([1.0, 1.0, -1.0, 1.0])
-_TINY = 1e-12
-
-
-# --------------------------------------------------------------------------- shared definitions
-def _unit(a: np.ndarray, fallback=(0.0, 0.0, 1.0)) -> np.ndarray:
-    a = np.asarray(a, dtype=np.float64)
-    n = np.linalg.norm(a, axis=-1, keepdims=True)
-    ok = np.isfinite(n) & (n > _TINY)
-    out = np.where(ok, a / np.where(ok, n, 1.0), np.asarray(fallback, dtype=np.float64))
-    return out
-
-
-def _area_normals(points, faces) -> np.ndarray:
-    """Area-weighted vertex normals (zero where no valid face): the repair fallback."""
-    p, f = np.asarray(points, np.float64), np.asarray(faces, np.int64)
-    acc = np.zeros_like(p)
-    if f.size:
-        fn = np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]])
-        for k in range(3):
-            np.add.at(acc, f[:, k], fn)
-    return acc
-
-
-def _repair_normals(points, faces, normals) -> np.ndarray:
-    """Unit normals; zero-length or non-finite ones are replaced by the area-weighted
-    normal of their faces, and by +z where the vertex has no valid face."""
-    n = np.array(normals, dtype=np.float64)
-    length = np.linalg.norm(n, axis=1)
-    bad = ~np.isfinite(length) | (length <= _TINY)
-    if bad.any():
-        n[bad] = _area_normals(points, faces)[bad]
-    return _unit(n)
-
-
-def shading_geometry(mesh, state):
-    """(points, faces, unit normals) that are shaded for `mesh` under `state`.
-
-    normals_source `file` takes `mesh.normals`; `constant`, `area`, `angle`, `max`
-    compute them with `meshio_course.normals.vertex_normals`.  crease_angle > 0
-    splits vertices along sharper edges (`split_creases`) and recomputes the
-    normals with the chosen weighting (`angle` for the file source).  Normals that
-    are zero or not finite are repaired (see `_repair_normals`).
-    """
-    points = np.asarray(mesh.points, dtype=np.float64)
-    faces = np.asarray(mesh.faces, dtype=np.int64)
-    source = state.normals_source
-    weighting = source if source != "file" else getattr(mesh, "weighting", "angle")
-    _nm = None
-    if source != "file" or state.crease_angle > 0:   # numba kernels: import only when needed
-        try:
-            from meshio_course import normals as _nm
-        except ImportError:  # pragma: no cover - the normals module is part of the project
-            _nm = None
-    if state.crease_angle > 0 and _nm is not None and hasattr(_nm, "split_creases"):
-        points, faces, _ = _nm.split_creases(points, faces, state.crease_angle)
-        normals = _nm.vertex_normals(points, faces, weighting)
-    elif source == "file" or _nm is None:
-        normals = mesh.normals
-    else:
-        normals = _nm.vertex_normals(points, faces, source)
-    return points, faces, _repair_normals(points, faces, normals)
-
-
-def model_matrix_for(points, state, aspect: float) -> np.ndarray:
-    """The model matrix of the camera mode: fit_matrix with the window's aspect in
-    `course` (aspect-corrected, hence non-uniform), with aspect 1 in `orbit`."""
-    from meshio_course.mesh import fit_matrix
-    return fit_matrix(points, aspect if state.camera == "course" else 1.0)
-
-
-def orbit_up(eye) -> np.ndarray:
-    e = _unit(np.asarray(eye, dtype=np.float64))
-    return np.array([0.0, 0.0, 1.0]) if abs(e[1]) > 0.999 else np.array([0.0, 1.0, 0.0])
-
-
-def orbit_view(eye) -> np.ndarray:
-    """4x4 look-at matrix from `eye` to the origin (OpenGL: the camera looks down -z)."""
-    eye = np.asarray(eye, dtype=np.float64)
-    back = _unit(eye)                      # +z of the camera frame
-    right = _unit(np.cross(orbit_up(eye), back))
-    up = np.cross(back, right)
-    v = np.eye(4)
-    v[0, :3], v[1, :3], v[2, :3] = right, up, back
-    v[:3, 3] = -v[:3, :3] @ eye
-    return v
-
-
-def orbit_projection(aspect: float, near: float, far: float, angle: float = ORBIT_VIEW_ANGLE):
-    f = 1.0 / math.tan(math.radians(angle) / 2.0)
-    p = np.zeros((4, 4))
-    p[0, 0], p[1, 1] = f / aspect, f
-    p[2, 2], p[2, 3] = (near + far) / (near - far), 2.0 * near * far / (near - far)
-    p[3, 2] = -1.0
-    return p
-
-
-def orbit_clipping(eye) -> tuple[float, float]:
-    """Near and far planes that hold the fitted model (inside the sphere of radius sqrt(3))."""
-    d = float(np.linalg.norm(eye))
-    r = math.sqrt(3.0) * 1.01
-    return max(d - r, d * 1e-3, 1e-4), d + r
-
-
-# --------------------------------------------------------------------------- the formula
-def shade(p, n, state, *, eye=None, split=False):
-    """The lecture's formula at points `p` (k, 3) with unit normals `n` (k, 3), world frame.
-
-    Returns the colour (k, 3) (not clamped), or with `split=True` a dict with
-    l, v, r, ndotl, rdotv and the ambient, diffuse, specular terms (k, 3) each.
-    Only the terms `state.terms` selects are added into the colour.
-    """
-    p = np.asarray(p, dtype=np.float64).reshape(-1, 3)
-    n = np.asarray(n, dtype=np.float64).reshape(-1, 3)
-    Ka, Kd, Ks = (np.asarray(k, dtype=np.float64) for k in state.coefficients())
-    La, Ld, Ls = (np.asarray(x, dtype=np.float64) for x in (state.la, state.ld, state.ls))
-    q = np.asarray(state.light_position, dtype=np.float64)
-    c = np.asarray(state.camera_position if eye is None else eye, dtype=np.float64)
-    if state.light_positional:
-        d = q - p
-        dist = np.linalg.norm(d, axis=1, keepdims=True)
-        at = dist <= _TINY
-        l = np.where(at, n, d / np.where(at, 1.0, dist))
-    else:
-        l = np.broadcast_to(_unit(q), p.shape)
-    d = c - p
-    dist = np.linalg.norm(d, axis=1, keepdims=True)
-    at = dist <= _TINY
-    v = np.where(at, n, d / np.where(at, 1.0, dist))
-    ndotl = np.einsum("ij,ij->i", n, l)
-    r = 2.0 * ndotl[:, None] * n - l
-    rdotv = np.einsum("ij,ij->i", r, v)
-    lit = ndotl > 0
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore", under="ignore"):
-        spec = np.where(lit, np.power(np.maximum(rdotv, 0.0), state.shininess), 0.0)
-    spec = np.nan_to_num(spec, nan=0.0)
-    ambient = np.broadcast_to(Ka * La, p.shape)
-    diffuse = (Kd * Ld)[None, :] * np.maximum(ndotl, 0.0)[:, None]
-    specular = (Ks * Ls)[None, :] * spec[:, None]
-    t = state.terms
-    color = ((ambient if t in ("all", "ambient") else 0.0)
-             + (diffuse if t in ("all", "diffuse") else 0.0)
-             + (specular if t in ("all", "specular") else 0.0)) + np.zeros(p.shape)
-    if not split:
-        return color
-    return {"l": l, "v": v, "r": r, "ndotl": ndotl, "rdotv": rdotv, "ambient": np.array(ambient),
-            "diffuse": diffuse, "specular": specular, "color": color}
+__all__ = ["render", "render_details", "probe", "rasterize"]
 
 
 # --------------------------------------------------------------------------- rasteriser
@@ -205,21 +37,19 @@ class _Frame:
         self.size = (w, h)
         self.state = state
         points, faces, normals = shading_geometry(mesh, state)
-        M = model_matrix_for(points, state, w / h) if model_matrix is None \
+        M = model_matrix_for(points, state.camera, w / h) if model_matrix is None \
             else np.asarray(model_matrix, dtype=np.float64)
         self.M = M
         self.faces = faces
-        self.pw = points @ M[:3, :3].T + M[:3, 3]
-        N = np.linalg.inv(M[:3, :3]).T
-        self.nw = _unit(normals @ N.T)
+        self.pw = points_to_world(M, points)
+        self.nw = normals_to_world(M, normals)
         e = self.pw[faces[:, 1]] - self.pw[faces[:, 0]], self.pw[faces[:, 2]] - self.pw[faces[:, 0]]
-        self.fnw = _unit(np.cross(*e)) if faces.size else np.zeros((0, 3))
+        self.fnw = unit(np.cross(*e)) if faces.size else np.zeros((0, 3))
         hom = np.c_[self.pw, np.ones(len(self.pw))]
+        self.eye = np.asarray(state.camera_position if eye is None else eye, dtype=np.float64)
         if state.camera == "course":
-            self.eye = np.asarray(state.camera_position if eye is None else eye, dtype=np.float64)
             clip = hom @ DEPTH_FLIP.T
         else:
-            self.eye = np.asarray(state.camera_position if eye is None else eye, dtype=np.float64)
             near, far = orbit_clipping(self.eye)
             clip = hom @ (orbit_projection(w / h, near, far) @ orbit_view(self.eye)).T
         self.wclip = clip[:, 3]
@@ -318,12 +148,12 @@ def _pixel_values(frame: _Frame, face, bary, front, split=False):
     p = np.einsum("ij,ijk->ik", bary, frame.pw[tri])
     sign = np.where(front, 1.0, -1.0)[:, None]
     if st.interpolation == "gouraud":
-        vert = shade(frame.pw, frame.nw, st, eye=frame.eye, split=True)
+        vert = shade(frame.pw, frame.nw, st, frame.eye, split=True)
         vcol = np.clip(vert["color"], 0.0, 1.0)
         out = {"color": np.einsum("ij,ijk->ik", bary, vcol[tri])}
         if split:
-            n = _unit(np.einsum("ij,ijk->ik", bary, frame.nw[tri]))
-            pix = shade(p, n, st, eye=frame.eye, split=True)
+            n = unit(np.einsum("ij,ijk->ik", bary, frame.nw[tri]))
+            pix = shade(p, n, st, frame.eye, split=True)
             out.update({k: pix[k] for k in ("l", "v", "r", "ndotl", "rdotv")})
             for k in ("ambient", "diffuse", "specular"):
                 out[k] = np.einsum("ij,ijk->ik", bary, vert[k][tri])
@@ -332,8 +162,8 @@ def _pixel_values(frame: _Frame, face, bary, front, split=False):
     if st.interpolation == "flat":
         n = frame.fnw[face] * sign
     else:
-        n = _unit(np.einsum("ij,ijk->ik", bary, frame.nw[tri])) * sign
-    res = shade(p, n, st, eye=frame.eye, split=True)
+        n = unit(np.einsum("ij,ijk->ik", bary, frame.nw[tri])) * sign
+    res = shade(p, n, st, frame.eye, split=True)
     res.update(p=p, n=n)
     return res
 

@@ -1,21 +1,19 @@
-"""meshio_course: the course mesh format, mesh geometry and vertex normals (no Qt, no rendering).
+"""meshio_course: the course mesh format, mesh geometry, vertex normals and exact surfaces.
 
     import meshio_course
-    mesh = meshio_course.read("resources/teapot.obj")   # CourseMesh: points, normals, faces
+    mesh = meshio_course.read("teapot.obj")          # CourseMesh: points, normals, faces
     meshio_course.write("out.obj", mesh)
+    other = meshio_course.load_any("bunny.ply")      # any supported format, by content
 
-VTK/PyVista conversion lives in `meshio_course.convert` (imported on demand).
+No Qt and no rendering here, and nothing from the application (`shading_lab`) is
+imported: the application builds on this package, never the other way round.
 """
+from .convert import from_polydata, load_any, save_any, to_polydata
 from .format import CourseFormatError, ReadCancelled, read, write
 from .mesh import CourseMesh, bounding_box, fit_matrix
 
+__version__ = "0.2.0"
+
 __all__ = ["read", "write", "CourseMesh", "CourseFormatError", "ReadCancelled",
-           "bounding_box", "fit_matrix", "load_any", "to_polydata", "from_polydata"]
-
-
-def __getattr__(name):
-    # the VTK-facing helpers import pyvista: load them only when asked for
-    if name in ("load_any", "to_polydata", "from_polydata"):
-        from . import convert
-        return getattr(convert, name)
-    raise AttributeError(f"module 'meshio_course' has no attribute {name!r}")
+           "bounding_box", "fit_matrix", "load_any", "save_any", "to_polydata", "from_polydata",
+           "__version__"]

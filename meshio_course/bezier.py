@@ -1,4 +1,5 @@
-"""Bicubic Bezier patches (Newell's teapot): reading the patch file and evaluating S, dS/du, dS/dv.
+"""Bicubic Bezier patches (Newell's teapot): reading the patch file, evaluating S, dS/du, dS/dv,
+and the one tessellator of a patch set.
 
 Patch file layout (see resources/newell_teapot.txt): `#` comments, a line "P K" (control
 points, patches), P lines "x y z", K lines of 16 zero-based control-point indices.
@@ -6,13 +7,12 @@ S(u, v) = sum_i sum_j B_i(u) B_j(v) P[4i + j], u, v in [0, 1].
 """
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
-__all__ = ["read_patches", "bernstein", "evaluate", "TEAPOT_PATCHES"]
+from .mesh import weld
+from .resources import TEAPOT_PATCHES
 
-TEAPOT_PATCHES = Path(__file__).resolve().parent.parent / "resources" / "newell_teapot.txt"
+__all__ = ["read_patches", "bernstein", "evaluate", "tessellate", "TEAPOT_PATCHES"]
 
 
 def read_patches(path=TEAPOT_PATCHES) -> tuple[np.ndarray, np.ndarray]:
@@ -59,3 +59,48 @@ def evaluate(control: np.ndarray, u, v) -> tuple[np.ndarray, np.ndarray, np.ndar
     su = np.einsum("...i,...j,ijk->...k", dbu, bv, c)
     sv = np.einsum("...i,...j,ijk->...k", bu, dbv, c)
     return s, su, sv
+
+
+def tessellate(control: np.ndarray, patches: np.ndarray, steps: int, weld_tol: float = 1e-9):
+    """Sample every patch at u, v in {0, 1/steps, ..., 1} and triangulate, welded.
+
+    Points are emitted patch by patch with u varying fastest; a point an earlier patch
+    (or row) already emitted keeps its index (equal to `weld_tol` of the model size).
+    Each cell gives two triangles, wound so that their normals point along
+    dS/dv x dS/du (out of the teapot); faces at collapsed rows repeat an index and are
+    kept.  Returns (points, faces, exact, where): `exact` is dS/dv x dS/du at each
+    point's first emission (not normalised; zero on collapsed rows) and `where` its
+    (patch, u, v).
+    """
+    if steps < 1:
+        raise ValueError(f"steps must be >= 1, got {steps}")
+    t = np.linspace(0.0, 1.0, steps + 1)
+    vv, uu = np.meshgrid(t, t, indexing="ij")           # u varies fastest
+    uc = (t[:-1] + t[1:]) / 2
+    vc, ucg = np.meshgrid(uc, uc, indexing="ij")
+    samples, exact, centre_normals, where = [], [], [], []
+    for k, patch in enumerate(patches):
+        s, su, sv = evaluate(control[patch], uu.ravel(), vv.ravel())
+        samples.append(s)
+        exact.append(np.cross(sv, su))
+        where.append(np.stack([np.full(uu.size, float(k)), uu.ravel(), vv.ravel()], axis=1))
+        _, su_c, sv_c = evaluate(control[patch], ucg.ravel(), vc.ravel())
+        centre_normals.append(np.cross(sv_c, su_c))
+    samples = np.concatenate(samples)
+    first, ids = weld(samples, weld_tol)
+    pts = samples[first]
+    per_patch = (steps + 1) ** 2
+    faces = []
+    for k in range(len(patches)):
+        grid = ids[k * per_patch:(k + 1) * per_patch].reshape(steps + 1, steps + 1)  # [v, u]
+        a, b = grid[:-1, :-1], grid[:-1, 1:]             # (v, u), (v, u+1)
+        c, d = grid[1:, 1:], grid[1:, :-1]               # (v+1, u+1), (v+1, u)
+        # the two triangles of each cell side by side, cells in emission order
+        tri = np.stack([np.stack([c, d, a], -1), np.stack([a, b, c], -1)], 2).reshape(-1, 3)
+        # wind outward: compare with dS/dv x dS/du at the cell centres
+        e = np.cross(pts[tri[:, 1]] - pts[tri[:, 0]], pts[tri[:, 2]] - pts[tri[:, 0]])
+        cell_e = e[0::2] + e[1::2]
+        if np.sum(np.einsum("ij,ij->i", cell_e, centre_normals[k])) < 0:
+            tri = tri[:, ::-1]
+        faces.append(tri)
+    return pts, np.concatenate(faces), np.concatenate(exact)[first], np.concatenate(where)[first]

@@ -1,18 +1,19 @@
-"""Bridges to PyVista/VTK and meshio: `to_polydata`, `from_polydata`, `load_any`, `save_any`.
+"""Other formats in and out: `load_any`, `save_any`, `sniff`, `to_polydata`, `from_polydata`.
 
-Formats are recognised by content, not by extension (`sniff`).  Importing this module
-registers the `course` format with meshio (`meshio.read(path, file_format="course")`),
-at once if meshio is loaded, else the moment it is imported.
-Every write goes to a temporary file in the target folder and is then renamed.
+Formats are recognised by content, not by extension (`sniff`): the course format,
+Wavefront OBJ, PLY, STL, VTP and legacy VTK.  `load_any` turns any path into a
+`CourseMesh` or raises `CourseFormatError` with one line naming the file.  Every write
+goes to a temporary file in the target folder and is then renamed.
+
+PyVista and VTK's readers are imported on first use: they take about 0.9 s to load,
+which reading the course format never needs.
 """
 from __future__ import annotations
 
-import importlib.abc
-import importlib.util
 import os
 import re
+import stat
 import struct
-import sys
 
 import numpy as np
 
@@ -21,7 +22,7 @@ from .format import UNIT_TOLERANCE, CourseFormatError, read, sniff_wavefront, wr
 from .mesh import CourseMesh
 
 __all__ = ["to_polydata", "from_polydata", "sniff", "load_any", "save_any", "FORMATS",
-           "format_for_path", "register_meshio"]
+           "format_for_path"]
 
 # output formats: name -> file extension used for the temporary file
 FORMATS = {"course": ".obj", "obj": ".obj", "ply": ".ply", "stl": ".stl", "vtp": ".vtp", "vtk": ".vtk"}
@@ -29,9 +30,15 @@ _EXT_FORMAT = {".ply": "ply", ".stl": "stl", ".vtp": "vtp", ".vtk": "vtk", ".obj
                ".course": "course", ".txt": "course"}
 
 
+def _pyvista():
+    """PyVista, imported on first use (see the module's docstring)."""
+    import pyvista
+    return pyvista
+
+
 def to_polydata(mesh: CourseMesh):
     """A pyvista.PolyData of the mesh whose active point normals are `mesh.normals`."""
-    import pyvista as pv
+    pv = _pyvista()
     poly = pv.PolyData.from_regular_faces(np.asarray(mesh.points), np.asarray(mesh.faces))
     poly.point_data["Normals"] = np.asarray(mesh.normals)
     poly.point_data.active_normals_name = "Normals"
@@ -40,7 +47,7 @@ def to_polydata(mesh: CourseMesh):
 
 def from_polydata(poly, path=None) -> CourseMesh:
     """A CourseMesh from any vtkPolyData/pyvista mesh (triangulated; active normals kept)."""
-    import pyvista as pv
+    pv = _pyvista()
     poly = pv.wrap(poly)
     if not isinstance(poly, pv.PolyData):
         poly = poly.extract_surface()
@@ -94,9 +101,17 @@ def sniff(path) -> str:
 
 
 def _vtk_reader(fmt: str):
-    import vtk
-    return {"ply": vtk.vtkPLYReader, "stl": vtk.vtkSTLReader, "obj": vtk.vtkOBJReader,
-            "vtp": vtk.vtkXMLPolyDataReader, "vtk": vtk.vtkPolyDataReader}[fmt]()
+    """VTK's reader for `fmt`, its module imported on first use (see the module's docstring)."""
+    if fmt == "ply":
+        from vtkmodules.vtkIOPLY import vtkPLYReader as reader
+    elif fmt in ("stl", "obj"):
+        from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
+        reader = vtkSTLReader if fmt == "stl" else vtkOBJReader
+    elif fmt == "vtp":
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader as reader
+    else:
+        from vtkmodules.vtkIOLegacy import vtkPolyDataReader as reader
+    return reader()
 
 
 def _run_reader(fmt: str, path: str):
@@ -175,20 +190,45 @@ def _check_ply(path: str) -> None:
                                     f"({need} lines), the file has {lines}")
 
 
+def _check_regular_file(path: str) -> None:
+    """Refuse what cannot be a mesh file: a missing path, a folder, a device, a FIFO."""
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        raise CourseFormatError(path, None, None, "no such file") from None
+    except OSError as e:
+        raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}") from None
+    if stat.S_ISDIR(mode):
+        raise CourseFormatError(path, None, None, "is a folder, not a mesh file")
+    if not stat.S_ISREG(mode):
+        raise CourseFormatError(path, None, None, "not a regular file (a device, pipe or socket): "
+                                "expected a mesh file")
+
+
 def load_any(path, *, progress=None, index_base=None) -> CourseMesh:
-    """Read a mesh in any supported format, recognised by content."""
+    """Read a mesh in any supported format, recognised by content; CourseFormatError (one line,
+    naming the file) for anything that is not a readable mesh."""
     path = os.fspath(path)
+    _check_regular_file(path)
+    try:
+        return _load(path, progress, index_base)
+    except MemoryError:
+        raise CourseFormatError(path, None, None, "not enough memory to load this file") from None
+    except RecursionError:
+        raise CourseFormatError(path, None, None, "the file is nested too deeply to read") from None
+
+
+def _load(path: str, progress, index_base) -> CourseMesh:
     fmt = sniff(path)
     if fmt == "course":
         return read(path, progress=progress, index_base=index_base)
-    import pyvista as pv
     if fmt == "ply":
         _check_ply(path)          # VTK's PLY reader crashes on a truncated binary file
     out = _run_reader(fmt, path)
     if out is None or out.GetNumberOfPoints() == 0:
         raise CourseFormatError(path, None, None, f"no points could be read (read as {fmt.upper()})")
     if fmt == "stl":
-        out = pv.wrap(out).clean(polys_to_lines=False)   # STL repeats each corner: weld them
+        out = _pyvista().wrap(out).clean(polys_to_lines=False)   # STL repeats each corner: weld them
     try:
         mesh = from_polydata(out, path)
     except ValueError as e:
@@ -224,59 +264,3 @@ def save_any(path, mesh: CourseMesh, fmt: str | None = None) -> None:
             poly.point_data["Normals"] = np.asarray(mesh.normals, dtype=np.float32)
             poly.point_data.active_normals_name = "Normals"
         poly.save(tmp, recompute_normals=False)  # keep winding and normals
-
-
-# -- meshio plugin -------------------------------------------------------------------
-def _meshio_read(filename):
-    import meshio
-    mesh = read(filename)
-    return meshio.Mesh(np.asarray(mesh.points), [("triangle", np.asarray(mesh.faces))],
-                       point_data={"Normals": np.asarray(mesh.normals)})
-
-
-def _meshio_write(filename, mesh):
-    faces = [c.data for c in mesh.cells if c.type == "triangle"]
-    if not faces:
-        raise ValueError("the course format stores triangles only; this mesh has none")
-    normals = None
-    for key in ("Normals", "normals", "obj:vn"):
-        if key in mesh.point_data and np.shape(mesh.point_data[key]) == np.shape(mesh.points):
-            normals = mesh.point_data[key]
-            break
-    write(filename, CourseMesh(mesh.points[:, :3], np.concatenate(faces), normals))
-
-
-def register_meshio() -> bool:
-    """Register the `course` format with meshio; False when meshio is not installed."""
-    try:
-        import meshio
-    except ImportError:
-        return False
-    meshio.register_format("course", [".course"], _meshio_read, {"course": _meshio_write})
-    return True
-
-
-class _RegisterWhenImported(importlib.abc.MetaPathFinder):
-    """Registers the plugin the moment meshio is imported, so that importing this module
-    does not import meshio (60 ms of a headless render) for those who never use it."""
-
-    def find_spec(self, name, path=None, target=None):
-        if name != "meshio":
-            return None
-        sys.meta_path.remove(self)
-        spec = importlib.util.find_spec("meshio")
-        if spec is None or spec.loader is None:
-            return spec
-        run = spec.loader.exec_module
-
-        def exec_module(module):
-            run(module)
-            register_meshio()
-        spec.loader.exec_module = exec_module
-        return spec
-
-
-if "meshio" in sys.modules:
-    register_meshio()
-elif not any(isinstance(f, _RegisterWhenImported) for f in sys.meta_path):
-    sys.meta_path.insert(0, _RegisterWhenImported())

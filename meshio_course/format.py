@@ -3,8 +3,10 @@
 The format (the lecture's `teapot.obj`): a header `n m`, then n vertex lines
 `x y z`, n normal lines (optional), and m face lines `i j k`.  Tokens are
 separated by any whitespace; `#` and `//` start comments to the end of the line.
-The whole file is streamed in chunks through a compiled tokenizer (`_scan`), so
-memory stays near the size of the arrays and a progress callback can cancel.
+Files over `SMALL_FILE` are streamed in chunks through the compiled tokenizer
+(`_scan`), so memory stays near the size of the arrays and a progress callback can
+cancel; smaller ones are split by Python, with the same rules and errors.  Every
+message of a `CourseFormatError` is written in this module.
 """
 from __future__ import annotations
 
@@ -15,6 +17,7 @@ import numpy as np
 
 from .files import atomic_path
 from .mesh import CourseMesh
+from .normals import vertex_normals
 
 __all__ = ["read", "write", "CourseFormatError", "ReadCancelled", "sniff_wavefront"]
 
@@ -52,6 +55,13 @@ class CourseFormatError(ValueError):
 
 class ReadCancelled(Exception):
     """The progress callback asked the reader to stop."""
+
+
+def _tokenizer():
+    """The compiled tokenizer, imported on first use: numba takes about 0.4 s to load, which
+    a small file (split by Python) never needs."""
+    from . import _scan
+    return _scan
 
 
 def _first_word(head: bytes) -> bytes:
@@ -117,23 +127,20 @@ class _Reader:
 
     def error_at_token(self, body_index: int, message: str, show=True):
         buf = self._whole()
-        from . import _scan
-        line, col, start, end = _scan.locate_token(buf, body_index + 2)
+        line, col, start, end = _tokenizer().locate_token(buf, body_index + 2)
         if show:
             text = bytes(buf[start:min(end, start + 24)]).decode("utf-8", "replace")
             message = f"{message}, found '{text}'"
         return CourseFormatError(self.path, int(line), int(col), message)
 
     def error_at_offset(self, offset: int, message: str):
-        from . import _scan
         buf = self._whole()
-        line, col = _scan.locate_offset(buf, offset)
+        line, col = _tokenizer().locate_offset(buf, offset)
         return CourseFormatError(self.path, int(line), int(col), message)
 
     def error_at_end(self, message: str):
-        from . import _scan
         buf = self._whole()
-        line, col = _scan.locate_offset(buf, buf.shape[0])
+        line, col = _tokenizer().locate_offset(buf, buf.shape[0])
         return CourseFormatError(self.path, int(line), None, message)
 
     # -- streaming ------------------------------------------------------------
@@ -360,7 +367,6 @@ class _Reader:
                 normals[off] /= length[off, None]
                 warnings.append(f"{int(off.sum())} normal(s) were not unit length (normalised)")
             if broken.any():
-                from .normals import vertex_normals
                 normals[broken] = vertex_normals(points, faces, "angle")[broken]
                 warnings.append(f"{int(broken.sum())} normal(s) were zero, NaN or infinite "
                                 "(recomputed with angle weights)")
@@ -371,8 +377,7 @@ class _Reader:
 def _index_stats(values, compiled: bool):
     """(first non-integral position or -1, min, max) of the float64 face values."""
     if compiled:
-        from . import _scan
-        return _scan.index_stats(values)
+        return _tokenizer().index_stats(values)
     if values.size == 0:
         return -1, np.inf, -np.inf
     bad = np.flatnonzero(~((values == np.floor(values)) & (np.abs(values) < 9.0e15)))
@@ -382,8 +387,7 @@ def _index_stats(values, compiled: bool):
 def _to_indices(values, base: int, compiled: bool) -> np.ndarray:
     """int64 indices minus `base` in the float64 buffer's own memory (no second array)."""
     if compiled:
-        from . import _scan
-        _scan.to_indices_inplace(values, base)
+        _tokenizer().to_indices_inplace(values, base)
     else:
         values.view(np.int64)[:] = values.astype(np.int64) - base
     return values.view(np.int64)
@@ -405,7 +409,7 @@ class _State:
         return self.marks[2] >= 0 and self.marks[2] <= k
 
     def run(self, reader, arr, pos, base_index, describe):
-        from . import _scan
+        _scan = _tokenizer()
         end = arr.shape[0]
         while True:
             status, pos, self.count, n_slow, err = _scan.scan(

@@ -8,8 +8,9 @@ returned stale after the points change.
 """
 from __future__ import annotations
 
-
 import numpy as np
+
+from .normals import vertex_normals
 
 __all__ = ["CourseMesh", "bounding_box", "fit_matrix", "weld", "DEFAULT_MARGIN"]
 
@@ -78,7 +79,6 @@ class CourseMesh:
     @property
     def normals(self) -> np.ndarray:
         if self._normals is None:
-            from .normals import vertex_normals
             self._normals = _frozen(vertex_normals(self._points, self._faces, self.weighting),
                                     np.float64, "normals")
         return self._normals

@@ -1,11 +1,12 @@
-"""Exact normals of implicit and parametric surfaces, their tessellation, and the built-ins (issue 3).
+"""Exact normals of implicit and parametric surfaces, their tessellation, and the built-ins.
 
 Owns `ImplicitSurface` (f(x, y, z) = 0, normal = grad f / |grad f|),
 `ParametricSurface` (S(u, v), normal = dS/du x dS/dv, or its opposite with
 `orientation=-1`), `BezierSurface` (Newell's teapot, normal dS/dv x dS/du),
-`parse` errors (`SurfaceError`), `NoNormalError`, `icosphere` and `BUILTINS`.
-Derivatives are symbolic (sympy), evaluated with NumPy.  VTK (flying edges) is
-imported only inside `ImplicitSurface.tessellate`.
+`parse` errors (`SurfaceError`), `NoNormalError`, `icosphere`, `BUILTINS` and
+`known_normals` (the exact normals of a mesh that samples a known surface).
+Derivatives are symbolic (sympy, loaded on first use: it takes about 0.6 s),
+evaluated with NumPy; implicit surfaces are contoured with VTK's flying edges.
 
 Singular points (one rule each):
 * Parametric, dS/du x dS/dv = 0 (sphere poles, the teapot's collapsed rows):
@@ -22,12 +23,22 @@ import re
 from functools import cached_property
 
 import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D
 
+from . import bezier
 from .mesh import weld
-from .teapot import COURSE_ROTATION, to_course_frame
+from .teapot import COURSE_ROTATION, tessellate_teapot, to_course_frame
 
 __all__ = ["SurfaceError", "NoNormalError", "ImplicitSurface", "ParametricSurface",
-           "BezierSurface", "BUILTINS", "builtin", "icosphere"]
+           "BezierSurface", "BUILTINS", "builtin", "icosphere", "known_normals"]
+
+
+def _sympy():
+    """sympy, imported on first use (it takes about 0.6 s to load)."""
+    import sympy
+    return sympy
 
 
 class SurfaceError(ValueError):
@@ -47,8 +58,8 @@ _TOKEN = re.compile(r"\s*(?:(\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)|
 def _parse(text: str, variables: tuple[str, ...], what: str):
     """Parse one expression string into sympy, allowing only numbers, operators,
     the variables and a fixed set of functions (no attribute access, no eval of names)."""
-    import sympy as sp
-    from sympy.parsing.sympy_parser import (convert_xor, parse_expr, standard_transformations)
+    sp = _sympy()
+    from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
     if not isinstance(text, str) or not text.strip():
         raise SurfaceError(f"empty {what} expression")
     pos = 0
@@ -114,8 +125,7 @@ def _split_components(text: str) -> list[str]:
 
 
 def _lambdify(syms, exprs):
-    import sympy as sp
-    fns = [sp.lambdify(syms, e, modules="numpy") for e in exprs]
+    fns = [_sympy().lambdify(syms, e, modules="numpy") for e in exprs]
 
     def call(*args):
         args = np.broadcast_arrays(*[np.asarray(a, dtype=np.float64) for a in args])
@@ -145,7 +155,7 @@ class ImplicitSurface:
 
     def __init__(self, expr: str, name: str | None = None,
                  bounds=((-1.5, 1.5), (-1.5, 1.5), (-1.5, 1.5))):
-        import sympy as sp
+        sp = _sympy()
         self.text = expr
         self.name = name or expr
         self.bounds = np.asarray(bounds, dtype=np.float64).reshape(3, 2)
@@ -200,22 +210,20 @@ class ImplicitSurface:
         """Sample f on a resolution^3 grid over `bounds`, contour f = 0 with VTK's
         flying edges, wind faces along the gradient and (optionally) project the
         vertices onto the surface.  Returns (points, faces)."""
-        import vtk
-        from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
         n = int(resolution)
         if n < 4:
             raise ValueError("resolution must be at least 4")
         axes = [np.linspace(b[0], b[1], n) for b in self.bounds]
         Z, Y, X = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")   # x fastest
         vals = self._f(X, Y, Z)[..., 0]
-        img = vtk.vtkImageData()
+        img = vtkImageData()
         img.SetDimensions(n, n, n)
         img.SetOrigin(*[a[0] for a in axes])
         img.SetSpacing(*[(a[-1] - a[0]) / (n - 1) for a in axes])
         arr = numpy_to_vtk(np.ascontiguousarray(vals.ravel()), deep=True)
         arr.SetName("f")
         img.GetPointData().SetScalars(arr)
-        fe = vtk.vtkFlyingEdges3D()
+        fe = vtkFlyingEdges3D()
         fe.SetInputData(img)
         fe.SetValue(0, 0.0)
         fe.ComputeNormalsOff()
@@ -246,7 +254,7 @@ class ParametricSurface:
 
     def __init__(self, expr, name: str | None = None, u_range=None, v_range=None,
                  periodic_u: bool = False, periodic_v: bool = False, orientation: int = 1):
-        import sympy as sp
+        sp = _sympy()
         parts = _split_components(expr) if isinstance(expr, str) else list(expr)
         self.text = expr if isinstance(expr, str) else ", ".join(parts)
         if len(parts) != 3:
@@ -463,12 +471,10 @@ class BezierSurface:
     """
 
     def __init__(self, path=None, name: str = "teapot"):
-        from . import bezier
         self.name = name
         self.control, self.patches = bezier.read_patches(path or bezier.TEAPOT_PATCHES)
 
     def evaluate(self, patch: int, u, v):
-        from . import bezier
         return bezier.evaluate(self.control[self.patches[patch]], u, v)
 
     def normal(self, patch: int, u, v, course: bool = True) -> np.ndarray:
@@ -501,23 +507,14 @@ class BezierSurface:
         return ParametricSurface.limit_normal(surf, u0, v0)
 
     def tessellate(self, k: int = 8, course: bool = True):
-        """k x k cells per patch, coincident points welded across patches.
-        Returns (points, faces, exact_normals) with faces wound outward."""
-        pts, faces, nrm = [], [], []
-        base = 0
-        for pi in range(self.patches.shape[0]):
-            p, f, uv = _grid_tessellate(lambda U, V: self.evaluate(pi, U, V), (0, 1), (0, 1),
-                                        k + 1, k + 1, False, False, -1)
-            pts.append(p)
-            faces.append(f + base)
-            nrm.append(self.normal(pi, uv[:, 0], uv[:, 1], course=False))
-            base += p.shape[0]
-        p = np.concatenate(pts)
-        first, ids = weld(p)
-        p, n = p[first], np.concatenate(nrm)[first]
-        f = ids[np.concatenate(faces)]
-        keep = (f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])
-        f = f[keep]
+        """k x k cells per patch (`bezier.tessellate`), without the faces that collapse to a
+        line.  Returns (points, faces, unit exact normals) with faces wound outward."""
+        p, f, exact, where = bezier.tessellate(self.control, self.patches, int(k))
+        f = f[(f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])]
+        length = np.linalg.norm(exact, axis=1)
+        n = exact / np.where(length > 0, length, 1.0)[:, None]
+        for i in np.flatnonzero(length <= 1e-12 * max(float(length.max()), 1e-300)):
+            n[i] = self.normal(int(where[i, 0]), where[i, 1], where[i, 2], course=False)
         if course:
             p = to_course_frame(p)
             n = n @ COURSE_ROTATION.T
@@ -550,9 +547,6 @@ def icosphere(subdivisions: int = 3):
         f = np.concatenate([np.stack([f[:, 0], a, c], 1), np.stack([f[:, 1], b, a], 1),
                             np.stack([f[:, 2], c, b], 1), np.stack([a, b, c], 1)])
     return p, f
-
-
-PI = "pi"
 
 
 def _sphere_param():
@@ -600,3 +594,27 @@ def builtin(name: str, **kw):
     except KeyError:
         raise SurfaceError(f"unknown surface {name!r}: expected one of "
                            f"{', '.join(BUILTINS)}") from None
+
+
+def known_normals(points) -> tuple[np.ndarray | None, str]:
+    """Exact unit normals at a mesh's vertices where the surface is known, else (None, why).
+
+    Known: a sphere (every point at the same distance from the box centre, to 1e-3)
+    and the course teapot (the points of a Bezier tessellation `tessellate_teapot(steps)`
+    for small steps, normals from the patches' derivatives; NaN on the collapsed rows).
+    """
+    p = np.asarray(points, dtype=np.float64)
+    lo, hi = p.min(axis=0), p.max(axis=0)
+    c = (lo + hi) / 2
+    r = np.linalg.norm(p - c, axis=1)
+    if r.mean() > 0 and r.std() / r.mean() < 1e-3:
+        return (p - c) / r[:, None], "sphere"
+    for steps in (4, 3, 5, 6, 8):
+        tp, _, ex = tessellate_teapot(steps)
+        if tp.shape == p.shape and np.allclose(tp, p, atol=1e-3 * float(np.ptp(p))):
+            length = np.linalg.norm(ex, axis=1, keepdims=True)
+            n = np.divide(ex, length, out=np.full_like(ex, np.nan), where=length > 0)
+            return n, "Bezier teapot"
+        if tp.shape[0] > p.shape[0]:
+            break
+    return None, "no analytic surface is known for this mesh"

@@ -11,6 +11,9 @@ import sys
 
 import pytest
 
+from meshio_course.resources import TEAPOT
+from tools.xvfb import ensure_display
+
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 os.environ.setdefault("PYVISTA_OFF_SCREEN", "true")
 os.environ.setdefault("QT_QPA_PLATFORM", "xcb")
@@ -18,7 +21,6 @@ os.environ.setdefault("QT_QPA_PLATFORM", "xcb")
 
 def pytest_configure(config):
     if not os.environ.get("DISPLAY"):
-        from app.snapshot import ensure_display   # the same private Xvfb the screenshot uses
         try:
             ensure_display("1280x1024x24")
         except RuntimeError:
@@ -29,8 +31,7 @@ def pytest_configure(config):
 
 @pytest.fixture(scope="session")
 def teapot_path():
-    from pathlib import Path
-    return Path(__file__).resolve().parent.parent / "resources" / "teapot.obj"
+    return TEAPOT
 
 
 @pytest.fixture

@@ -10,7 +10,7 @@ import pytest
 
 import meshio_course as mc
 from meshio_course import convert
-from meshio_course.cli import main as cli_main
+from meshio_course.cli.main import main as cli_main
 
 
 @pytest.fixture(scope="module")
@@ -19,7 +19,7 @@ def teapot(teapot_path):
 
 
 def run_cli(*args):
-    return subprocess.run([sys.executable, "-m", "meshio_course.cli", *map(str, args)],
+    return subprocess.run([sys.executable, "-m", "meshio_course", *map(str, args)],
                           capture_output=True, text=True, timeout=120)
 
 
@@ -69,6 +69,7 @@ def test_convert_round_trip_through_each_format(tmp_path, teapot_path, teapot, f
 
 def test_meshio_plugin_reads_and_writes_course(tmp_path, teapot_path, teapot):
     import meshio
+    import meshio_course.meshio_plugin  # noqa: F401  (registers the format)
     m = meshio.read(teapot_path, file_format="course")
     np.testing.assert_array_equal(m.cells_dict["triangle"], teapot.faces)
     np.testing.assert_allclose(m.point_data["Normals"], teapot.normals)

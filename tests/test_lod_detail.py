@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.lod import LodCache, cluster, lod_target
+from shading_lab.render.lod import LodCache, cluster, lod_target
 from meshio_course.teapot import tessellate_teapot
 
 
@@ -46,7 +46,7 @@ def test_cluster_hits_the_budget_and_keeps_the_shape(big_teapot):
 
 def test_cache_computes_once_in_the_background(big_teapot, monkeypatch):
     import threading
-    import app.lod as lod
+    import shading_lab.render.lod as lod
     points, faces, normals = big_teapot
     runs, ready = [], threading.Event()
     real = lod.cluster
@@ -73,7 +73,7 @@ def test_cache_computes_once_in_the_background(big_teapot, monkeypatch):
 
 def _independent_error(a, b, edge):
     """Mean and max |a - b|/255 over pixels covered in both, `edge` px away from uncovered ones
-    and from large depth steps: written separately from app.detail on purpose."""
+    and from large depth steps: written separately from shading_lab.render.tessellation on purpose."""
     cov = (a[..., 3] > 0) & (b[..., 3] > 0)
     inner = cov.copy()
     for dy in range(-edge, edge + 1):
@@ -103,10 +103,10 @@ VIEWS = {
     ("ellipsoid-uv", "orbit from (2, 3, 4)"), ("sphere", "course")])
 def test_chosen_level_meets_the_bound_and_is_the_coarsest(name, view):
     """Convex surfaces (no occlusion contours): the bound is re-checked by an independent path."""
-    from app.detail import choose_level, mesher
-    from app.oracle import model_matrix_for
-    from app.render import render_image
-    from app.state import ShadingState
+    from shading_lab.render.tessellation import choose_level, mesher
+    from shading_lab.core.camera import model_matrix_for
+    from shading_lab.render.headless import render_image
+    from shading_lab.core.state import ShadingState
     state = ShadingState(**VIEWS[view])
     size = (240, 180)
     choice = choose_level(name, state, size)
@@ -114,7 +114,7 @@ def test_chosen_level_meets_the_bound_and_is_the_coarsest(name, view):
     assert choice.level == levels[-1] and "coarsest" in choice.reason
     make = mesher(name)
     ref = make(choice.reference)
-    model = model_matrix_for(np.asarray(ref.points), state, size[0] / size[1])
+    model = model_matrix_for(np.asarray(ref.points), state.camera, size[0] / size[1])
     ref_img = render_image(ref, state, size, transparent=True, model_matrix=model)
     img = render_image(make(choice.level), state, size, transparent=True, model_matrix=model)
     mean, worst, inner = _independent_error(img, ref_img, 2)
@@ -130,8 +130,8 @@ def test_chosen_level_meets_the_bound_and_is_the_coarsest(name, view):
 def test_teapot_level_meets_the_bound_on_three_views(view):
     """The teapot hides parts of itself (spout, handle): occlusion contours are masked as
     the chooser masks them, so its own evidence rows are checked against the literal bound."""
-    from app.detail import choose_level
-    from app.state import ShadingState
+    from shading_lab.render.tessellation import choose_level
+    from shading_lab.core.state import ShadingState
     choice = choose_level("teapot", ShadingState(**VIEWS[view]), (200, 150), levels=[4, 8, 16, 24, 32])
     assert "coarsest" in choice.reason
     chosen = choice.rows[-1]
@@ -141,8 +141,8 @@ def test_teapot_level_meets_the_bound_on_three_views(view):
 
 
 def test_teapot_level_needs_more_detail_when_bigger_on_screen():
-    from app.detail import choose_level
-    from app.state import ShadingState
+    from shading_lab.render.tessellation import choose_level
+    from shading_lab.core.state import ShadingState
     small = choose_level("teapot", ShadingState(), (80, 60), levels=[4, 6, 8, 12, 16, 24, 32])
     large = choose_level("teapot", ShadingState(), (400, 300), levels=[4, 6, 8, 12, 16, 24, 32])
     assert "coarsest" in small.reason and "coarsest" in large.reason
@@ -153,8 +153,8 @@ def test_teapot_level_needs_more_detail_when_bigger_on_screen():
 
 def test_scene_uses_the_stand_in_only_while_interacting(big_teapot):
     from meshio_course.mesh import CourseMesh
-    from app.render import HeadlessView, render_image
-    from app.state import ShadingState
+    from shading_lab.render.headless import HeadlessView, render_image
+    from shading_lab.core.state import ShadingState
     points, faces, normals = big_teapot
     mesh = CourseMesh(points, faces, normals)
     state = ShadingState()
@@ -186,8 +186,8 @@ def test_scene_uses_the_stand_in_only_while_interacting(big_teapot):
 
 def test_small_meshes_never_get_a_stand_in(teapot_path):
     import meshio_course as mc
-    from app.render import HeadlessView
-    from app.state import ShadingState
+    from shading_lab.render.headless import HeadlessView
+    from shading_lab.core.state import ShadingState
     with HeadlessView(ShadingState(), (200, 150)) as view:
         view.scene.set_mesh(mc.read(teapot_path))
         assert not view.scene.wait_for_lod(timeout=5)

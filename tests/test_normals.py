@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from meshio_course import normals as N
+from meshio_course.normals import _kernels as K
 from meshio_course.mesh import CourseMesh
 from meshio_course.surfaces import icosphere
 
@@ -418,12 +419,12 @@ def test_parallel_path_matches_serial_and_checks_indices(monkeypatch):
     p, f = icosphere(4)
     rng = np.random.default_rng(7)
     p = p + rng.normal(scale=1e-3, size=p.shape)
-    monkeypatch.setattr(N, "_BLOCK", 1000)          # many blocks on a small mesh
-    monkeypatch.setattr(N, "_VBLOCK", 700)
+    monkeypatch.setattr(K, "_BLOCK", 1000)          # many blocks on a small mesh
+    monkeypatch.setattr(K, "_VBLOCK", 700)
     for w in N.WEIGHTINGS:
-        monkeypatch.setattr(N, "FORCE_THREADS", 1)
+        monkeypatch.setattr(K, "FORCE_THREADS", 1)
         serial = N.vertex_normals(p, f, w)
-        monkeypatch.setattr(N, "FORCE_THREADS", 3)
+        monkeypatch.setattr(K, "FORCE_THREADS", 3)
         par = N.vertex_normals(p, f, w)
         np.testing.assert_allclose(par, serial, atol=1e-14)
     bad = f.copy()

@@ -1,4 +1,4 @@
-"""The oracle itself, against hand-computed values (no VTK): the formula, the rasteriser, the probe."""
+"""The formula (core.phong) and the oracle, against hand-computed values (no VTK): the rasteriser, the probe."""
 from __future__ import annotations
 
 import math
@@ -6,13 +6,12 @@ import math
 import numpy as np
 import pytest
 
-try:
-    from tests.test_shading_common import uv_sphere
-except ImportError:
-    from test_shading_common import uv_sphere
+from tests.helpers import uv_sphere
 
-from app import oracle
-from app.state import ShadingState
+from shading_lab import oracle
+from shading_lab.core import phong
+from shading_lab.core.camera import ORBIT_VIEW_ANGLE
+from shading_lab.core.state import ShadingState
 from meshio_course.mesh import CourseMesh
 
 P0 = np.zeros((1, 3))
@@ -23,7 +22,7 @@ def test_head_on_light_and_viewer_give_the_three_terms_in_full():
     st = ShadingState(ka=0.2, kd=0.5, ks=0.3, color=(1.0, 0.5, 0.25), la=(1, 1, 0.5),
                       ld=(0.8, 0.8, 0.8), ls=(1.0, 0.0, 1.0), light_position=(0, 0, 2),
                       camera_position=(0, 0, 7))
-    c = oracle.shade(P0, N0, st)[0]
+    c = phong.shade(P0, N0, st, st.camera_position)[0]
     expect = (0.2 * np.array([1, 0.5, 0.25]) * [1, 1, 0.5] + 0.5 * np.array([1, 0.5, 0.25]) * 0.8
               + 0.3 * np.array([1.0, 0.0, 1.0]))
     assert c == pytest.approx(expect)
@@ -33,7 +32,7 @@ def test_forty_five_degrees_by_hand():
     # l at 45 degrees in the xz plane, viewer straight up: l.n = r.v = 1/sqrt(2)
     st = ShadingState(ka=0.0, kd=1.0, ks=1.0, shininess=4.0, color=(1, 1, 1),
                       light_position=(1.0, 0.0, 1.0), light_positional=False, camera_position=(0, 0, 3))
-    d = oracle.shade(P0, N0, st, split=True)
+    d = phong.shade(P0, N0, st, st.camera_position, split=True)
     assert d["ndotl"][0] == pytest.approx(1 / math.sqrt(2))
     assert d["r"][0] == pytest.approx([-1 / math.sqrt(2), 0, 1 / math.sqrt(2)])
     assert d["diffuse"][0] == pytest.approx([1 / math.sqrt(2)] * 3)
@@ -44,7 +43,7 @@ def test_no_specular_where_the_light_is_below_the_surface():
     # l.n < 0 while r.v > 0: the rule, not the exponent, removes the highlight
     st = ShadingState(ka=0.0, kd=1.0, ks=1.0, shininess=1.0, light_position=(1.0, 0.0, -0.2),
                       light_positional=False, camera_position=(-5.0, 0.0, -1.0))
-    d = oracle.shade(P0, N0, st, split=True)
+    d = phong.shade(P0, N0, st, st.camera_position, split=True)
     assert d["ndotl"][0] < 0 and d["rdotv"][0] > 0
     assert np.all(d["specular"] == 0) and np.all(d["diffuse"] == 0)
 
@@ -52,7 +51,7 @@ def test_no_specular_where_the_light_is_below_the_surface():
 def test_shininess_zero_means_a_full_highlight_on_the_lit_side():
     st = ShadingState(ka=0, kd=0, ks=1, shininess=0.0, color=(1, 1, 1), light_position=(1, 0, 1),
                       light_positional=False, camera_position=(1, 0, -0.5))
-    d = oracle.shade(P0, N0, st, split=True)
+    d = phong.shade(P0, N0, st, st.camera_position, split=True)
     assert d["rdotv"][0] < 0 and d["specular"][0] == pytest.approx([1, 1, 1])
 
 
@@ -63,7 +62,7 @@ def test_light_on_the_point_is_defined():
     n = np.array([[0.0, 0.6, 0.8]])
     st = ShadingState(light_position=tuple(p[0]), camera_position=(0.0, 0.0, 5.0), shininess=8.0,
                       la=(0.5, 0.5, 1.0), ld=(1.0, 0.8, 0.6), ls=(0.3, 1.0, 1.0))
-    d = oracle.shade(p, n, st, split=True)
+    d = phong.shade(p, n, st, st.camera_position, split=True)
     Ka, Kd, Ks = (np.asarray(k) for k in st.coefficients())
     v = np.array([0.0, 0.0, 5.0]) - p[0]
     v /= np.linalg.norm(v)
@@ -143,7 +142,7 @@ def test_oblique_quad_interpolates_normals_at_the_ray_hit_point():
     eye = np.array([0.0, 0.0, 4.0])
     st = ShadingState(camera="orbit", camera_position=tuple(eye))
     w = h = 81
-    half = math.tan(math.radians(oracle.ORBIT_VIEW_ANGLE / 2))
+    half = math.tan(math.radians(ORBIT_VIEW_ANGLE / 2))
     checked = 0
     for x, y in [(20, 40), (60, 40), (40, 20), (33, 55), (55, 28), (47, 61)]:
         pr = oracle.probe(mesh, st, (w, h), x, y, model_matrix=np.eye(4))

@@ -9,20 +9,18 @@ import numpy as np
 import pytest
 from PIL import Image
 
-try:
-    from tests.test_shading_common import TEAPOT, uv_sphere
-except ImportError:
-    from test_shading_common import TEAPOT, uv_sphere
+from tests.helpers import TEAPOT, uv_sphere
 
-from app import render
-from app.imageio_atomic import ImageSaveError, save_image
-from app.state import ShadingState
+from shading_lab.cli import render as render_command
+from shading_lab.render import headless as render
+from shading_lab.render.images import ImageSaveError, save_image
+from shading_lab.core.state import ShadingState
 
 SMALL = ["--size", "64x48"]
 
 
 def _run(argv, capsys):
-    rc = render.main(argv)
+    rc = render_command.main(argv)
     err = capsys.readouterr().err
     return rc, err
 
@@ -92,7 +90,7 @@ def test_command_bad_mesh_file(tmp_path, capsys):
 def test_save_image_is_atomic(tmp_path, monkeypatch):
     target = tmp_path / "keep.png"
     target.write_bytes(b"old")
-    import app.imageio_atomic as io
+    import shading_lab.render.images as io
 
     def boom(a, level=1):
         raise OSError(28, "No space left on device")
@@ -114,8 +112,8 @@ def test_png_encoder_round_trips(tmp_path):
 
 
 def test_headless_path_imports_no_qt_and_no_pyvista(tmp_path):
-    code = ("import sys, app.render, app.scene, app.oracle, app.state\n"
-            "import app.render as r\n"
+    code = ("import sys, shading_lab.cli.render, shading_lab.render.scene, shading_lab.oracle\n"
+            "import shading_lab.cli.render as r\n"
             f"assert r.main([{str(TEAPOT)!r}, '-o', {str(tmp_path / 'q.png')!r}, '--size', '32x24']) == 0\n"
             "bad = [m for m in sys.modules if m.split('.')[0] in ('PySide6', 'PyQt5', 'PyQt6', 'pyvistaqt', 'pyvista')]\n"
             "assert not bad, bad\n")
@@ -125,7 +123,7 @@ def test_headless_path_imports_no_qt_and_no_pyvista(tmp_path):
 
 
 def test_shading_lab_render_process_exit_codes(tmp_path):
-    exe = [sys.executable, "-m", "app.main", "render"]
+    exe = [sys.executable, "-m", "shading_lab", "render"]
     r = subprocess.run(exe + [str(TEAPOT), "-o", str(tmp_path / "t.png"), "--size", "40x30"],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and (tmp_path / "t.png").stat().st_size > 100

@@ -4,13 +4,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-try:
-    from tests.test_shading_common import uv_sphere
-except ImportError:
-    from test_shading_common import uv_sphere
+from tests.helpers import uv_sphere
 
-from app.scene import ShadingScene, vtk_values
-from app.state import ShadingState
+from shading_lab.render.scene import ShadingScene, vtk_values
+from shading_lab.core.state import ShadingState
 from meshio_course.mesh import CourseMesh, fit_matrix
 
 

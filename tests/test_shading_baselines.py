@@ -11,13 +11,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-try:
-    from tests.test_shading_common import BASELINES, save_failure, teapot, uv_sphere
-except ImportError:
-    from test_shading_common import BASELINES, save_failure, teapot, uv_sphere
+from tests.helpers import BASELINES, save_failure, teapot, uv_sphere
 
-from app.render import render_image
-from app.state import ShadingState
+from shading_lab.render.headless import render_image
+from shading_lab.core.state import ShadingState
 
 MEAN_TOL = 1.0 / 255
 OUTLIER_TOL = 32.0 / 255

@@ -10,14 +10,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-try:
-    from tests.test_shading_common import erode, save_failure, teapot, uv_sphere
-except ImportError:
-    from test_shading_common import erode, save_failure, teapot, uv_sphere
+from tests.helpers import erode, save_failure, teapot, uv_sphere
 
-from app import oracle
-from app.render import render_image
-from app.state import ShadingState
+from shading_lab import oracle
+from shading_lab.render.headless import render_image
+from shading_lab.core.state import ShadingState
 from meshio_course.mesh import CourseMesh, fit_matrix
 
 SQ = (120, 120)

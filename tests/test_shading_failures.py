@@ -2,7 +2,7 @@
 vertex, zero-length normals in the file, a non-uniform model scale, back faces.
 
 Each case: VTK agrees with the oracle on the interior (thresholds in
-test_shading_common), the oracle's picture is finite, and nothing is darker
+tests/helpers.py), the oracle's picture is finite, and nothing is darker
 than the ambient term (no black speckles) or brighter than the formula allows on
 the dark side (no light leaking).
 """
@@ -11,13 +11,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-try:
-    from tests.test_shading_common import compare_with_oracle, erode, hemisphere_bowl, interior, uv_sphere
-except ImportError:
-    from test_shading_common import compare_with_oracle, erode, hemisphere_bowl, interior, uv_sphere
+from tests.helpers import compare_with_oracle, erode, hemisphere_bowl, interior, uv_sphere
 
-from app import oracle
-from app.state import ShadingState
+from shading_lab import oracle
+from shading_lab.core.state import ShadingState
 from meshio_course.mesh import CourseMesh, fit_matrix
 
 INTERPS = ["flat", "gouraud", "phong"]

@@ -1,4 +1,4 @@
-"""VTK's pictures against the NumPy oracle, pixel by pixel (thresholds: test_shading_common).
+"""VTK's pictures against the NumPy oracle, pixel by pixel (thresholds: tests/helpers.py).
 
 Sphere and teapot, each interpolation mode, three parameter sets (the lecture's
 default, coloured lights La != Ld != Ls, a sharp highlight with a coloured
@@ -8,12 +8,9 @@ from __future__ import annotations
 
 import pytest
 
-try:
-    from tests.test_shading_common import compare_with_oracle, teapot, uv_sphere
-except ImportError:  # pytest without the project root on sys.path
-    from test_shading_common import compare_with_oracle, teapot, uv_sphere
+from tests.helpers import compare_with_oracle, teapot, uv_sphere
 
-from app.state import ShadingState
+from shading_lab.core.state import ShadingState
 
 PARAMS = {
     "lecture": {},
@@ -63,12 +60,9 @@ def test_terms_isolated_match_oracle():
 
 def test_gouraud_follows_the_orbit_camera_and_course_stays_fixed():
     import numpy as np
-    from app import oracle
-    from app.render import HeadlessView
-    try:
-        from tests.test_shading_common import interior, MAX_TOL
-    except ImportError:
-        from test_shading_common import interior, MAX_TOL
+    from shading_lab import oracle
+    from shading_lab.render.headless import HeadlessView
+    from tests.helpers import interior, MAX_TOL
     mesh = _mesh("sphere")
     st = ShadingState(interpolation="gouraud", camera="orbit", camera_position=(0.0, 0.0, 4.0),
                       ks=0.9, shininess=10.0, light_position=(2.0, 2.0, 2.0))

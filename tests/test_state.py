@@ -5,7 +5,7 @@ import json
 
 import pytest
 
-from app.state import FIELDS, PRESETS, ShadingState, ShadingStateError
+from shading_lab.core.state import FIELDS, PRESETS, ShadingState, ShadingStateError
 
 
 def test_defaults_and_coefficients():

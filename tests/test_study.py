@@ -1,14 +1,10 @@
-"""meshio_course.study: the error measure, the study meshes' exact normals, the charts and
-table it writes, and the `bench` subcommand's wiring."""
+"""benchmarks/study_normals.py: the error measure, the study meshes' exact normals, and the charts
+and table it writes."""
 from __future__ import annotations
 
-import argparse
-
 import numpy as np
-import pytest
 
-from meshio_course import study
-from meshio_course.cli_normals import BENCHES, register
+from benchmarks import study_normals as study
 
 
 def test_angular_error_is_accurate_for_tiny_angles():
@@ -53,17 +49,3 @@ def test_run_study_writes_the_charts_and_table(tmp_path):
     # max weights are exact on the sphere; the others are not
     sphere = {r["method"]: r for r in rows if r["family"] == "uv sphere" and r["resolution"] == "50x100"}
     assert sphere["project max"]["max"] < 1e-9 < sphere["project angle"]["mean"]
-
-
-def test_bench_subcommand_is_registered_with_extendable_choices():
-    ap = argparse.ArgumentParser(prog="course-mesh")
-    sub = ap.add_subparsers(dest="command", required=True)
-    BENCHES.setdefault("dummy-test", lambda args: 7)
-    try:
-        register(sub)
-        args = ap.parse_args(["bench", "dummy-test"])
-        assert args.func(args) == 7
-        with pytest.raises(SystemExit):
-            ap.parse_args(["bench", "nonsense"])
-    finally:
-        BENCHES.pop("dummy-test")

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from meshio_course import surfaces as S
-from meshio_course.cli_normals import register
+from meshio_course.cli.normal import add_parser
 
 
 # --------------------------------------------------------------------------- exercises
@@ -181,7 +181,7 @@ def test_bad_parametric_expressions():
 def _run(argv):
     ap = argparse.ArgumentParser(prog="course-mesh")
     sub = ap.add_subparsers(dest="command", required=True)
-    register(sub)
+    add_parser(sub)
     args = ap.parse_args(argv)
     out = io.StringIO()
     rc = args.func(args, out=out) if args.func.__name__ == "normal_command" else args.func(args)
@@ -231,13 +231,13 @@ def test_cli_errors_are_one_line_value_errors(argv, match):
 
 
 def test_course_mesh_exits_2_with_one_line(python_exe):
-    r = subprocess.run([python_exe, "-c", "import sys; from meshio_course.cli import main; "
+    r = subprocess.run([python_exe, "-c", "import sys; from meshio_course.cli.main import main; "
                         "sys.exit(main(sys.argv[1:]))", "normal", "--implicit", "x**2 + (y",
                         "--at", "0,0,0"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 2
     assert r.stderr.startswith("course-mesh: error: bad implicit expression")
     assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
-    r = subprocess.run([python_exe, "-c", "import sys; from meshio_course.cli import main; "
+    r = subprocess.run([python_exe, "-c", "import sys; from meshio_course.cli.main import main; "
                         "sys.exit(main(sys.argv[1:]))", "normal", "--implicit",
                         "x**3 - x*y**2 + 2*z**2 + 2*x*y - 4*y*z", "--at", "1,1,1"],
                        capture_output=True, text=True, timeout=120)

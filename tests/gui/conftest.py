@@ -19,7 +19,7 @@ os.environ.setdefault("QT_QPA_PLATFORM", "xcb")
 
 
 def _display_ok() -> tuple[bool, str]:
-    from app.window import display_available
+    from shading_lab.qt.display import display_available
     return display_available()
 
 
@@ -49,7 +49,7 @@ def _render_windows() -> list:
 
 def find_leaks(before_windows: set[int] | None = None) -> list[str]:
     """Open QtInteractors and live VTK render windows (not in `before_windows`), described."""
-    from app.panels.view import live_interactors
+    from shading_lab.qt.panels.view import live_interactors
     leaks = [f"QtInteractor {p!r} still open" for p in live_interactors()]
     try:
         import pyvista
@@ -77,7 +77,7 @@ def no_leaked_views(request):
     gc.collect()
     leaks = find_leaks(before)
     if leaks:
-        from app.panels.view import live_interactors
+        from shading_lab.qt.panels.view import live_interactors
         for p in live_interactors():
             p.close()
         pytest.fail("leaked VTK views: " + "; ".join(leaks), pytrace=False)
@@ -129,8 +129,8 @@ def sphere_path(tmp_path, sphere_mesh):
 
 @pytest.fixture
 def window(qtbot, teapot_path, tmp_path):
-    from app.settings import AppSettings
-    from app.window import MainWindow
+    from shading_lab.qt.settings import AppSettings
+    from shading_lab.qt.window import MainWindow
     settings = AppSettings(tmp_path / "window.ini")
     w = MainWindow(teapot_path, settings=settings, restore_state=False)
     w.resize(1000, 640)
@@ -160,7 +160,7 @@ def erode(mask: np.ndarray, k: int = 2) -> np.ndarray:
 
 def oracle_picture(view):
     """The NumPy oracle's picture of what `view` shows: (float image 0-255, interior mask)."""
-    from app import oracle
+    from shading_lab import oracle
     w, h = view.viewport_size()
     img, mask = oracle.render(view.scene.mesh, view.state, (w, h), model_matrix=view.scene.model_matrix,
                               eye=view.scene.eye())

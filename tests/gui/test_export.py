@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 from PIL import Image
 
-from app.render import render_image
+from shading_lab.render.headless import render_image
 
 
 def _export(window, path, size=(320, 200), scale=1, transparent=False, overwrite=False):

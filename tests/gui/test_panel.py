@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from PySide6 import QtGui
 
-from app.state import PRESETS, ShadingState
+from shading_lab.core.state import PRESETS, ShadingState
 
 from .conftest import compare_with_oracle
 

@@ -6,8 +6,8 @@ import pytest
 from PySide6 import QtWidgets
 
 import meshio_course
-from app.settings import MAX_RECENT, AppSettings
-from app.window import MainWindow
+from shading_lab.qt.settings import MAX_RECENT, AppSettings
+from shading_lab.qt.window import MainWindow
 
 
 def _window(qtbot, path, settings_path, **kw):

@@ -155,7 +155,7 @@ def test_status_bar_follows_normals_source(window):
 def test_no_display_prints_one_line_render_and_report(tmp_path, teapot_path):
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
     env["VTK_DEFAULT_OPENGL_WINDOW"] = "vtkEGLRenderWindow"
-    r = subprocess.run([sys.executable, "-m", "app.main", str(teapot_path)], cwd=tmp_path, env=env,
+    r = subprocess.run([sys.executable, "-m", "shading_lab", str(teapot_path)], cwd=tmp_path, env=env,
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     notes = r.stderr.splitlines()            # the notices on stderr, the report alone on stdout

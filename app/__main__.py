@@ -1,0 +1,6 @@
+"""`python -m shading_lab`: the `shading-lab` command."""
+import sys
+
+from .cli.main import main
+
+sys.exit(main())

@@ -1,0 +1,123 @@
+"""`shading-lab render [FILE] -o out.png`: an offscreen picture of a mesh, no Qt imported.
+
+Every shading-state field is an option (`--ka 0.1 --light 2,2,4 --interp phong ...`),
+applied over `--state FILE.json` when given; the picture is PNG, JPEG or TIFF by
+extension, written atomically.  Bad input exits 2 with one line on stderr.
+"""
+from __future__ import annotations
+
+import sys
+
+from meshio_course.cli.args import OneLineParser, glue_negative_values
+from meshio_course.convert import load_any
+from meshio_course.resources import TEAPOT
+
+from .. import __version__
+from ..core.state import FIELDS, ShadingState, ShadingStateError
+from ..render.headless import MAX_SIZE, render_image
+from ..render.images import ImageSaveError, format_for, save_image
+
+__all__ = ["build_parser", "main"]
+
+_ALIASES = {"light_position": ["--light"], "interpolation": ["--interp"],
+            "normals_source": ["--normals"], "camera_position": ["--eye"]}
+
+
+class _Usage(Exception):
+    """A usage error found after parsing (a bad size, scale or value)."""
+
+
+def _option_value(name, text):
+    default = FIELDS[name][0]
+    if isinstance(default, bool):
+        t = text.strip().lower()
+        if t in ("1", "true", "yes", "on"):
+            return True
+        if t in ("0", "false", "no", "off"):
+            return False
+        raise ShadingStateError(f"{name}: expected true or false, got {text!r}")
+    if isinstance(default, (int, float)):
+        try:
+            return float(text)
+        except ValueError:
+            raise ShadingStateError(f"{name}: expected a number, got {text!r}") from None
+    if name in ("ka_color", "kd_color", "ks_color") and text.strip().lower() in ("none", ""):
+        return None
+    return text  # a choice or a vector "x,y,z": the state validates it
+
+
+def _parse_size(text):
+    try:
+        w, h = text.lower().split("x")
+        w, h = int(w), int(h)
+    except ValueError:
+        raise _Usage(f"--size: expected WIDTHxHEIGHT such as 800x600, got {text!r}") from None
+    if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
+        raise _Usage(f"--size: width and height must be between 1 and {MAX_SIZE}, got {text!r}")
+    return w, h
+
+
+def build_parser() -> OneLineParser:
+    p = OneLineParser(prog="shading-lab render", error_name="shading-lab",
+                      description="Render a mesh offscreen with the Phong model and save PNG/JPEG/TIFF.")
+    p.add_argument("--version", action="version", version=f"shading-lab {__version__}")
+    p.add_argument("file", metavar="FILE", nargs="?", default=str(TEAPOT),
+                   help="mesh: course format, OBJ, PLY, STL, VTP, VTK (default: the bundled teapot)")
+    p.add_argument("-o", "--output", required=True, help="picture to write (.png, .jpg, .tif)")
+    p.add_argument("--size", default="800x600", help="WIDTHxHEIGHT in pixels (default 800x600)")
+    p.add_argument("--scale", type=float, default=1.0, help="multiply the size (default 1)")
+    p.add_argument("--transparent", action="store_true", help="transparent background (PNG/TIFF)")
+    p.add_argument("--fxaa", action="store_true", help="smooth edges with FXAA")
+    p.add_argument("--state", help="a shading state JSON file (options below override it)")
+    p.add_argument("--directional", action="store_true", help="the light is directional (from q)")
+    for name, (default, _, doc) in FIELDS.items():
+        flags = ["--" + name.replace("_", "-")] + _ALIASES.get(name, [])
+        p.add_argument(*flags, dest="f_" + name, metavar="V", default=None,
+                       help=f"{doc} (default {default!r})".replace("%", "%%"))
+    return p
+
+
+def _one_line(e) -> str:
+    return " ".join(str(e).split("\n")[0].split()) or type(e).__name__
+
+
+def main(argv=None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    try:
+        args = build_parser().parse_args(glue_negative_values(argv))
+    except SystemExit as e:      # a usage error (already printed on one line), --help or --version
+        return int(e.code or 0)
+    try:
+        size = _parse_size(args.size)
+        if not (args.scale > 0 and args.scale * max(size) <= MAX_SIZE):
+            raise _Usage(f"--scale: expected a positive number keeping the picture under {MAX_SIZE} px, "
+                         f"got {args.scale:g}")
+        if args.transparent and not format_for(args.output)[1]:
+            raise _Usage(f"{args.output}: JPEG cannot store transparency; use .png or .tiff")
+        state = ShadingState.load(args.state) if args.state else ShadingState()
+        updates = {}
+        for name in FIELDS:
+            text = getattr(args, "f_" + name)
+            if text is not None:
+                updates[name] = _option_value(name, text)
+        if args.directional:
+            updates["light_positional"] = False
+        state.update(**updates)
+        mesh = load_any(args.file)
+        image = render_image(mesh, state, size, args.scale, args.transparent, fxaa=args.fxaa)
+        save_image(args.output, image)
+    except (_Usage, ShadingStateError, ImageSaveError) as e:
+        print(f"shading-lab: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"shading-lab: error: {where}{e.strerror or e}", file=sys.stderr)
+        return 2
+    except ValueError as e:  # CourseFormatError is a ValueError; so are empty meshes
+        print(f"shading-lab: error: {_one_line(e)}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

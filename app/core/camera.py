@@ -1,0 +1,92 @@
+"""The two cameras' conventions and the model matrix, shared by the VTK scene and the oracle.
+
+`course` (the HW#21 picture): identity view and projection, up to the depth flip
+DEPTH_FLIP = diag(1, 1, -1, 1): NDC = DEPTH_FLIP M p, so larger z is nearer the viewer
+(an identity projection alone would make OpenGL's depth test keep the farthest fragment).
+The viewer c is the state's `camera_position`, and v = (c - p)/|c - p| as the lecture says.
+A renderer that puts the viewer at the origin of view space (VTK) gets the same picture
+from the view `course_view(c)` = translate(-c) and the projection `course_projection(c)`
+= DEPTH_FLIP translate(c): their product is DEPTH_FLIP.
+
+`orbit`: perspective, vertical field of view ORBIT_VIEW_ANGLE, looking from c at the
+origin with +y up (+z up when c lies on the y axis), near and far planes around the
+fitted model (`orbit_clipping`).
+
+Model matrix: `fit_matrix` with the window's aspect in `course` (the box fills the
+window, hence a non-uniform scale), with aspect 1 in `orbit`.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from meshio_course.mesh import fit_matrix
+
+__all__ = ["DEPTH_FLIP", "ORBIT_VIEW_ANGLE", "model_matrix_for", "course_view", "course_projection",
+           "orbit_up", "orbit_view", "orbit_projection", "orbit_clipping"]
+
+ORBIT_VIEW_ANGLE = 30.0
+DEPTH_FLIP = np.diag([1.0, 1.0, -1.0, 1.0])
+
+
+def model_matrix_for(points, camera: str, aspect: float) -> np.ndarray:
+    """The model matrix of the camera mode `camera` for a window of `aspect` (width / height)."""
+    return fit_matrix(points, aspect if camera == "course" else 1.0)
+
+
+def _translate(t) -> np.ndarray:
+    m = np.eye(4)
+    m[:3, 3] = t
+    return m
+
+
+def course_view(c) -> np.ndarray:
+    """The course camera's view matrix for a renderer with the viewer at the view origin."""
+    return _translate(-np.asarray(c, dtype=np.float64))
+
+
+def course_projection(c) -> np.ndarray:
+    """The course camera's projection to go with `course_view(c)`: their product is DEPTH_FLIP."""
+    return DEPTH_FLIP @ _translate(np.asarray(c, dtype=np.float64))
+
+
+def _unit(v) -> np.ndarray:
+    v = np.asarray(v, dtype=np.float64)
+    n = float(np.linalg.norm(v))
+    return v / n if n > 0 else np.array([0.0, 0.0, 1.0])
+
+
+def orbit_up(eye) -> np.ndarray:
+    """The orbit camera's up vector: +y, or +z when looking along the y axis."""
+    e = _unit(eye)
+    return np.array([0.0, 0.0, 1.0]) if abs(e[1]) > 0.999 else np.array([0.0, 1.0, 0.0])
+
+
+def orbit_view(eye) -> np.ndarray:
+    """4x4 look-at matrix from `eye` to the origin (OpenGL: the camera looks down -z)."""
+    eye = np.asarray(eye, dtype=np.float64)
+    back = _unit(eye)                      # +z of the camera frame
+    right = _unit(np.cross(orbit_up(eye), back))
+    up = np.cross(back, right)
+    v = np.eye(4)
+    v[0, :3], v[1, :3], v[2, :3] = right, up, back
+    v[:3, 3] = -v[:3, :3] @ eye
+    return v
+
+
+def orbit_projection(aspect: float, near: float, far: float, angle: float = ORBIT_VIEW_ANGLE):
+    """OpenGL's perspective matrix for a vertical field of view `angle` (degrees)."""
+    f = 1.0 / math.tan(math.radians(angle) / 2.0)
+    p = np.zeros((4, 4))
+    p[0, 0], p[1, 1] = f / aspect, f
+    p[2, 2], p[2, 3] = (near + far) / (near - far), 2.0 * near * far / (near - far)
+    p[3, 2] = -1.0
+    return p
+
+
+def orbit_clipping(eye) -> tuple[float, float]:
+    """Near and far planes that hold the fitted model (inside the sphere of radius sqrt(3))."""
+    d = float(np.linalg.norm(eye))
+    r = math.sqrt(3.0) * 1.01
+    return max(d - r, d * 1e-3, 1e-4), d + r

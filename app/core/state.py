@@ -1,0 +1,239 @@
+"""The shading state: one plain, evented object that Qt widgets edit and the scene listens to.
+
+No Qt, no VTK, no NumPy here.  Every field is validated on assignment; a change
+notifies subscribers with the set of field names that changed.  `update(**fields)`
+changes several at once with a single notification.  The state round-trips through JSON.
+
+The names follow the lecture's formula (written out in `phong.py`): the material's
+coefficients are the scalar strengths `ka`, `kd`, `ks` times the RGB tints `ka_color`,
+`kd_color`, `ks_color` (`None` means: the material `color` for ambient and diffuse,
+white for specular); the light's colours are `la`, `ld`, `ls`.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+from typing import Any, Callable, Iterable
+
+from meshio_course.files import atomic_path
+
+__all__ = ["ShadingState", "ShadingStateError", "FIELDS", "PRESETS", "INTERPOLATIONS",
+           "NORMALS_SOURCES", "CAMERAS", "REPRESENTATIONS", "TERMS", "TERM_SELECTION"]
+
+INTERPOLATIONS = ("flat", "gouraud", "phong")
+NORMALS_SOURCES = ("file", "constant", "area", "angle", "max")
+CAMERAS = ("course", "orbit")
+REPRESENTATIONS = ("surface", "wireframe")
+TERMS = ("all", "ambient", "diffuse", "specular")
+# which of (ambient, diffuse, specular) each `terms` value shows
+TERM_SELECTION = {"all": (True, True, True), "ambient": (True, False, False),
+                  "diffuse": (False, True, False), "specular": (False, False, True)}
+
+
+class ShadingStateError(ValueError):
+    """A state field got a malformed or out-of-range value."""
+
+
+def _number(lo: float, hi: float):
+    def check(name, v):
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise ShadingStateError(f"{name}: expected a number in [{lo:g}, {hi:g}], got {v!r}")
+        v = float(v)
+        if not math.isfinite(v) or not lo <= v <= hi:
+            raise ShadingStateError(f"{name}: expected a number in [{lo:g}, {hi:g}], got {v!r}")
+        return v
+    return check
+
+
+def _vector(lo: float, hi: float, optional: bool = False):
+    def check(name, v):
+        if v is None and optional:
+            return None
+        if isinstance(v, str):
+            try:
+                v = [float(t) for t in v.split(",")]
+            except ValueError:
+                raise ShadingStateError(f"{name}: expected three numbers x,y,z, got {v!r}") from None
+        try:
+            t = tuple(v)
+        except TypeError:
+            raise ShadingStateError(f"{name}: expected three numbers, got {v!r}") from None
+        if len(t) != 3:
+            raise ShadingStateError(f"{name}: expected three numbers, got {len(t)}: {v!r}")
+        return tuple(_number(lo, hi)(f"{name}[{i}]", x) for i, x in enumerate(t))
+    return check
+
+
+def _choice(options: Iterable[str]):
+    options = tuple(options)
+
+    def check(name, v):
+        if v not in options:
+            raise ShadingStateError(f"{name}: expected one of {', '.join(options)}, got {v!r}")
+        return v
+    return check
+
+
+def _flag(name, v):
+    if not isinstance(v, bool):
+        raise ShadingStateError(f"{name}: expected true or false, got {v!r}")
+    return v
+
+
+# name -> (default, validator, one-line documentation)
+FIELDS: dict[str, tuple[Any, Callable, str]] = {
+    "ka": (0.1, _number(0, 1), "ambient reflection strength"),
+    "kd": (0.7, _number(0, 1), "diffuse reflection strength"),
+    "ks": (0.5, _number(0, 1), "specular reflection strength"),
+    "shininess": (32.0, _number(0, 1e5), "specular exponent"),
+    "color": ((0.85, 0.55, 0.25), _vector(0, 1), "material colour (RGB, 0-1)"),
+    "ka_color": (None, _vector(0, 1, optional=True), "ambient tint; None: the material colour"),
+    "kd_color": (None, _vector(0, 1, optional=True), "diffuse tint; None: the material colour"),
+    "ks_color": (None, _vector(0, 1, optional=True), "specular tint; None: white"),
+    "la": ((1.0, 1.0, 1.0), _vector(0, 10), "light's ambient colour La"),
+    "ld": ((1.0, 1.0, 1.0), _vector(0, 10), "light's diffuse colour Ld"),
+    "ls": ((1.0, 1.0, 1.0), _vector(0, 10), "light's specular colour Ls"),
+    "light_position": ((2.0, 2.0, 4.0), _vector(-1e6, 1e6),
+                       "light q in scene units (the fitted model spans [-1, 1])"),
+    "light_positional": (True, _flag, "true: a point light at q; false: directional, from q toward the origin"),
+    "camera_position": ((0.0, 0.0, 5.0), _vector(-1e6, 1e6), "viewer c in scene units (orbit camera)"),
+    "interpolation": ("phong", _choice(INTERPOLATIONS), "flat, gouraud (per vertex) or phong (per fragment)"),
+    "normals_source": ("file", _choice(NORMALS_SOURCES), "normals from the file or a weighting"),
+    "crease_angle": (0.0, _number(0, 180), "split vertices along edges sharper than this (0: off)"),
+    "camera": ("course", _choice(CAMERAS), "course: identity view/projection (HW#21); orbit: perspective"),
+    "representation": ("surface", _choice(REPRESENTATIONS), "surface or wireframe"),
+    "terms": ("all", _choice(TERMS), "which Phong terms are shown"),
+    "background": ((0.1, 0.1, 0.12), _vector(0, 1), "background colour (RGB, 0-1)"),
+}
+
+PRESETS: dict[str, dict[str, Any]] = {
+    "lecture": {},  # the defaults are the lecture's picture
+    "matte clay": {"ka": 0.15, "kd": 0.85, "ks": 0.0, "color": (0.75, 0.45, 0.35)},
+    "plastic": {"ka": 0.1, "kd": 0.6, "ks": 0.8, "shininess": 64.0, "color": (0.2, 0.4, 0.9)},
+    "metal": {"ka": 0.05, "kd": 0.35, "ks": 0.9, "shininess": 200.0, "color": (0.75, 0.75, 0.78),
+              "ks_color": (0.9, 0.85, 0.7)},
+    "coloured lights": {"la": (0.2, 0.2, 0.6), "ld": (1.0, 0.7, 0.4), "ls": (0.6, 0.8, 1.0)},
+}
+
+
+class ShadingState:
+    """All that decides how the surface is shaded, with change notifications."""
+
+    __slots__ = ("_values", "_subscribers")
+
+    def __init__(self, **fields):
+        object.__setattr__(self, "_values", {k: d for k, (d, _, _) in FIELDS.items()})
+        object.__setattr__(self, "_subscribers", [])
+        if fields:
+            self.update(**fields)
+
+    # -- fields ---------------------------------------------------------------
+    def __getattr__(self, name):
+        try:
+            return self._values[name]
+        except KeyError:
+            raise AttributeError(f"ShadingState has no field {name!r}") from None
+
+    def __setattr__(self, name, value):
+        self.update(**{name: value})
+
+    def update(self, **fields) -> set[str]:
+        """Validate all of `fields` first, then apply them; notify once. Returns what changed."""
+        clean = {}
+        for name, value in fields.items():
+            if name not in FIELDS:
+                raise ShadingStateError(f"unknown field {name!r}; known: {', '.join(FIELDS)}")
+            clean[name] = FIELDS[name][1](name, value)
+        changed = {k for k, v in clean.items() if self._values[k] != v}
+        self._values.update(clean)
+        if changed:
+            self._notify(changed)
+        return changed
+
+    def reset(self) -> None:
+        self.update(**{k: d for k, (d, _, _) in FIELDS.items()})
+
+    def apply_preset(self, name: str) -> None:
+        if name not in PRESETS:
+            raise ShadingStateError(f"unknown preset {name!r}; known: {', '.join(PRESETS)}")
+        values = {k: d for k, (d, _, _) in FIELDS.items()}
+        # a preset is about the material and light only: keep the view settings
+        for k in ("camera", "normals_source", "crease_angle", "interpolation",
+                  "representation", "terms", "camera_position"):
+            values[k] = self._values[k]
+        values.update(PRESETS[name])
+        self.update(**values)
+
+    # -- derived, per channel ---------------------------------------------------
+    def coefficients(self) -> tuple[tuple[float, float, float], ...]:
+        """(Ka, Kd, Ks) as RGB triples: the strengths times their tints."""
+        ka = self.ka_color or self.color
+        kd = self.kd_color or self.color
+        ks = self.ks_color or (1.0, 1.0, 1.0)
+        return (tuple(self.ka * c for c in ka), tuple(self.kd * c for c in kd),
+                tuple(self.ks * c for c in ks))
+
+    def selected_terms(self) -> tuple[bool, bool, bool]:
+        """Whether the ambient, diffuse and specular terms are shown (term isolation)."""
+        return TERM_SELECTION[self.terms]
+
+    # -- notifications ----------------------------------------------------------
+    def subscribe(self, callback: Callable[[set[str]], None]) -> Callable[[], None]:
+        """Call `callback(changed_names)` after each change; returns an unsubscribe function."""
+        self._subscribers.append(callback)
+
+        def unsubscribe():
+            if callback in self._subscribers:
+                self._subscribers.remove(callback)
+        return unsubscribe
+
+    def _notify(self, changed: set[str]) -> None:
+        for cb in list(self._subscribers):
+            cb(set(changed))
+
+    # -- serialisation ----------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in self._values.items()}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "ShadingState":
+        if not isinstance(data, dict):
+            raise ShadingStateError(f"expected a JSON object of state fields, got {type(data).__name__}")
+        return cls(**data)
+
+    def copy(self) -> "ShadingState":
+        return ShadingState(**self._values)
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), indent=2, sort_keys=True)
+
+    def save(self, path: str | os.PathLike) -> None:
+        """Write the state as JSON atomically (temporary file, then rename)."""
+        with atomic_path(path, ".json") as tmp:
+            with open(tmp, "w", encoding="utf-8") as f:
+                f.write(self.to_json() + "\n")
+
+    @classmethod
+    def load(cls, path: str | os.PathLike) -> "ShadingState":
+        """Read a state JSON file; errors name the file."""
+        path = os.fspath(path)
+        try:
+            with open(path, encoding="utf-8") as f:
+                data = json.load(f)
+        except OSError as e:
+            raise ShadingStateError(f"{path}: cannot read: {e.strerror}") from None
+        except json.JSONDecodeError as e:
+            raise ShadingStateError(f"{path}:{e.lineno}:{e.colno}: not valid JSON: {e.msg}") from None
+        except UnicodeDecodeError:
+            raise ShadingStateError(f"{path}: not a JSON text file (binary data)") from None
+        try:
+            return cls.from_dict(data)
+        except ShadingStateError as e:
+            raise ShadingStateError(f"{path}: {e}") from None
+
+    def __eq__(self, other):
+        return isinstance(other, ShadingState) and self._values == other._values
+
+    def __repr__(self):
+        return "ShadingState(" + ", ".join(f"{k}={v!r}" for k, v in self._values.items()) + ")"

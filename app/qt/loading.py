@@ -1,0 +1,180 @@
+"""Loading a mesh file for the window: off the GUI thread, with progress and cancel.
+
+`read_mesh(path, progress=None)` is `meshio_course.load_any` (any format, recognised
+by content) with every failure, expected or not, as `LoadError`: one line naming the
+file, never a traceback in front of the user.  `meshio_course.ReadCancelled` passes
+through when `progress` returned False.
+
+`MeshLoader` runs `read_mesh` in a QThread.  For a file larger than
+`threshold_bytes` it shows a QProgressDialog whose Cancel button stops the
+reader at its next chunk; smaller files load without a dialog (they take a few
+milliseconds).  It emits `loaded(mesh, path)`, `failed(message, path)` or
+`cancelled(path)`, always on the GUI thread, and exactly one of them per `start`.
+"""
+from __future__ import annotations
+
+import os
+import threading
+
+from PySide6 import QtCore, QtWidgets
+
+from meshio_course.convert import load_any
+from meshio_course.format import ReadCancelled
+
+__all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
+
+DIALOG_THRESHOLD = 2_000_000   # bytes: above this a progress dialog shows
+
+
+class LoadError(Exception):
+    """A file could not be loaded; str() is the one-line message for the user."""
+
+
+def _one_line(path: str, exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+    name = os.path.basename(path)
+    if path not in text and name not in text:
+        text = f"{path}: {text}"
+    return text
+
+
+def read_mesh(path, progress=None):
+    """Read any supported mesh file into a CourseMesh; LoadError on failure."""
+    path = os.fspath(path)
+    try:
+        return load_any(path, progress=progress)
+    except ReadCancelled:
+        raise
+    except Exception as e:  # noqa: BLE001 -- the user sees one line, never a traceback
+        raise LoadError(_one_line(path, e)) from None
+
+
+class _Worker(QtCore.QObject):
+    progressed = QtCore.Signal(int, int)
+    done = QtCore.Signal(object)
+    failed = QtCore.Signal(str)
+    cancelled = QtCore.Signal()
+
+    def __init__(self, path: str, cancel_flag: threading.Event):
+        super().__init__()
+        self.path = path
+        self.cancel_flag = cancel_flag
+
+    def _progress(self, done: int, total: int) -> bool:
+        self.progressed.emit(int(min(done, 2**31 - 1)), int(min(total, 2**31 - 1)))
+        return not self.cancel_flag.is_set()
+
+    @QtCore.Slot()
+    def run(self) -> None:
+        try:
+            if self.cancel_flag.is_set():
+                raise ReadCancelled("cancelled")
+            mesh = read_mesh(self.path, progress=self._progress)
+            if self.cancel_flag.is_set():
+                raise ReadCancelled("cancelled")
+        except ReadCancelled:
+            self.cancelled.emit()
+        except LoadError as e:
+            self.failed.emit(str(e))
+        except BaseException as e:  # noqa: BLE001
+            self.failed.emit(_one_line(self.path, e))
+        else:
+            self.done.emit(mesh)
+
+
+class MeshLoader(QtCore.QObject):
+    """Loads one file at a time in a background thread; see the module docstring."""
+
+    loaded = QtCore.Signal(object, str)
+    failed = QtCore.Signal(str, str)
+    cancelled = QtCore.Signal(str)
+
+    def __init__(self, parent: QtWidgets.QWidget | None = None, threshold_bytes: int = DIALOG_THRESHOLD):
+        super().__init__(parent)
+        self.parent_widget = parent
+        self.threshold_bytes = threshold_bytes
+        self.dialog: QtWidgets.QProgressDialog | None = None
+        self._thread: QtCore.QThread | None = None
+        self._worker: _Worker | None = None
+        self._cancel = threading.Event()
+        self._path = ""
+
+    @property
+    def busy(self) -> bool:
+        return self._thread is not None
+
+    def start(self, path) -> bool:
+        """Begin loading `path`; False (and nothing emitted) if a load is already running."""
+        if self.busy:
+            return False
+        self._path = path = os.fspath(path)
+        self._cancel = threading.Event()
+        try:
+            size = os.path.getsize(path)
+        except OSError:
+            size = 0
+        if size > self.threshold_bytes:
+            dlg = QtWidgets.QProgressDialog(f"Loading {os.path.basename(path)}...", "Cancel", 0, 1000,
+                                            self.parent_widget)
+            dlg.setWindowTitle("Shading Lab")
+            dlg.setWindowModality(QtCore.Qt.WindowModality.WindowModal)
+            dlg.setMinimumDuration(0)
+            dlg.setAutoClose(False)
+            dlg.setAutoReset(False)
+            dlg.canceled.connect(self.cancel)
+            dlg.setValue(0)
+            dlg.show()
+            self.dialog = dlg
+        thread = QtCore.QThread(self)
+        worker = _Worker(path, self._cancel)
+        worker.moveToThread(thread)
+        thread.started.connect(worker.run)
+        worker.progressed.connect(self._on_progress)
+        worker.done.connect(self._on_done)
+        worker.failed.connect(self._on_failed)
+        worker.cancelled.connect(self._on_cancelled)
+        self._thread, self._worker = thread, worker
+        thread.start()
+        return True
+
+    def cancel(self) -> None:
+        """Ask the reader to stop at its next chunk (the dialog's Cancel button does this)."""
+        self._cancel.set()
+
+    def wait(self, ms: int = 30000) -> bool:
+        """Block until the worker thread ends (for shutdown); True when it did."""
+        if self._thread is None:
+            return True
+        return self._thread.wait(ms)
+
+    # -- worker results (GUI thread) ------------------------------------------------
+    def _on_progress(self, done: int, total: int) -> None:
+        if self.dialog is not None and total > 0:
+            self.dialog.setValue(int(1000 * min(done, total) / total))
+
+    def _finish(self) -> None:
+        thread, worker = self._thread, self._worker
+        self._thread = self._worker = None
+        if thread is not None:
+            thread.quit()
+            thread.wait()
+            thread.deleteLater()
+        if worker is not None:
+            worker.deleteLater()
+        if self.dialog is not None:
+            self.dialog.canceled.disconnect(self.cancel)
+            self.dialog.close()
+            self.dialog.deleteLater()
+            self.dialog = None
+
+    def _on_done(self, mesh) -> None:
+        self._finish()
+        self.loaded.emit(mesh, self._path)
+
+    def _on_failed(self, message: str) -> None:
+        self._finish()
+        self.failed.emit(message, self._path)
+
+    def _on_cancelled(self) -> None:
+        self._finish()
+        self.cancelled.emit(self._path)

@@ -1,0 +1,293 @@
+"""The lighting panel: a dock whose widgets edit the one ShadingState, two-way.
+
+A user's edit calls `state.update(...)`; the scene, subscribed to the state,
+re-renders.  Any change of the state (a preset, a loaded JSON file, another
+widget) moves the widgets here through the panel's own subscription, without
+echoing back.  The panel never touches VTK.  Things that are not part of the
+state (reset the camera, the 2x2 view, overlays) go out as signals for the window.
+"""
+from __future__ import annotations
+
+import os
+
+from PySide6 import QtCore, QtWidgets
+
+from ...core.state import (CAMERAS, INTERPOLATIONS, NORMALS_SOURCES, PRESETS, REPRESENTATIONS, TERMS,
+                     ShadingState, ShadingStateError)
+from .widgets import ColorButton, SliderSpin, file_dialog
+
+__all__ = ["LightingPanel"]
+
+INTERP_LABELS = {"flat": "Flat", "gouraud": "Gouraud (per vertex)", "phong": "Phong (per pixel)"}
+NORMALS_LABELS = {"file": "from file", "constant": "constant weights", "area": "area weights",
+                  "angle": "angle weights", "max": "Max's weights"}
+CAMERA_LABELS = {"course": "course (identity view, HW#21)", "orbit": "orbit (perspective)"}
+REPR_LABELS = {"surface": "surface", "wireframe": "wireframe"}
+TERMS_LABELS = {"all": "all (ambient + diffuse + specular)", "ambient": "ambient only",
+                "diffuse": "diffuse only", "specular": "specular only"}
+
+
+def _combo(labels: dict[str, str], keys) -> QtWidgets.QComboBox:
+    c = QtWidgets.QComboBox()
+    for k in keys:
+        c.addItem(labels.get(k, k), k)
+    return c
+
+
+class LightingPanel(QtWidgets.QDockWidget):
+    """Dock with the Phong coefficients, light, interpolation, normals, camera, presets, overlays."""
+
+    reset_camera_requested = QtCore.Signal()
+    quad_view_toggled = QtCore.Signal(bool)
+    overlays_changed = QtCore.Signal(dict)
+    message = QtCore.Signal(str)          # one-line notices for the status bar / a message box
+    error = QtCore.Signal(str)
+    interacting = QtCore.Signal(bool)     # a slider is being dragged (level of detail may stand in)
+
+    def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None):
+        super().__init__("Lighting", parent)
+        self.setObjectName("LightingPanel")
+        self.state = state
+        self.file_dialog: QtWidgets.QFileDialog | None = None
+        self._syncing = False
+        body = QtWidgets.QWidget()
+        outer = QtWidgets.QVBoxLayout(body)
+
+        # -- material ---------------------------------------------------------------
+        g = QtWidgets.QGroupBox("Material (Phong)")
+        f = QtWidgets.QFormLayout(g)
+        self.sliders: dict[str, SliderSpin] = {
+            "ka": SliderSpin(0, 1, step=0.01),
+            "kd": SliderSpin(0, 1, step=0.01),
+            "ks": SliderSpin(0, 1, step=0.01),
+            "shininess": SliderSpin(1, 1000, log=True, decimals=1, spin_range=(0, 100000)),
+        }
+        tips = {"ka": "ambient reflection coefficient", "kd": "diffuse reflection coefficient",
+                "ks": "specular reflection coefficient", "shininess": "specular exponent (log scale)"}
+        for name, w in self.sliders.items():
+            w.setObjectName(f"slider_{name}")
+            w.setToolTip(tips[name])
+            w.valueChanged.connect(lambda v, n=name: self._edit(**{n: v}))
+            w.dragging.connect(self.interacting.emit)
+            f.addRow(name, w)
+        gl = QtWidgets.QGroupBox("Light")
+        fl = QtWidgets.QFormLayout(gl)
+        self.colors: dict[str, ColorButton] = {}
+        for name, label, form in (("color", "material colour", f), ("background", "background", f),
+                                  ("la", "La (ambient light)", fl), ("ld", "Ld (diffuse light)", fl),
+                                  ("ls", "Ls (specular light)", fl)):
+            b = ColorButton(f"Choose {label}")
+            b.setObjectName(f"color_{name}")
+            b.colorChanged.connect(lambda rgb, n=name: self._edit(**{n: rgb}))
+            self.colors[name] = b
+            form.addRow(label, b)
+        outer.addWidget(g)
+
+        # -- light --------------------------------------------------------------------
+        pos = QtWidgets.QWidget()
+        pl = QtWidgets.QHBoxLayout(pos)
+        pl.setContentsMargins(0, 0, 0, 0)
+        self.light_spins = []
+        for axis in "xyz":
+            s = QtWidgets.QDoubleSpinBox()
+            s.setObjectName(f"light_{axis}")
+            s.setRange(-100.0, 100.0)
+            s.setDecimals(2)
+            s.setSingleStep(0.1)
+            s.setKeyboardTracking(False)
+            s.setPrefix(f"{axis} ")
+            s.valueChanged.connect(self._light_moved)
+            self.light_spins.append(s)
+            pl.addWidget(s)
+        fl.addRow("q (model box units)", pos)
+        self.light_kind = QtWidgets.QComboBox()
+        self.light_kind.addItem("positional (point at q)", True)
+        self.light_kind.addItem("directional (from q)", False)
+        self.light_kind.currentIndexChanged.connect(
+            lambda _: self._edit(light_positional=bool(self.light_kind.currentData())))
+        fl.addRow("light", self.light_kind)
+        outer.addWidget(gl)
+
+        # -- surface -----------------------------------------------------------------------
+        gs = QtWidgets.QGroupBox("Surface")
+        fs = QtWidgets.QFormLayout(gs)
+        self.interpolation = _combo(INTERP_LABELS, INTERPOLATIONS)
+        self.normals_source = _combo(NORMALS_LABELS, NORMALS_SOURCES)
+        self.representation = _combo(REPR_LABELS, REPRESENTATIONS)
+        self.terms = _combo(TERMS_LABELS, TERMS)
+        self.combos = {"interpolation": self.interpolation, "normals_source": self.normals_source,
+                       "representation": self.representation, "terms": self.terms}
+        self.crease = QtWidgets.QDoubleSpinBox()
+        self.crease.setRange(0, 180)
+        self.crease.setSuffix(" deg")
+        self.crease.setDecimals(1)
+        self.crease.setKeyboardTracking(False)
+        self.crease.setSpecialValueText("off")
+        self.crease.valueChanged.connect(lambda v: self._edit(crease_angle=float(v)))
+        self.quad = QtWidgets.QCheckBox("2x2: ambient, diffuse, specular, sum")
+        self.quad.toggled.connect(self.quad_view_toggled)
+        fs.addRow("interpolation", self.interpolation)
+        fs.addRow("normals", self.normals_source)
+        fs.addRow("crease angle", self.crease)
+        fs.addRow("representation", self.representation)
+        fs.addRow("terms", self.terms)
+        fs.addRow("", self.quad)
+        outer.addWidget(gs)
+
+        # -- camera --------------------------------------------------------------------------
+        gc = QtWidgets.QGroupBox("Camera")
+        hc = QtWidgets.QHBoxLayout(gc)
+        self.camera = _combo(CAMERA_LABELS, CAMERAS)
+        self.combos["camera"] = self.camera
+        self.reset_button = QtWidgets.QPushButton("Reset")
+        self.reset_button.clicked.connect(self.reset_camera_requested)
+        hc.addWidget(self.camera, 1)
+        hc.addWidget(self.reset_button)
+        outer.addWidget(gc)
+        for name, c in self.combos.items():
+            c.setObjectName(f"combo_{name}")
+            c.currentIndexChanged.connect(lambda _, n=name, c=c: self._edit(**{n: c.currentData()}))
+
+        # -- presets ----------------------------------------------------------------------------
+        gp = QtWidgets.QGroupBox("Presets")
+        vp = QtWidgets.QGridLayout(gp)
+        self.preset = QtWidgets.QComboBox()
+        self.preset.addItems(list(PRESETS))
+        self.apply_preset_button = QtWidgets.QPushButton("Apply")
+        self.apply_preset_button.clicked.connect(lambda: self.apply_preset(self.preset.currentText()))
+        self.save_button = QtWidgets.QPushButton("Save...")
+        self.save_button.clicked.connect(self.save_state_dialog)
+        self.load_button = QtWidgets.QPushButton("Load...")
+        self.load_button.clicked.connect(self.load_state_dialog)
+        vp.addWidget(self.preset, 0, 0, 1, 2)
+        vp.addWidget(self.apply_preset_button, 0, 2)
+        vp.addWidget(self.save_button, 1, 1)
+        vp.addWidget(self.load_button, 1, 2)
+        outer.addWidget(gp)
+
+        # -- overlays -----------------------------------------------------------------------------
+        go = QtWidgets.QGroupBox("Overlays")
+        vo = QtWidgets.QVBoxLayout(go)
+        self.overlay_boxes = {
+            "normals": QtWidgets.QCheckBox("vertex normals"),
+            "box": QtWidgets.QCheckBox("bounding box"),
+            "error": QtWidgets.QCheckBox("normal error heat map (analytic surfaces)"),
+        }
+        for k, b in self.overlay_boxes.items():
+            b.setObjectName(f"overlay_{k}")
+            b.toggled.connect(lambda _=None: self.overlays_changed.emit(self.overlays()))
+            vo.addWidget(b)
+        outer.addWidget(go)
+        outer.addStretch(1)
+
+        scroll = QtWidgets.QScrollArea()
+        scroll.setWidgetResizable(True)
+        scroll.setWidget(body)
+        scroll.setHorizontalScrollBarPolicy(QtCore.Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
+        self.setWidget(scroll)
+        self.setMinimumWidth(body.sizeHint().width() + 24)
+
+        self._unsubscribe = state.subscribe(self._state_changed)
+        self.sync_from_state()
+
+    # -- state -> widgets ---------------------------------------------------------------------------
+    def _state_changed(self, changed: set[str]) -> None:
+        self.sync_from_state(changed)
+
+    def sync_from_state(self, changed: set[str] | None = None) -> None:
+        """Move every widget to the state's value (without emitting edits)."""
+        s = self.state
+        self._syncing = True
+        try:
+            for name, w in self.sliders.items():
+                if changed is None or name in changed:
+                    w.setValue(getattr(s, name))
+            for name, b in self.colors.items():
+                if changed is None or name in changed:
+                    b.setColor(getattr(s, name))
+            if changed is None or "light_position" in changed:
+                for spin, v in zip(self.light_spins, s.light_position):
+                    spin.blockSignals(True)
+                    spin.setValue(v)
+                    spin.blockSignals(False)
+            if changed is None or "light_positional" in changed:
+                self._set_combo(self.light_kind, s.light_positional)
+            for name, c in self.combos.items():
+                if changed is None or name in changed:
+                    self._set_combo(c, getattr(s, name))
+            if changed is None or "crease_angle" in changed:
+                self.crease.blockSignals(True)
+                self.crease.setValue(s.crease_angle)
+                self.crease.blockSignals(False)
+        finally:
+            self._syncing = False
+
+    @staticmethod
+    def _set_combo(c: QtWidgets.QComboBox, value) -> None:
+        i = c.findData(value)
+        c.blockSignals(True)
+        c.setCurrentIndex(i)
+        c.blockSignals(False)
+
+    # -- widgets -> state ------------------------------------------------------------------------------
+    def _edit(self, **fields) -> None:
+        if self._syncing:
+            return
+        try:
+            self.state.update(**fields)
+        except ShadingStateError as e:
+            self.error.emit(str(e))
+            self.sync_from_state(set(fields))
+
+    def _light_moved(self, _=None) -> None:
+        self._edit(light_position=tuple(s.value() for s in self.light_spins))
+
+    def overlays(self) -> dict[str, bool]:
+        return {k: b.isChecked() for k, b in self.overlay_boxes.items()}
+
+    # -- presets and files ---------------------------------------------------------------------------------
+    def apply_preset(self, name: str) -> None:
+        try:
+            self.state.apply_preset(name)
+        except ShadingStateError as e:
+            self.error.emit(str(e))
+            return
+        self.message.emit(f"preset '{name}' applied")
+
+    def load_state_file(self, path: str) -> bool:
+        """Load a state JSON file into the one state (all fields); False and an error on failure."""
+        try:
+            loaded = ShadingState.load(path)
+        except ShadingStateError as e:
+            self.error.emit(str(e))
+            return False
+        self.state.update(**loaded.to_dict())
+        self.message.emit(f"state loaded from {path}")
+        return True
+
+    def save_state_file(self, path: str) -> bool:
+        try:
+            self.state.save(path)
+        except OSError as e:
+            self.error.emit(f"{path}: cannot write: {e.strerror or e}")
+            return False
+        self.message.emit(f"state saved to {path}")
+        return True
+
+    def _json_dialog(self, save: bool) -> QtWidgets.QFileDialog:
+        return file_dialog(self, "Save shading state" if save else "Load shading state", os.getcwd(),
+                           "Shading state (*.json);;All files (*)",
+                           self.save_state_file if save else self.load_state_file,
+                           save=save, suffix="json")
+
+    def save_state_dialog(self) -> QtWidgets.QFileDialog:
+        return self._json_dialog(True)
+
+    def load_state_dialog(self) -> QtWidgets.QFileDialog:
+        return self._json_dialog(False)
+
+    def detach(self) -> None:
+        """Stop listening to the state (the window calls this when closing)."""
+        if self._unsubscribe is not None:
+            self._unsubscribe()
+            self._unsubscribe = None

@@ -1,0 +1,331 @@
+"""The 3-D views: one pyvistaqt QtInteractor hosting a ShadingScene, and the 2x2 term view.
+
+`SceneView` gives its interactor's renderer to `render.scene.ShadingScene` and sets
+the scene's `render_callback` to its own `render`, so every state change ends in
+one new frame; it times each frame (`last_frame_ms`).  It never edits the
+scene's actors.  A click on the surface (press and release within a few pixels)
+asks `oracle.probe` for p, n, l, v, r and the three terms there, shows the
+arrows through its `Overlay`, and emits `picked(probe)`.
+
+`QuadView` shows four SceneViews side by side, each with its own copy of the
+state that follows the main one but pins `terms` to ambient, diffuse, specular
+and all: the lecture's pictures of the Phong sum.
+
+Every QtInteractor made here is registered in `LIVE_INTERACTORS` (a weak set) so
+that the test suite can fail a test that leaks one.
+"""
+from __future__ import annotations
+
+import time
+import weakref
+
+import numpy as np
+import pyvista
+from PySide6 import QtCore, QtWidgets
+from pyvistaqt import QtInteractor
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkInteractionStyle import vtkInteractorStyleUser
+from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+from ...core.geometry import shading_geometry
+from ...core.state import ShadingState
+from ...oracle import probe
+from ...render.overlays import Overlay
+from ...render.scene import ShadingScene
+
+__all__ = ["SceneView", "QuadView", "LIVE_INTERACTORS", "live_interactors", "make_interactor"]
+
+LIVE_INTERACTORS: "weakref.WeakSet" = weakref.WeakSet()
+CLICK_SLOP = 4  # pixels a click may move and still count as a click
+
+
+def live_interactors() -> list:
+    """The QtInteractors made here that have not been closed."""
+    return [p for p in list(LIVE_INTERACTORS) if not getattr(p, "_closed", True)]
+
+
+def make_interactor(parent: QtWidgets.QWidget):
+    pyvista.global_theme.multi_samples = 0  # 4x MSAA costs ~5x on llvmpipe
+    plotter = QtInteractor(parent, off_screen=False, auto_update=False, multi_samples=0)
+    plotter.render_window.SetMultiSamples(0)
+    plotter.setAcceptDrops(False)  # drops go to the window, which opens files its own way
+    LIVE_INTERACTORS.add(plotter)
+    return plotter
+
+
+class SceneView(QtWidgets.QWidget):
+    """A QtInteractor showing one ShadingScene of `state`."""
+
+    picked = QtCore.Signal(object)          # the oracle's probe dict, or None for a miss
+    frame_rendered = QtCore.Signal(float)   # milliseconds the frame took
+
+    def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None, title: str | None = None):
+        super().__init__(parent)
+        self.state = state
+        lay = QtWidgets.QVBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(0)
+        self.title = None
+        if title:
+            self.title = QtWidgets.QLabel(title)
+            self.title.setAlignment(QtCore.Qt.AlignmentFlag.AlignCenter)
+            self.title.setSizePolicy(QtWidgets.QSizePolicy.Policy.Ignored, QtWidgets.QSizePolicy.Policy.Fixed)
+            lay.addWidget(self.title)
+        self.plotter = make_interactor(self)
+        self.plotter.setMinimumSize(64, 64)
+        self.plotter.setSizePolicy(QtWidgets.QSizePolicy.Policy.Ignored, QtWidgets.QSizePolicy.Policy.Ignored)
+        lay.addWidget(self.plotter, 1)
+        self.scene = ShadingScene(state, renderer=self.plotter.renderer)
+        self.plotter.renderer.camera_set = True      # PyVista must not reset the scene's camera
+        self.overlay = Overlay(self.plotter.renderer)
+        self.overlay_flags = {"normals": False, "box": False, "error": False}
+        self.last_frame_ms = float("nan")
+        self._closed = False
+        self._press = None
+        self._size = (0, 0)
+        self.plotter.installEventFilter(self)
+        self._apply_interaction_style()
+        self._unsubscribe = state.subscribe(self._state_changed)
+        self.scene.render_callback = self.render
+
+    # -- rendering ---------------------------------------------------------------------
+    def render(self) -> None:
+        if self._closed:
+            return
+        t0 = time.perf_counter()
+        self.plotter.render()
+        self.last_frame_ms = 1000.0 * (time.perf_counter() - t0)
+        self.frame_rendered.emit(self.last_frame_ms)
+
+    def image(self) -> np.ndarray:
+        """The current frame as an (h, w, 3) uint8 array, top row first (renders first)."""
+        self.plotter._check_has_ren_win()  # realise the GL context if needed (pyvistaqt's own hook)
+        self.render()
+        f = vtkWindowToImageFilter()
+        f.SetInput(self.plotter.render_window)
+        f.SetInputBufferTypeToRGB()
+        f.ReadFrontBufferOff()
+        f.Update()
+        img = f.GetOutput()
+        w, h, _ = img.GetDimensions()
+        a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)
+        return np.ascontiguousarray(a[::-1, :, :3])
+
+    def viewport_size(self) -> tuple[int, int]:
+        rw = self.plotter.render_window
+        w, h = rw.GetSize()
+        if w <= 0 or h <= 0:
+            dpr = self.plotter.devicePixelRatioF()
+            w, h = round(self.plotter.width() * dpr), round(self.plotter.height() * dpr)
+        return int(w), int(h)
+
+    def _sync_size(self) -> None:
+        size = self.viewport_size()
+        if size != self._size and size[0] > 0 and size[1] > 0:
+            self._size = size
+            self.scene.set_viewport_size(*size)
+            self._refresh_overlays()
+
+    # -- mesh ----------------------------------------------------------------------------
+    @property
+    def mesh(self):
+        return self.scene.mesh
+
+    def set_mesh(self, mesh) -> None:
+        """Show `mesh`; raises (keeping the previous one) if the scene refuses it."""
+        self._sync_size()
+        self.scene.set_mesh(mesh)
+        self.overlay.show_vectors(None)
+        self._refresh_overlays()
+        self.render()
+
+    def reset_camera(self) -> None:
+        self.scene.reset_camera()
+        self.render()
+
+    # -- state ----------------------------------------------------------------------------
+    def _state_changed(self, changed: set[str]) -> None:
+        if "camera" in changed:
+            self._apply_interaction_style()
+        if self.overlay.probe is not None:
+            self.overlay.show_vectors(None)   # the vectors belong to the old state
+            self.picked.emit(None)
+        if changed & {"normals_source", "crease_angle", "camera"}:
+            self._refresh_overlays()
+
+    def _apply_interaction_style(self) -> None:
+        """Orbit: the trackball turns the camera, and the end of a drag writes the camera's
+        position back into the state (so the oracle and the scene agree on c).
+        Course: the view is fixed (identity matrices); mouse drags do nothing."""
+        iren = self.plotter.iren
+        if iren is None:
+            return
+        if self.state.camera == "orbit":
+            self.plotter.enable_trackball_style()
+            style = iren.interactor.GetInteractorStyle()
+            if style is not None and not getattr(self, "_end_tag", None):
+                self._end_style = style
+                self._end_tag = style.AddObserver("EndInteractionEvent", self._interaction_ended)
+                style.AddObserver("StartInteractionEvent", lambda *_: self.set_interacting(True))
+        else:
+            self._end_tag = None
+            iren.interactor.SetInteractorStyle(vtkInteractorStyleUser())
+
+    def _interaction_ended(self, *_):
+        if not self._closed and self.state.camera == "orbit":
+            self.scene.sync_camera_to_state()
+        self.set_interacting(False)
+
+    def set_interacting(self, flag: bool) -> None:
+        """While the user drags (camera or slider), a large mesh is drawn by its stand-in;
+        letting go draws the full mesh again."""
+        if not self._closed:
+            self.scene.set_interacting(flag)       # re-renders through render_callback on a swap
+
+    # -- overlays ----------------------------------------------------------------------------
+    def shading_geometry(self):
+        """(points, faces, unit normals) the scene shades (normals source and creases applied)."""
+        if self.scene.mesh is None:
+            return None
+        return shading_geometry(self.scene.mesh, self.state)
+
+    def set_overlays(self, flags: dict) -> None:
+        self.overlay_flags.update(flags)
+        self._refresh_overlays()
+        self.render()
+
+    def _refresh_overlays(self) -> None:
+        flags = self.overlay_flags
+        geo = self.shading_geometry() if any(flags.values()) else None
+        if geo is None:
+            self.overlay.show_normals(False)
+            self.overlay.show_box(False)
+            self.overlay.show_error(False)
+            return
+        points, faces, normals = geo
+        m = np.asarray(self.scene.model_matrix, dtype=float)
+        self.overlay.show_normals(flags["normals"], points, normals, m,
+                                  length=float(np.clip(4.0 / np.sqrt(max(len(points), 1)), 0.02, 0.15)))
+        self.overlay.show_box(flags["box"], points, m)
+        self.overlay.show_error(flags["error"], points, normals, m, faces)
+
+    # -- picking --------------------------------------------------------------------------------
+    def pick(self, x: float, y: float) -> dict | None:
+        """Probe the surface at widget pixel (x, y) (top-left origin); show and emit the result."""
+        mesh = self.scene.mesh
+        if mesh is None:
+            return None
+        dpr = self.plotter.devicePixelRatioF()
+        w, h = self.viewport_size()
+        px, py = int(x * dpr), int(y * dpr)
+        result = probe(mesh, self.state, (w, h), px, py,
+                              model_matrix=self.scene.model_matrix, eye=self.scene.eye())
+        if result is not None:
+            result = dict(result)
+            result.setdefault("pixel", (px, py))
+        self.overlay.show_vectors(result)
+        self.render()
+        self.picked.emit(result)
+        return result
+
+    def eventFilter(self, obj, ev):  # noqa: N802
+        t = ev.type()
+        if obj is self.plotter:
+            if t == QtCore.QEvent.Type.MouseButtonPress and ev.button() == QtCore.Qt.MouseButton.LeftButton:
+                self._press = ev.position()
+            elif t == QtCore.QEvent.Type.MouseButtonRelease and ev.button() == QtCore.Qt.MouseButton.LeftButton:
+                start, self._press = self._press, None
+                if start is not None:
+                    d = ev.position() - start
+                    if abs(d.x()) <= CLICK_SLOP and abs(d.y()) <= CLICK_SLOP:
+                        QtCore.QTimer.singleShot(0, lambda p=ev.position(): self._pick_later(p))
+            elif t == QtCore.QEvent.Type.Resize:
+                QtCore.QTimer.singleShot(0, self._sync_size_later)
+        return False
+
+    def _pick_later(self, pos) -> None:
+        if not self._closed:
+            self.pick(pos.x(), pos.y())
+
+    def _sync_size_later(self) -> None:
+        if not self._closed:
+            self._sync_size()
+
+    # -- life ------------------------------------------------------------------------------------
+    def close_view(self) -> None:
+        """Release the scene, the overlay and the interactor (idempotent)."""
+        if self._closed:
+            return
+        self._closed = True
+        if self._unsubscribe:
+            self._unsubscribe()
+        self.scene.render_callback = None
+        self.overlay.clear()
+        self.plotter.removeEventFilter(self)
+        self.scene.close()
+        self.plotter.close()
+        LIVE_INTERACTORS.discard(self.plotter)
+
+    def closeEvent(self, ev):  # noqa: N802
+        self.close_view()
+        super().closeEvent(ev)
+
+
+QUAD_TERMS = (("ambient", "ambient: ka La"), ("diffuse", "diffuse: kd Ld max(l.n, 0)"),
+              ("specular", "specular: ks Ls max(r.v, 0)^shininess"), ("all", "sum"))
+
+
+class QuadView(QtWidgets.QWidget):
+    """Four SceneViews: ambient, diffuse, specular, and their sum."""
+
+    def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None):
+        super().__init__(parent)
+        self.state = state
+        self.states: list[ShadingState] = []
+        self.views: list[SceneView] = []
+        for term, title in QUAD_TERMS:
+            s = state.copy()
+            s.terms = term
+            v = SceneView(s, self, title=title)
+            self.states.append(s)
+            self.views.append(v)
+        self._unsubscribe = state.subscribe(self._follow)
+        self._closed = False
+
+    def resizeEvent(self, ev):  # noqa: N802
+        """Four cells of exactly equal size, so the four pictures match pixel for pixel."""
+        super().resizeEvent(ev)
+        gap = 2
+        w, h = (self.width() - gap) // 2, (self.height() - gap) // 2
+        for i, v in enumerate(self.views):
+            v.setGeometry((i % 2) * (w + gap), (i // 2) * (h + gap), w, h)
+
+    def _follow(self, changed: set[str]) -> None:
+        values = {k: getattr(self.state, k) for k in changed if k != "terms"}
+        if values:
+            for s in self.states:
+                s.update(**values)
+
+    def set_mesh(self, mesh) -> None:
+        for v in self.views:
+            v.set_mesh(mesh)
+
+    def reset_camera(self) -> None:
+        for v in self.views:
+            v.reset_camera()
+
+    def set_overlays(self, flags: dict) -> None:
+        for v in self.views:
+            v.set_overlays(flags)
+
+    def close_view(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        self._unsubscribe()
+        for v in self.views:
+            v.close_view()
+
+    def closeEvent(self, ev):  # noqa: N802
+        self.close_view()
+        super().closeEvent(ev)

@@ -1,0 +1,111 @@
+"""Headless rendering: `HeadlessView` and `render_image`, offscreen pictures of a mesh.
+
+Owned here: offscreen pictures of a mesh under a ShadingState through the same
+`ShadingScene` the window uses.  No Qt and no PyVista are imported on this path
+(start-up time).  Offscreen VTK: every HeadlessView selects EGL
+(VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow) unless the environment already names
+a window class; no multisampling and no FXAA unless asked for (exact pixels; software
+OpenGL pays about 5x for 4x multisampling).
+"""
+from __future__ import annotations
+
+import os
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+from vtkmodules.vtkRenderingCore import vtkRenderWindow
+from vtkmodules.vtkRenderingOpenGL2 import vtkXOpenGLRenderWindow
+
+from ..core.state import ShadingState
+from .scene import ShadingScene
+
+__all__ = ["render_image", "HeadlessView", "MAX_SIZE"]
+
+MAX_SIZE = 16384     # pixels on a side
+
+
+def _offscreen_window():
+    """An offscreen render window that needs no display: EGL.  Inside a running Qt program
+    (whose views draw through GLX on the same display) an offscreen X window instead, since
+    Qt making its own GLX context current between two of our frames leaves an EGL context
+    drawing garbage, while VTK's X window takes its context back before every frame."""
+    qt = sys.modules.get("PySide6.QtWidgets")
+    app = qt.QApplication.instance() if qt is not None else None
+    if app is not None and os.environ.get("DISPLAY") and app.topLevelWidgets():
+        return vtkXOpenGLRenderWindow()
+    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    return vtkRenderWindow()
+
+
+class HeadlessView:
+    """An offscreen render window holding one ShadingScene; reusable across pictures.
+
+    `view.scene` is the ShadingScene (state subscriptions re-render nothing by
+    themselves here); `view.grab()` renders and returns (h, w, 3|4) uint8, row 0 on top.
+    """
+
+    def __init__(self, state: ShadingState, size=(800, 600), *, transparent: bool = False,
+                 fxaa: bool = False):
+        w, h = int(size[0]), int(size[1])
+        if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
+            raise ValueError(f"image size must be between 1x1 and {MAX_SIZE}x{MAX_SIZE}, got {w}x{h}")
+        self.size = (w, h)
+        self.transparent = bool(transparent)
+        win = _offscreen_window()
+        win.SetOffScreenRendering(1)
+        win.SetMultiSamples(0)
+        if self.transparent:
+            win.SetAlphaBitPlanes(1)
+        win.SetSize(w, h)
+        self.window = win
+        self.scene = ShadingScene(state)
+        ren = self.scene.renderer
+        ren.SetUseFXAA(bool(fxaa))
+        if self.transparent:
+            ren.SetBackgroundAlpha(0.0)
+        win.AddRenderer(ren)
+        self.scene.set_viewport_size(w, h)
+
+    def grab(self) -> np.ndarray:
+        w, h = self.size
+        self.window.Render()
+        arr = vtkUnsignedCharArray()
+        self.window.GetRGBACharPixelData(0, 0, w - 1, h - 1, 0, arr)
+        img = vtk_to_numpy(arr).reshape(h, w, 4)[::-1]
+        return np.ascontiguousarray(img if self.transparent else img[:, :, :3])
+
+    def close(self) -> None:
+        if self.scene is not None:
+            self.scene.close()
+            self.window.RemoveRenderer(self.scene.renderer)
+            self.scene = None
+        if self.window is not None:
+            self.window.Finalize()
+            self.window = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def render_image(mesh, state: ShadingState, size=(800, 600), scale=1, transparent: bool = False,
+                 *, model_matrix=None, fxaa: bool = False) -> np.ndarray:
+    """Render `mesh` under `state` offscreen; returns (h, w, 3) uint8, (h, w, 4) if transparent.
+
+    The picture is size * scale pixels; `model_matrix` overrides the camera mode's fit.
+    """
+    if not (isinstance(scale, (int, float)) and scale > 0):
+        raise ValueError(f"scale must be a positive number, got {scale!r}")
+    w, h = int(round(size[0] * scale)), int(round(size[1] * scale))
+    view = HeadlessView(state, (w, h), transparent=transparent, fxaa=fxaa)
+    try:
+        if model_matrix is not None:
+            view.scene.set_model_override(model_matrix)
+        view.scene.set_mesh(mesh)
+        return view.grab()
+    finally:
+        view.close()

@@ -1,0 +1,74 @@
+"""Command-line helpers shared by `course-mesh` and `shading-lab`: one-line usage errors, negative
+numbers after an option, comma-separated numbers (with multiples of pi), and a quiet end
+when the reader of the output leaves."""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import re
+import sys
+
+__all__ = ["OneLineParser", "glue_negative_values", "parse_numbers", "quiet_broken_pipe"]
+
+
+def quiet_broken_pipe() -> int:
+    """The reader of stdout has gone (`... | head -1`): send the rest of the output nowhere, so
+    the interpreter's last flush does not complain, and end with 0 as `head` expects."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    os.close(devnull)
+    return 0
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse that reports a usage error in one line (`NAME: error: ...`, NAME the program
+    or `error_name`), exit 2."""
+
+    def __init__(self, *args, error_name: str | None = None, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.error_name = error_name or self.prog
+
+    def error(self, message):
+        self.exit(2, f"{self.error_name}: error: {message} (see --help)\n")
+
+
+_NEGATIVE = re.compile(r"^-\.?\d")
+
+
+def glue_negative_values(argv):
+    """`--at -1,0,0` -> `--at=-1,0,0`: argparse takes a value that starts with '-' for an option."""
+    out = []
+    for a in argv:
+        if out and out[-1].startswith("--") and "=" not in out[-1] and _NEGATIVE.match(a):
+            out[-1] = f"{out[-1]}={a}"
+        else:
+            out.append(a)
+    return out
+
+
+def _number(t: str) -> float:
+    """A number, or a multiple of pi such as pi/2, -pi/2, 2*pi."""
+    s = t.lower()
+    if "pi" in s:
+        s2 = s.replace("pi", "")
+        sign = -1.0 if s2.startswith("-") else 1.0
+        s2 = s2.lstrip("+-")
+        num, _, den = s2.partition("/")
+        num = num.rstrip("*") or "1"
+        return sign * float(num) * math.pi / (float(den) if den else 1.0)
+    return float(t)
+
+
+def parse_numbers(text: str, n: int, what: str) -> tuple[float, ...]:
+    """`n` finite comma-separated numbers from `text`; ValueError naming `what` otherwise."""
+    parts = [t for t in text.replace(" ", "").split(",")]
+    if len(parts) != n or any(not t for t in parts):
+        raise ValueError(f"{what} expects {n} comma-separated numbers, got {text!r}")
+    try:
+        vals = tuple(_number(t) for t in parts)
+    except ValueError:
+        raise ValueError(f"{what} expects {n} comma-separated numbers, got {text!r}") from None
+    if not all(math.isfinite(v) for v in vals):
+        raise ValueError(f"{what} expects finite numbers, got {text!r}")
+    return vals

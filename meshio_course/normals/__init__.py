@@ -1,0 +1,109 @@
+"""Face and vertex normals, crease splitting and orientation.
+
+Vertex normal of v: n(v) = sum_T a_T n(T) / |sum_T a_T n(T)| over the faces T
+around v, with a_T = 1 (constant), area(T) (area), the corner angle (angle) or
+sin(angle)/(|e1||e2|) (max, Max 1999; exact for points on a sphere).
+
+Numerics (one rule each; nothing returned is ever NaN or Inf):
+* Frame: coordinates are converted to float64 (float32 input too) and every
+  triangle is computed from its edge vectors p1-p0, p2-p0, i.e. in a frame local
+  to that triangle, then scaled by one exact power of two chosen from the
+  bounding box.  Results therefore do not depend on an offset (1e6, 1e8) nor on
+  the absolute size (1e-6 .. 1e100) of the mesh beyond the input's own rounding.
+* Degenerate face (zero area, including a zero-length edge; the test is relative:
+  |e1 x e2| <= 1e-13 (|e1|^2 + |e2|^2), e1, e2 the edges from the first corner)
+  and repeated index (i == j etc.): the face is skipped for every weighting and
+  counted (`degenerate_faces`, `repeated_index_faces`).  Angles come from
+  atan2(|e1 x e2|, e1.e2), never acos, so slivers (aspect ratio 1e6) and short
+  edges give finite weights.
+* Isolated vertex (touched by no valid face): normal = unit vector from the
+  bounding-box centre to the vertex, +z when it sits on the centre; flagged in
+  `NormalsReport.isolated`.
+* Cancelled normal (|sum a_T n(T)| <= 1e-6 * sum |a_T n(T)|, e.g. neighbouring
+  faces wound oppositely): normal = unit normal of the incident face with the
+  largest weight; flagged in `NormalsReport.cancelled`.  The report also counts
+  `inconsistent_edges` (manifold edges whose two faces disagree); `orient()` is
+  the remedy.
+* Non-manifold edge (shared by more than two faces): normals still use every
+  incident face (the formula is per vertex); counted in `nonmanifold_edges`.
+* Stale normals: these functions are pure; `CourseMesh` drops its normals
+  whenever `points` is assigned, so they are recomputed on the next read.
+
+The weightings and the kernels that apply them are in `_kernels.py`, compiled with
+numba.  numba takes about 0.4 s to load, so the kernels are imported on the first
+call: reading a file that has good normals and shading it never loads numba.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .reports import WEIGHTINGS, EdgeReport, NormalsReport, OrientReport
+
+__all__ = ["WEIGHTINGS", "face_normals", "vertex_normals", "vertex_normals_report",
+           "NormalsReport", "split_creases", "orient", "OrientReport", "edge_report",
+           "EdgeReport", "warm_up"]
+
+
+def _compiled():
+    """The compiled kernels, imported on first use (numba takes about 0.4 s to load)."""
+    from . import _kernels
+    return _kernels
+
+
+def face_normals(points, faces) -> np.ndarray:
+    """Unit face normals (m, 3) float64, right-hand rule on (i, j, k).
+
+    A degenerate face (zero area or a repeated index) has no normal: its row is
+    (0, 0, 0), the only non-unit rows this returns.
+    """
+    return _compiled().face_normals(points, faces)
+
+
+def vertex_normals(points, faces, weighting: str = "angle") -> np.ndarray:
+    """Unit vertex normals (n, 3) float64, always finite (see the module's rules).
+
+    `weighting` is one of `constant`, `area`, `angle`, `max`.
+    """
+    return _compiled().vertex_normals(points, faces, weighting)
+
+
+def vertex_normals_report(points, faces, weighting: str = "angle") -> tuple[np.ndarray, NormalsReport]:
+    """`(normals, NormalsReport)`: `vertex_normals` plus counts of every failure case."""
+    return _compiled().vertex_normals_report(points, faces, weighting)
+
+
+def edge_report(points, faces) -> EdgeReport:
+    """Count boundary, manifold, non-manifold and inconsistently wound edges.
+
+    Faces with a repeated index are ignored.
+    """
+    return _compiled().edge_report(points, faces)
+
+
+def orient(points, faces) -> tuple[np.ndarray, OrientReport]:
+    """Make the winding consistent across manifold edges, outward on closed surfaces.
+
+    Returns `(new_faces, OrientReport)`.  Per connected component (through
+    manifold edges), faces are flipped to agree with the component's first face;
+    a closed component (no boundary edges) with negative signed volume is then
+    flipped as a whole.  Non-manifold edges do not connect faces; faces with a
+    repeated index are left as they are.
+    """
+    return _compiled().orient(points, faces)
+
+
+def split_creases(points, faces, feature_angle: float = 30.0):
+    """Duplicate vertices along edges sharper than `feature_angle` (degrees).
+
+    An edge is sharp when the angle between its two faces' normals exceeds
+    `feature_angle`; boundary and non-manifold edges also separate.  Edges of a
+    degenerate face count as smooth (it has no normal).  Returns
+    `(new_points, new_faces, mapping)` where `mapping[i]` is the input vertex that
+    new vertex i copies; vertices used by no face are kept once.
+    """
+    return _compiled().split_creases(points, faces, feature_angle)
+
+
+def warm_up() -> None:
+    """Compile (or load from the on-disk cache) every kernel on a tiny mesh."""
+    _compiled().warm_up()

@@ -1,0 +1,779 @@
+"""The compiled normals kernels behind `meshio_course.normals`: the four weightings, face and
+vertex normals, orientation and crease splitting.
+
+Everything numba-compiled lives here, compiled once and cached on disk (`cache=True`);
+the package's public functions (with their documentation) call in.  The weightings are
+`_w_constant`, `_w_area`, `_w_angle` and `_w_max`: each gives the three corner weights
+of one face from its edge vectors, and the face adds w_c * (e1 x e2) at corner c.
+"""
+from __future__ import annotations
+
+import itertools
+import math
+import os
+import threading
+import time
+
+import numpy as np
+from numba import njit
+
+from .reports import WEIGHTINGS, NormalsReport, OrientReport, edge_census, edges_sorted
+
+DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (|e1|^2 + |e2|^2): zero area
+CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
+
+_BLOCK = 65536           # faces per work item of the parallel path
+_VBLOCK = 65536          # vertices per work item of its reduction
+
+# face status codes
+FACE_OK, FACE_DEGENERATE, FACE_REPEATED = 0, 1, 2
+# vertex status codes
+VERT_OK, VERT_ISOLATED, VERT_CANCELLED = 0, 1, 2
+
+
+# --------------------------------------------------------------------------- input
+def _prepare(points, faces, check_faces=True):
+    p = np.asarray(points)
+    if p.ndim != 2 or p.shape[1] != 3:
+        raise ValueError(f"points must have shape (n, 3), got {p.shape}")
+    if not np.issubdtype(p.dtype, np.number):
+        raise ValueError(f"points must be numeric, got dtype {p.dtype}")
+    p = np.ascontiguousarray(p, dtype=np.float64)
+    f = np.asarray(faces)
+    if f.size == 0:
+        f = f.reshape(0, 3)
+    if f.ndim != 2 or f.shape[1] != 3:
+        raise ValueError(f"faces must have shape (m, 3), got {f.shape}")
+    if f.dtype.kind not in "iu":
+        if f.dtype.kind == "f" and np.all(f == np.round(f)):
+            f = f.astype(np.int64)
+        else:
+            raise ValueError(f"faces must hold integer indices, got dtype {f.dtype}")
+    f = np.ascontiguousarray(f, dtype=np.int64)
+    if check_faces:
+        bad_face = _check_faces(f, p.shape[0])
+        if bad_face >= 0:
+            _raise_range(f, p.shape[0], bad_face)
+    return p, f
+
+
+def _raise_range(f, n, bad_face):
+    found = [int(x) for x in f[bad_face] if not 0 <= x < n][0]
+    raise ValueError(f"face {bad_face} index out of range: found {found}, expected 0..{n - 1}")
+
+
+@njit(cache=True, nogil=True)
+def _check_faces(f, n):
+    """The first face with an index out of 0..n-1, or -1."""
+    for t in range(f.shape[0]):
+        if not (0 <= f[t, 0] < n and 0 <= f[t, 1] < n and 0 <= f[t, 2] < n):
+            return t
+    return -1
+
+
+
+
+@njit(cache=True, nogil=True)
+def _bbox(p):
+    """(lo, hi, first non-finite point or -1) in one pass."""
+    lo = np.full(3, np.inf)
+    hi = np.full(3, -np.inf)
+    for i in range(p.shape[0]):
+        x = p[i, 0]
+        y = p[i, 1]
+        z = p[i, 2]
+        if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
+            return lo, hi, i
+        lo[0] = min(lo[0], x)
+        hi[0] = max(hi[0], x)
+        lo[1] = min(lo[1], y)
+        hi[1] = max(hi[1], y)
+        lo[2] = min(lo[2], z)
+        hi[2] = max(hi[2], z)
+    return lo, hi, -1
+
+
+def _scale_of(p):
+    """An exact power of two taking the size of a sample of the points near 1 (it only
+    guards against over- and underflow, so a sample is enough)."""
+    if p.shape[0] == 0:
+        return 1.0
+    q = p[:: max(1, p.shape[0] // 4096)]
+    lo, hi = q.min(axis=0), q.max(axis=0)
+    diag = float(np.max(hi - lo))
+    if not diag > 0 or not np.isfinite(diag):
+        return 1.0
+    return math.ldexp(1.0, -math.frexp(diag)[1])
+
+
+def _fix_isolated(p, out, vstatus):
+    """Isolated vertices: the unit vector from the bounding-box centre, +z on the centre."""
+    iso = np.flatnonzero(vstatus == VERT_ISOLATED)
+    if iso.size == 0:
+        return
+    centre, _ = _frame(p)
+    d = p[iso] - centre
+    m = np.max(np.abs(d), axis=1, keepdims=True)
+    ok = m[:, 0] > 0
+    d = np.where(ok[:, None], d / np.where(m > 0, m, 1.0), 0.0)
+    ln = np.linalg.norm(d, axis=1, keepdims=True)
+    out[iso] = np.where(ok[:, None], d / np.where(ln > 0, ln, 1.0), [0.0, 0.0, 1.0])
+
+
+def _frame(p):
+    """(centre, scale): bbox centre and an exact power of two taking the bbox diagonal near 1.
+    Raises ValueError for a non-finite point."""
+    if p.shape[0] == 0:
+        return np.zeros(3), 1.0
+    lo, hi, bad = _bbox(p)
+    if bad >= 0:
+        raise ValueError(f"points must be finite: point {bad} is {p[bad].tolist()}")
+    centre = (lo + hi) / 2.0
+    diag = float(np.sqrt(np.sum(((hi - lo) / 2.0) ** 2))) * 2.0
+    if not diag > 0 or not np.isfinite(diag):
+        return centre, 1.0
+    return centre, math.ldexp(1.0, -math.frexp(diag)[1])
+
+
+# --------------------------------------------------------------------------- kernels
+# The corner weights of one face, given |e1 x e2| (cn), the squared edge lengths and
+# the two corner dot products; the face's contribution at corner c is w_c * (e1 x e2).
+@njit(cache=True, inline="always")
+def _w_constant(cn, l01, l02, l12, d0, d1):
+    w = 1.0 / cn
+    return w, w, w
+
+
+@njit(cache=True, inline="always")
+def _w_area(cn, l01, l02, l12, d0, d1):
+    return 1.0, 1.0, 1.0
+
+
+# atan on [0, 1]: Cephes' rational approximation (range reduced at 0.66 through
+# pi/4), within 2 ulp of math.atan; about twice as fast as libm's atan2 here.
+_AP = (-8.750608600031904122785e-1, -1.615753718733365076637e1, -7.500855792314704667340e1,
+       -1.228866684490136173410e2, -6.485021904942025371773e1)
+_AQ = (2.485846490142306297962e1, 1.650270098316988542046e2, 4.328810604912902668951e2,
+       4.853903996359136964868e2, 1.945506571482613964425e2)
+_MOREBITS = 6.123233995736765886130e-17
+
+
+@njit(cache=True, inline="always")
+def _atan01(x):
+    big = x > 0.66
+    xr = (x - 1.0) / (x + 1.0) if big else x
+    z = xr * xr
+    num = (((_AP[0] * z + _AP[1]) * z + _AP[2]) * z + _AP[3]) * z + _AP[4]
+    den = ((((z + _AQ[0]) * z + _AQ[1]) * z + _AQ[2]) * z + _AQ[3]) * z + _AQ[4]
+    r = xr * (z * num / den) + xr
+    return (math.pi / 4 + 0.5 * _MOREBITS + r) if big else r
+
+
+@njit(cache=True, inline="always")
+def _atan2p(y, x):
+    """atan2(y, x) for y >= 0, in [0, pi]."""
+    ax = abs(x)
+    if y <= ax:
+        a = _atan01(y / ax) if ax > 0 else 0.0
+    else:
+        a = math.pi / 2 - _atan01(ax / y)
+    return math.pi - a if x < 0 else a
+
+
+@njit(cache=True, inline="always")
+def _w_angle(cn, l01, l02, l12, d0, d1):
+    a0 = _atan2p(cn, d0)                     # atan2 form, never acos: exact for needles
+    a1 = _atan2p(cn, d1)
+    a2 = max(math.pi - a0 - a1, 0.0)
+    w = 1.0 / cn
+    return a0 * w, a1 * w, a2 * w
+
+
+@njit(cache=True, inline="always")
+def _w_max(cn, l01, l02, l12, d0, d1):
+    # sin(angle) / (|e1| |e2|) * unit normal = (e1 x e2) / (|e1|^2 |e2|^2)
+    return 1.0 / (l01 * l02), 1.0 / (l01 * l12), 1.0 / (l12 * l02)
+
+
+_MODE = {w: i for i, w in enumerate(WEIGHTINGS)}
+
+
+@njit(cache=True, inline="always")
+def _weights_mode(mode, cn, l01, l02, l12, d0, d1):
+    if mode == 0:
+        return _w_constant(cn, l01, l02, l12, d0, d1)
+    if mode == 1:
+        return _w_area(cn, l01, l02, l12, d0, d1)
+    if mode == 2:
+        return _w_angle(cn, l01, l02, l12, d0, d1)
+    return _w_max(cn, l01, l02, l12, d0, d1)
+
+
+@njit(cache=True, inline="always")
+def _geometry(p, i, j, k, s):
+    ax = (p[j, 0] - p[i, 0]) * s
+    ay = (p[j, 1] - p[i, 1]) * s
+    az = (p[j, 2] - p[i, 2]) * s
+    bx = (p[k, 0] - p[i, 0]) * s
+    by = (p[k, 1] - p[i, 1]) * s
+    bz = (p[k, 2] - p[i, 2]) * s
+    cx = ay * bz - az * by
+    cy = az * bx - ax * bz
+    cz = ax * by - ay * bx
+    cn = math.sqrt(cx * cx + cy * cy + cz * cz)
+    l01 = ax * ax + ay * ay + az * az
+    l02 = bx * bx + by * by + bz * bz
+    dx = bx - ax
+    dy = by - ay
+    dz = bz - az
+    l12 = dx * dx + dy * dy + dz * dz
+    d0 = ax * bx + ay * by + az * bz                 # e01 . e02, corner 0
+    d1 = -(ax * dx + ay * dy + az * dz)              # e10 . e12, corner 1
+    # zero area, relative to the edges (a repeated index gives cn = 0 exactly)
+    ok = cn > DEGENERATE_TOL * (l01 + l02)
+    return ok, cx, cy, cz, cn, l01, l02, l12, d0, d1
+
+
+@njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
+def _accumulate_area(p, faces, s, acc, f0, f1):
+    """`_accumulate_range` for area weights, written out lean."""
+    bad = 0
+    n = p.shape[0]
+    fa = faces[f0:f1]      # a slice: the loop index is provably >= 0 (no wraparound checks)
+    for f in range(fa.shape[0]):
+        i = fa[f, 0]
+        j = fa[f, 1]
+        k = fa[f, 2]
+        if not (0 <= i < n and 0 <= j < n and 0 <= k < n):
+            return -1 - (f0 + f)
+        ax = (p[j, 0] - p[i, 0]) * s
+        ay = (p[j, 1] - p[i, 1]) * s
+        az = (p[j, 2] - p[i, 2]) * s
+        bx = (p[k, 0] - p[i, 0]) * s
+        by = (p[k, 1] - p[i, 1]) * s
+        bz = (p[k, 2] - p[i, 2]) * s
+        cx = ay * bz - az * by
+        cy = az * bx - ax * bz
+        cz = ax * by - ay * bx
+        cn = math.sqrt(cx * cx + cy * cy + cz * cz)
+        if not cn > DEGENERATE_TOL * (ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz):
+            bad += 1
+            continue
+        acc[i, 0] += cx
+        acc[i, 1] += cy
+        acc[i, 2] += cz
+        acc[i, 3] += cn
+        acc[j, 0] += cx
+        acc[j, 1] += cy
+        acc[j, 2] += cz
+        acc[j, 3] += cn
+        acc[k, 0] += cx
+        acc[k, 1] += cy
+        acc[k, 2] += cz
+        acc[k, 3] += cn
+    return bad
+
+
+@njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
+def _accumulate_range(p, faces, s, mode, acc, f0, f1):
+    """Add faces f0..f1 into acc (n, 4): xyz = sum w (e1 x e2), [3] = sum w |e1 x e2|.
+    Returns how many faces were skipped, or -1 - f for the first face f with an index
+    out of range (nothing after it is added)."""
+    bad = 0
+    n = p.shape[0]
+    if mode == 1:                                 # area: the lean loop (the most used one)
+        return _accumulate_area(p, faces, s, acc, f0, f1)
+    fa = faces[f0:f1]      # a slice: the loop index is provably >= 0 (no wraparound checks)
+    for f in range(fa.shape[0]):
+        i = fa[f, 0]
+        j = fa[f, 1]
+        k = fa[f, 2]
+        if not (0 <= i < n and 0 <= j < n and 0 <= k < n):
+            return -1 - (f0 + f)                         # index out of range: the caller raises
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+        if not ok:
+            bad += 1
+            continue
+        w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
+        acc[i, 0] += w0 * cx
+        acc[i, 1] += w0 * cy
+        acc[i, 2] += w0 * cz
+        acc[i, 3] += w0 * cn
+        acc[j, 0] += w1 * cx
+        acc[j, 1] += w1 * cy
+        acc[j, 2] += w1 * cz
+        acc[j, 3] += w1 * cn
+        acc[k, 0] += w2 * cx
+        acc[k, 1] += w2 * cy
+        acc[k, 2] += w2 * cz
+        acc[k, 3] += w2 * cn
+    return bad
+
+
+@njit(cache=True)
+def _face_status(p, faces, s):
+    m = faces.shape[0]
+    status = np.zeros(m, np.uint8)
+    for f in range(m):
+        i = faces[f, 0]
+        j = faces[f, 1]
+        k = faces[f, 2]
+        if i == j or j == k or i == k:
+            status[f] = FACE_REPEATED
+            continue
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+        if not ok:
+            status[f] = FACE_DEGENERATE
+    return status
+
+
+@njit(cache=True, nogil=True)
+def _finalize_slow(x, y, z, w, out, v, vstatus, p, centre):
+    """Finalize one vertex off the fast path: rescaled, cancelled or isolated.  Returns
+    1 when the vertex is flagged."""
+    m = max(abs(x), abs(y), abs(z))
+    if w > 0.0 and m > 0.0:
+        x /= m
+        y /= m
+        z /= m
+        ln = math.sqrt(x * x + y * y + z * z)
+        if ln * m > CANCEL_TOL * w:
+            out[v, 0] = x / ln
+            out[v, 1] = y / ln
+            out[v, 2] = z / ln
+            return 0
+    if w > 0.0:
+        vstatus[v] = VERT_CANCELLED      # filled by _fix_cancelled
+        out[v, 0] = 0.0
+        out[v, 1] = 0.0
+        out[v, 2] = 1.0
+        return 1
+    vstatus[v] = VERT_ISOLATED           # filled by _fix_isolated
+    out[v, 0] = 0.0
+    out[v, 1] = 0.0
+    out[v, 2] = 1.0
+    return 1
+
+
+@njit(cache=True)
+def _vertex_normals_serial(p, faces, s, mode, centre):
+    n = p.shape[0]
+    out = np.empty((n, 3), np.float64)
+    vstatus = np.zeros(n, np.uint8)
+    acc = np.zeros((n, 4), np.float64)
+    bad = _accumulate_range(p, faces, s, mode, acc, 0, faces.shape[0])
+    if bad < 0:
+        return out, vstatus, bad, 0
+    flagged = 0
+    for v in range(n):
+        x = acc[v, 0]
+        y = acc[v, 1]
+        z = acc[v, 2]
+        w = acc[v, 3]
+        ln2 = x * x + y * y + z * z
+        if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:     # fast path: no over/underflow
+            ln = math.sqrt(ln2)
+            if ln > CANCEL_TOL * w:
+                inv = 1.0 / ln
+                out[v, 0] = x * inv
+                out[v, 1] = y * inv
+                out[v, 2] = z * inv
+                continue
+        flagged += _finalize_slow(x, y, z, w, out, v, vstatus, p, centre)
+    return out, vstatus, bad, flagged
+
+
+@njit(cache=True, nogil=True)
+def _reduce_range(accs, out, vstatus, p, centre, v0, v1):
+    """Sum the per-thread buffers for vertices v0..v1 and normalise; returns the number
+    of flagged vertices."""
+    nt = accs.shape[0]
+    flagged = 0
+    for v in range(max(v0, 0), min(v1, out.shape[0])):
+        x = accs[0, v, 0]
+        y = accs[0, v, 1]
+        z = accs[0, v, 2]
+        w = accs[0, v, 3]
+        for t in range(1, nt):
+            x += accs[t, v, 0]
+            y += accs[t, v, 1]
+            z += accs[t, v, 2]
+            w += accs[t, v, 3]
+        ln2 = x * x + y * y + z * z
+        if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:
+            ln = math.sqrt(ln2)
+            if ln > CANCEL_TOL * w:
+                inv = 1.0 / ln
+                out[v, 0] = x * inv
+                out[v, 1] = y * inv
+                out[v, 2] = z * inv
+                continue
+        flagged += _finalize_slow(x, y, z, w, out, v, vstatus, p, centre)
+    return flagged
+
+
+_POOL = None
+_POOL_LOCK = threading.Lock()
+
+
+def _pool(workers):
+    global _POOL
+    with _POOL_LOCK:
+        if _POOL is None or _POOL._max_workers < workers:
+            from concurrent.futures import ThreadPoolExecutor
+            _POOL = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="normals")
+        return _POOL
+
+
+def _run_blocks(nthreads, nblocks, job):
+    """Run job(thread, block) for every block; threads take the next free block (so a
+    thread the OS preempts just does fewer).  The calling thread works too."""
+    counter = itertools.count()
+
+    def worker(t):
+        while True:
+            b = next(counter)          # atomic under the GIL
+            if b >= nblocks:
+                return
+            job(t, b)
+    futures = [_pool(nthreads - 1).submit(worker, t) for t in range(1, nthreads)]
+    worker(0)
+    for fut in futures:
+        fut.result()
+
+
+def _vertex_normals_par(p, faces, s, mode, centre, nthreads):
+    """Parallel version of `_vertex_normals_serial`: Python threads run the nogil
+    kernels on blocks of faces, each into its own buffer, then on blocks of vertices."""
+    n, m = p.shape[0], faces.shape[0]
+    out = np.empty((n, 3), np.float64)
+    vstatus = np.zeros(n, np.uint8)
+    accs = np.zeros((nthreads, n, 4), np.float64)
+    nb = (m + _BLOCK - 1) // _BLOCK
+    bads = np.zeros(max(nb, 1), np.int64)
+
+    def acc_job(t, b):
+        bads[b] = _accumulate_range(p, faces, s, mode, accs[t], b * _BLOCK, min(m, (b + 1) * _BLOCK))
+    _run_blocks(nthreads, nb, acc_job)
+    if bads.min() < 0:
+        return out, vstatus, int(bads[bads < 0].max()), 0
+    nvb = (n + _VBLOCK - 1) // _VBLOCK
+    flags = np.zeros(max(nvb, 1), np.int64)
+
+    def red_job(t, b):
+        flags[b] = _reduce_range(accs, out, vstatus, p, centre, b * _VBLOCK, (b + 1) * _VBLOCK)
+    _run_blocks(nthreads, nvb, red_job)
+    return out, vstatus, int(bads.sum()), int(flags.sum())
+
+
+@njit(cache=True)
+def _fix_cancelled(p, faces, s, mode, vstatus, out):
+    """Cancelled vertices take the unit normal of their heaviest incident face."""
+    n = p.shape[0]
+    best = np.full(n, -1.0)
+    for f in range(faces.shape[0]):
+        i = faces[f, 0]
+        j = faces[f, 1]
+        k = faces[f, 2]
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+        if not ok:
+            continue
+        w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
+        for c in range(3):
+            v = faces[f, c]
+            if vstatus[v] != VERT_CANCELLED:
+                continue
+            w = (w0 if c == 0 else (w1 if c == 1 else w2)) * cn
+            if w > best[v]:
+                best[v] = w
+                out[v, 0] = cx / cn
+                out[v, 1] = cy / cn
+                out[v, 2] = cz / cn
+
+
+@njit(cache=True)
+def _face_normals_kernel(p, faces, s):
+    m = faces.shape[0]
+    out = np.zeros((m, 3), np.float64)
+    for f in range(m):
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, faces[f, 0], faces[f, 1], faces[f, 2], s)
+        if ok:
+            out[f, 0] = cx / cn
+            out[f, 1] = cy / cn
+            out[f, 2] = cz / cn
+    return out
+
+
+# --------------------------------------------------------------------------- public API
+def face_normals(points, faces):
+    p, f = _prepare(points, faces)
+    _, s = _frame(p)
+    return _face_normals_kernel(p, f, s)
+
+
+# Meshes with fewer faces run the serial kernel (a thread launch costs more than
+# it saves there); set to a huge number to force serial everywhere.
+PARALLEL_MIN_FACES = 200_000
+
+
+FORCE_THREADS = None     # an int overrides the choice (benchmarks)
+THREADS = max(1, min(8, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
+                   else (os.cpu_count() or 1)))
+
+
+_RATE = {}               # (weighting mode, threads) -> smoothed seconds per face, big meshes
+_CALLS = [0]
+
+
+def _threads_for(m, mode=1):
+    """Threads for a mesh of m faces: 1 below PARALLEL_MIN_FACES; above it, whichever of
+    serial and THREADS threads has been faster on this machine lately (each is tried
+    first, then the slower one again every 8th call).  On a shared machine a preempted
+    worker can make the parallel path slower than the serial one, so this is measured,
+    not assumed."""
+    if FORCE_THREADS:
+        return int(FORCE_THREADS)
+    if m < PARALLEL_MIN_FACES or THREADS == 1:
+        return 1
+    for t in (THREADS, 1):
+        if (mode, t) not in _RATE:
+            return t
+    best, other = sorted((THREADS, 1), key=lambda t: _RATE[mode, t])
+    _CALLS[0] += 1
+    return other if _CALLS[0] % 8 == 0 else best
+
+
+def _record(mode, threads, m, seconds):
+    if m >= PARALLEL_MIN_FACES and not FORCE_THREADS:
+        r = seconds / m
+        k = (mode, threads)
+        _RATE[k] = r if k not in _RATE else 0.7 * _RATE[k] + 0.3 * r
+
+
+def _compute(points, faces, weighting, want_status=False):
+    if weighting not in _MODE:
+        raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
+    p, f = _prepare(points, faces, check_faces=False)    # the kernels check the indices
+    s = _scale_of(p)
+    centre = np.zeros(3)
+    mode = _MODE[weighting]
+    nt = _threads_for(f.shape[0], mode)
+    t0 = time.perf_counter()
+    if nt > 1:
+        out, vstatus, bad, flagged = _vertex_normals_par(p, f, s, mode, centre, nt)
+    else:
+        out, vstatus, bad, flagged = _vertex_normals_serial(p, f, s, mode, centre)
+    _record(mode, nt, f.shape[0], time.perf_counter() - t0)
+    if bad < 0:
+        _raise_range(f, p.shape[0], -1 - bad)
+    if bad or flagged:
+        _frame(p)                          # raises for a non-finite point (skipped or isolated)
+    if flagged:
+        _fix_isolated(p, out, vstatus)
+    if flagged and (vstatus == VERT_CANCELLED).any():
+        _fix_cancelled(p, f, s, mode, vstatus, out)
+    status = _face_status(p, f, s) if want_status else None
+    return p, f, out, status, vstatus
+
+
+def vertex_normals(points, faces, weighting):
+    return _compute(points, faces, weighting)[2]
+
+
+def edge_report(points, faces):
+    p, f = _prepare(points, faces)
+    return edge_census(f, p.shape[0])
+
+
+def vertex_normals_report(points, faces, weighting):
+    p, f, out, status, vstatus = _compute(points, faces, weighting, want_status=True)
+    e = edge_census(f, p.shape[0])
+    rep = NormalsReport(weighting=weighting, n_points=p.shape[0], n_faces=f.shape[0],
+                        degenerate_faces=int((status == FACE_DEGENERATE).sum()),
+                        repeated_index_faces=int((status == FACE_REPEATED).sum()),
+                        skipped=np.flatnonzero(status != FACE_OK),
+                        isolated=np.flatnonzero(vstatus == VERT_ISOLATED),
+                        cancelled=np.flatnonzero(vstatus == VERT_CANCELLED),
+                        boundary_edges=e.boundary_edges, nonmanifold_edges=e.nonmanifold_edges,
+                        inconsistent_edges=e.inconsistent_edges)
+    return out, rep
+
+
+# --------------------------------------------------------------------------- orient
+@njit(cache=True)
+def _orient_bfs(m, adj_ptr, adj_face, adj_same):
+    """Propagate a consistent winding across manifold edges.
+
+    adj_same[k] is True when the neighbour traverses the shared edge in the same
+    direction (so its flip parity differs).  Returns (flip, component, conflicts).
+    """
+    flip = np.zeros(m, np.bool_)
+    comp = np.full(m, -1, np.int64)
+    conflict = np.zeros(m, np.bool_)
+    stack = np.empty(m, np.int64)
+    nc = 0
+    for seed in range(m):
+        if comp[seed] >= 0:
+            continue
+        comp[seed] = nc
+        top = 0
+        stack[top] = seed
+        top += 1
+        while top > 0:
+            top -= 1
+            f = stack[top]
+            for k in range(adj_ptr[f], adj_ptr[f + 1]):
+                g = adj_face[k]
+                want = flip[f] ^ adj_same[k]
+                if comp[g] < 0:
+                    comp[g] = nc
+                    flip[g] = want
+                    stack[top] = g
+                    top += 1
+                elif flip[g] != want:
+                    conflict[f] = True
+        nc += 1
+    return flip, comp, nc, conflict
+
+
+def orient(points, faces):
+    p, f = _prepare(points, faces)
+    n, m = p.shape[0], f.shape[0]
+    if m == 0:
+        return f.copy(), OrientReport(np.zeros(0, np.int64), 0, 0, 0, 0, 0)
+    valid = (f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])
+    key, order, fwd = edges_sorted(f, n)
+    corner_face = np.repeat(np.arange(m), 3)
+    ok_corner = valid[corner_face]
+    order = order[ok_corner[order]]
+    ks = key[order]
+    if ks.size:
+        start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
+        count = np.diff(np.r_[start, ks.size])
+    else:
+        start = count = np.zeros(0, np.int64)
+    two = start[count == 2]
+    fa = corner_face[order[two]]
+    fb = corner_face[order[two + 1]]
+    same = fwd[order[two]] == fwd[order[two + 1]]
+    # symmetric CSR adjacency
+    src = np.r_[fa, fb]
+    dst = np.r_[fb, fa]
+    sm = np.r_[same, same]
+    o = np.argsort(src, kind="stable")
+    src, dst, sm = src[o], dst[o], sm[o]
+    ptr = np.zeros(m + 1, np.int64)
+    np.cumsum(np.bincount(src, minlength=m), out=ptr[1:])
+    flip, comp, nc, conflict = _orient_bfs(m, ptr, dst, sm)
+    # boundary per component: an edge with one face
+    one = start[count == 1]
+    has_boundary = np.zeros(nc, bool)
+    has_boundary[comp[corner_face[order[one]]]] = True
+    non_orientable = np.zeros(nc, bool)
+    non_orientable[comp[conflict]] = True
+    nf = f.copy()
+    nf[flip] = nf[flip][:, [0, 2, 1]]
+    # signed volume per closed component (in a local frame, float64)
+    centre, s = _frame(p)
+    q = (p - centre) * s
+    a, b, c = q[nf[:, 0]], q[nf[:, 1]], q[nf[:, 2]]
+    vol6 = np.einsum("ij,ij->i", a, np.cross(b, c))
+    vol6[~valid] = 0.0
+    cvol = np.bincount(comp, weights=vol6, minlength=nc)
+    closed = ~has_boundary & ~non_orientable
+    invert = closed & (cvol < 0)
+    inv_faces = invert[comp] & valid
+    nf[inv_faces] = nf[inv_faces][:, [0, 2, 1]]
+    final_flip = (flip ^ inv_faces) & valid
+    nonman = int((count > 2).sum())
+    return nf, OrientReport(flipped=np.flatnonzero(final_flip), components=int(nc),
+                            closed_components=int(closed.sum()),
+                            inverted_components=int(invert.sum()),
+                            non_orientable_components=int(non_orientable.sum()),
+                            nonmanifold_edges=nonman)
+
+
+# --------------------------------------------------------------------------- creases
+@njit(cache=True)
+def _find(parent, x):
+    r = x
+    while parent[r] != r:
+        r = parent[r]
+    while parent[x] != r:
+        nx = parent[x]
+        parent[x] = r
+        x = nx
+    return r
+
+
+@njit(cache=True)
+def _union_corners(parent, ca, cb):
+    for k in range(ca.shape[0]):
+        ra = _find(parent, ca[k])
+        rb = _find(parent, cb[k])
+        if ra != rb:
+            if ra < rb:
+                parent[rb] = ra
+            else:
+                parent[ra] = rb
+
+
+def split_creases(points, faces, feature_angle):
+    if not np.isfinite(feature_angle) or not 0 <= feature_angle <= 180:
+        raise ValueError(f"feature_angle must be in [0, 180] degrees, got {feature_angle!r}")
+    p, f = _prepare(points, faces)
+    n, m = p.shape[0], f.shape[0]
+    fn = face_normals(p, f)
+    degenerate = ~np.any(fn != 0, axis=1)
+    key, order, fwd = edges_sorted(f, n)
+    corner_face = np.repeat(np.arange(m), 3)
+    ks = key[order]
+    if ks.size:
+        start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
+        count = np.diff(np.r_[start, ks.size])
+    else:
+        start = count = np.zeros(0, np.int64)
+    two = start[count == 2]
+    c1, c2 = order[two], order[two + 1]          # corner ids = 3*face + local index
+    f1, f2 = corner_face[c1], corner_face[c2]
+    cosang = np.einsum("ij,ij->i", fn[f1], fn[f2])
+    smooth = (cosang >= np.cos(np.radians(feature_angle)) - 1e-12) | degenerate[f1] | degenerate[f2]
+    c1, c2 = c1[smooth], c2[smooth]
+    # corner c is the edge (a=f[c], b=f[next(c)]); pair the matching vertex corners
+    nxt = lambda c: (c // 3) * 3 + (c % 3 + 1) % 3
+    fr = f.ravel()
+    same_start = fr[c1] == fr[c2]
+    a1, b1 = c1, nxt(c1)
+    a2 = np.where(same_start, c2, nxt(c2))
+    b2 = np.where(same_start, nxt(c2), c2)
+    parent = np.arange(3 * m, dtype=np.int64)
+    _union_corners(parent, np.r_[a1, b1], np.r_[a2, b2])
+    roots = _all_roots(parent)
+    # new vertex per distinct root; keep unused vertices too
+    uniq, inv = np.unique(roots, return_inverse=True)
+    mapping = fr[uniq]
+    new_faces = inv.reshape(m, 3).astype(np.int64)
+    used = np.zeros(n, bool)
+    used[fr] = True
+    unused = np.flatnonzero(~used)
+    if unused.size:
+        mapping = np.r_[mapping, unused]
+    return p[mapping].copy(), new_faces, mapping.astype(np.int64)
+
+
+@njit(cache=True)
+def _all_roots(parent):
+    out = np.empty(parent.shape[0], np.int64)
+    for c in range(parent.shape[0]):
+        out[c] = _find(parent, c)
+    return out
+
+
+def warm_up():
+    p = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    t = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    for w in WEIGHTINGS:
+        vertex_normals(p, t, w)
+    face_normals(p, t)
+    orient(p, t)
+    split_creases(p, t, 30.0)

@@ -1,0 +1,60 @@
+"""The reports `course-mesh info` prints: the HW#21 box report and the `--check` validation.
+
+`report_lines(mesh)`: four lines, `Center: (x, y, z)` and `Box length in x/y/z-direction: L`
+({:.6g}); `report_dict(mesh)`: the same values and the counts; `check_mesh(mesh)`: counts,
+index base, degenerate faces, unused vertices, boundary and non-manifold edges, and the
+share of faces wound against the given normals.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .mesh import CourseMesh, bounding_box
+
+__all__ = ["report_lines", "report_dict", "check_mesh"]
+
+
+def report_lines(mesh: CourseMesh) -> list[str]:
+    """The HW#21 report: the box centre and its three lengths, formatted with {:.6g}."""
+    center, lengths = bounding_box(mesh.points)
+    g = "{:.6g}".format
+    return [f"Center: ({g(center[0])}, {g(center[1])}, {g(center[2])})",
+            f"Box length in x-direction: {g(lengths[0])}",
+            f"Box length in y-direction: {g(lengths[1])}",
+            f"Box length in z-direction: {g(lengths[2])}"]
+
+
+def report_dict(mesh: CourseMesh) -> dict:
+    center, lengths = bounding_box(mesh.points)
+    return {"center": [float(x) for x in center], "lengths": [float(x) for x in lengths],
+            "n_points": mesh.n_points, "n_faces": mesh.n_faces}
+
+
+def check_mesh(mesh: CourseMesh) -> dict:
+    """Validation figures: counts, index base, degenerate faces, unused vertices,
+    non-manifold edges and the share of faces wound against the given normals."""
+    p, f = np.asarray(mesh.points), np.asarray(mesh.faces)
+    repeated = (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
+    cross = np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]])
+    area2 = np.linalg.norm(cross, axis=1)
+    scale = max(float(np.ptp(p, axis=0).max()) if len(p) else 0.0, 1e-300)
+    zero_area = ~repeated & (area2 <= 1e-14 * scale * scale)
+    used = np.zeros(mesh.n_points, bool)
+    used[f.ravel()] = True
+    good = f[~repeated]
+    edges = np.sort(np.concatenate([good[:, [0, 1]], good[:, [1, 2]], good[:, [2, 0]]]), axis=1)
+    _, counts = np.unique(edges, axis=0, return_counts=True) if len(edges) else (None, np.zeros(0))
+    report = {"n_points": mesh.n_points, "n_faces": mesh.n_faces, "index_base": mesh.index_base,
+              "normals_given": mesh.normals_given,
+              "faces_repeating_an_index": int(repeated.sum()), "zero_area_faces": int(zero_area.sum()),
+              "unused_vertices": int((~used).sum()), "boundary_edges": int((counts == 1).sum()),
+              "non_manifold_edges": int((counts > 2).sum())}
+    if mesh.normals_given and len(f):
+        n = np.asarray(mesh.normals)
+        corner = n[f[:, 0]] + n[f[:, 1]] + n[f[:, 2]]
+        valid = ~repeated & ~zero_area
+        against = np.einsum("ij,ij->i", cross, corner) < 0
+        report["faces_wound_against_normals"] = float(against[valid].mean()) if valid.any() else 0.0
+    else:
+        report["faces_wound_against_normals"] = None
+    return report

@@ -1,0 +1,120 @@
+"""Helpers shared by the shading tests (test meshes, masks, comparisons, failure images).
+
+Thresholds (stated once, used by every oracle comparison):
+* interior pixels: covered in the oracle, eroded by 2 px (the silhouette edge masked);
+* in `flat` mode also pixels whose centre lies within 1/64 px of a triangle edge
+  (there the GPU's tie-breaking rule picks one of two differently shaded faces);
+* per channel: mean |VTK - oracle| <= 1/255 and max <= 3/255.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+import meshio_course
+from meshio_course.mesh import CourseMesh
+from meshio_course.resources import TEAPOT
+from shading_lab import oracle
+from shading_lab.render.headless import render_image
+from shading_lab.render.images import save_image
+
+ROOT = Path(__file__).resolve().parent.parent
+FAILURES = ROOT / "tests" / "failures"
+BASELINES = ROOT / "tests" / "baselines"
+MEAN_TOL = 1.0 / 255
+MAX_TOL = 3.0 / 255
+EDGE_TOL_PX = 1.0 / 64
+
+
+def uv_sphere(nu: int = 24, nv: int = 12, radius: float = 1.0, exact_normals: bool = True) -> CourseMesh:
+    """A UV sphere (poles on z), outward winding, normals = the exact sphere normals."""
+    pts = [[0.0, 0.0, 1.0]]
+    for i in range(1, nv):
+        th = np.pi * i / nv
+        for j in range(nu):
+            ph = 2 * np.pi * j / nu
+            pts.append([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.cos(th)])
+    pts.append([0.0, 0.0, -1.0])
+    pts = np.array(pts)
+    f = [[0, 1 + j, 1 + (j + 1) % nu] for j in range(nu)]
+    for i in range(nv - 2):
+        for j in range(nu):
+            a = 1 + i * nu + j
+            b = 1 + i * nu + (j + 1) % nu
+            f += [[a, a + nu, b + nu], [a, b + nu, b]]
+    last = len(pts) - 1
+    base = 1 + (nv - 2) * nu
+    f += [[last, base + (j + 1) % nu, base + j] for j in range(nu)]
+    return CourseMesh(pts * radius, np.array(f), pts if exact_normals else None)
+
+
+def hemisphere_bowl(nu: int = 24, nv: int = 8) -> CourseMesh:
+    """The back half (z <= 0) of a unit sphere, open toward +z: seen from +z one looks inside."""
+    s = uv_sphere(nu, 2 * nv)
+    keep = np.all(s.points[s.faces][:, :, 2] <= 1e-9, axis=1)
+    faces = s.faces[keep]
+    used = np.unique(faces)
+    remap = -np.ones(len(s.points), dtype=np.int64)
+    remap[used] = np.arange(len(used))
+    return CourseMesh(s.points[used], remap[faces], s.normals[used])
+
+
+def teapot():
+    return meshio_course.read(TEAPOT)
+
+
+def erode(mask: np.ndarray, k: int = 2) -> np.ndarray:
+    m = mask.copy()
+    for _ in range(k):
+        e = m.copy()
+        e[1:] &= m[:-1]
+        e[:-1] &= m[1:]
+        e[:, 1:] &= m[:, :-1]
+        e[:, :-1] &= m[:, 1:]
+        e[1:, 1:] &= m[:-1, :-1]
+        e[:-1, :-1] &= m[1:, 1:]
+        e[1:, :-1] &= m[:-1, 1:]
+        e[:-1, 1:] &= m[1:, :-1]
+        m = e
+    return m
+
+
+def interior(details: dict, interpolation: str) -> np.ndarray:
+    m = erode(details["mask"], 2)
+    if interpolation == "flat":
+        m &= details["edge"] > EDGE_TOL_PX
+    return m
+
+
+def save_failure(name: str, rendered: np.ndarray, expected: np.ndarray) -> Path:
+    """Write rendered, expected and a difference image under tests/failures/; returns the folder."""
+    FAILURES.mkdir(parents=True, exist_ok=True)
+    r = np.asarray(rendered)
+    e = np.asarray(expected)
+    if r.dtype != np.uint8:
+        r = np.clip(np.rint(r * 255), 0, 255).astype(np.uint8)
+    if e.dtype != np.uint8:
+        e = np.clip(np.rint(e * 255), 0, 255).astype(np.uint8)
+    d = np.abs(r.astype(int) - e.astype(int))
+    diff = np.clip(d * 16, 0, 255).astype(np.uint8)       # amplified
+    save_image(FAILURES / f"{name}_rendered.png", r)
+    save_image(FAILURES / f"{name}_expected.png", e)
+    save_image(FAILURES / f"{name}_diff.png", diff[..., :3] if diff.shape[-1] == 4 else diff)
+    return FAILURES
+
+
+def compare_with_oracle(name, mesh, state, size=(160, 120), *, model_matrix=None,
+                        mean_tol=MEAN_TOL, max_tol=MAX_TOL):
+    """Render with VTK and the oracle; assert the interior agrees; return (vtk float, details)."""
+    img = render_image(mesh, state, size, model_matrix=model_matrix).astype(np.float64) / 255.0
+    det = oracle.render_details(mesh, state, size, model_matrix)
+    inner = interior(det, state.interpolation)
+    assert inner.sum() > 200, f"{name}: too few interior pixels ({inner.sum()}) to compare"
+    d = np.abs(img - det["image"])[inner]
+    mean, mx = float(d.mean()), float(d.max())
+    if not (mean <= mean_tol and mx <= max_tol):
+        folder = save_failure(name, img, det["image"])
+        raise AssertionError(f"{name}: VTK vs oracle mean {mean * 255:.3f}/255 (limit {mean_tol * 255:.2f}), "
+                             f"max {mx * 255:.2f}/255 (limit {max_tol * 255:.2f}); images in {folder}")
+    return img, det
