@@ -1,6 +1,6 @@
 """GUI speed: launch to the teapot's first frame, and slider event to new frame.
 
-    python benchmarks/bench_gui.py [--runs 5] [--moves 60]
+    python -m benchmarks.bench_gui [--runs 5] [--moves 60]
 
 Start-up: a fresh interpreter per run (as `shading-lab` starts), from the moment the
 parent spawns it to the view's first frame on screen (QOpenGLWidget.frameSwapped),
@@ -17,19 +17,23 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 
+from PySide6 import QtWidgets
+
+from meshio_course.resources import TEAPOT
+from shading_lab.qt.settings import AppSettings
+from shading_lab.qt.window import MainWindow
+from tools.snapshot import wait_first_frame
+from tools.xvfb import ensure_display
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, ROOT)
 
 
 def child(t_spawn: float, moves: int, settings: str) -> None:
-    from PySide6 import QtWidgets
-    from app.settings import AppSettings
-    from app.snapshot import wait_first_frame
-    from app.window import DEFAULT_MESH, MainWindow
     app = QtWidgets.QApplication([sys.argv[0]])
-    win = MainWindow(DEFAULT_MESH, settings=AppSettings(settings), restore_state=False)
+    win = MainWindow(TEAPOT, settings=AppSettings(settings), restore_state=False)
     win.resize(1200, 760)
     win.show()
     t_first = wait_first_frame(app, win.view)
@@ -68,8 +72,6 @@ def main() -> int:
     if args.child is not None:
         child(args.child, args.child_moves, args.settings)
         return 0
-    from app.snapshot import ensure_display
-    import tempfile
     ensure_display()
     env = dict(os.environ)
     env.pop("VTK_DEFAULT_OPENGL_WINDOW", None)
@@ -78,7 +80,7 @@ def main() -> int:
         for run in range(args.runs + 1):                 # run 0 warms the disk cache and numba's cache
             moves = args.moves if run == args.runs else 0
             t = time.time()
-            out = subprocess.run([sys.executable, __file__, "--child", repr(t), "--child-moves", str(moves),
+            out = subprocess.run([sys.executable, "-m", "benchmarks.bench_gui", "--child", repr(t), "--child-moves", str(moves),
                                   "--settings", os.path.join(tmp, f"s{run}.ini")],
                                  capture_output=True, text=True, env=env, cwd=ROOT, timeout=300)
             line = [ln for ln in out.stdout.splitlines() if ln.startswith("RESULT ")]

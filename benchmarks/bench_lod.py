@@ -1,7 +1,7 @@
 """Detail benchmark (issue 6): interaction frame rate with the level-of-detail stand-in, the still
 frame against the full-mesh render, the adaptive tessellation levels, and a 10M-triangle file.
 
-    python benchmarks/bench_lod.py [--steps 160] [--large-steps 396] [--skip-large]
+    python -m benchmarks.bench_lod [--steps 160] [--large-steps 396] [--skip-large]
 
 Prints: frames per second of the full 1.6M-triangle teapot and of its stand-in while the orbit
 camera turns at 800x600 (target >= 30 fps), the largest pixel difference between the still frame
@@ -21,6 +21,15 @@ import time
 
 import numpy as np
 
+import meshio_course as mc
+from benchmarks.charts_render import frame_times
+from meshio_course.mesh import CourseMesh
+from meshio_course.normals import vertex_normals
+from meshio_course.teapot import build_teapot, tessellate_teapot
+from shading_lab.core.state import ShadingState
+from shading_lab.render.headless import HeadlessView, render_image
+from shading_lab.render.tessellation import choose_level
+
 LARGE_SCRIPT = r"""
 import json, os, sys, time
 def hwm():
@@ -28,8 +37,8 @@ def hwm():
         if line.startswith("VmHWM:"):
             return int(line.split()[1]) * 1024
 import meshio_course as mc
-from app.render import HeadlessView
-from app.state import ShadingState
+from shading_lab.render.headless import HeadlessView
+from shading_lab.core.state import ShadingState
 mc.read(sys.argv[2])                                # warm: imports and compiled kernels
 with HeadlessView(ShadingState(), (64, 48)) as v:
     v.scene.set_mesh(mc.read(sys.argv[2])); v.grab()
@@ -50,12 +59,6 @@ print(json.dumps({"read_s": t_read, "first_frame_s": t_frame, "base": base, "aft
 
 
 def interaction(steps: int, log=print):
-    from meshio_course.mesh import CourseMesh
-    from meshio_course.normals import vertex_normals
-    from meshio_course.teapot import tessellate_teapot
-    from app.bench_render import frame_times
-    from app.render import HeadlessView, render_image
-    from app.state import ShadingState
     points, faces, _ = tessellate_teapot(steps)
     mesh = CourseMesh(points, faces, vertex_normals(points, faces, "angle"))
     state = ShadingState(camera="orbit")
@@ -86,8 +89,6 @@ def interaction(steps: int, log=print):
 
 
 def levels(log=print):
-    from app.detail import choose_level
-    from app.state import ShadingState
     views = {"course": ShadingState(),
              "orbit (2, 3, 4)": ShadingState(camera="orbit", camera_position=(2.0, 3.0, 4.0)),
              "course, light from the left": ShadingState(light_position=(-4.0, 1.0, 2.0), shininess=100.0)}
@@ -101,8 +102,6 @@ def levels(log=print):
 
 
 def large(steps: int, log=print):
-    import meshio_course as mc
-    from meshio_course.teapot import build_teapot
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "teapot_10M.course")
         warm = os.path.join(tmp, "warm.course")

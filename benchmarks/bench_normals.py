@@ -9,7 +9,7 @@ peer per weighting, and whether the target (ratio >= 1) is met.
 Also measures, in fresh interpreters, the first call (import + cached kernels) and a
 first call with an empty numba cache (the one-off compile).
 
-    python benchmarks/bench_normals.py [--cells 160] [--repeat 5]
+    python -m benchmarks.bench_normals [--cells 160] [--repeat 5]
 """
 from __future__ import annotations
 
@@ -22,8 +22,9 @@ import time
 
 import numpy as np
 
+from benchmarks import study_normals as study
 from meshio_course import normals as N
-from meshio_course import study
+from meshio_course.normals import _kernels as K
 from meshio_course.surfaces import BezierSurface
 
 FIRST_CALL = r"""
@@ -93,7 +94,7 @@ def _run(args) -> int:
     p, f, _ = BezierSurface().tessellate(args.cells, course=True)
     m = f.shape[0]
     print(f"mesh: teapot {args.cells}x{args.cells} per patch: {p.shape[0]} points, {m} triangles")
-    print(f"CPUs: {os.cpu_count()}, threads used by the parallel path: {N.THREADS}")
+    print(f"CPUs: {os.cpu_count()}, threads used by the parallel path: {K.THREADS}")
 
     warm = first_call()
     with tempfile.TemporaryDirectory() as d:
@@ -105,14 +106,14 @@ def _run(args) -> int:
     results = {w: [] for w in N.WEIGHTINGS}
     for w in N.WEIGHTINGS:
         try:
-            N.FORCE_THREADS = 1
+            K.FORCE_THREADS = 1
             ts = median_time(lambda: N.vertex_normals(p, f, w), args.repeat)
             results[w].append(("project (serial)", ts, None))
-            N.FORCE_THREADS = N.THREADS
+            K.FORCE_THREADS = K.THREADS
             tp = median_time(lambda: N.vertex_normals(p, f, w), args.repeat)
-            results[w].append((f"project ({N.THREADS} threads)", tp, None))
+            results[w].append((f"project ({K.THREADS} threads)", tp, None))
         finally:
-            N.FORCE_THREADS = None
+            K.FORCE_THREADS = None
         td = median_time(lambda: N.vertex_normals(p, f, w), args.repeat)
         results[w].append(("project default (measured choice)", td, True))
     for meth in study.peer_methods(notice=lambda s: print("notice:", s)):

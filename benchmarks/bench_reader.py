@@ -8,7 +8,7 @@ interpreter's baseline after imports and a warm-up read through the compiled tok
 one-off load of numba is reported apart).  Targets (issue 2): read >= 2.0x faster than
 vtkOBJReader, read + to_polydata >= 1.5x, peak memory <= 2x the file size.
 
-    python benchmarks/bench_reader.py [--steps 160] [--repeat 5]
+    python -m benchmarks.bench_reader [--steps 160] [--repeat 5]
 """
 from __future__ import annotations
 

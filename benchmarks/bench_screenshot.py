@@ -8,7 +8,7 @@ read the course format, so it gets the same mesh (points, normals, faces) as a
 Wavefront OBJ written once before timing.  A bare VTK script (PNG writer, no
 project code) is timed too, for orientation.
 
-    python benchmarks/bench_screenshot.py [--runs 7] [--size 800x600]
+    python -m benchmarks.bench_screenshot [--runs 7] [--size 800x600]
 """
 from __future__ import annotations
 
@@ -21,8 +21,8 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-TEAPOT = ROOT / "resources" / "teapot.obj"
+import meshio_course
+from meshio_course.resources import TEAPOT
 
 F3D_SCRIPT = """
 import sys
@@ -52,8 +52,6 @@ wr = vtkPNGWriter(); wr.SetFileName(sys.argv[2]); wr.SetInputConnection(g.GetOut
 
 
 def _write_wavefront(src: Path, dst: Path) -> None:
-    sys.path.insert(0, str(ROOT))
-    import meshio_course
     mesh = meshio_course.read(src)
     with open(dst, "w") as f:
         for p in mesh.points:
@@ -88,7 +86,7 @@ def main(argv=None) -> int:
         (tmp / "f3d_shot.py").write_text(F3D_SCRIPT.format(w=w, h=h))
         (tmp / "vtk_shot.py").write_text(VTK_SCRIPT.format(w=w, h=h))
         contenders = {
-            "shading-lab render": [sys.executable, "-m", "app.main", "render", str(TEAPOT), "-o",
+            "shading-lab render": [sys.executable, "-m", "shading_lab", "render", str(TEAPOT), "-o",
                                    str(tmp / "ours.png"), "--camera", "course", "--size", f"{w}x{h}"],
             "f3d (Python)": [sys.executable, str(tmp / "f3d_shot.py"), str(wavefront), str(tmp / "f3d.png")],
             "bare VTK script": [sys.executable, str(tmp / "vtk_shot.py"), str(wavefront), str(tmp / "vtk.png")],

@@ -1,4 +1,4 @@
-"""`course-mesh bench render`: what detail costs, as charts and tables under docs/.
+"""What detail costs, as charts and tables under docs/: `python -m benchmarks.charts_render [--out DIR]`.
 
 Writes `docs/render_cost.png` + `.md` (frame time against triangle count for the full
 mesh and its level-of-detail stand-in, 800x600, the orbit camera turning 2 degrees a
@@ -8,11 +8,25 @@ marked).  Every frame goes through the offscreen scene that `shading-lab render`
 """
 from __future__ import annotations
 
+import argparse
 import os
 import statistics
+import sys
 import time
 
+import matplotlib
+import matplotlib.pyplot as plt
+
 from meshio_course.files import atomic_path
+from meshio_course.mesh import CourseMesh
+from meshio_course.normals import vertex_normals
+from meshio_course.teapot import tessellate_teapot
+from shading_lab.core.state import ShadingState
+from shading_lab.render.headless import HeadlessView
+from shading_lab.render.lod import cluster, lod_target
+from shading_lab.render.tessellation import choose_level
+
+matplotlib.use("Agg")     # charts to files, whatever display there is
 
 __all__ = ["frame_times", "render_cost", "tessellation_error", "run"]
 
@@ -35,12 +49,6 @@ def frame_times(view, frames: int = 12) -> float:
 
 def render_cost(size=(800, 600), steps=TEAPOT_STEPS, log=print):
     """Rows: triangles, full-mesh frame seconds, stand-in triangles and frame seconds."""
-    from meshio_course.mesh import CourseMesh
-    from meshio_course.teapot import tessellate_teapot
-    from meshio_course.normals import vertex_normals
-    from .lod import cluster, lod_target
-    from .render import HeadlessView
-    from .state import ShadingState
     rows = []
     state = ShadingState(camera="orbit")
     with HeadlessView(state, size) as view:
@@ -65,8 +73,6 @@ def render_cost(size=(800, 600), steps=TEAPOT_STEPS, log=print):
 
 def tessellation_error(size=(400, 300), names=("teapot", "sphere-uv"), log=print):
     """name -> DetailChoice with every level rendered (for the chart)."""
-    from .detail import choose_level
-    from .state import ShadingState
     out = {}
     for name in names:
         choice = choose_level(name, ShadingState(), size, all_levels=True)
@@ -88,9 +94,6 @@ def _atomic_figure(fig, path):
 
 def run(out_dir="docs", log=print) -> list[str]:
     """Measure, then write both charts and their tables into `out_dir`; returns the paths."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     os.makedirs(out_dir, exist_ok=True)
     log("render cost (800x600, orbit camera turning):")
     cost = render_cost(log=log)
@@ -164,5 +167,12 @@ def run(out_dir="docs", log=print) -> list[str]:
     return paths
 
 
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m benchmarks.charts_render", description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default="docs", help="folder for the charts and the tables (default docs)")
+    run(ap.parse_args(argv).out)
+    return 0
+
+
 if __name__ == "__main__":
-    run()
+    sys.exit(main())

@@ -74,11 +74,12 @@ def platform_problem() -> str | None:
     try:
         ctypes.CDLL(str(plugin))
     except OSError as e:
-        text = str(e)
-        m = re.search(r"(lib[\w+.-]+\.so[\w.]*): cannot open shared object file", text)
-        if m is None:
-            return f"Qt's xcb platform plugin cannot load: {text.splitlines()[0]}"
-        lib = m.group(1)
-        return (f"Qt's xcb platform plugin needs {lib}, which is missing "
+        text = str(e).splitlines()[0]
+        m = re.search(r"(?:^|/|\s)(lib[\w+.-]+\.so[\w.]*): (.*)$", text)
+        if m is None or m.group(1) == plugin.name:
+            return f"Qt's xcb platform plugin cannot load: {text}"
+        lib, why = m.group(1), m.group(2)
+        what = "is missing" if "cannot open shared object file" in why else f"cannot be loaded ({why})"
+        return (f"Qt's xcb platform plugin needs {lib}, which {what} "
                 f"(on Debian or Ubuntu: sudo apt-get install {debian_package(lib)}, or make sysdeps)")
     return None

@@ -84,6 +84,7 @@ class SceneView(QtWidgets.QWidget):
         self._press = None
         self._size = (0, 0)
         self.plotter.installEventFilter(self)
+        self._end_tag = None          # the orbit style's end-of-drag observer, once added
         self._apply_interaction_style()
         self._unsubscribe = state.subscribe(self._state_changed)
         self.scene.render_callback = self.render
@@ -163,8 +164,7 @@ class SceneView(QtWidgets.QWidget):
         if self.state.camera == "orbit":
             self.plotter.enable_trackball_style()
             style = iren.interactor.GetInteractorStyle()
-            if style is not None and not getattr(self, "_end_tag", None):
-                self._end_style = style
+            if style is not None and self._end_tag is None:
                 self._end_tag = style.AddObserver("EndInteractionEvent", self._interaction_ended)
                 style.AddObserver("StartInteractionEvent", lambda *_: self.set_interacting(True))
         else:
