@@ -4,7 +4,7 @@
 
 Start-up: a fresh interpreter per run (as `shading-lab` starts), from the moment the
 parent spawns it to the view's first frame on screen (QOpenGLWidget.frameSwapped),
-under Xvfb (started here when DISPLAY is unset).  Targets (issue 5): start-up
+under Xvfb (started here when DISPLAY is unset).  Targets: start-up
 < 1.5 s.  Slider latency: in one window, a ka/ks/shininess slider moves (valueChanged
 -> ShadingState -> scene -> render -> the frame swapped on screen), per interpolation
 mode; target < 50 ms.  Figures are printed, not asserted (machines are noisy).

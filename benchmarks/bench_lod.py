@@ -1,4 +1,4 @@
-"""Detail benchmark (issue 6): interaction frame rate with the level-of-detail stand-in, the still
+"""Detail benchmark: interaction frame rate with the level-of-detail stand-in, the still
 frame against the full-mesh render, the adaptive tessellation levels, and a 10M-triangle file.
 
     python -m benchmarks.bench_lod [--steps 160] [--large-steps 396] [--skip-large]

@@ -1,4 +1,4 @@
-"""Vertex-normal speed: Shading Lab against libigl, VTK, trimesh, Open3D and pymeshlab (issue 3).
+"""Vertex-normal speed: Shading Lab against libigl, VTK, trimesh, Open3D and pymeshlab.
 
 Builds Newell's teapot at 160 x 160 cells per patch (about 1.6M triangles), then times,
 in this one process, median of 5 after a warm-up, every weighting of

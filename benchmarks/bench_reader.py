@@ -5,7 +5,7 @@ Generates, in a temporary folder, Newell's teapot at 160x160 samples per patch
 this one process, median of 5: `read`, `read` + `to_polydata`, and vtkOBJReader.
 Peak memory is measured in a fresh process per reader (VmHWM above the
 interpreter's baseline after imports and a warm-up read through the compiled tokenizer, whose
-one-off load of numba is reported apart).  Targets (issue 2): read >= 2.0x faster than
+one-off load of numba is reported apart).  Targets: read >= 2.0x faster than
 vtkOBJReader, read + to_polydata >= 1.5x, peak memory <= 2x the file size.
 
     python -m benchmarks.bench_reader [--steps 160] [--repeat 5]

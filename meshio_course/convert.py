@@ -5,8 +5,8 @@ Wavefront OBJ, PLY, STL, VTP and legacy VTK.  `load_any` turns any path into a
 `CourseMesh` or raises `CourseFormatError` with one line naming the file.  Every write
 goes to a temporary file in the target folder and is then renamed.
 
-PyVista and VTK's readers are imported on first use: they take about 0.9 s to load,
-which reading the course format never needs.
+PyVista and VTK's readers are imported on first use: they are slow to load, which
+reading the course format never needs.
 """
 from __future__ import annotations
 

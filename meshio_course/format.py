@@ -22,7 +22,7 @@ from .normals import vertex_normals
 __all__ = ["read", "write", "CourseFormatError", "ReadCancelled", "sniff_wavefront"]
 
 CHUNK = 8 << 20
-# files up to this size are tokenised without the compiled kernel (it costs ~0.5 s to load)
+# files up to this size are tokenised without the compiled kernel (numba is slow to load)
 SMALL_FILE = 1 << 20
 _COMMENT = re.compile(rb"(?:#|//)[^\r\n]*")
 _NUMBER = re.compile(rb"[+-]?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|(?i:infinity|inf|nan))")
@@ -58,8 +58,8 @@ class ReadCancelled(Exception):
 
 
 def _tokenizer():
-    """The compiled tokenizer, imported on first use: numba takes about 0.4 s to load, which
-    a small file (split by Python) never needs."""
+    """The compiled tokenizer, imported on first use: numba is slow to load, which a small
+    file (split by Python) never needs."""
     from . import _scan
     return _scan
 

@@ -5,7 +5,7 @@ Owns `ImplicitSurface` (f(x, y, z) = 0, normal = grad f / |grad f|),
 `orientation=-1`), `BezierSurface` (Newell's teapot, normal dS/dv x dS/du),
 `parse` errors (`SurfaceError`), `NoNormalError`, `icosphere`, `BUILTINS` and
 `known_normals` (the exact normals of a mesh that samples a known surface).
-Derivatives are symbolic (sympy, loaded on first use: it takes about 0.6 s),
+Derivatives are symbolic (sympy, loaded on first use: it is slow to load),
 evaluated with NumPy; implicit surfaces are contoured with VTK's flying edges.
 
 Singular points (one rule each):
@@ -36,7 +36,7 @@ __all__ = ["SurfaceError", "NoNormalError", "ImplicitSurface", "ParametricSurfac
 
 
 def _sympy():
-    """sympy, imported on first use (it takes about 0.6 s to load)."""
+    """sympy, imported on first use (it is slow to load)."""
     import sympy
     return sympy
 

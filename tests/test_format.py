@@ -1,4 +1,4 @@
-"""The course format reader and writer: every reader rule and every error of issue 2."""
+"""The course format reader and writer: every reader rule and every error it names."""
 from __future__ import annotations
 
 import os

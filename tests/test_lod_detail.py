@@ -89,7 +89,7 @@ def _independent_error(a, b, edge):
     return d.mean(), d.max(), inner
 
 
-# the bound, written here rather than imported from the code under test
+# the bound the docs state, written here rather than imported from the code under test
 MEAN_BOUND, MAX_BOUND = 1 / 255, 8 / 255
 VIEWS = {
     "course": {},

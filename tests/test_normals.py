@@ -1,5 +1,5 @@
 """meshio_course.normals: weightings against hand-derived and exact values, and every
-failure rule of issue 3 point 2.  Where a case is meant to break a naive
+failure rule of the package docstring.  Where a case is meant to break a naive
 implementation, `_naive` (the textbook NumPy version) is run too and shown to fail."""
 from __future__ import annotations
 
@@ -116,7 +116,7 @@ def test_max_weights_are_exact_on_an_irregular_sphere():
 
 
 @pytest.mark.parametrize("weighting,mean_band,max_band", [
-    # issue 3's orientation figures, degrees, on a 357k-triangle UV sphere:
+    # the documented figures, degrees, on a 357k-triangle UV sphere:
     ("constant", (5e-4, 1.1e-3), (4e-2, 9e-2)),   # 7.4e-4 / 6.0e-2
     ("area", (2.5e-3, 5.5e-3), (7e-2, 1.5e-1)),   # 3.8e-3 / 1.0e-1
     ("angle", (4.5e-4, 9e-4), (7e-4, 1.6e-3)),    # 6.4e-4 / 1.1e-3
@@ -131,7 +131,7 @@ def test_uv_sphere_error_bands(weighting, mean_band, max_band):
 
 def test_uv_sphere_max_band_float32_and_exact_float64():
     p, f = _uv_sphere(300, 600)
-    # the issue's max figure (6.4e-5 / 2.2e-4 degrees) comes from float32 points
+    # the documented max figure (6.4e-5 / 2.2e-4 degrees) comes from float32 points
     p32 = p.astype(np.float32)
     err32 = np.degrees(_angle(N.vertex_normals(p32, f, "max"), p32.astype(float)))
     assert 4e-5 < err32.mean() < 1e-4 and 1.2e-4 < err32.max() < 4e-4

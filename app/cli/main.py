@@ -87,7 +87,7 @@ def main(argv=None) -> int:
         ok = why is None
     if not ok:
         return headless(args.file, args.output, why)
-    from ..qt.window import run     # PySide6 and PyVista take about 1 s to load: the window only
+    from ..qt.window import run     # PySide6 and PyVista are slow to load: only for the window
     return run(args.file, args.settings)
 
 

@@ -5,7 +5,7 @@ Owned here: offscreen pictures of a mesh under a ShadingState through the same
 (start-up time).  Offscreen VTK: every HeadlessView selects EGL
 (VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow) unless the environment already names
 a window class; no multisampling and no FXAA unless asked for (exact pixels; software
-OpenGL pays about 5x for 4x multisampling).
+OpenGL pays several times over for multisampling).
 """
 from __future__ import annotations
 

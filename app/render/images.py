@@ -65,7 +65,7 @@ def save_image(path, image: np.ndarray, *, quality: int = 95) -> None:
             with open(tmp, "wb") as f:
                 if fmt == "PNG":
                     f.write(encode_png(a))
-                else:   # Pillow: only JPEG and TIFF need it (60 ms to load)
+                else:   # Pillow, loaded here: only JPEG and TIFF need it
                     from PIL import Image
                     img = Image.fromarray(np.ascontiguousarray(a), "RGBA" if a.shape[2] == 4 else "RGB")
                     img.save(f, format=fmt, **({"quality": quality} if fmt == "JPEG" else {}))
@@ -77,7 +77,7 @@ def save_image(path, image: np.ndarray, *, quality: int = 95) -> None:
 def encode_png(a: np.ndarray, level: int = 1) -> bytes:
     """PNG bytes of an (h, w, 3|4) uint8 image (8-bit RGB/RGBA, filter 'up', zlib `level`).
 
-    Written here rather than through Pillow: it is 3-5x faster for screenshots and
+    Written here rather than through Pillow: it is several times faster for screenshots and
     keeps the headless command's imports lean."""
     h, w, c = a.shape
     rows = np.ascontiguousarray(a).reshape(h, w * c)

@@ -17,7 +17,7 @@ import numpy as np
 __all__ = ["FACES_PER_PIXEL", "lod_target", "cluster", "LodCache"]
 
 # Triangles worth drawing per window pixel while interacting.  At 800x600 this is
-# 72k triangles: about 15 ms a frame on llvmpipe (2 cores), well inside the 33 ms of 30 fps.
+# 72k triangles at 800x600, well inside a 30 fps frame on software OpenGL.
 FACES_PER_PIXEL = 0.15
 # A mesh gets a stand-in only when it has this many times the target's triangles.
 MIN_RATIO = 2.0

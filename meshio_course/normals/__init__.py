@@ -30,8 +30,8 @@ Numerics (one rule each; nothing returned is ever NaN or Inf):
   whenever `points` is assigned, so they are recomputed on the next read.
 
 The weightings and the kernels that apply them are in `_kernels.py`, compiled with
-numba.  numba takes about 0.4 s to load, so the kernels are imported on the first
-call: reading a file that has good normals and shading it never loads numba.
+numba.  numba is slow to load (a large share of a start-up), so the kernels are imported
+on the first call: reading a file that has good normals and shading it never loads numba.
 """
 from __future__ import annotations
 
@@ -45,7 +45,7 @@ __all__ = ["WEIGHTINGS", "face_normals", "vertex_normals", "vertex_normals_repor
 
 
 def _compiled():
-    """The compiled kernels, imported on first use (numba takes about 0.4 s to load)."""
+    """The compiled kernels, imported on first use (numba is slow to load)."""
     from . import _kernels
     return _kernels
 

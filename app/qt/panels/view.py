@@ -45,7 +45,7 @@ def live_interactors() -> list:
 
 
 def make_interactor(parent: QtWidgets.QWidget):
-    pyvista.global_theme.multi_samples = 0  # 4x MSAA costs ~5x on llvmpipe
+    pyvista.global_theme.multi_samples = 0  # multisampling costs several times over on software OpenGL
     plotter = QtInteractor(parent, off_screen=False, auto_update=False, multi_samples=0)
     plotter.render_window.SetMultiSamples(0)
     plotter.setAcceptDrops(False)  # drops go to the window, which opens files its own way
