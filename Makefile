@@ -38,10 +38,12 @@ baselines: venv
 screenshot: sysdeps venv
 	$(BIN)/python -m tools.snapshot docs/window.png
 
-# The charts under docs/: the normals study (with the installed peers) and the render cost.
+# The charts and pictures under docs/: the normals study (with the installed peers), the render
+# cost, and the lighting pictures (each made by shading-lab render).
 charts: venv
 	$(BIN)/python -m benchmarks.study_normals
 	$(BIN)/python -m benchmarks.charts_render
+	$(BIN)/python -m tools.lighting_figures
 
 # The benchmarks against their peers (the `bench` extra; Open3D needs libusb).
 bench: sysdeps venv
@@ -52,6 +54,7 @@ bench: sysdeps venv
 	$(BIN)/python -m benchmarks.bench_screenshot
 	$(BIN)/python -m benchmarks.bench_gui
 	$(BIN)/python -m benchmarks.bench_lod
+	$(BIN)/python -m benchmarks.bench_lights
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache

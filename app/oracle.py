@@ -150,14 +150,17 @@ def _pixel_values(frame: _Frame, face, bary, front, split=False):
     if st.interpolation == "gouraud":
         vert = shade(frame.pw, frame.nw, st, frame.eye, split=True)
         vcol = np.clip(vert["color"], 0.0, 1.0)
-        out = {"color": np.einsum("ij,ijk->ik", bary, vcol[tri])}
+        out = {"color": np.einsum("ij,ijk->ik", bary, vcol[tri]), "p": p}
         if split:
+            # the vectors at the pixel itself, the terms interpolated from the vertices
             n = unit(np.einsum("ij,ijk->ik", bary, frame.nw[tri]))
-            pix = shade(p, n, st, frame.eye, split=True)
-            out.update({k: pix[k] for k in ("l", "v", "r", "ndotl", "rdotv")})
+            out.update({k: v for k, v in shade(p, n, st, frame.eye, split=True).items()
+                        if k not in ("ambient", "diffuse", "specular", "color")}, n=n)
             for k in ("ambient", "diffuse", "specular"):
                 out[k] = np.einsum("ij,ijk->ik", bary, vert[k][tri])
-            out.update(p=p, n=n)
+            for at_pixel, at_vertices in zip(out["lights"], vert["lights"]):
+                for k in ("ambient", "diffuse", "specular"):
+                    at_pixel[k] = np.einsum("ij,ijk->ik", bary, np.broadcast_to(at_vertices[k], frame.pw.shape)[tri])
         return out
     if st.interpolation == "flat":
         n = frame.fnw[face] * sign
@@ -170,18 +173,21 @@ def _pixel_values(frame: _Frame, face, bary, front, split=False):
 
 def render_details(mesh, state, size=(800, 600), model_matrix=None, *, eye=None) -> dict:
     """Like `render`, with the rasteriser's buffers: a dict with image, mask, face
-    ((h, w) triangle index, -1 on the background), front (facing) and edge (pixel
-    centre's distance to its triangle's nearest edge, in pixels)."""
+    ((h, w) triangle index, -1 on the background), front (facing), edge (pixel
+    centre's distance to its triangle's nearest edge, in pixels) and position ((h, w, 3):
+    the world point each covered pixel shows, NaN on the background)."""
     frame = _Frame(mesh, state, size, model_matrix, eye)
     face, bary, front, edge = rasterize(frame)
     mask = face >= 0
     w, h = frame.size
     img = np.empty((h, w, 3))
     img[:] = np.asarray(state.background, dtype=np.float64)
+    position = np.full((h, w, 3), np.nan)
     if mask.any():
         vals = _pixel_values(frame, face[mask], bary[mask], front[mask])
         img[mask] = np.clip(vals["color"], 0.0, 1.0)
-    return {"image": img, "mask": mask, "face": face, "front": front, "edge": edge}
+        position[mask] = vals["p"]
+    return {"image": img, "mask": mask, "face": face, "front": front, "edge": edge, "position": position}
 
 
 def render(mesh, state, size=(800, 600), model_matrix=None, *, eye=None):
@@ -199,11 +205,13 @@ def render(mesh, state, size=(800, 600), model_matrix=None, *, eye=None):
 def probe(mesh, state, size, x, y, model_matrix=None, *, eye=None):
     """Explain pixel (x, y) (column from the left, row from the top) of the picture.
 
-    Returns None on the background, else a dict of float arrays: p, n, l, v, r
-    (world frame; n after any back-face flip), ndotl, rdotv, ambient, diffuse,
-    specular (RGB terms, each already multiplied by its light colour; in
-    `gouraud` they are interpolated from the vertices), color (RGB, clamped:
-    the sum of the terms `state.terms` selects), and face (the triangle index).
+    Returns None on the background, else a dict: p, n, v (world frame; n after any
+    back-face flip), ambient, diffuse, specular (RGB sums over the lights, each term
+    already multiplied by its light colour; in `gouraud` interpolated from the
+    vertices), color (RGB, clamped: the sum of the terms `state.terms` selects), face
+    (the triangle index), `lights` (for each light that is on: index, l, r, h, ndotl,
+    att, spot and its ambient, diffuse and specular terms), and l, r, ndotl, rdotv of
+    the first light that is on.
     """
     frame = _Frame(mesh, state, size, model_matrix, eye)
     w, h = frame.size
@@ -215,9 +223,16 @@ def probe(mesh, state, size, x, y, model_matrix=None, *, eye=None):
     if fi < 0:
         return None
     vals = _pixel_values(frame, np.array([fi]), bary[y, x][None], np.array([front[y, x]]), split=True)
-    out = {k: np.asarray(v)[0].copy() if np.ndim(v) else float(v) for k, v in vals.items()}
-    for k in ("ndotl", "rdotv"):
-        out[k] = float(out[k])
+
+    def first(d):
+        return {k: (int(v) if k == "index" else np.asarray(v)[0].copy() if np.ndim(v) else float(v))
+                for k, v in d.items() if k != "lights"}
+    out = first(vals)
+    out["lights"] = [first(light) for light in vals["lights"]]
+    for d in [out, *out["lights"]]:
+        for k in ("ndotl", "rdotv", "ndoth", "att", "spot", "S"):
+            if k in d:
+                d[k] = float(d[k])
     out["color"] = np.clip(out["color"], 0.0, 1.0)
     out["face"] = int(fi)
     out["front"] = bool(front[y, x])

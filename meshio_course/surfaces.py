@@ -3,8 +3,9 @@
 Owns `ImplicitSurface` (f(x, y, z) = 0, normal = grad f / |grad f|),
 `ParametricSurface` (S(u, v), normal = dS/du x dS/dv, or its opposite with
 `orientation=-1`), `BezierSurface` (Newell's teapot, normal dS/dv x dS/du),
-`parse` errors (`SurfaceError`), `NoNormalError`, `icosphere`, `BUILTINS` and
-`known_normals` (the exact normals of a mesh that samples a known surface).
+`parse` errors (`SurfaceError`), `NoNormalError`, `icosphere`, `SubdividedSphere` (Angel's
+sphere by recursive subdivision of a tetrahedron), `BUILTINS` and `known_normals` (the exact
+normals of a mesh that samples a known surface).
 Derivatives are symbolic (sympy, loaded on first use: it is slow to load),
 evaluated with NumPy; implicit surfaces are contoured with VTK's flying edges.
 
@@ -32,7 +33,7 @@ from .mesh import weld
 from .teapot import COURSE_ROTATION, tessellate_teapot, to_course_frame
 
 __all__ = ["SurfaceError", "NoNormalError", "ImplicitSurface", "ParametricSurface",
-           "BezierSurface", "BUILTINS", "builtin", "icosphere", "known_normals"]
+           "BezierSurface", "SubdividedSphere", "BUILTINS", "builtin", "icosphere", "known_normals"]
 
 
 def _sympy():
@@ -522,18 +523,11 @@ class BezierSurface:
 
 
 # --------------------------------------------------------------------------- built-ins
-def icosphere(subdivisions: int = 3):
-    """Unit icosphere: (points on the unit sphere, outward faces)."""
-    t = (1 + 5 ** 0.5) / 2
-    p = np.array([[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t],
-                  [0, -1, -t], [0, 1, -t], [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]],
-                 dtype=np.float64)
-    f = np.array([[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9],
-                  [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2],
-                  [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10],
-                  [8, 6, 7], [9, 8, 1]], dtype=np.int64)
-    p /= np.linalg.norm(p, axis=1, keepdims=True)
-    for _ in range(int(subdivisions)):
+def _subdivide(p, f, levels: int):
+    """Split every triangle into four at its edge midpoints, pushed onto the unit sphere; shared
+    edges share their midpoint.  Corner order (a, b, c) -> (a, ab, ca), (b, bc, ab), (c, ca, bc),
+    (ab, bc, ca), so the winding is kept."""
+    for _ in range(int(levels)):
         e = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
         uniq, inv = np.unique(e, axis=0, return_inverse=True)
         inv = inv.ravel()
@@ -547,6 +541,45 @@ def icosphere(subdivisions: int = 3):
         f = np.concatenate([np.stack([f[:, 0], a, c], 1), np.stack([f[:, 1], b, a], 1),
                             np.stack([f[:, 2], c, b], 1), np.stack([a, b, c], 1)])
     return p, f
+
+
+class SubdividedSphere:
+    """The unit sphere by recursive subdivision of a regular tetrahedron (Angel and Shreiner):
+    level k has 4 * 4^k triangles, wound outward; the exact normal at a point is the point."""
+
+    LEVELS = range(0, 9)
+
+    def __init__(self, name: str = "sphere (subdivided tetrahedron)"):
+        self.name = name
+
+    def tessellate(self, level: int):
+        """(points on the unit sphere, outward faces) at subdivision `level` (0-8)."""
+        if int(level) not in self.LEVELS:
+            raise ValueError(f"subdivision level must be 0 to {self.LEVELS[-1]}, got {level!r}")
+        s = math.sqrt(2.0) / 3.0
+        p = np.array([[0.0, 0.0, 1.0], [0.0, 2.0 * s, -1.0 / 3.0],
+                      [-math.sqrt(6.0) / 3.0, -s, -1.0 / 3.0], [math.sqrt(6.0) / 3.0, -s, -1.0 / 3.0]])
+        f = np.array([[0, 1, 2], [3, 2, 1], [0, 3, 1], [0, 2, 3]], dtype=np.int64)
+        return _subdivide(p, f, level)
+
+    @staticmethod
+    def normal(points) -> np.ndarray:
+        p = np.asarray(points, dtype=np.float64)
+        return p / np.linalg.norm(p, axis=-1, keepdims=True)
+
+
+def icosphere(subdivisions: int = 3):
+    """Unit icosphere: (points on the unit sphere, outward faces)."""
+    t = (1 + 5 ** 0.5) / 2
+    p = np.array([[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t],
+                  [0, -1, -t], [0, 1, -t], [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]],
+                 dtype=np.float64)
+    f = np.array([[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9],
+                  [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2],
+                  [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10],
+                  [8, 6, 7], [9, 8, 1]], dtype=np.int64)
+    p /= np.linalg.norm(p, axis=1, keepdims=True)
+    return _subdivide(p, f, subdivisions)
 
 
 def _sphere_param():
@@ -584,6 +617,7 @@ BUILTINS = {
                                          u_range=(0, 2 * math.pi), v_range=(0, 1),
                                          periodic_u=True),
     "teapot": lambda: BezierSurface(),
+    "sphere-tetra": lambda: SubdividedSphere(),
 }
 
 

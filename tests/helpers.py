@@ -105,11 +105,15 @@ def save_failure(name: str, rendered: np.ndarray, expected: np.ndarray) -> Path:
 
 
 def compare_with_oracle(name, mesh, state, size=(160, 120), *, model_matrix=None,
-                        mean_tol=MEAN_TOL, max_tol=MAX_TOL):
-    """Render with VTK and the oracle; assert the interior agrees; return (vtk float, details)."""
+                        mean_tol=MEAN_TOL, max_tol=MAX_TOL, exclude=None):
+    """Render with VTK and the oracle; assert the interior agrees; return (vtk float, details).
+    `exclude(details)` may name more pixels to leave out (a bool mask), e.g. a spotlight's
+    cone edge, where the formula jumps."""
     img = render_image(mesh, state, size, model_matrix=model_matrix).astype(np.float64) / 255.0
     det = oracle.render_details(mesh, state, size, model_matrix)
     inner = interior(det, state.interpolation)
+    if exclude is not None:
+        inner &= ~exclude(det)
     assert inner.sum() > 200, f"{name}: too few interior pixels ({inner.sum()}) to compare"
     d = np.abs(img - det["image"])[inner]
     mean, mx = float(d.mean()), float(d.max())

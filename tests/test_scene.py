@@ -1,4 +1,4 @@
-"""ShadingScene: the state drives vtkProperty, the scene light and the camera (no pixels here)."""
+"""ShadingScene: the state drives vtkProperty, the scene lights and the camera (no pixels here)."""
 from __future__ import annotations
 
 import numpy as np
@@ -11,25 +11,36 @@ from shading_lab.core.state import ShadingState
 from meshio_course.mesh import CourseMesh, fit_matrix
 
 
-def test_mapping_folds_la_and_carries_ls_over_ld():
-    st = ShadingState(ka=0.2, kd=0.6, ks=0.5, color=(0.8, 0.4, 0.2), la=(0.5, 0.5, 1.0),
-                      ld=(1.0, 0.5, 0.25), ls=(0.5, 0.5, 0.5))
+def test_mapping_sums_la_over_the_lights_that_are_on():
+    st = ShadingState(ka=0.2, kd=0.6, ks=0.5, color=(0.8, 0.4, 0.2), ks_color=(0.5, 1.0, 1.0),
+                      lights=[{"la": (0.5, 0.5, 1.0)}, {"la": (0.25, 0.0, 0.0)},
+                              {"la": (9.0, 9.0, 9.0), "on": False}])
     v = vtk_values(st)
     assert v["ambient"] == 0.2 and v["diffuse"] == 0.6 and v["specular"] == 0.5
-    assert np.allclose(v["ambient_color"], [0.4, 0.2, 0.2])                     # tint * La
-    assert np.allclose(np.array(v["light_color"]) * v["light_intensity"], [1.0, 0.5, 0.25])  # = Ld
-    assert np.allclose(np.array(v["specular_color"]) * np.array(v["light_color"]) * v["light_intensity"],
-                       [0.5, 0.5, 0.5])                                           # VTK's product = Ls
-    assert np.allclose(np.array(v["diffuse_color"]) * np.array(v["light_color"]) * v["light_intensity"],
-                       [0.8, 0.2, 0.05])                                          # tint * Ld
+    assert np.allclose(v["ambient_color"], [0.8 * 0.75, 0.4 * 0.5, 0.2 * 1.0])     # tint * sum La
+    assert np.allclose(v["diffuse_color"], [0.8, 0.4, 0.2])                          # the tints: the
+    assert np.allclose(v["specular_color"], [0.5, 1.0, 1.0])                         # loop adds Ld, Ls
 
 
-def test_mapping_falls_back_to_a_white_light_when_ld_has_a_zero_channel():
-    st = ShadingState(ld=(0.0, 1.0, 1.0), ls=(1.0, 1.0, 1.0), color=(0.5, 0.5, 0.5), ks_color=(1, 1, 1))
-    v = vtk_values(st)
-    assert v["light_intensity"] == 1.0 and v["light_color"] == (1.0, 1.0, 1.0)
-    assert np.allclose(v["diffuse_color"], [0.0, 0.5, 0.5])
-    assert np.allclose(v["specular_color"], [1.0, 1.0, 1.0])
+def test_the_vtk_lights_mirror_the_state_lights():
+    st = ShadingState(lights=[{"position": (1, 2, 3), "ld": (0.5, 0.25, 0.0), "attenuation": (1, 0.5, 0.1)},
+                              {"position": (0, 1, 0), "positional": False, "on": False},
+                              {"position": (0, 0, 2), "spot": True, "spot_direction": (0, 0, -1),
+                               "spot_cutoff": 20, "spot_exponent": 4}])
+    sc = ShadingScene(st)
+    vl = sc.lights.vtk_lights
+    assert sc.renderer.GetLights().GetNumberOfItems() == 3 and all(x.GetLightType() == 3 for x in vl)
+    assert vl[0].GetPosition() == pytest.approx((1, 2, 3)) and vl[0].GetPositional()
+    assert np.array(vl[0].GetDiffuseColor()) * vl[0].GetIntensity() == pytest.approx([0.5, 0.25, 0.0])
+    assert vl[0].GetAttenuationValues() == pytest.approx((1, 0.5, 0.1)) and vl[0].GetConeAngle() == 180
+    assert not vl[1].GetPositional() and not vl[1].GetSwitch()
+    assert vl[2].GetConeAngle() == 20 and vl[2].GetExponent() == 4
+    assert vl[2].GetFocalPoint() == pytest.approx((0, 0, 1))
+    st.update(lights=[{"on": False}])
+    assert sc.renderer.GetLights().GetNumberOfItems() == 1
+    assert vl[0].GetSwitch() and vl[0].GetIntensity() == 0      # VTK keeps its lit path: no light
+    sc.close()
+    assert sc.renderer.GetLights().GetNumberOfItems() == 0
 
 
 @pytest.mark.parametrize("terms,expect", [("ambient", (0.1, 0, 0)), ("diffuse", (0, 0.7, 0)),
@@ -55,8 +66,9 @@ def test_scene_follows_the_state_and_calls_back():
     from vtkmodules.vtkCommonCore import reference
     val = reference(0.0)
     assert uni.GetUniformf("shadingLabShininess", val) and float(val) == pytest.approx(500.0)
-    assert sc.light.GetPosition() == pytest.approx((1.0, 2.0, 3.0))
-    assert not sc.light.GetPositional() and sc.light.GetLightType() == 3      # scene light
+    light = sc.lights.vtk_lights[0]
+    assert light.GetPosition() == pytest.approx((1.0, 2.0, 3.0))
+    assert not light.GetPositional() and light.GetLightType() == 3      # scene light
     assert sc.renderer.GetLights().GetNumberOfItems() == 1
     st.interpolation = "gouraud"
     assert sc.gouraud_actor.GetVisibility() and not sc.actor.GetVisibility()

@@ -60,7 +60,9 @@ def test_light_at_a_vertex(interp):
     # the probe at the vertex's pixel is finite too
     col, row = int((vertex[0] + 1) * SQ[0] / 2), int((1 - vertex[1]) * SQ[1] / 2)
     pr = oracle.probe(s, st, SQ, col, row)
-    assert pr is not None and all(np.isfinite(np.asarray(v, dtype=float)).all() for v in pr.values())
+    assert pr is not None
+    for values in [pr, *pr["lights"]]:
+        assert all(np.isfinite(np.asarray(v, dtype=float)).all() for k, v in values.items() if k != "lights")
 
 
 @pytest.mark.parametrize("interp", ["gouraud", "phong"])

@@ -1,11 +1,18 @@
 """`shading-lab render [FILE] -o out.png`: an offscreen picture of a mesh, no Qt imported.
 
-Every shading-state field is an option (`--ka 0.1 --light 2,2,4 --interp phong ...`),
-applied over `--state FILE.json` when given; the picture is PNG, JPEG or TIFF by
-extension, written atomically.  Bad input exits 2 with one line on stderr.
+Every shading-state field is an option (`--ka 0.1 --interp phong --specular blinn ...`),
+applied over `--state FILE.json` when given.  `--light SPEC` (repeatable) sets light 0,
+1, ...: SPEC is `x,y,z` (the position q) followed by `:key=value` items, `la=`, `ld=`,
+`ls=` (colours), `att=a,b,c`, `spot=sx,sy,sz` (a spotlight with that axis), `cutoff=`
+(degrees), `exponent=`, and the words `directional`, `positional`, `off`, `on`; a light
+the state already has keeps what the SPEC does not name.  `--surface NAME` renders a
+built-in exact surface (`--level N`, default its automatic ladder's finest candidate)
+instead of FILE.  The picture is PNG, JPEG or TIFF by extension, written atomically.
+Bad input exits 2 with one line on stderr.
 """
 from __future__ import annotations
 
+import dataclasses
 import sys
 
 from meshio_course.cli.args import OneLineParser, glue_negative_values
@@ -13,14 +20,23 @@ from meshio_course.convert import load_any
 from meshio_course.resources import TEAPOT
 
 from .. import __version__
-from ..core.state import FIELDS, ShadingState, ShadingStateError
+from ..core.lights import Light, make_light
+from ..core.state import FIELDS, LIGHT0_ALIASES, MAX_LIGHTS, ShadingState, ShadingStateError
 from ..render.headless import MAX_SIZE, render_image
 from ..render.images import ImageSaveError, format_for, save_image
+from ..render.tessellation import LADDERS, mesher
 
-__all__ = ["build_parser", "main"]
+__all__ = ["build_parser", "main", "parse_light"]
 
-_ALIASES = {"light_position": ["--light"], "interpolation": ["--interp"],
-            "normals_source": ["--normals"], "camera_position": ["--eye"]}
+_ALIASES = {"interpolation": ["--interp"], "normals_source": ["--normals"], "camera_position": ["--eye"]}
+# the options of light 0 under their names from before --light was repeatable
+_LIGHT0_OPTIONS = {"la": "light 0's ambient colour La", "ld": "light 0's diffuse colour Ld",
+                   "ls": "light 0's specular colour Ls",
+                   "light_positional": "light 0: true a point light, false directional"}
+_SPEC_KEYS = {"la": "la", "ld": "ld", "ls": "ls", "att": "attenuation", "spot": "spot_direction",
+              "cutoff": "spot_cutoff", "exponent": "spot_exponent"}
+_SPEC_WORDS = {"directional": ("positional", False), "positional": ("positional", True),
+               "off": ("on", False), "on": ("on", True)}
 
 
 class _Usage(Exception):
@@ -28,7 +44,7 @@ class _Usage(Exception):
 
 
 def _option_value(name, text):
-    default = FIELDS[name][0]
+    default = FIELDS[name][0] if name in FIELDS else getattr(Light(), LIGHT0_ALIASES[name])
     if isinstance(default, bool):
         t = text.strip().lower()
         if t in ("1", "true", "yes", "on"):
@@ -44,6 +60,33 @@ def _option_value(name, text):
     if name in ("ka_color", "kd_color", "ks_color") and text.strip().lower() in ("none", ""):
         return None
     return text  # a choice or a vector "x,y,z": the state validates it
+
+
+def parse_light(text: str, base: Light, index: int) -> Light:
+    """Light `index` from a --light SPEC (see the module docstring), over `base`."""
+    where = f"--light {index + 1} (lights[{index}])"
+    head, *items = text.split(":")
+    fields = {"position": head}
+    for item in items:
+        key, eq, value = item.partition("=")
+        key = key.strip().lower()
+        if not eq and key in _SPEC_WORDS:
+            name, flag = _SPEC_WORDS[key]
+            fields[name] = flag
+        elif eq and key in _SPEC_KEYS:
+            fields[_SPEC_KEYS[key]] = value
+            if key == "spot":
+                fields["spot"] = True
+        else:
+            raise ShadingStateError(f"{where}: unknown item {item!r}; expected x,y,z then :key=value "
+                                    f"({', '.join(_SPEC_KEYS)}) or :{', :'.join(_SPEC_WORDS)}")
+    for name in ("spot_cutoff", "spot_exponent"):
+        if name in fields:
+            try:
+                fields[name] = float(fields[name])
+            except ValueError:
+                raise ShadingStateError(f"{where}: {name}: expected a number, got {fields[name]!r}") from None
+    return make_light({**dataclasses.asdict(base), **fields}, f"lights[{index}]")
 
 
 def _parse_size(text):
@@ -68,12 +111,22 @@ def build_parser() -> OneLineParser:
     p.add_argument("--scale", type=float, default=1.0, help="multiply the size (default 1)")
     p.add_argument("--transparent", action="store_true", help="transparent background (PNG/TIFF)")
     p.add_argument("--fxaa", action="store_true", help="smooth edges with FXAA")
+    p.add_argument("--surface", choices=sorted(LADDERS), help="render this built-in exact surface, not FILE")
+    p.add_argument("--level", type=int, help="--surface: the tessellation level (see docs/lod.md)")
     p.add_argument("--state", help="a shading state JSON file (options below override it)")
-    p.add_argument("--directional", action="store_true", help="the light is directional (from q)")
+    p.add_argument("--light", action="append", metavar="SPEC", default=[],
+                   help=f"light 0, 1, ... (up to {MAX_LIGHTS}): x,y,z[:ld=r,g,b][:ls=..][:la=..][:att=a,b,c]"
+                        "[:spot=sx,sy,sz][:cutoff=deg][:exponent=e][:directional][:off]")
+    p.add_argument("--directional", action="store_true", help="light 0 is directional (from q)")
     for name, (default, _, doc) in FIELDS.items():
+        if name == "lights":
+            continue
         flags = ["--" + name.replace("_", "-")] + _ALIASES.get(name, [])
         p.add_argument(*flags, dest="f_" + name, metavar="V", default=None,
                        help=f"{doc} (default {default!r})".replace("%", "%%"))
+    for name, doc in _LIGHT0_OPTIONS.items():
+        p.add_argument("--" + name.replace("_", "-"), dest="f_" + name, metavar="V", default=None,
+                       help=doc.replace("%", "%%"))
     return p
 
 
@@ -95,15 +148,26 @@ def main(argv=None) -> int:
         if args.transparent and not format_for(args.output)[1]:
             raise _Usage(f"{args.output}: JPEG cannot store transparency; use .png or .tiff")
         state = ShadingState.load(args.state) if args.state else ShadingState()
-        updates = {}
-        for name in FIELDS:
-            text = getattr(args, "f_" + name)
+        if len(args.light) > MAX_LIGHTS:
+            raise _Usage(f"--light: at most {MAX_LIGHTS} lights, got {len(args.light)}")
+        lights = list(state.lights)
+        for i, spec in enumerate(args.light):
+            base = lights[i] if i < len(lights) else Light()
+            lights[i:i + 1] = [parse_light(spec, base, i)]
+        updates = {"lights": lights}
+        for name in [*FIELDS, *_LIGHT0_OPTIONS]:
+            text = getattr(args, "f_" + name, None)
             if text is not None:
                 updates[name] = _option_value(name, text)
         if args.directional:
             updates["light_positional"] = False
         state.update(**updates)
-        mesh = load_any(args.file)
+        if args.surface:
+            levels = LADDERS[args.surface][0]
+            level = levels[-1] if args.level is None else args.level
+            mesh = mesher(args.surface)(level)
+        else:
+            mesh = load_any(args.file)
         image = render_image(mesh, state, size, args.scale, args.transparent, fxaa=args.fxaa)
         save_image(args.output, image)
     except (_Usage, ShadingStateError, ImageSaveError) as e:

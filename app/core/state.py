@@ -11,101 +11,57 @@ white for specular); the light's colours are `la`, `ld`, `ls`.
 """
 from __future__ import annotations
 
+import dataclasses
 import json
-import math
 import os
-from typing import Any, Callable, Iterable
+from typing import Any, Callable
 
 from meshio_course.files import atomic_path
 
-__all__ = ["ShadingState", "ShadingStateError", "FIELDS", "PRESETS", "INTERPOLATIONS",
-           "NORMALS_SOURCES", "CAMERAS", "REPRESENTATIONS", "TERMS", "TERM_SELECTION"]
+from .lights import LIGHT_FIELDS, MAX_LIGHTS, Light, lights_from, make_light
+from .validation import ShadingStateError, choice, number, vector
+
+__all__ = ["ShadingState", "ShadingStateError", "FIELDS", "LIGHT0_ALIASES", "PRESETS", "INTERPOLATIONS",
+           "NORMALS_SOURCES", "CAMERAS", "REPRESENTATIONS", "TERMS", "TERM_SELECTION", "SPECULAR_MODELS",
+           "Light", "MAX_LIGHTS"]
 
 INTERPOLATIONS = ("flat", "gouraud", "phong")
 NORMALS_SOURCES = ("file", "constant", "area", "angle", "max")
 CAMERAS = ("course", "orbit")
 REPRESENTATIONS = ("surface", "wireframe")
 TERMS = ("all", "ambient", "diffuse", "specular")
+SPECULAR_MODELS = ("phong", "blinn")
 # which of (ambient, diffuse, specular) each `terms` value shows
 TERM_SELECTION = {"all": (True, True, True), "ambient": (True, False, False),
                   "diffuse": (False, True, False), "specular": (False, False, True)}
 
 
-class ShadingStateError(ValueError):
-    """A state field got a malformed or out-of-range value."""
-
-
-def _number(lo: float, hi: float):
-    def check(name, v):
-        if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise ShadingStateError(f"{name}: expected a number in [{lo:g}, {hi:g}], got {v!r}")
-        v = float(v)
-        if not math.isfinite(v) or not lo <= v <= hi:
-            raise ShadingStateError(f"{name}: expected a number in [{lo:g}, {hi:g}], got {v!r}")
-        return v
-    return check
-
-
-def _vector(lo: float, hi: float, optional: bool = False):
-    def check(name, v):
-        if v is None and optional:
-            return None
-        if isinstance(v, str):
-            try:
-                v = [float(t) for t in v.split(",")]
-            except ValueError:
-                raise ShadingStateError(f"{name}: expected three numbers x,y,z, got {v!r}") from None
-        try:
-            t = tuple(v)
-        except TypeError:
-            raise ShadingStateError(f"{name}: expected three numbers, got {v!r}") from None
-        if len(t) != 3:
-            raise ShadingStateError(f"{name}: expected three numbers, got {len(t)}: {v!r}")
-        return tuple(_number(lo, hi)(f"{name}[{i}]", x) for i, x in enumerate(t))
-    return check
-
-
-def _choice(options: Iterable[str]):
-    options = tuple(options)
-
-    def check(name, v):
-        if v not in options:
-            raise ShadingStateError(f"{name}: expected one of {', '.join(options)}, got {v!r}")
-        return v
-    return check
-
-
-def _flag(name, v):
-    if not isinstance(v, bool):
-        raise ShadingStateError(f"{name}: expected true or false, got {v!r}")
-    return v
-
-
 # name -> (default, validator, one-line documentation)
 FIELDS: dict[str, tuple[Any, Callable, str]] = {
-    "ka": (0.1, _number(0, 1), "ambient reflection strength"),
-    "kd": (0.7, _number(0, 1), "diffuse reflection strength"),
-    "ks": (0.5, _number(0, 1), "specular reflection strength"),
-    "shininess": (32.0, _number(0, 1e5), "specular exponent"),
-    "color": ((0.85, 0.55, 0.25), _vector(0, 1), "material colour (RGB, 0-1)"),
-    "ka_color": (None, _vector(0, 1, optional=True), "ambient tint; None: the material colour"),
-    "kd_color": (None, _vector(0, 1, optional=True), "diffuse tint; None: the material colour"),
-    "ks_color": (None, _vector(0, 1, optional=True), "specular tint; None: white"),
-    "la": ((1.0, 1.0, 1.0), _vector(0, 10), "light's ambient colour La"),
-    "ld": ((1.0, 1.0, 1.0), _vector(0, 10), "light's diffuse colour Ld"),
-    "ls": ((1.0, 1.0, 1.0), _vector(0, 10), "light's specular colour Ls"),
-    "light_position": ((2.0, 2.0, 4.0), _vector(-1e6, 1e6),
-                       "light q in scene units (the fitted model spans [-1, 1])"),
-    "light_positional": (True, _flag, "true: a point light at q; false: directional, from q toward the origin"),
-    "camera_position": ((0.0, 0.0, 5.0), _vector(-1e6, 1e6), "viewer c in scene units (orbit camera)"),
-    "interpolation": ("phong", _choice(INTERPOLATIONS), "flat, gouraud (per vertex) or phong (per fragment)"),
-    "normals_source": ("file", _choice(NORMALS_SOURCES), "normals from the file or a weighting"),
-    "crease_angle": (0.0, _number(0, 180), "split vertices along edges sharper than this (0: off)"),
-    "camera": ("course", _choice(CAMERAS), "course: identity view/projection (HW#21); orbit: perspective"),
-    "representation": ("surface", _choice(REPRESENTATIONS), "surface or wireframe"),
-    "terms": ("all", _choice(TERMS), "which Phong terms are shown"),
-    "background": ((0.1, 0.1, 0.12), _vector(0, 1), "background colour (RGB, 0-1)"),
+    "ka": (0.1, number(0, 1), "ambient reflection strength"),
+    "kd": (0.7, number(0, 1), "diffuse reflection strength"),
+    "ks": (0.5, number(0, 1), "specular reflection strength"),
+    "shininess": (32.0, number(0, 1e5), "specular exponent"),
+    "specular": ("phong", choice(SPECULAR_MODELS), "phong: max(r.v, 0)^shininess; blinn: max(n.h, 0)^shininess"),
+    "color": ((0.85, 0.55, 0.25), vector(0, 1), "material colour (RGB, 0-1)"),
+    "ka_color": (None, vector(0, 1, optional=True), "ambient tint; None: the material colour"),
+    "kd_color": (None, vector(0, 1, optional=True), "diffuse tint; None: the material colour"),
+    "ks_color": (None, vector(0, 1, optional=True), "specular tint; None: white"),
+    "lights": ((Light(),), lights_from, f"1 to {MAX_LIGHTS} lights (see core/lights.py)"),
+    "camera_position": ((0.0, 0.0, 5.0), vector(-1e6, 1e6), "viewer c in scene units (orbit camera)"),
+    "interpolation": ("phong", choice(INTERPOLATIONS), "flat, gouraud (per vertex) or phong (per fragment)"),
+    "normals_source": ("file", choice(NORMALS_SOURCES), "normals from the file or a weighting"),
+    "crease_angle": (0.0, number(0, 180), "split vertices along edges sharper than this (0: off)"),
+    "camera": ("course", choice(CAMERAS), "course: identity view/projection (HW#21); orbit: perspective"),
+    "representation": ("surface", choice(REPRESENTATIONS), "surface or wireframe"),
+    "terms": ("all", choice(TERMS), "which Phong terms are shown"),
+    "background": ((0.1, 0.1, 0.12), vector(0, 1), "background colour (RGB, 0-1)"),
 }
+
+# the fields of light 0 under their names from before there were several lights: a state file
+# written with them loads unchanged, and `state.la`, `state.update(light_position=...)` work
+LIGHT0_ALIASES = {"la": "la", "ld": "ld", "ls": "ls", "light_position": "position",
+                  "light_positional": "positional"}
 
 PRESETS: dict[str, dict[str, Any]] = {
     "lecture": {},  # the defaults are the lecture's picture
@@ -130,6 +86,8 @@ class ShadingState:
 
     # -- fields ---------------------------------------------------------------
     def __getattr__(self, name):
+        if name in LIGHT0_ALIASES:
+            return getattr(self._values["lights"][0], LIGHT0_ALIASES[name])
         try:
             return self._values[name]
         except KeyError:
@@ -139,17 +97,37 @@ class ShadingState:
         self.update(**{name: value})
 
     def update(self, **fields) -> set[str]:
-        """Validate all of `fields` first, then apply them; notify once. Returns what changed."""
+        """Validate all of `fields` first, then apply them; notify once. Returns what changed:
+        field names, with `lights` and the changed light-0 aliases when a light changed."""
         clean = {}
         for name, value in fields.items():
-            if name not in FIELDS:
-                raise ShadingStateError(f"unknown field {name!r}; known: {', '.join(FIELDS)}")
-            clean[name] = FIELDS[name][1](name, value)
+            if name not in FIELDS and name not in LIGHT0_ALIASES:
+                raise ShadingStateError(f"unknown field {name!r}; known: {', '.join([*FIELDS, *LIGHT0_ALIASES])}")
+            if name in FIELDS:
+                clean[name] = FIELDS[name][1](name, value)
+        aliases = {LIGHT0_ALIASES[k]: LIGHT_FIELDS[LIGHT0_ALIASES[k]][0](k, v)
+                   for k, v in fields.items() if k in LIGHT0_ALIASES}
+        if aliases:
+            lights = clean.get("lights", self._values["lights"])
+            first = make_light({**dataclasses.asdict(lights[0]), **aliases}, "lights[0]")
+            clean["lights"] = (first,) + tuple(lights[1:])
         changed = {k for k, v in clean.items() if self._values[k] != v}
+        before = self._values["lights"][0]
         self._values.update(clean)
+        if "lights" in changed:
+            after = self._values["lights"][0]
+            changed |= {k for k, f in LIGHT0_ALIASES.items() if getattr(before, f) != getattr(after, f)}
         if changed:
             self._notify(changed)
         return changed
+
+    def set_light(self, index: int, **fields) -> set[str]:
+        """Change fields of light `index` (see core/lights.py); one notification."""
+        lights = list(self._values["lights"])
+        if not 0 <= index < len(lights):
+            raise ShadingStateError(f"lights[{index}]: there are {len(lights)} light(s)")
+        lights[index] = make_light({**dataclasses.asdict(lights[index]), **fields}, f"lights[{index}]")
+        return self.update(lights=lights)
 
     def reset(self) -> None:
         self.update(**{k: d for k, (d, _, _) in FIELDS.items()})
@@ -194,10 +172,14 @@ class ShadingState:
 
     # -- serialisation ----------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
-        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in self._values.items()}
+        out = {k: (list(v) if isinstance(v, tuple) else v) for k, v in self._values.items()}
+        out["lights"] = [light.to_dict() for light in self._values["lights"]]
+        return out
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "ShadingState":
+        """A state from a JSON object: today's `lights` list, or a file from before there were
+        several lights (`la`, `ld`, `ls`, `light_position`, `light_positional` for light 0)."""
         if not isinstance(data, dict):
             raise ShadingStateError(f"expected a JSON object of state fields, got {type(data).__name__}")
         return cls(**data)

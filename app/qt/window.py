@@ -77,6 +77,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.addDockWidget(QtCore.Qt.DockWidgetArea.RightDockWidgetArea, self.panel)
         self.readout = PointReadout(self)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.LeftDockWidgetArea, self.readout)
+        self.readout.light_chosen.connect(self.view.show_light_vectors)
         self.panel.reset_camera_requested.connect(self.reset_camera)
         self.panel.quad_view_toggled.connect(self.set_quad_view)
         self.panel.overlays_changed.connect(self._overlays)

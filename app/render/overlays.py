@@ -1,5 +1,5 @@
 """Overlay actors drawn over the shaded surface: the lecture's vectors at a picked point,
-vertex-normal glyphs, the bounding box, and the normal-error heat map.
+vertex-normal glyphs, the bounding box, the normal-error heat map and a glyph for each light.
 
 The overlay owns its own actors in the view's renderer and never touches the
 scene's surface actor.  Everything is drawn in scene (world) coordinates, the
@@ -27,7 +27,9 @@ __all__ = ["Overlay", "VECTOR_COLORS", "ERROR_RANGE_DEG"]
 ERROR_RANGE_DEG = 10.0      # the heat map's red end: errors at or above this many degrees
 
 # the lecture's four vectors: l toward the light, v toward the viewer, n the normal, r the reflector
-VECTOR_COLORS = {"l": (1.0, 0.85, 0.1), "v": (0.2, 0.9, 1.0), "n": (0.3, 1.0, 0.3), "r": (1.0, 0.3, 0.9)}
+VECTOR_COLORS = {"l": (1.0, 0.85, 0.1), "v": (0.2, 0.9, 1.0), "n": (0.3, 1.0, 0.3), "r": (1.0, 0.3, 0.9),
+                 "h": (1.0, 0.55, 0.2)}
+OFF_COLOR = (0.45, 0.45, 0.45)
 
 
 def _lines_polydata(a: np.ndarray, b: np.ndarray) -> vtkPolyData:
@@ -60,7 +62,7 @@ class Overlay:
 
     def __init__(self, renderer):
         self.renderer = renderer
-        self.actors: dict[str, list] = {"vectors": [], "normals": [], "box": [], "error": []}
+        self.actors: dict[str, list] = {"vectors": [], "normals": [], "box": [], "error": [], "lights": []}
         self.probe: dict | None = None
         self.error_stats: dict | None = None
 
@@ -79,12 +81,19 @@ class Overlay:
         self.probe = None
 
     # -- the lecture's vectors -----------------------------------------------------
-    def show_vectors(self, probe: dict | None, length: float = 0.35) -> None:
-        """Arrows l, v, n, r at p (a probe from `oracle.probe`), in scene coordinates."""
+    def show_vectors(self, probe: dict | None, length: float = 0.35, light: int | None = None,
+                     halfway: bool = False) -> None:
+        """Arrows l, v, n and r (h instead with `halfway`, for Blinn-Phong) at p, in scene
+        coordinates, from a probe of `oracle.probe`: the vectors of light number `light`
+        (default: the first light that is on)."""
         self._clear("vectors")
         self.probe = probe
         if probe is None:
             return
+        vectors = {k: probe.get(k) for k in ("v", "n")}
+        chosen = [x for x in probe.get("lights", []) if x["index"] == light] or probe.get("lights", [])[:1]
+        for k in ("l", "h" if halfway else "r"):
+            vectors[k] = chosen[0][k] if chosen else probe.get(k)
         p = np.asarray(probe["p"], dtype=float)
         ball = vtkSphereSource()
         ball.SetCenter(*p)
@@ -93,7 +102,7 @@ class Overlay:
         ball.SetPhiResolution(12)
         self._add("vectors", _actor(ball, (1.0, 1.0, 1.0)))
         for name, color in VECTOR_COLORS.items():
-            d = np.asarray(probe.get(name, (0, 0, 0)), dtype=float)
+            d = np.asarray(vectors.get(name) if vectors.get(name) is not None else (0, 0, 0), dtype=float)
             norm = float(np.linalg.norm(d))
             if not np.isfinite(norm) or norm == 0:
                 continue
@@ -119,6 +128,31 @@ class Overlay:
         m[:3, 3] = start
         actor.SetUserMatrix(vtk_matrix(m))
         return actor
+
+    # -- lights --------------------------------------------------------------------
+    def show_lights(self, on: bool, lights=(), scale: float = 1.0) -> None:
+        """A ball at q for each positional light (with an arrow along the axis for a spot), an
+        arrow toward the origin for a directional one; coloured Ld, grey when off."""
+        self._clear("lights")
+        if not on:
+            return
+        for light in lights:
+            color = tuple(min(max(c, 0.0), 1.0) for c in light.ld) if light.on else OFF_COLOR
+            q = np.asarray(light.position, dtype=float)
+            if light.positional:
+                ball = vtkSphereSource()
+                ball.SetCenter(*q)
+                ball.SetRadius(0.06 * scale)
+                ball.SetThetaResolution(16)
+                ball.SetPhiResolution(16)
+                self._add("lights", _actor(ball, color))
+                if light.spot:
+                    s = np.asarray(light.spot_direction, dtype=float)
+                    self._add("lights", self._arrow(q, s / np.linalg.norm(s), 0.4 * scale, color))
+            else:
+                qn = float(np.linalg.norm(q))
+                d = q / qn if qn > 0 else np.array([0.0, 0.0, 1.0])
+                self._add("lights", self._arrow(1.8 * d, -d, 0.5 * scale, color))
 
     # -- vertex normals, box, error --------------------------------------------------
     def show_normals(self, on: bool, points=None, normals=None, model_matrix=None, length: float = 0.06) -> None:

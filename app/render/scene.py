@@ -1,27 +1,19 @@
-"""The VTK scene: one ShadingState drives a vtkProperty, a scene vtkLight and the camera.
+"""The VTK scene: one ShadingState drives a vtkProperty, the scene's lights and the camera.
 
-Owned here: `ShadingScene` (the surface actors, the light and the camera of one
-vtkRenderer, kept in step with the state) and `vtk_values(state)` (the mapping of
-the lecture's Phong parameters onto VTK, a pure function).  It builds on the core
-(the formula, the cameras, what is shaded) and never on the oracle it is tested
-against.  No Qt here.
+Owned here: `ShadingScene` (the surface actors, the lights and the camera of one
+vtkRenderer, kept in step with the state) and `vtk_values(state)` (the material's mapping
+onto a vtkProperty, a pure function).  It builds on the core (the formula, the cameras,
+what is shaded) and never on the oracle it is tested against.  No Qt here.
 
-How the formula I = Ka La + Kd Ld max(l.n,0) + Ks Ls max(r.v,0)^s reaches VTK's shader
-(VTK computes  Ambient*AmbientColor + Diffuse*DiffuseColor*lightColor*df
-+ Specular*SpecularColor*lightColor*sf  with lightColor = light colour * intensity):
+How the formula (`core.phong`) reaches the screen:
 
-* La: VTK ignores a light's ambient colour, so it is folded in: AmbientColor = tint*La.
-* Ld: the light's colour * intensity = Ld (colour Ld/max(Ld), intensity max(Ld)).
-* Ls: the light colour multiplies specular too, so SpecularColor = tint*Ls/Ld per
-  channel; where a channel has Ld = 0 but Ls > 0 the ratio does not exist and the
-  light turns white (intensity 1) with Ld folded into DiffuseColor and Ls into
-  SpecularColor instead.  Both give exactly the formula.
-* shininess: vtkProperty clamps SpecularPower to 128, so a fragment-shader
-  replacement sets VTK's `specularPower` from a custom uniform (any value).
-  VTK evaluates max(1e-5, r.v)^s, so for 0 < s < 1 it leaves a floor (1e-5)^s.
-* The light is a scene light (a lone headlight would take VTK's n.z shortcut),
-  positional with cone angle 180 (not a spot) and no attenuation, or directional
-  from q toward the origin.
+* flat and phong: VTK rasterises and interpolates; the fragment shader's light loop is
+  the scene's own (`render/lights.py`, which says why), fed with AmbientColor =
+  tint * sum of La over the lights that are on (VTK ignores a light's ambient colour),
+  DiffuseColor = the diffuse tint and SpecularColor = the specular tint, each with its
+  strength, and the lights' Ld, Ls, positions, attenuation and cones as uniforms.
+* shininess: vtkProperty clamps SpecularPower to 128, so a fragment-shader replacement
+  sets the shader's `specularPower` from a custom uniform (any value).
 * v: VTK takes v = normalize(-vertexVC), the viewer at the view-coordinate origin.
   In `course` the view matrix is therefore translate(-c) and the explicit
   projection `core.camera.course_projection(c)`: their product is the depth flip
@@ -44,50 +36,35 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
 from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkPolyData
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 
 from ..core.camera import ORBIT_VIEW_ANGLE, course_projection, model_matrix_for, orbit_clipping, orbit_up
 from ..core.geometry import normal_matrix, normals_to_world, points_to_world, shading_geometry
 from ..core.phong import shade
 from ..core.state import ShadingState
 from ._vtk import vtk_cells, vtk_matrix, vtk_points
+from .lights import SceneLights
 from .lod import LodCache, lod_target
 
 __all__ = ["ShadingScene", "vtk_values"]
 
-_SHININESS_UNIFORM = "shadingLabShininess"
-_LIGHT_FIELDS = {"la", "ld", "ls", "light_position", "light_positional"}
-_MATERIAL_FIELDS = {"ka", "kd", "ks", "shininess", "color", "ka_color", "kd_color",
-                    "ks_color", "terms"} | _LIGHT_FIELDS
+_MATERIAL_FIELDS = {"ka", "kd", "ks", "shininess", "specular", "color", "ka_color", "kd_color",
+                    "ks_color", "terms", "lights"}
 _GEOMETRY_FIELDS = {"normals_source", "crease_angle"}
 
 
 def vtk_values(state: ShadingState) -> dict:
-    """The vtkProperty and vtkLight settings that make VTK compute the state's formula."""
-    Ka, Kd, Ks = (np.asarray(k, dtype=np.float64) for k in state.coefficients())
+    """The vtkProperty settings of the state's material: strengths (term isolation applied)
+    and colours, the ambient colour carrying the sum of La over the lights that are on."""
     ta = np.asarray(state.ka_color or state.color, dtype=np.float64)
     td = np.asarray(state.kd_color or state.color, dtype=np.float64)
     ts = np.asarray(state.ks_color or (1.0, 1.0, 1.0), dtype=np.float64)
-    La, Ld, Ls = (np.asarray(x, dtype=np.float64) for x in (state.la, state.ld, state.ls))
+    la = sum((np.asarray(light.la, dtype=np.float64) for light in state.lights if light.on), np.zeros(3))
     strengths = tuple(k if used else 0.0 for k, used in
                       zip((state.ka, state.kd, state.ks), state.selected_terms()))
-    peak = float(Ld.max())
-    ratio_ok = bool(np.all((Ld > 0) | (Ls == 0)))
-    if ratio_ok and peak > 0:
-        light_color, intensity = Ld / peak, peak
-        diffuse_color = td
-        specular_color = ts * np.divide(Ls, Ld, out=np.zeros(3), where=Ld > 0)
-    else:  # fold both light colours into the material, white light
-        light_color, intensity = np.ones(3), 1.0
-        diffuse_color = td * Ld
-        specular_color = ts * Ls
-    return {
-        "ambient": strengths[0], "diffuse": strengths[1], "specular": strengths[2],
-        "ambient_color": tuple(ta * La), "diffuse_color": tuple(diffuse_color),
-        "specular_color": tuple(specular_color), "specular_power": float(state.shininess),
-        "light_color": tuple(light_color), "light_intensity": float(intensity),
-        "light_position": tuple(state.light_position), "light_positional": bool(state.light_positional),
-    }
+    return {"ambient": strengths[0], "diffuse": strengths[1], "specular": strengths[2],
+            "ambient_color": tuple(ta * la), "diffuse_color": tuple(td), "specular_color": tuple(ts),
+            "specular_power": float(state.shininess)}
 
 
 def _face_normals(points, faces) -> np.ndarray:
@@ -100,8 +77,8 @@ def _face_normals(points, faces) -> np.ndarray:
 class ShadingScene:
     """The surface of one mesh in `renderer`, shaded as `state` says, kept in step with it.
 
-    Attributes: `renderer`, `state`, `mesh`, `light` (the scene vtkLight),
-    `actor` (lit by VTK: flat and phong; its `property` carries the mapping),
+    Attributes: `renderer`, `state`, `mesh`, `lights` (the SceneLights: the vtkLights and
+    the shader's light loop), `actor` (flat and phong; its `property` carries the mapping),
     `gouraud_actor` (unlit, per-vertex colours), `model_matrix` (4x4 numpy),
     `render_callback` (called after each change; None by default).
     The scene removes the renderer's other lights and turns automatic light
@@ -126,23 +103,13 @@ class ShadingScene:
         r = self.renderer
         r.RemoveAllLights()
         r.AutomaticLightCreationOff()
-        self.light = vtkLight()
-        self.light.SetLightTypeToSceneLight()
-        self.light.SetConeAngle(180.0)
-        self.light.SetAttenuationValues(1.0, 0.0, 0.0)
-        self.light.SetFocalPoint(0.0, 0.0, 0.0)
-        r.AddLight(self.light)
-
         self._mapper = vtkPolyDataMapper()
         self._mapper.SetInputData(vtkPolyData())
         self._mapper.ScalarVisibilityOff()
         self.actor = vtkActor()
         self.actor.SetMapper(self._mapper)
         self.property = self.actor.GetProperty()
-        sp = self.actor.GetShaderProperty()
-        sp.AddFragmentShaderReplacement(
-            "//VTK::Normal::Impl", True,
-            "//VTK::Normal::Impl\n  specularPower = " + _SHININESS_UNIFORM + ";\n", False)
+        self.lights = SceneLights(r, self.actor)
 
         self._gmapper = vtkPolyDataMapper()
         self._gmapper.SetInputData(vtkPolyData())
@@ -236,7 +203,7 @@ class ShadingScene:
         self._observers = []
         for a in (self.actor, self.gouraud_actor):
             self.renderer.RemoveActor(a)
-        self.renderer.RemoveLight(self.light)
+        self.lights.close()
         self.render_callback = None
         if self._lod_cache is not None:
             self._lod_cache.close()
@@ -274,16 +241,7 @@ class ShadingScene:
         p.SetDiffuseColor(*v["diffuse_color"])
         p.SetSpecularColor(*v["specular_color"])
         p.SetSpecularPower(min(v["specular_power"], 128.0))
-        self.actor.GetShaderProperty().GetFragmentCustomUniforms().SetUniformf(
-            _SHININESS_UNIFORM, v["specular_power"])
-        L = self.light
-        L.SetColor(*v["light_color"])
-        L.SetIntensity(v["light_intensity"])
-        L.SetPosition(*v["light_position"])
-        L.SetFocalPoint(0.0, 0.0, 0.0)
-        L.SetPositional(v["light_positional"])
-        if not v["light_positional"] and not any(v["light_position"]):
-            L.SetPosition(0.0, 0.0, 1.0)  # a directional light needs a direction: +z
+        self.lights.apply(self.state)
 
     def _apply_view(self) -> None:
         st = self.state
@@ -332,7 +290,8 @@ class ShadingScene:
         return (cam.GetPosition(), cam.GetFocalPoint(), cam.GetViewUp())
 
     def _before_render(self, obj=None, event=None) -> None:
-        """Keep the course camera fixed; follow the orbit camera (clipping, Gouraud colours)."""
+        """Keep the course camera fixed; follow the orbit camera (clipping, Gouraud colours);
+        give the light loop the lights in this frame's view coordinates."""
         if self.state.camera == "course":
             if self._pose() != self._course_pose or not self._camera.GetUseExplicitProjectionTransformMatrix():
                 self._apply_camera()
@@ -343,6 +302,7 @@ class ShadingScene:
                 used = self._shown.eye_used if self._shown is not None else None
                 if used is None or not np.array_equal(eye, used):
                     self._update_gouraud()
+        self.lights.before_render(self._camera)
 
     # -- geometry ---------------------------------------------------------------
     def _set_geometry(self, points, faces, normals) -> None:

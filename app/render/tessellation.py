@@ -25,7 +25,7 @@ from meshio_course.mesh import CourseMesh
 from ..core.camera import model_matrix_for
 from .headless import HeadlessView
 
-__all__ = ["MEAN_TOL", "MAX_TOL", "EDGE_PX", "LADDERS", "mesher", "interior_error",
+__all__ = ["MEAN_TOL", "MAX_TOL", "EDGE_PX", "LADDERS", "fixed_levels", "mesher", "interior_error",
            "DetailChoice", "choose_level"]
 
 MEAN_TOL = 1.0 / 255.0
@@ -45,7 +45,14 @@ LADDERS = {
     "sphere": ([6, 8, 12, 16, 24, 32, 48, 64, 96], 192),      # implicit: grid samples per axis
     "torus": ([12, 16, 24, 32, 48, 64, 96, 128], 224),
     "ellipsoid": ([6, 8, 12, 16, 24, 32, 48, 64, 96], 192),
+    "sphere-tetra": ([0, 1, 2, 3, 4, 5, 6, 7], 8),            # subdivisions of a tetrahedron
 }
+
+
+def fixed_levels(name: str) -> list[int]:
+    """The levels a user may fix for surface `name`: the candidates and the reference."""
+    candidates, reference = LADDERS[name]
+    return list(candidates) + [reference]
 
 
 def mesher(name: str):
@@ -55,6 +62,10 @@ def mesher(name: str):
         def make(level):
             points, faces, normals = surf.tessellate(int(level))
             return CourseMesh(points, faces, normals)
+    elif isinstance(surf, surfaces.SubdividedSphere):
+        def make(level):
+            points, faces = surf.tessellate(int(level))
+            return CourseMesh(points, faces, surf.normal(points))
     elif isinstance(surf, surfaces.ParametricSurface):
         def make(level):
             points, faces, uv = surf.tessellate(int(level), 2 * int(level))

@@ -25,7 +25,8 @@ def test_panel_lists_the_surfaces_and_each_ladder(window):
     assert [panel.surface.itemData(i) for i in range(panel.surface.count())] == list(LADDERS)
     assert panel.level == AUTOMATIC                          # the default detail
     pick(panel.surface, "torus")
-    assert [panel.detail.itemData(i) for i in range(panel.detail.count())] == [AUTOMATIC] + LADDERS["torus"][0]
+    assert [panel.detail.itemData(i) for i in range(panel.detail.count())] == (
+        [AUTOMATIC] + LADDERS["torus"][0] + [LADDERS["torus"][1]])
     assert window.view.mesh.n_faces == 1024                  # nothing replaced the teapot file yet
     view_menu = next(a.menu() for a in window.menuBar().actions() if a.text() == "&View")
     assert panel.toggleViewAction() in view_menu.actions()

@@ -69,12 +69,12 @@ def test_state_moves_widgets_two_way(window):
     assert p.sliders["ka"].spin.value() == pytest.approx(0.33)
     assert p.sliders["ka"].slider.value() == 330
     assert p.sliders["shininess"].spin.value() == pytest.approx(500.0)
-    assert [s.value() for s in p.light_spins] == [1.0, -2.0, 3.5]
+    assert [s.value() for s in p.lights.position] == [1.0, -2.0, 3.5]
     assert p.interpolation.currentData() == "flat"
     assert p.normals_source.currentData() == "max"
     assert p.crease.value() == 40.0
     assert p.camera.currentData() == "orbit"
-    assert p.light_kind.currentData() is False
+    assert p.lights.kind.currentData() is False
 
 
 def test_preset_moves_sliders(window):
@@ -136,9 +136,9 @@ def test_colour_picker_sets_material_colour(window, qtbot):
 
 def test_light_position_and_wireframe(window):
     p = window.panel
-    p.light_spins[0].setValue(-3.0)
+    p.lights.position[0].setValue(-3.0)
     assert window.state.light_position[0] == -3.0
-    assert window.view.scene.light.GetPosition()[0] == -3.0
+    assert window.view.scene.lights.vtk_lights[0].GetPosition()[0] == -3.0
     _check_picture(window.view)
     r = p.representation
     r.setCurrentIndex(r.findData("wireframe"))
@@ -151,7 +151,7 @@ def test_light_colour_pickers_set_the_light_and_the_picture(window, name, rgb):
     still follows the formula (the oracle), so VTK got each light colour where it belongs."""
     window.state.update(ka=0.4)                   # make the ambient term visible too
     before = window.view.image()
-    dlg = window.panel.colors[name].open_dialog()
+    dlg = window.panel.lights.colors[name].open_dialog()
     dlg.setCurrentColor(QtGui.QColor(*rgb))
     dlg.accept()
     assert getattr(window.state, name) == pytest.approx(tuple(c / 255 for c in rgb), abs=1e-3)
@@ -161,17 +161,17 @@ def test_light_colour_pickers_set_the_light_and_the_picture(window, name, rgb):
 
 @pytest.mark.parametrize("axis, value", [(1, -2.5), (2, 0.5)])
 def test_light_y_and_z_spin_boxes(window, axis, value):
-    window.panel.light_spins[axis].setValue(value)
+    window.panel.lights.position[axis].setValue(value)
     assert window.state.light_position[axis] == value
-    assert window.view.scene.light.GetPosition()[axis] == value
+    assert window.view.scene.lights.vtk_lights[0].GetPosition()[axis] == value
     _check_picture(window.view)
 
 
 def test_directional_light_and_crease_angle(window):
     p = window.panel
-    p.light_kind.setCurrentIndex(p.light_kind.findData(False))
+    p.lights.kind.setCurrentIndex(p.lights.kind.findData(False))
     assert window.state.light_positional is False
-    assert not window.view.scene.light.GetPositional()
+    assert not window.view.scene.lights.vtk_lights[0].GetPositional()
     _check_picture(window.view)
     cells = window.view.scene._poly.GetNumberOfPoints()
     p.crease.setValue(40.0)                       # the spout and handle seams split

@@ -24,7 +24,7 @@ import time
 
 from PySide6 import QtCore, QtWidgets
 
-from ...render.tessellation import LADDERS, choose_level, mesher
+from ...render.tessellation import LADDERS, choose_level, fixed_levels, mesher
 
 __all__ = ["SurfacePanel", "SURFACE_LABELS", "AUTOMATIC"]
 
@@ -38,6 +38,7 @@ SURFACE_LABELS = {
     "sphere": "sphere (implicit)",
     "torus": "torus (implicit)",
     "ellipsoid": "ellipsoid (implicit)",
+    "sphere-tetra": "sphere (subdivided tetrahedron)",
 }
 
 
@@ -47,6 +48,8 @@ def level_label(name: str, level: int) -> str:
         return f"level {level} ({level} x {level} cells per patch)"
     if name.endswith("-uv"):
         return f"level {level} ({level} x {2 * level} samples in u, v)"
+    if name == "sphere-tetra":
+        return f"level {level} ({4 * 4 ** level} triangles)"
     return f"level {level} ({level} grid samples per axis)"
 
 
@@ -126,7 +129,7 @@ class SurfacePanel(QtWidgets.QDockWidget):
         return self.detail.currentData()
 
     def _fill_levels(self, name: str, keep) -> None:
-        ladder = LADDERS[name][0]
+        ladder = fixed_levels(name)
         if keep != AUTOMATIC and keep not in ladder:
             keep = min(ladder, key=lambda lv: abs(lv - int(keep)))
         self.detail.blockSignals(True)

@@ -12,8 +12,9 @@ import os
 
 from PySide6 import QtCore, QtWidgets
 
-from ...core.state import (CAMERAS, INTERPOLATIONS, NORMALS_SOURCES, PRESETS, REPRESENTATIONS, TERMS,
-                     ShadingState, ShadingStateError)
+from ...core.state import (CAMERAS, INTERPOLATIONS, NORMALS_SOURCES, PRESETS, REPRESENTATIONS,
+                           SPECULAR_MODELS, TERMS, ShadingState, ShadingStateError)
+from .lights import LightsBox
 from .widgets import ColorButton, SliderSpin, file_dialog
 
 __all__ = ["LightingPanel"]
@@ -23,6 +24,7 @@ NORMALS_LABELS = {"file": "from file", "constant": "constant weights", "area": "
                   "angle": "angle weights", "max": "Max's weights"}
 CAMERA_LABELS = {"course": "course (identity view, HW#21)", "orbit": "orbit (perspective)"}
 REPR_LABELS = {"surface": "surface", "wireframe": "wireframe"}
+SPECULAR_LABELS = {"phong": "Phong: (r.v)^shininess", "blinn": "Blinn-Phong: (n.h)^shininess"}
 TERMS_LABELS = {"all": "all (ambient + diffuse + specular)", "ambient": "ambient only",
                 "diffuse": "diffuse only", "specular": "specular only"}
 
@@ -70,43 +72,22 @@ class LightingPanel(QtWidgets.QDockWidget):
             w.valueChanged.connect(lambda v, n=name: self._edit(**{n: v}))
             w.dragging.connect(self.interacting.emit)
             f.addRow(name, w)
-        gl = QtWidgets.QGroupBox("Light")
-        fl = QtWidgets.QFormLayout(gl)
+        self.specular = _combo(SPECULAR_LABELS, SPECULAR_MODELS)
+        self.specular.setToolTip("the specular term: Phong's reflection vector r or Blinn's halfway vector h")
+        f.addRow("specular", self.specular)
         self.colors: dict[str, ColorButton] = {}
-        for name, label, form in (("color", "material colour", f), ("background", "background", f),
-                                  ("la", "La (ambient light)", fl), ("ld", "Ld (diffuse light)", fl),
-                                  ("ls", "Ls (specular light)", fl)):
+        for name, label in (("color", "material colour"), ("background", "background")):
             b = ColorButton(f"Choose {label}")
             b.setObjectName(f"color_{name}")
             b.colorChanged.connect(lambda rgb, n=name: self._edit(**{n: rgb}))
             self.colors[name] = b
-            form.addRow(label, b)
+            f.addRow(label, b)
         outer.addWidget(g)
 
-        # -- light --------------------------------------------------------------------
-        pos = QtWidgets.QWidget()
-        pl = QtWidgets.QHBoxLayout(pos)
-        pl.setContentsMargins(0, 0, 0, 0)
-        self.light_spins = []
-        for axis in "xyz":
-            s = QtWidgets.QDoubleSpinBox()
-            s.setObjectName(f"light_{axis}")
-            s.setRange(-100.0, 100.0)
-            s.setDecimals(2)
-            s.setSingleStep(0.1)
-            s.setKeyboardTracking(False)
-            s.setPrefix(f"{axis} ")
-            s.valueChanged.connect(self._light_moved)
-            self.light_spins.append(s)
-            pl.addWidget(s)
-        fl.addRow("q (model box units)", pos)
-        self.light_kind = QtWidgets.QComboBox()
-        self.light_kind.addItem("positional (point at q)", True)
-        self.light_kind.addItem("directional (from q)", False)
-        self.light_kind.currentIndexChanged.connect(
-            lambda _: self._edit(light_positional=bool(self.light_kind.currentData())))
-        fl.addRow("light", self.light_kind)
-        outer.addWidget(gl)
+        # -- lights -------------------------------------------------------------------
+        self.lights = LightsBox(state)
+        self.lights.error.connect(self.error)
+        outer.addWidget(self.lights)
 
         # -- surface -----------------------------------------------------------------------
         gs = QtWidgets.QGroupBox("Surface")
@@ -116,7 +97,8 @@ class LightingPanel(QtWidgets.QDockWidget):
         self.representation = _combo(REPR_LABELS, REPRESENTATIONS)
         self.terms = _combo(TERMS_LABELS, TERMS)
         self.combos = {"interpolation": self.interpolation, "normals_source": self.normals_source,
-                       "representation": self.representation, "terms": self.terms}
+                       "representation": self.representation, "terms": self.terms,
+                       "specular": self.specular}
         self.crease = QtWidgets.QDoubleSpinBox()
         self.crease.setRange(0, 180)
         self.crease.setSuffix(" deg")
@@ -172,7 +154,9 @@ class LightingPanel(QtWidgets.QDockWidget):
             "normals": QtWidgets.QCheckBox("vertex normals"),
             "box": QtWidgets.QCheckBox("bounding box"),
             "error": QtWidgets.QCheckBox("normal error heat map (analytic surfaces)"),
+            "lights": QtWidgets.QCheckBox("light glyphs (a ball at q, an arrow for a direction or a cone)"),
         }
+        self.overlay_boxes["lights"].setChecked(True)
         for k, b in self.overlay_boxes.items():
             b.setObjectName(f"overlay_{k}")
             b.toggled.connect(lambda _=None: self.overlays_changed.emit(self.overlays()))
@@ -205,13 +189,6 @@ class LightingPanel(QtWidgets.QDockWidget):
             for name, b in self.colors.items():
                 if changed is None or name in changed:
                     b.setColor(getattr(s, name))
-            if changed is None or "light_position" in changed:
-                for spin, v in zip(self.light_spins, s.light_position):
-                    spin.blockSignals(True)
-                    spin.setValue(v)
-                    spin.blockSignals(False)
-            if changed is None or "light_positional" in changed:
-                self._set_combo(self.light_kind, s.light_positional)
             for name, c in self.combos.items():
                 if changed is None or name in changed:
                     self._set_combo(c, getattr(s, name))
@@ -238,9 +215,6 @@ class LightingPanel(QtWidgets.QDockWidget):
         except ShadingStateError as e:
             self.error.emit(str(e))
             self.sync_from_state(set(fields))
-
-    def _light_moved(self, _=None) -> None:
-        self._edit(light_position=tuple(s.value() for s in self.light_spins))
 
     def overlays(self) -> dict[str, bool]:
         return {k: b.isChecked() for k, b in self.overlay_boxes.items()}
@@ -291,3 +265,4 @@ class LightingPanel(QtWidgets.QDockWidget):
         if self._unsubscribe is not None:
             self._unsubscribe()
             self._unsubscribe = None
+        self.lights.detach()

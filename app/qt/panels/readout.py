@@ -1,7 +1,9 @@
-"""The picked-point readout: p, the vectors l, v, n, r, the three Phong terms and the colour.
+"""The picked-point readout: p, n, v, and for the chosen light l, r or h, its attenuation and spot
+factors and its three terms; then the terms summed over the lights and the colour.
 
-Shows what `oracle.probe` returned for the clicked pixel (or a hint when the
-click missed the surface).  Display only: it edits nothing.
+Shows what `oracle.probe` returned for the clicked pixel (or a hint when the click missed
+the surface).  It edits nothing; choosing a light emits `light_chosen(index)` so the view
+draws that light's vectors.
 """
 from __future__ import annotations
 
@@ -12,12 +14,25 @@ from ...render.overlays import VECTOR_COLORS
 
 __all__ = ["PointReadout", "format_probe"]
 
-ROWS = (("p", "p"), ("n", "n"), ("l", "l"), ("v", "v"), ("r", "r"),
-        ("ambient", "ambient"), ("diffuse", "diffuse"), ("specular", "specular"), ("color", "I"))
+# (key, label, where: "point" for the probe, "light" for the chosen light's entry)
+ROWS = (("p", "p", "point"), ("n", "n", "point"), ("v", "v", "point"),
+        ("l", "l", "light"), ("r", "r", "light"), ("h", "h", "light"), ("factors", "att, spot", "light"),
+        ("light_ambient", "its ambient", "light"), ("light_diffuse", "its diffuse", "light"),
+        ("light_specular", "its specular", "light"),
+        ("ambient", "ambient", "point"), ("diffuse", "diffuse", "point"), ("specular", "specular", "point"),
+        ("color", "I", "point"))
 TIPS = {"p": "the surface point (scene coordinates)", "n": "the unit normal at p",
-        "l": "unit vector from p toward the light q", "v": "unit vector from p toward the viewer c",
-        "r": "the perfect reflector r = 2(l.n)n - l", "ambient": "ka La (RGB)",
-        "diffuse": "kd Ld max(l.n, 0) (RGB)", "specular": "ks Ls max(r.v, 0)^shininess (RGB; 0 where l.n <= 0)",
+        "v": "unit vector from p toward the viewer c",
+        "l": "unit vector from p toward the chosen light (q - p normalised, or q for a directional light)",
+        "r": "the perfect reflector r = 2(l.n)n - l (the Phong specular term uses r.v)",
+        "h": "the halfway vector h = (l + v)/|l + v| (the Blinn-Phong specular term uses n.h)",
+        "factors": "the chosen light's distance attenuation 1/(a + b d + c d^2) and spotlight factor",
+        "light_ambient": "Ka La of the chosen light (RGB)",
+        "light_diffuse": "att spot Kd Ld max(l.n, 0) of the chosen light (RGB)",
+        "light_specular": "att spot Ks Ls S of the chosen light (RGB; 0 where l.n <= 0)",
+        "ambient": "Ka La summed over the lights that are on (RGB)",
+        "diffuse": "the diffuse terms summed over the lights (RGB)",
+        "specular": "the specular terms summed over the lights (RGB)",
         "color": "I = ambient + diffuse + specular, clamped to [0, 1]"}
 
 
@@ -26,14 +41,29 @@ def _fmt(v) -> str:
     return "(" + ", ".join(f"{x:.3f}" for x in a) + ")"
 
 
-def format_probe(probe: dict | None) -> dict[str, str]:
-    """The text of each readout row for `probe`."""
+def format_probe(probe: dict | None, light: int | None = None) -> dict[str, str]:
+    """The text of each readout row for `probe`, with the entry of light number `light`
+    (default: the first light that is on) in the light rows."""
     if probe is None:
-        return {k: "" for k, _ in ROWS}
-    return {k: (_fmt(probe[k]) if k in probe and probe[k] is not None else "-") for k, _ in ROWS}
+        return {k: "" for k, _, _ in ROWS}
+    entries = probe.get("lights", [])
+    chosen = next((x for x in entries if x["index"] == light), entries[0] if entries else None)
+    out = {}
+    for key, _, where in ROWS:
+        if where == "point":
+            out[key] = _fmt(probe[key]) if probe.get(key) is not None else "-"
+        elif chosen is None:
+            out[key] = "- (no light is on)"
+        elif key == "factors":
+            out[key] = f"{chosen['att']:.3f}, {chosen['spot']:.3f}"
+        else:
+            out[key] = _fmt(chosen[key.removeprefix("light_")])
+    return out
 
 
 class PointReadout(QtWidgets.QDockWidget):
+    light_chosen = QtCore.Signal(int)
+
     def __init__(self, parent: QtWidgets.QWidget | None = None):
         super().__init__("Picked point", parent)
         self.setObjectName("PointReadout")
@@ -42,11 +72,16 @@ class PointReadout(QtWidgets.QDockWidget):
         self.hint = QtWidgets.QLabel("Click the surface to see p and the vectors l, v, n, r there.")
         self.hint.setWordWrap(True)
         form.addRow(self.hint)
+        self.light = QtWidgets.QComboBox()
+        self.light.setObjectName("readout_light")
+        self.light.setToolTip("the light whose vectors, factors and terms the rows below show")
+        self.light.currentIndexChanged.connect(self._light_changed)
+        form.addRow("light", self.light)
         self.labels: dict[str, QtWidgets.QLabel] = {}
         # fixed widths: a click must not resize the dock (and with it the view and its picture)
         mono = QtGui.QFontDatabase.systemFont(QtGui.QFontDatabase.SystemFont.FixedFont)
         width = QtGui.QFontMetrics(mono).horizontalAdvance("(-0.000, -0.000, -0.000)") + 8
-        for key, text in ROWS:
+        for key, text, _ in ROWS:
             value = QtWidgets.QLabel("")
             value.setObjectName(f"readout_{key}")
             value.setTextInteractionFlags(QtCore.Qt.TextInteractionFlag.TextSelectableByMouse)
@@ -68,9 +103,29 @@ class PointReadout(QtWidgets.QDockWidget):
         self.setWidget(body)
         self.probe: dict | None = None
 
+    @property
+    def chosen_light(self) -> int | None:
+        return self.light.currentData()
+
+    def _light_changed(self, _=None) -> None:
+        self._fill()
+        if self.chosen_light is not None:
+            self.light_chosen.emit(self.chosen_light)
+
     def show_probe(self, probe: dict | None) -> None:
         self.probe = probe
-        for key, text in format_probe(probe).items():
+        keep = self.chosen_light
+        self.light.blockSignals(True)
+        self.light.clear()
+        for entry in (probe or {}).get("lights", []):
+            self.light.addItem(f"light {entry['index']}", entry["index"])
+        self.light.setCurrentIndex(max(self.light.findData(keep), 0))
+        self.light.blockSignals(False)
+        self._fill()
+
+    def _fill(self) -> None:
+        probe = self.probe
+        for key, text in format_probe(probe, self.chosen_light).items():
             self.labels[key].setText(text)
         if probe is None:
             self.hint.setText("Click the surface to see p and the vectors l, v, n, r there.")

@@ -78,7 +78,8 @@ class SceneView(QtWidgets.QWidget):
         self.scene = ShadingScene(state, renderer=self.plotter.renderer)
         self.plotter.renderer.camera_set = True      # PyVista must not reset the scene's camera
         self.overlay = Overlay(self.plotter.renderer)
-        self.overlay_flags = {"normals": False, "box": False, "error": False}
+        self.overlay_flags = {"normals": False, "box": False, "error": False, "lights": True}
+        self.vector_light: int | None = None      # whose l, r, h the picked point's arrows show
         self.last_frame_ms = float("nan")
         self._closed = False
         self._press = None
@@ -153,6 +154,8 @@ class SceneView(QtWidgets.QWidget):
             self.picked.emit(None)
         if changed & {"normals_source", "crease_angle", "camera"}:
             self._refresh_overlays()
+        elif "lights" in changed:
+            self.overlay.show_lights(self.overlay_flags["lights"], self.state.lights)
 
     def _apply_interaction_style(self) -> None:
         """Orbit: the trackball turns the camera, and the end of a drag writes the camera's
@@ -196,7 +199,8 @@ class SceneView(QtWidgets.QWidget):
 
     def _refresh_overlays(self) -> None:
         flags = self.overlay_flags
-        geo = self.shading_geometry() if any(flags.values()) else None
+        self.overlay.show_lights(flags["lights"], self.state.lights)
+        geo = self.shading_geometry() if flags["normals"] or flags["box"] or flags["error"] else None
         if geo is None:
             self.overlay.show_normals(False)
             self.overlay.show_box(False)
@@ -223,10 +227,17 @@ class SceneView(QtWidgets.QWidget):
         if result is not None:
             result = dict(result)
             result.setdefault("pixel", (px, py))
-        self.overlay.show_vectors(result)
+        self.overlay.show_vectors(result, light=self.vector_light, halfway=self.state.specular == "blinn")
         self.render()
         self.picked.emit(result)
         return result
+
+    def show_light_vectors(self, index: int | None) -> None:
+        """Draw the picked point's l, r (or h) of light `index` (None: the first that is on)."""
+        self.vector_light = index
+        if self.overlay.probe is not None:
+            self.overlay.show_vectors(self.overlay.probe, light=index, halfway=self.state.specular == "blinn")
+            self.render()
 
     def eventFilter(self, obj, ev):  # noqa: N802
         t = ev.type()
