@@ -10,7 +10,10 @@ from the view `course_view(c)` = translate(-c) and the projection `course_projec
 
 `orbit`: perspective, vertical field of view ORBIT_VIEW_ANGLE, looking from c at the
 origin with +y up (+z up when c lies on the y axis), near and far planes around the
-fitted model (`orbit_clipping`).
+fitted model (`orbit_clipping`).  `fitted_eye` places c along a direction at the distance
+where the model's box just fits the view, whatever its aspect; `orbit_turn`
+turns c about the origin (azimuth about +y, elevation kept short of the poles, so +y
+stays up) and `orbit_zoom` moves it along its line of sight.
 
 Model matrix: `fit_matrix` with the window's aspect in `course` (the box fills the
 window, hence a non-uniform scale), with aspect 1 in `orbit`.
@@ -24,7 +27,10 @@ import numpy as np
 from meshio_course.mesh import fit_matrix
 
 __all__ = ["DEPTH_FLIP", "ORBIT_VIEW_ANGLE", "model_matrix_for", "course_view", "course_projection",
-           "orbit_up", "orbit_view", "orbit_projection", "orbit_clipping"]
+           "orbit_up", "orbit_view", "orbit_projection", "orbit_clipping", "fitted_eye", "orbit_turn",
+           "orbit_zoom", "MAX_ELEVATION"]
+
+MAX_ELEVATION = 89.0      # degrees: turning stops short of looking straight down the y axis
 
 ORBIT_VIEW_ANGLE = 30.0
 DEPTH_FLIP = np.diag([1.0, 1.0, -1.0, 1.0])
@@ -90,3 +96,39 @@ def orbit_clipping(eye) -> tuple[float, float]:
     d = float(np.linalg.norm(eye))
     r = math.sqrt(3.0) * 1.01
     return max(d - r, d * 1e-3, 1e-4), d + r
+
+
+def fitted_eye(direction, aspect: float, corners, angle: float = ORBIT_VIEW_ANGLE,
+               margin: float = 1.05) -> np.ndarray:
+    """The eye along `direction` from which every point of `corners` (k, 3; the model's box in
+    world coordinates) lies inside the view of `aspect` (width / height), the view cone opened
+    by `margin`: the nearest such eye, so the model fills the view along its tighter side."""
+    d = _unit(direction)
+    frame = orbit_view(d)[:3, :3]              # rows: right, up, back (toward the eye)
+    local = np.asarray(corners, dtype=np.float64) @ frame.T
+    tan_v = math.tan(math.radians(angle) / 2.0) / margin
+    tan_h = tan_v * aspect
+    distance = np.max(local[:, 2] + np.maximum(np.abs(local[:, 0]) / tan_h, np.abs(local[:, 1]) / tan_v))
+    return d * max(float(distance), 1e-6)
+
+
+def _angles(eye):
+    x, y, z = (float(c) for c in eye)
+    r = math.sqrt(x * x + y * y + z * z)
+    return r, math.degrees(math.atan2(x, z)), math.degrees(math.asin(max(-1.0, min(1.0, y / r))))
+
+
+def orbit_turn(eye, d_azimuth: float, d_elevation: float) -> np.ndarray:
+    """`eye` turned about the origin by `d_azimuth` degrees about +y and `d_elevation` degrees up,
+    the elevation kept within +-MAX_ELEVATION."""
+    r, az, el = _angles(eye)
+    az = math.radians(az + d_azimuth)
+    el = math.radians(max(-MAX_ELEVATION, min(MAX_ELEVATION, el + d_elevation)))
+    return r * np.array([math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az)])
+
+
+def orbit_zoom(eye, factor: float, nearest: float, farthest: float) -> np.ndarray:
+    """`eye` moved along its line of sight to `factor` times its distance, kept in [nearest, farthest]."""
+    e = np.asarray(eye, dtype=np.float64)
+    r = float(np.linalg.norm(e))
+    return e / r * min(max(r * factor, nearest), farthest)

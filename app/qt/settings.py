@@ -13,6 +13,7 @@ given to `AppSettings(path=...)`, else Qt's per-user configuration folder
 from __future__ import annotations
 
 import json
+import math
 import os
 
 from PySide6 import QtCore
@@ -148,6 +149,24 @@ class AppSettings:
         files = files[:MAX_RECENT]
         self.set_recent_files(files)
         return files
+
+    # -- the orbit camera's view ----------------------------------------------------------
+    def orbit_eye(self) -> tuple[float, float, float] | None:
+        """Where the orbit camera stood when the window closed (None: at its fitted home)."""
+        v = self._get("view/orbit_eye")
+        if v is None or v == "":
+            return None
+        try:
+            eye = tuple(float(x) for x in json.loads(v)) if isinstance(v, str) else None
+        except (json.JSONDecodeError, TypeError, ValueError):
+            eye = None
+        if eye is None or len(eye) != 3 or not all(math.isfinite(x) for x in eye) or not any(eye):
+            self._notice("settings: view/orbit_eye is malformed; the orbit camera starts at its fitted view")
+            return None
+        return eye
+
+    def set_orbit_eye(self, eye) -> None:
+        self._qs.setValue("view/orbit_eye", "" if eye is None else json.dumps([float(x) for x in eye]))
 
     # -- shading state ----------------------------------------------------------------
     def state(self) -> ShadingState | None:

@@ -1,16 +1,16 @@
-"""The Shading Lab window (`shading-lab [FILE]`): the view, the lighting panel, File menu, status bar.
+"""The Shading Lab window (`shading-lab [FILE]`): the view, the docks, the menus, the status bar.
 
-`MainWindow(path=None, state=None, settings=None)` shows `path` (default: the
-bundled teapot) in a `SceneView`, with the `LightingPanel` and the
-`PointReadout` docked on the right.  The window owns the one `ShadingState`;
-the panels edit it and the scene follows it.  Files: File > Open (Ctrl+O),
-Open Recent (last 10), Reload (F5), Export Screenshot (Ctrl+Shift+S), Quit
-(Ctrl+Q), or drop a file on the window.  Small files are read at once; a file
-above `loader.threshold_bytes` is read in a background thread behind a
-progress dialog that can cancel.  A bad file shows its one-line error in a
-(non-blocking) message box, kept in `last_message`, and the model on screen
-stays.  Geometry, last folder, recent files and the state persist through
-`AppSettings`.
+`MainWindow(path=None, state=None, settings=None)` shows `path` in a `SceneView`, with the
+`LightingPanel` (tabbed with the Surface dock) and the `PointReadout` docked on the right:
+the docks shrink (their forms scroll), hide (View menu, Ctrl+D for all) and leave the view
+most of the window.  The window owns the one `ShadingState`; the panels edit it, the scene
+follows it, and `StateHistory` makes every change undoable (Edit > Undo, Ctrl+Z; a slider
+drag is one step).  Files: File > Open (Ctrl+O), Open Recent (last 10), Reload (F5),
+Export Screenshot (Ctrl+Shift+S), Quit (Ctrl+Q), or drop a file on the window.  Small files
+are read at once; a file above `loader.threshold_bytes` is read in a background thread behind
+a progress dialog that can cancel.  A bad file shows its one-line error in a (non-blocking)
+message box, kept in `last_message`, and the model on screen stays.  Geometry, last folder,
+recent files, the state and the orbit camera's view persist through `AppSettings`.
 
 `run(path, settings_path)` starts the Qt application with one window (what
 `shading-lab FILE` does once a display is known to work).
@@ -23,9 +23,9 @@ import time
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-from meshio_course.mesh import bounding_box
-
-from ..core.state import ShadingState
+from ..core.state import FIELDS, ShadingState
+from .help import AboutDialog, DocsWindow, ShortcutsDialog
+from .history import StateHistory
 from .loading import LoadError, MeshLoader, read_mesh
 from .panels.detail import SurfacePanel
 from .panels.export import ExportDialog
@@ -34,11 +34,20 @@ from .panels.readout import PointReadout
 from .panels.view import QuadView, SceneView
 from .panels.widgets import file_dialog
 from .settings import AppSettings
+from .status import StatusBar
 
-__all__ = ["MainWindow", "run", "OPEN_FILTERS"]
+__all__ = ["MainWindow", "run", "OPEN_FILTERS", "DOCK_WIDTH"]
 
-OPEN_FILTERS = ("Course meshes (*.obj *.txt *.mesh *.course);;Wavefront OBJ (*.obj);;PLY (*.ply);;"
-                "STL (*.stl);;VTK PolyData (*.vtp);;All files (*)")
+MESH_PATTERNS = "*.obj *.txt *.mesh *.course *.ply *.stl *.vtp *.vtk"
+OPEN_FILTERS = (f"All supported meshes ({MESH_PATTERNS});;Course meshes (*.obj *.txt *.mesh *.course);;"
+                "Wavefront OBJ (*.obj);;PLY (*.ply);;STL (*.stl);;VTK PolyData (*.vtp);;Legacy VTK (*.vtk);;"
+                "All files (*)")
+DOCK_WIDTH = 300          # the docks' column at first; the view takes the rest
+
+
+def recent_label(index: int, path: str) -> str:
+    """`&1 teapot.obj  (/home/me/meshes)`: the name, then the folder, so two files of one name differ."""
+    return f"&{(index + 1) % 10} {os.path.basename(path)}  ({os.path.dirname(path)})"
 
 
 class MainWindow(QtWidgets.QMainWindow):
@@ -62,6 +71,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.notices: list[str] = []
         self.quad = None
         self._closing = False
+        self._hidden_docks: list = []        # the docks Ctrl+D hid, shown again by the next
 
         # -- central view -----------------------------------------------------------------
         self.central = QtWidgets.QWidget()
@@ -72,20 +82,28 @@ class MainWindow(QtWidgets.QMainWindow):
         self.view.picked.connect(self._picked)
         self.view.frame_rendered.connect(self._frame)
 
-        # -- docks --------------------------------------------------------------------------
+        self.view.hint.connect(lambda t: self.statusBar().showMessage(t, 4000))
+        self.history = StateHistory(self.state, self)
+
+        # -- docks: one column on the right, the lighting and surface docks tabbed ---------------
+        right = QtCore.Qt.DockWidgetArea.RightDockWidgetArea
         self.panel = LightingPanel(self.state, self)
-        self.addDockWidget(QtCore.Qt.DockWidgetArea.RightDockWidgetArea, self.panel)
+        self.surface = SurfacePanel(self)
         self.readout = PointReadout(self)
-        self.addDockWidget(QtCore.Qt.DockWidgetArea.LeftDockWidgetArea, self.readout)
+        self.addDockWidget(right, self.panel)
+        self.tabifyDockWidget(self.panel, self.surface)
+        self.panel.raise_()
+        self.addDockWidget(right, self.readout)
+        self.docks = (self.panel, self.surface, self.readout)
+        for dock in self.docks:
+            dock.setFeatures(dock.features() | QtWidgets.QDockWidget.DockWidgetFeature.DockWidgetClosable)
         self.readout.light_chosen.connect(self.view.show_light_vectors)
         self.panel.reset_camera_requested.connect(self.reset_camera)
         self.panel.quad_view_toggled.connect(self.set_quad_view)
         self.panel.overlays_changed.connect(self._overlays)
-        self.panel.message.connect(lambda t: self.statusBar().showMessage(t, 5000))
+        self.panel.message.connect(lambda t: self.statusBar().showMessage(t, 6000))
         self.panel.error.connect(self.show_error)
         self.panel.interacting.connect(self._interacting)
-        self.surface = SurfacePanel(self)
-        self.addDockWidget(QtCore.Qt.DockWidgetArea.LeftDockWidgetArea, self.surface)
         self.surface.message.connect(lambda t: self.statusBar().showMessage(t, 10000))
         self.surface.error.connect(self.show_error)
 
@@ -95,15 +113,20 @@ class MainWindow(QtWidgets.QMainWindow):
         self.loader.failed.connect(lambda msg, p: self.show_error(msg))
         self.loader.cancelled.connect(lambda p: self.statusBar().showMessage(f"loading {p} cancelled", 5000))
 
+        self.setStatusBar(StatusBar(self))
         self._build_menus()
-        self._build_status_bar()
         self._unsubscribe = self.state.subscribe(self._state_changed)
+        self._update_status()
 
         geometry = self.settings.geometry()
         if geometry is None or not self.restoreGeometry(geometry):
             if geometry is not None:
                 self.settings.notices.append("settings: the saved window geometry is invalid; using the default")
             self.resize(1200, 760)
+        self.resizeDocks([self.panel], [DOCK_WIDTH], QtCore.Qt.Orientation.Horizontal)
+        eye = self.settings.orbit_eye()
+        if eye is not None:
+            self.view.set_orbit_eye(eye)
         for n in self.settings.notices:
             self.notice(n)
         if path is not None:
@@ -111,8 +134,8 @@ class MainWindow(QtWidgets.QMainWindow):
 
     # -- menus -------------------------------------------------------------------------------------
     def _build_menus(self) -> None:
-        m = self.menuBar().addMenu("&File")
         K = QtGui.QKeySequence
+        m = self.menuBar().addMenu("&File")
         self.act_open = m.addAction("&Open...", self.open_dialog)
         self.act_open.setShortcut(K(K.StandardKey.Open))
         self.recent_menu = m.addMenu("Open &Recent")
@@ -124,51 +147,56 @@ class MainWindow(QtWidgets.QMainWindow):
         self.act_quit = m.addAction("&Quit", self.close)
         self.act_quit.setShortcut(K("Ctrl+Q"))
         self._rebuild_recent()
+        e = self.menuBar().addMenu("&Edit")
+        self.act_undo = e.addAction("&Undo", self.history.undo)
+        self.act_undo.setShortcuts([K(K.StandardKey.Undo)])
+        self.act_redo = e.addAction("&Redo", self.history.redo)
+        self.act_redo.setShortcuts([K("Ctrl+Shift+Z"), K("Ctrl+Y")])
+        e.addSeparator()
+        self.act_defaults = e.addAction("Reset to the &lecture's defaults", self.reset_to_defaults)
+        self.history.changed.connect(self._history_changed)
+        self._history_changed()
         v = self.menuBar().addMenu("&View")
         self.act_quad = v.addAction("2x2 terms view")
         self.act_quad.setCheckable(True)
         self.act_quad.toggled.connect(self.panel.quad.setChecked)
         self.act_reset = v.addAction("Reset camera", self.reset_camera)
         self.act_reset.setShortcut(K("R"))
+        self.act_home = v.addAction("Fit the view (orbit)", self.fit_view)
+        self.act_home.setShortcut(K("F"))
         v.addSeparator()
-        v.addAction(self.panel.toggleViewAction())
-        v.addAction(self.readout.toggleViewAction())
-        v.addAction(self.surface.toggleViewAction())
+        for dock in self.docks:
+            v.addAction(dock.toggleViewAction())
+        self.act_docks = v.addAction("Hide all docks", self.toggle_docks)
+        self.act_docks.setShortcut(K("Ctrl+D"))
+        h = self.menuBar().addMenu("&Help")
+        self.act_docs = h.addAction("&Documentation", self.show_docs)
+        self.act_docs.setShortcut(K(K.StandardKey.HelpContents))
+        self.act_shortcuts = h.addAction("&Keyboard and mouse", self.show_shortcuts)
+        h.addAction("&About Shading Lab", self.show_about)
+        for a in self.findChildren(QtGui.QAction):
+            a.setShortcutContext(QtCore.Qt.ShortcutContext.WindowShortcut)
+
+    def _history_changed(self) -> None:
+        self.act_undo.setEnabled(self.history.can_undo())
+        self.act_redo.setEnabled(self.history.can_redo())
 
     def _rebuild_recent(self) -> None:
         self.recent_menu.clear()
         files = self.settings.recent_files()
         for i, p in enumerate(files):
-            a = self.recent_menu.addAction(f"&{(i + 1) % 10} {os.path.basename(p)}")
+            a = self.recent_menu.addAction(recent_label(i, p))
             a.setToolTip(p)
             a.setData(p)
             a.triggered.connect(lambda _=False, p=p: self.open_path(p))
         self.recent_menu.setEnabled(bool(files))
 
-    def _build_status_bar(self) -> None:
-        sb = self.statusBar()
-        self.status_counts = QtWidgets.QLabel("")
-        self.status_box = QtWidgets.QLabel("")
-        self.status_normals = QtWidgets.QLabel("")
-        self.status_frame = QtWidgets.QLabel("")
-        for w in (self.status_counts, self.status_box, self.status_normals, self.status_frame):
-            sb.addPermanentWidget(w)
-        self._update_status()
-
     def _update_status(self) -> None:
-        mesh = self.view.mesh
-        if mesh is None:
-            self.status_counts.setText("no model")
-            self.status_box.setText("")
-        else:
-            c, lengths = bounding_box(mesh.points)
-            self.status_counts.setText(f"{mesh.n_points} vertices, {mesh.n_faces} faces")
-            self.status_box.setText("centre ({:.6g}, {:.6g}, {:.6g})  box {:.6g} x {:.6g} x {:.6g}".format(*c, *lengths))
-        self.status_normals.setText(f"normals: {self.state.normals_source}")
+        self.statusBar().show_mesh(self.view.mesh)
+        self.statusBar().show_normals(self.state.normals_source)
 
     def _frame(self, ms: float) -> None:
-        lod = " (level of detail)" if self.view.scene.lod_shown else ""
-        self.status_frame.setText(f"frame {ms:.1f} ms{lod}")
+        self.statusBar().show_frame(ms, self.view.scene.lod_shown)
 
     def notice(self, text: str) -> None:
         """A non-fatal one-line notice: status bar and stderr."""
@@ -255,7 +283,9 @@ class MainWindow(QtWidgets.QMainWindow):
         if self.view.mesh is None:
             self.show_error("no model is loaded: open one before exporting")
             return None
-        dlg = ExportDialog(self.view.mesh, self.state, self.view.viewport_size(), self.settings.last_folder(), self)
+        eye = self.view.orbit_eye if self.state.camera == "orbit" else None
+        dlg = ExportDialog(self.view.mesh, self.state, self.view.viewport_size(), self.settings.last_folder(), self,
+                           orbit_eye=eye)
         dlg.exported.connect(lambda p: self.statusBar().showMessage(f"wrote {p}", 5000))
         dlg.finished.connect(dlg.deleteLater)
         self.export_dialog = dlg
@@ -289,15 +319,18 @@ class MainWindow(QtWidgets.QMainWindow):
         if "normals_source" in changed:
             self._update_status()
 
+    def _interacting(self, flag: bool) -> None:
+        """A slider is held (or let go): the stand-in draws a large mesh, and the drag is one
+        undo step."""
+        (self.history.begin_gesture if flag else self.history.end_gesture)()
+        views = [self.view] + (list(self.quad.views) if self.quad is not None else [])
+        for v in views:
+            v.set_interacting(flag)
+
     def _picked(self, probe) -> None:
         self.readout.show_probe(probe)
         if probe is None:
             self.statusBar().showMessage("no surface under the pointer", 3000)
-
-    def _interacting(self, flag: bool) -> None:
-        views = [self.view] + (list(self.quad.views) if self.quad is not None else [])
-        for v in views:
-            v.set_interacting(flag)
 
     def _overlays(self, flags: dict) -> None:
         self.view.set_overlays(flags)
@@ -313,9 +346,57 @@ class MainWindow(QtWidgets.QMainWindow):
                     f"mean {stats['mean_deg']:.2f} deg", 10000)
 
     def reset_camera(self) -> None:
+        """Orbit: back to the fitted view.  Course: the viewer c back at the lecture's."""
+        if self.state.camera == "course":
+            self.state.camera_position = FIELDS["camera_position"][0]
         self.view.reset_camera()
         if self.quad is not None:
             self.quad.reset_camera()
+
+    def fit_view(self) -> None:
+        """The orbit camera where the model fits the view (the course camera has nothing to fit)."""
+        if self.state.camera != "orbit":
+            self.statusBar().showMessage("the course camera is fixed: switch to orbit to move the view", 4000)
+            return
+        self.view.home()
+        if self.quad is not None:
+            self.quad.set_orbit_eye(self.view.orbit_eye)
+
+    def reset_to_defaults(self) -> None:
+        """Every shading setting back to the lecture's (undoable)."""
+        self.state.reset()
+        self.statusBar().showMessage("every shading setting is the lecture's again (Ctrl+Z undoes)", 5000)
+
+    def toggle_docks(self) -> None:
+        """Hide every dock, or show again the ones that were shown."""
+        shown = [d for d in self.docks if d.isVisible()]
+        if shown:
+            self._hidden_docks = shown
+            for d in shown:
+                d.hide()
+            self.act_docks.setText("Show the docks")
+        else:
+            for d in self._hidden_docks or self.docks:
+                d.show()
+            self.act_docks.setText("Hide all docks")
+
+    def show_about(self) -> QtWidgets.QMessageBox:
+        box = AboutDialog(self.view.plotter.render_window, self)
+        box.open()
+        self.about_box = box
+        return box
+
+    def show_shortcuts(self) -> QtWidgets.QDialog:
+        dlg = ShortcutsDialog(self.findChildren(QtGui.QAction), self)
+        dlg.open()
+        self.shortcuts_dialog = dlg
+        return dlg
+
+    def show_docs(self) -> QtWidgets.QDialog:
+        dlg = DocsWindow(self)
+        dlg.show()
+        self.docs_window = dlg
+        return dlg
 
     def set_quad_view(self, on: bool) -> None:
         """Show the 2x2 view of ambient, diffuse, specular and sum (or the single view)."""
@@ -324,12 +405,14 @@ class MainWindow(QtWidgets.QMainWindow):
         self.act_quad.blockSignals(False)
         if on and self.quad is None:
             self.quad = QuadView(self.state, self.central)
+            self.quad.hint.connect(lambda t: self.statusBar().showMessage(t, 4000))
             self.stack.addWidget(self.quad)
             self.stack.setCurrentWidget(self.quad)
             QtWidgets.QApplication.processEvents()
             if self.view.mesh is not None:
                 self.quad.set_mesh(self.view.mesh)
             self.quad.set_overlays(self.panel.overlays())
+            self.quad.set_orbit_eye(self.view.orbit_eye)
         elif not on and self.quad is not None:
             quad, self.quad = self.quad, None
             self.stack.setCurrentWidget(self.view)
@@ -343,6 +426,7 @@ class MainWindow(QtWidgets.QMainWindow):
     def save_settings(self) -> None:
         self.settings.set_geometry(self.saveGeometry())
         self.settings.set_state(self.state)
+        self.settings.set_orbit_eye(None if self.view.at_home else self.view.orbit_eye)
         self.settings.sync()
 
     def closeEvent(self, ev):  # noqa: N802
@@ -352,6 +436,7 @@ class MainWindow(QtWidgets.QMainWindow):
             self.loader.wait(10000)
             self.save_settings()
             self._unsubscribe()
+            self.history.detach()
             self.panel.detach()
             if self.quad is not None:
                 self.set_quad_view(False)

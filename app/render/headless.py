@@ -93,10 +93,11 @@ class HeadlessView:
 
 
 def render_image(mesh, state: ShadingState, size=(800, 600), scale=1, transparent: bool = False,
-                 *, model_matrix=None, fxaa: bool = False) -> np.ndarray:
+                 *, model_matrix=None, fxaa: bool = False, orbit_eye=None) -> np.ndarray:
     """Render `mesh` under `state` offscreen; returns (h, w, 3) uint8, (h, w, 4) if transparent.
 
-    The picture is size * scale pixels; `model_matrix` overrides the camera mode's fit.
+    The picture is size * scale pixels; `model_matrix` overrides the camera mode's fit;
+    `orbit_eye` puts the orbit camera there instead of at the state's camera_position.
     """
     if not (isinstance(scale, (int, float)) and scale > 0):
         raise ValueError(f"scale must be a positive number, got {scale!r}")
@@ -105,6 +106,7 @@ def render_image(mesh, state: ShadingState, size=(800, 600), scale=1, transparen
     try:
         if model_matrix is not None:
             view.scene.set_model_override(model_matrix)
+        view.scene.set_orbit_eye(orbit_eye)
         view.scene.set_mesh(mesh)
         return view.grab()
     finally:

@@ -80,6 +80,7 @@ class ShadingScene:
     Attributes: `renderer`, `state`, `mesh`, `lights` (the SceneLights: the vtkLights and
     the shader's light loop), `actor` (flat and phong; its `property` carries the mapping),
     `gouraud_actor` (unlit, per-vertex colours), `model_matrix` (4x4 numpy),
+    `orbit_eye` (where the orbit camera stands; None: at the state's camera_position),
     `render_callback` (called after each change; None by default).
     The scene removes the renderer's other lights and turns automatic light
     creation off: the host must not add lights of its own.
@@ -99,6 +100,7 @@ class ShadingScene:
         self.interacting = False
         self.lod_enabled = True
         self._lod_cache = None
+        self.orbit_eye = None      # the orbit camera's eye when it is not the state's camera_position
 
         r = self.renderer
         r.RemoveAllLights()
@@ -183,10 +185,24 @@ class ShadingScene:
         self._apply_camera(force=True)
         self._changed()
 
-    def sync_camera_to_state(self) -> None:
-        """Write the orbit camera's current position back into state.camera_position."""
+    def set_orbit_eye(self, eye) -> None:
+        """Put the orbit camera's eye at `eye` (None: at the state's `camera_position`); the
+        state is not changed, so the course camera's picture never depends on orbiting."""
+        self.orbit_eye = None if eye is None else np.array(eye, dtype=np.float64).reshape(3)
         if self.state.camera == "orbit":
-            self.state.camera_position = tuple(self._camera.GetPosition())
+            self._apply_camera(force=True)
+            self._changed()
+
+    def model_corners(self) -> np.ndarray:
+        """The 8 corners of the model's bounding box in the orbit camera's world (the model
+        matrix with aspect 1); the unit cube's before a mesh is shown."""
+        if self._full is None:
+            lo, hi, M = -np.ones(3), np.ones(3), np.eye(4)
+        else:
+            lo, hi = self._full.points.min(axis=0), self._full.points.max(axis=0)
+            M = model_matrix_for(self._full.points, "orbit", 1.0)
+        corners = np.array([[(lo, hi)[(k >> i) & 1][i] for i in range(3)] for k in range(8)])
+        return points_to_world(M, corners)
 
     def eye(self) -> np.ndarray:
         """The viewer c the formula uses: the camera's position in orbit, the state's in course."""
@@ -266,6 +282,8 @@ class ShadingScene:
     def _apply_camera(self, force: bool = False) -> None:
         cam = self._camera
         c = np.asarray(self.state.camera_position, dtype=np.float64)
+        if self.state.camera == "orbit" and self.orbit_eye is not None:
+            c = self.orbit_eye
         if self.state.camera == "course":
             cam.SetParallelProjection(False)
             cam.SetPosition(*c)

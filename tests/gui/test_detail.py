@@ -41,7 +41,7 @@ def test_fixed_level_shows_that_tessellation_at_once(window, qtbot):
     qtbot.mouseClick(panel.show_button, LEFT)
     expected = mesher("sphere-uv")(24)
     assert cells_on_screen(window) == expected.n_faces
-    assert window.status_counts.text() == f"{expected.n_points} vertices, {expected.n_faces} faces"
+    assert window.statusBar().counts.text() == f"{expected.n_points:,} vertices, {expected.n_faces:,} faces"
     assert f"{expected.n_faces} triangles" in panel.info.text() and "fixed level 24" in panel.info.text()
     assert "sphere-uv" in window.windowTitle()
     assert not panel.rechoose_button.isEnabled()             # a fixed level is not re-chosen

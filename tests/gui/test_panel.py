@@ -26,8 +26,8 @@ def _check_picture(view):
     ("ka", 600, 0.6, lambda s: s.property.GetAmbient()),
     ("kd", 250, 0.25, lambda s: s.property.GetDiffuse()),
     ("ks", 0, 0.0, lambda s: s.property.GetSpecular()),
-    # shininess is logarithmic over 1..1000: slider 1000 steps, position 750 -> 10^(3*0.75)
-    ("shininess", 750, 10 ** 2.25, lambda s: s.property.GetSpecularPower()),
+    # shininess: position 0 is 0, positions 1..1000 logarithmic over 1..100000
+    ("shininess", 450, 10 ** (5 * 449 / 999), lambda s: s.property.GetSpecularPower()),
 ])
 def test_slider_moves_state_vtk_and_pixels(window, name, position, expected, vtk_getter):
     view = window.view
@@ -59,7 +59,7 @@ def test_spin_box_moves_slider_and_state(window):
     w = window.panel.sliders["shininess"]
     w.spin.setValue(100.0)
     assert window.state.shininess == 100.0
-    assert w.slider.value() == round(1000 * math.log(100) / math.log(1000))
+    assert w.slider.value() == 1 + round(999 * math.log(100) / math.log(100000))
 
 
 def test_state_moves_widgets_two_way(window):

@@ -7,7 +7,7 @@ from PySide6 import QtCore
 
 from shading_lab import oracle
 
-from .conftest import oracle_picture
+from .conftest import compare_with_oracle, oracle_picture
 
 
 def _unit(a):
@@ -134,17 +134,21 @@ def test_error_heat_map_on_a_sphere_is_zero_for_exact_normals(window, sphere_pat
     assert window.view.overlay.error_stats["max_deg"] > 0.1
 
 
-def test_orbit_drag_turns_the_camera_and_updates_the_state(window, qtbot):
+def test_orbit_drag_turns_the_camera_but_never_the_state(window, qtbot):
     window.panel.camera.setCurrentIndex(window.panel.camera.findData("orbit"))
     view = window.view
     w, h = view.viewport_size()
-    c0 = window.state.camera_position
+    c0, eye0 = window.state.camera_position, view.orbit_eye
     qtbot.mousePress(view.plotter, QtCore.Qt.MouseButton.LeftButton, pos=QtCore.QPoint(w // 2, h // 2))
     for dx in range(10, 120, 10):
-        qtbot.mouseMove(view.plotter, QtCore.QPoint(w // 2 + dx, h // 2))
+        qtbot.mouseMove(view.plotter, QtCore.QPoint(w // 2 + dx, h // 2 + dx // 4))
     qtbot.mouseRelease(view.plotter, QtCore.Qt.MouseButton.LeftButton, pos=QtCore.QPoint(w // 2 + 120, h // 2))
-    qtbot.waitUntil(lambda: window.state.camera_position != c0)
-    assert np.linalg.norm(window.state.camera_position) == pytest.approx(np.linalg.norm(c0), rel=1e-3)
+    eye = view.orbit_eye
+    assert not np.allclose(eye, eye0) and np.linalg.norm(eye) == pytest.approx(np.linalg.norm(eye0), rel=1e-9)
+    assert window.state.camera_position == c0                 # the course picture cannot change
+    assert np.allclose(view.scene.eye(), eye)
+    mean, p99, _ = compare_with_oracle(view)                  # the oracle, from the view's eye
+    assert mean <= 1.0 and p99 <= 3.0
 
 
 def test_leak_check_sees_an_open_interactor(qtbot):

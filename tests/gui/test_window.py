@@ -24,14 +24,14 @@ def test_opens_the_teapot_in_the_course_camera(window, teapot_path):
     assert window.view.mesh.n_points == n and window.view.mesh.n_faces == m
     assert window.state.camera == "course"
     assert "teapot.obj" in window.windowTitle()
-    assert window.status_counts.text() == f"{n} vertices, {m} faces"
+    assert window.statusBar().counts.text() == f"{n:,} vertices, {m:,} faces"
     # the HW#21 centre and box lengths, from the file's own points
     pts = np.loadtxt(teapot_path, skiprows=1, max_rows=n)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     c, L = (lo + hi) / 2, hi - lo
-    assert f"centre ({c[0]:.6g}, {c[1]:.6g}, {c[2]:.6g})" in window.status_box.text()
-    assert f"box {L[0]:.6g} x {L[1]:.6g} x {L[2]:.6g}" in window.status_box.text()
-    assert window.status_normals.text() == "normals: file"
+    assert f"centre ({c[0]:.6g}, {c[1]:.6g}, {c[2]:.6g})" in window.statusBar().counts.toolTip()
+    assert f"box {L[0]:.6g} x {L[1]:.6g} x {L[2]:.6g}" in window.statusBar().counts.toolTip()
+    assert window.statusBar().normals.text() == "normals: file"
     # the picture on screen is the lecture's formula (NumPy oracle), interior pixels
     mean, p99, frame = compare_with_oracle(window.view)
     assert mean <= 1.0 and p99 <= 3.0, (mean, p99)
@@ -41,7 +41,7 @@ def test_opens_the_teapot_in_the_course_camera(window, teapot_path):
     cols = np.flatnonzero(covered.any(axis=0))
     w = frame.shape[1]
     assert cols[0] <= 0.05 * w and cols[-1] >= 0.95 * w - 1, (cols[0], cols[-1], w)
-    assert window.status_frame.text().startswith("frame ")
+    assert window.statusBar().frame.text().endswith(" ms")
 
 
 def test_file_open_dialog_opens_the_chosen_file(window, qtbot, sphere_path, sphere_mesh):
@@ -53,7 +53,7 @@ def test_file_open_dialog_opens_the_chosen_file(window, qtbot, sphere_path, sphe
     dlg.accept()
     qtbot.waitUntil(lambda: window.current_path == str(sphere_path))
     assert window.view.mesh.n_points == sphere_mesh.n_points
-    assert window.status_counts.text() == f"{sphere_mesh.n_points} vertices, {sphere_mesh.n_faces} faces"
+    assert window.statusBar().counts.text() == f"{sphere_mesh.n_points:,} vertices, {sphere_mesh.n_faces:,} faces"
     # recent files: newest first, in the menu
     recent = [a.data() for a in window.recent_menu.actions()]
     assert recent[0] == str(sphere_path) and recent[1].endswith("teapot.obj")
@@ -148,7 +148,7 @@ def test_missing_file_and_folder(window, tmp_path):
 def test_status_bar_follows_normals_source(window):
     window.panel.normals_source.setCurrentIndex(window.panel.normals_source.findData("area"))
     assert window.state.normals_source == "area"
-    assert window.status_normals.text() == "normals: area"
+    assert window.statusBar().normals.text() == "normals: area"
 
 
 @pytest.mark.no_display

@@ -14,9 +14,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 # source folder -> the package name it installs as
 PACKAGES = {"meshio_course": ROOT / "meshio_course", "meshio_course.resources": ROOT / "resources",
-            "shading_lab": ROOT / "app"}
+            "shading_lab": ROOT / "app", "shading_lab.docs": ROOT / "docs"}
 # shading_lab's layers, lowest first; a module may import its own layer and those below
-LAYERS = {"core": 0, "oracle": 1, "render": 1, "qt": 2, "cli": 3}
+LAYERS = {"docs": 0, "core": 0, "oracle": 1, "render": 1, "qt": 2, "cli": 3}
 # what a module may import inside a function: dependencies that take a noticeable time to
 # load and that the module's docstring says it loads on first use
 DEFERRED = ("numba", "sympy", "pyvista", "PIL", "PySide6", "vtkmodules.vtkIO", "vtkmodules.vtkCommonCore",
@@ -31,6 +31,8 @@ def _modules() -> dict[str, Path]:
             parts = [p for p in rel.parts if p != "__init__"]
             name = ".".join([package] + parts)
             if package == "meshio_course" and rel.parts[0] == "resources":
+                continue
+            if package == "shading_lab" and rel.parts[0] == "docs":
                 continue
             out[name] = path
     return out

@@ -25,6 +25,7 @@ import time
 from PySide6 import QtCore, QtWidgets
 
 from ...render.tessellation import LADDERS, choose_level, fixed_levels, mesher
+from .widgets import Combo
 
 __all__ = ["SurfacePanel", "SURFACE_LABELS", "AUTOMATIC"]
 
@@ -78,11 +79,11 @@ class SurfacePanel(QtWidgets.QDockWidget):
 
         body = QtWidgets.QWidget()
         form = QtWidgets.QFormLayout(body)
-        self.surface = QtWidgets.QComboBox()
+        self.surface = Combo()
         self.surface.setObjectName("surface_name")
         for name in LADDERS:
             self.surface.addItem(SURFACE_LABELS.get(name, name), name)
-        self.detail = QtWidgets.QComboBox()
+        self.detail = Combo()
         self.detail.setObjectName("surface_detail")
         for combo in (self.surface, self.detail):   # long item texts must not widen the dock
             combo.setSizeAdjustPolicy(QtWidgets.QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
@@ -109,7 +110,10 @@ class SurfacePanel(QtWidgets.QDockWidget):
         form.addRow("detail", self.detail)
         form.addRow("", buttons)
         form.addRow(self.info)
-        self.setWidget(body)
+        scroll = QtWidgets.QScrollArea()        # the dock may shrink: its form scrolls
+        scroll.setWidgetResizable(True)
+        scroll.setWidget(body)
+        self.setWidget(scroll)
 
         self._fill_levels(self.surface.currentData(), AUTOMATIC)
         self.surface.currentIndexChanged.connect(self._surface_changed)

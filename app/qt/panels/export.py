@@ -35,8 +35,9 @@ class ExportError(Exception):
 
 
 def export_screenshot(mesh, state, path: str, size: tuple[int, int], scale: int = 1,
-                      transparent: bool = False, overwrite: bool = False) -> str:
-    """Render `mesh` in `state` headlessly and write it to `path`; returns the path."""
+                      transparent: bool = False, overwrite: bool = False, orbit_eye=None) -> str:
+    """Render `mesh` in `state` headlessly (the orbit camera at `orbit_eye`, as on screen) and
+    write it to `path`; returns the path."""
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
     if ext not in FORMATS:
@@ -51,7 +52,8 @@ def export_screenshot(mesh, state, path: str, size: tuple[int, int], scale: int 
     if mesh is None:
         raise ExportError("no model is loaded")
     try:
-        image = render_image(mesh, state, tuple(int(v) for v in size), scale=int(scale), transparent=transparent)
+        image = render_image(mesh, state, tuple(int(v) for v in size), scale=int(scale), transparent=transparent,
+                             orbit_eye=orbit_eye)
         save_image(path, image)
     except (OSError, ValueError, RuntimeError) as e:
         text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
@@ -64,10 +66,11 @@ class ExportDialog(QtWidgets.QDialog):
 
     exported = QtCore.Signal(str)
 
-    def __init__(self, mesh, state, size: tuple[int, int], folder: str, parent: QtWidgets.QWidget | None = None):
+    def __init__(self, mesh, state, size: tuple[int, int], folder: str, parent: QtWidgets.QWidget | None = None,
+                 orbit_eye=None):
         super().__init__(parent)
         self.setWindowTitle("Export Screenshot")
-        self.mesh, self.state = mesh, state
+        self.mesh, self.state, self.orbit_eye = mesh, state, orbit_eye
         self.file_dialog: QtWidgets.QFileDialog | None = None
         form = QtWidgets.QFormLayout(self)
         self.path = QtWidgets.QLineEdit(os.path.join(folder, "shading-lab.png"))
@@ -141,7 +144,8 @@ class ExportDialog(QtWidgets.QDialog):
         try:
             path = export_screenshot(self.mesh, self.state, self.path.text(),
                                      (self.width_spin.value(), self.height_spin.value()),
-                                     self.scale.value(), self.transparent.isChecked(), self.overwrite.isChecked())
+                                     self.scale.value(), self.transparent.isChecked(), self.overwrite.isChecked(),
+                                     self.orbit_eye)
         except ExportError as e:
             self.error_label.setText(str(e))
             return

@@ -15,7 +15,7 @@ from PySide6 import QtCore, QtWidgets
 from ...core.state import (CAMERAS, INTERPOLATIONS, NORMALS_SOURCES, PRESETS, REPRESENTATIONS,
                            SPECULAR_MODELS, TERMS, ShadingState, ShadingStateError)
 from .lights import LightsBox
-from .widgets import ColorButton, SliderSpin, file_dialog
+from .widgets import ColorButton, Combo, SliderSpin, file_dialog, spin
 
 __all__ = ["LightingPanel"]
 
@@ -30,7 +30,7 @@ TERMS_LABELS = {"all": "all (ambient + diffuse + specular)", "ambient": "ambient
 
 
 def _combo(labels: dict[str, str], keys) -> QtWidgets.QComboBox:
-    c = QtWidgets.QComboBox()
+    c = Combo()
     for k in keys:
         c.addItem(labels.get(k, k), k)
     return c
@@ -59,18 +59,23 @@ class LightingPanel(QtWidgets.QDockWidget):
         g = QtWidgets.QGroupBox("Material (Phong)")
         f = QtWidgets.QFormLayout(g)
         self.sliders: dict[str, SliderSpin] = {
-            "ka": SliderSpin(0, 1, step=0.01),
-            "kd": SliderSpin(0, 1, step=0.01),
-            "ks": SliderSpin(0, 1, step=0.01),
-            "shininess": SliderSpin(1, 1000, log=True, decimals=1, spin_range=(0, 100000)),
+            "ka": SliderSpin(0, 1, step=0.01, what="ka"),
+            "kd": SliderSpin(0, 1, step=0.01, what="kd"),
+            "ks": SliderSpin(0, 1, step=0.01, what="ks"),
+            "shininess": SliderSpin(0, 100000, log_from=1, decimals=1, what="shininess"),
         }
-        tips = {"ka": "ambient reflection coefficient", "kd": "diffuse reflection coefficient",
-                "ks": "specular reflection coefficient", "shininess": "specular exponent (log scale)"}
+        tips = {"ka": "ka: ambient reflection coefficient, 0-1", "kd": "kd: diffuse reflection coefficient, 0-1",
+                "ks": "ks: specular reflection coefficient, 0-1",
+                "shininess": "the specular exponent, 0-100000 (logarithmic slider; its left end is 0, "
+                             "where 0^0 = 1 makes the highlight fill the lit side)"}
         for name, w in self.sliders.items():
             w.setObjectName(f"slider_{name}")
             w.setToolTip(tips[name])
+            w.slider.setToolTip(tips[name])
+            w.spin.setToolTip(tips[name])
             w.valueChanged.connect(lambda v, n=name: self._edit(**{n: v}))
             w.dragging.connect(self.interacting.emit)
+            w.refused.connect(self.message)
             f.addRow(name, w)
         self.specular = _combo(SPECULAR_LABELS, SPECULAR_MODELS)
         self.specular.setToolTip("the specular term: Phong's reflection vector r or Blinn's halfway vector h")
@@ -78,6 +83,8 @@ class LightingPanel(QtWidgets.QDockWidget):
         self.colors: dict[str, ColorButton] = {}
         for name, label in (("color", "material colour"), ("background", "background")):
             b = ColorButton(f"Choose {label}")
+            b.setToolTip({"color": "the material's colour: the tint of the ambient and diffuse terms",
+                          "background": "the background colour behind the model"}[name])
             b.setObjectName(f"color_{name}")
             b.colorChanged.connect(lambda rgb, n=name: self._edit(**{n: rgb}))
             self.colors[name] = b
@@ -87,6 +94,7 @@ class LightingPanel(QtWidgets.QDockWidget):
         # -- lights -------------------------------------------------------------------
         self.lights = LightsBox(state)
         self.lights.error.connect(self.error)
+        self.lights.message.connect(self.message)
         outer.addWidget(self.lights)
 
         # -- surface -----------------------------------------------------------------------
@@ -99,15 +107,19 @@ class LightingPanel(QtWidgets.QDockWidget):
         self.combos = {"interpolation": self.interpolation, "normals_source": self.normals_source,
                        "representation": self.representation, "terms": self.terms,
                        "specular": self.specular}
-        self.crease = QtWidgets.QDoubleSpinBox()
-        self.crease.setRange(0, 180)
-        self.crease.setSuffix(" deg")
-        self.crease.setDecimals(1)
-        self.crease.setKeyboardTracking(False)
+        self.crease = spin(0, 180, 1, 1.0, suffix=" deg", what="crease angle")
         self.crease.setSpecialValueText("off")
+        self.crease.setToolTip("split vertices along edges sharper than this angle, 0-180 degrees (off: 0)")
+        self.crease.refused.connect(self.message)
         self.crease.valueChanged.connect(lambda v: self._edit(crease_angle=float(v)))
         self.quad = QtWidgets.QCheckBox("2x2: ambient, diffuse, specular, sum")
+        self.quad.setToolTip("four views side by side: each term of the formula alone, and their sum")
         self.quad.toggled.connect(self.quad_view_toggled)
+        self.interpolation.setToolTip("flat: one normal per face; Gouraud: the formula at the vertices, colours "
+                                      "interpolated; Phong: normals interpolated, the formula per pixel")
+        self.normals_source.setToolTip("the vertex normals shaded: the file's, or computed with a weighting")
+        self.representation.setToolTip("the surface, or its edges only")
+        self.terms.setToolTip("show one term of the formula alone, or all three")
         fs.addRow("interpolation", self.interpolation)
         fs.addRow("normals", self.normals_source)
         fs.addRow("crease angle", self.crease)
@@ -121,7 +133,11 @@ class LightingPanel(QtWidgets.QDockWidget):
         hc = QtWidgets.QHBoxLayout(gc)
         self.camera = _combo(CAMERA_LABELS, CAMERAS)
         self.combos["camera"] = self.camera
+        self.camera.setToolTip("course: identity view and projection, the lecture's picture (HW#21); "
+                               "orbit: a perspective camera you turn with the mouse")
         self.reset_button = QtWidgets.QPushButton("Reset")
+        self.reset_button.setToolTip("orbit: back to the view where the model fits; course: the viewer c back "
+                                     "at the lecture's (0, 0, 5)")
         self.reset_button.clicked.connect(self.reset_camera_requested)
         hc.addWidget(self.camera, 1)
         hc.addWidget(self.reset_button)
@@ -133,7 +149,7 @@ class LightingPanel(QtWidgets.QDockWidget):
         # -- presets ----------------------------------------------------------------------------
         gp = QtWidgets.QGroupBox("Presets")
         vp = QtWidgets.QGridLayout(gp)
-        self.preset = QtWidgets.QComboBox()
+        self.preset = Combo()
         self.preset.addItems(list(PRESETS))
         self.apply_preset_button = QtWidgets.QPushButton("Apply")
         self.apply_preset_button.clicked.connect(lambda: self.apply_preset(self.preset.currentText()))
@@ -141,6 +157,11 @@ class LightingPanel(QtWidgets.QDockWidget):
         self.save_button.clicked.connect(self.save_state_dialog)
         self.load_button = QtWidgets.QPushButton("Load...")
         self.load_button.clicked.connect(self.load_state_dialog)
+        self.preset.setToolTip("a built-in material and light")
+        self.apply_preset_button.setToolTip("replace the material and the lights with the preset's "
+                                            "(the camera and the surface settings stay)")
+        self.save_button.setToolTip("save every shading setting as a JSON file")
+        self.load_button.setToolTip("load the shading settings from a JSON file")
         vp.addWidget(self.preset, 0, 0, 1, 2)
         vp.addWidget(self.apply_preset_button, 0, 2)
         vp.addWidget(self.save_button, 1, 1)
@@ -157,7 +178,14 @@ class LightingPanel(QtWidgets.QDockWidget):
             "lights": QtWidgets.QCheckBox("light glyphs (a ball at q, an arrow for a direction or a cone)"),
         }
         self.overlay_boxes["lights"].setChecked(True)
+        overlay_tips = {"normals": "a short line along each vertex normal",
+                        "box": "the model's bounding box (the HW#21 report's box)",
+                        "error": "the surface coloured by the angle between its normals and the exact ones, "
+                                 "0-10 degrees, where the surface is known",
+                        "lights": "where the lights are: a ball at q (coloured Ld, grey when off), an arrow "
+                                  "along a spot's axis or toward the origin for a directional light"}
         for k, b in self.overlay_boxes.items():
+            b.setToolTip(overlay_tips[k])
             b.setObjectName(f"overlay_{k}")
             b.toggled.connect(lambda _=None: self.overlays_changed.emit(self.overlays()))
             vo.addWidget(b)
@@ -167,9 +195,7 @@ class LightingPanel(QtWidgets.QDockWidget):
         scroll = QtWidgets.QScrollArea()
         scroll.setWidgetResizable(True)
         scroll.setWidget(body)
-        scroll.setHorizontalScrollBarPolicy(QtCore.Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
-        self.setWidget(scroll)
-        self.setMinimumWidth(body.sizeHint().width() + 24)
+        self.setWidget(scroll)           # the dock may shrink: its form scrolls
 
         self._unsubscribe = state.subscribe(self._state_changed)
         self.sync_from_state()
@@ -177,6 +203,8 @@ class LightingPanel(QtWidgets.QDockWidget):
     # -- state -> widgets ---------------------------------------------------------------------------
     def _state_changed(self, changed: set[str]) -> None:
         self.sync_from_state(changed)
+        if "shininess" in changed and self.state.shininess == 0:
+            self.message.emit("shininess 0: 0^0 = 1, so the specular term fills the whole lit side")
 
     def sync_from_state(self, changed: set[str] | None = None) -> None:
         """Move every widget to the state's value (without emitting edits)."""

@@ -10,7 +10,7 @@ from PySide6 import QtCore, QtWidgets
 
 from ...core.lights import Light
 from ...core.state import MAX_LIGHTS, ShadingState, ShadingStateError
-from .widgets import ColorButton
+from .widgets import ColorButton, Combo, spin
 
 __all__ = ["LightsBox", "light_label"]
 
@@ -31,16 +31,6 @@ def light_label(index: int, light: Light) -> str:
     return f"light {index}: {kind}" + ("" if light.on else " (off)")
 
 
-def _spin(lo: float, hi: float, decimals: int = 2, step: float = 0.1, prefix: str = "") -> QtWidgets.QDoubleSpinBox:
-    s = QtWidgets.QDoubleSpinBox()
-    s.setRange(lo, hi)
-    s.setDecimals(decimals)
-    s.setSingleStep(step)
-    s.setKeyboardTracking(False)
-    s.setPrefix(prefix)
-    return s
-
-
 def _row(widgets) -> QtWidgets.QWidget:
     w = QtWidgets.QWidget()
     lay = QtWidgets.QHBoxLayout(w)
@@ -54,6 +44,7 @@ class LightsBox(QtWidgets.QGroupBox):
     """Group box with the list of lights and the selected light's controls."""
 
     error = QtCore.Signal(str)
+    message = QtCore.Signal(str)        # a refused value, for the status bar
     selected = QtCore.Signal(int)       # the light whose controls are shown
 
     def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None):
@@ -74,12 +65,12 @@ class LightsBox(QtWidgets.QGroupBox):
 
         self.on = QtWidgets.QCheckBox("on")
         self.on.setObjectName("light_on")
-        self.kind = QtWidgets.QComboBox()
+        self.kind = Combo()
         self.kind.setObjectName("light_kind")
         self.kind.addItem("positional (point at q)", True)
         self.kind.addItem("directional (from q)", False)
         form.addRow(_row([self.on, self.kind]))
-        self.position = [_spin(-100, 100, prefix=f"{a} ") for a in "xyz"]
+        self.position = [spin(-100, 100, prefix=f"{a} ", what=f"q {a}") for a in "xyz"]
         for a, s in zip("xyz", self.position):
             s.setObjectName(f"light_{a}")
             s.setToolTip(_TIPS["position"])
@@ -92,7 +83,7 @@ class LightsBox(QtWidgets.QGroupBox):
             b.colorChanged.connect(lambda rgb, n=name: self._edit_light(**{n: rgb}))
             self.colors[name] = b
             form.addRow(label, b)
-        self.attenuation = [_spin(-100, 100, 3, 0.05, f"{k} ") for k in "abc"]
+        self.attenuation = [spin(-100, 100, 3, 0.05, f"{k} ", what=f"attenuation {k}") for k in "abc"]
         for k, s in zip("abc", self.attenuation):
             s.setObjectName(f"attenuation_{k}")
             s.setToolTip(_TIPS["attenuation"])
@@ -100,21 +91,24 @@ class LightsBox(QtWidgets.QGroupBox):
         self.spot = QtWidgets.QCheckBox("spotlight")
         self.spot.setObjectName("light_spot")
         self.spot.setToolTip("a cone of light around the axis s (positional lights only)")
-        self.spot_axis = [_spin(-100, 100, prefix=f"{a} ") for a in "xyz"]
+        self.spot_axis = [spin(-100, 100, prefix=f"{a} ", what=f"spot axis {a}") for a in "xyz"]
         for a, s in zip("xyz", self.spot_axis):
             s.setObjectName(f"spot_{a}")
             s.setToolTip(_TIPS["spot_direction"])
-        self.cutoff = _spin(0, 90, 1, 1.0)
-        self.cutoff.setSuffix(" deg")
+        self.cutoff = spin(0, 90, 1, 1.0, suffix=" deg", what="cutoff")
         self.cutoff.setObjectName("spot_cutoff")
         self.cutoff.setToolTip(_TIPS["spot_cutoff"])
-        self.exponent = _spin(0, 1000, 2, 1.0)
+        self.exponent = spin(0, 1000, 2, 1.0, what="spot exponent")
         self.exponent.setObjectName("spot_exponent")
         self.exponent.setToolTip(_TIPS["spot_exponent"])
         form.addRow(self.spot)
         form.addRow("axis s", _row(self.spot_axis))
         form.addRow("cutoff, exponent", _row([self.cutoff, self.exponent]))
 
+        for s in self.position + self.attenuation + self.spot_axis + [self.cutoff, self.exponent]:
+            s.refused.connect(self.message)
+        self.on.setToolTip("whether this light shines (an off light adds nothing, not even La)")
+        self.kind.setToolTip("positional: a point at q; directional: parallel light from q toward the origin")
         self.list.currentRowChanged.connect(self._row_changed)
         self.add_button.clicked.connect(self.add_light)
         self.remove_button.clicked.connect(self.remove_light)

@@ -11,6 +11,7 @@ import numpy as np
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...render.overlays import VECTOR_COLORS
+from .widgets import Combo
 
 __all__ = ["PointReadout", "format_probe"]
 
@@ -72,7 +73,7 @@ class PointReadout(QtWidgets.QDockWidget):
         self.hint = QtWidgets.QLabel("Click the surface to see p and the vectors l, v, n, r there.")
         self.hint.setWordWrap(True)
         form.addRow(self.hint)
-        self.light = QtWidgets.QComboBox()
+        self.light = Combo()
         self.light.setObjectName("readout_light")
         self.light.setToolTip("the light whose vectors, factors and terms the rows below show")
         self.light.currentIndexChanged.connect(self._light_changed)
@@ -100,7 +101,10 @@ class PointReadout(QtWidgets.QDockWidget):
         self.swatch.setFixedWidth(width)
         self.hint.setFixedWidth(width + 70)
         form.addRow("", self.swatch)
-        self.setWidget(body)
+        scroll = QtWidgets.QScrollArea()        # the dock may shrink: its form scrolls
+        scroll.setWidgetResizable(True)
+        scroll.setWidget(body)
+        self.setWidget(scroll)
         self.probe: dict | None = None
 
     @property

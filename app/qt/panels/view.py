@@ -7,6 +7,15 @@ scene's actors.  A click on the surface (press and release within a few pixels)
 asks `oracle.probe` for p, n, l, v, r and the three terms there, shows the
 arrows through its `Overlay`, and emits `picked(probe)`.
 
+The view owns its mouse and keys: VTK's interactor (and PyVista's key bindings) get
+none of them, so nothing can change the picture behind the state's back.  In the orbit
+camera a left drag turns the eye about the model (`core.camera.orbit_turn`) and the wheel
+moves it nearer or farther; `home()` puts it where the model fits the view
+(`core.camera.fitted_eye`, along the state's camera_position).  The eye lives in the view
+(`orbit_eye`, emitted by `orbit_moved`), never in the state: the course camera's picture
+depends only on the file and the state.  In the course camera a drag or the wheel only
+emits `hint(text)`.
+
 `QuadView` shows four SceneViews side by side, each with its own copy of the
 state that follows the main one but pins `terms` to ambient, diffuse, specular
 and all: the lecture's pictures of the Phong sum.
@@ -27,6 +36,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkInteractionStyle import vtkInteractorStyleUser
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
+from ...core.camera import fitted_eye, orbit_turn, orbit_zoom
 from ...core.geometry import shading_geometry
 from ...core.state import ShadingState
 from ...oracle import probe
@@ -37,6 +47,12 @@ __all__ = ["SceneView", "QuadView", "LIVE_INTERACTORS", "live_interactors", "mak
 
 LIVE_INTERACTORS: "weakref.WeakSet" = weakref.WeakSet()
 CLICK_SLOP = 4  # pixels a click may move and still count as a click
+TURN_DEGREES_PER_PIXEL = 0.4
+ZOOM_PER_NOTCH = 1.1
+COURSE_HINT = "the course camera is fixed: switch to orbit to turn the model"
+_INPUT_EVENTS = {QtCore.QEvent.Type.KeyPress, QtCore.QEvent.Type.KeyRelease, QtCore.QEvent.Type.MouseButtonPress,
+                 QtCore.QEvent.Type.MouseButtonRelease, QtCore.QEvent.Type.MouseButtonDblClick,
+                 QtCore.QEvent.Type.MouseMove, QtCore.QEvent.Type.Wheel}
 
 
 def live_interactors() -> list:
@@ -58,6 +74,8 @@ class SceneView(QtWidgets.QWidget):
 
     picked = QtCore.Signal(object)          # the oracle's probe dict, or None for a miss
     frame_rendered = QtCore.Signal(float)   # milliseconds the frame took
+    orbit_moved = QtCore.Signal(object)     # the orbit eye (3,) after a turn, a zoom or home()
+    hint = QtCore.Signal(str)               # one line for the status bar (a gesture that does nothing)
 
     def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None, title: str | None = None):
         super().__init__(parent)
@@ -82,11 +100,14 @@ class SceneView(QtWidgets.QWidget):
         self.vector_light: int | None = None      # whose l, r, h the picked point's arrows show
         self.last_frame_ms = float("nan")
         self._closed = False
-        self._press = None
+        self._press = None            # where the left button went down
+        self._last = None             # the pointer at the last drag step
+        self._dragging = False
+        self._at_home = True          # the orbit eye is the fitted one (refitted on resize)
         self._size = (0, 0)
         self.plotter.installEventFilter(self)
-        self._end_tag = None          # the orbit style's end-of-drag observer, once added
-        self._apply_interaction_style()
+        if self.plotter.iren is not None:
+            self.plotter.iren.interactor.SetInteractorStyle(vtkInteractorStyleUser())
         self._unsubscribe = state.subscribe(self._state_changed)
         self.scene.render_callback = self.render
 
@@ -102,6 +123,7 @@ class SceneView(QtWidgets.QWidget):
     def image(self) -> np.ndarray:
         """The current frame as an (h, w, 3) uint8 array, top row first (renders first)."""
         self.plotter._check_has_ren_win()  # realise the GL context if needed (pyvistaqt's own hook)
+        self._sync_size()                  # a resize whose event is still queued
         self.render()
         f = vtkWindowToImageFilter()
         f.SetInput(self.plotter.render_window)
@@ -126,6 +148,8 @@ class SceneView(QtWidgets.QWidget):
         if size != self._size and size[0] > 0 and size[1] > 0:
             self._size = size
             self.scene.set_viewport_size(*size)
+            if self._at_home:
+                self.home()
             self._refresh_overlays()
 
     # -- mesh ----------------------------------------------------------------------------
@@ -137,18 +161,59 @@ class SceneView(QtWidgets.QWidget):
         """Show `mesh`; raises (keeping the previous one) if the scene refuses it."""
         self._sync_size()
         self.scene.set_mesh(mesh)
+        if self._at_home:
+            self.home()
         self.overlay.show_vectors(None)
         self._refresh_overlays()
         self.render()
 
     def reset_camera(self) -> None:
+        """The orbit camera back home; the course camera as the state says."""
+        self.home()
         self.scene.reset_camera()
         self.render()
 
+    # -- the orbit camera --------------------------------------------------------------
+    @property
+    def at_home(self) -> bool:
+        """The orbit eye is the fitted one (it follows the window's size)."""
+        return self._at_home
+
+    @property
+    def orbit_eye(self) -> np.ndarray:
+        eye = self.scene.orbit_eye
+        return np.array(self.state.camera_position if eye is None else eye, dtype=np.float64)
+
+    def home(self) -> None:
+        """The orbit eye along the state's camera_position, where the model fits the view."""
+        w, h = self.viewport_size()
+        direction = np.asarray(self.state.camera_position, dtype=np.float64)
+        self.scene.set_orbit_eye(fitted_eye(direction if np.any(direction) else (0.0, 0.0, 1.0),
+                                            w / max(h, 1), self.scene.model_corners()))
+        self._at_home = True
+        self.orbit_moved.emit(self.orbit_eye)
+
+    def set_orbit_eye(self, eye) -> None:
+        """Put the orbit eye at `eye` (a restored or shared view), no longer at home."""
+        self.scene.set_orbit_eye(eye)
+        self._at_home = False
+        self.orbit_moved.emit(self.orbit_eye)
+
+    def turn(self, d_azimuth: float, d_elevation: float) -> None:
+        self.set_orbit_eye(orbit_turn(self.orbit_eye, d_azimuth, d_elevation))
+
+    def zoom(self, factor: float) -> None:
+        """Nearer (factor < 1) or farther, between just outside the model and ten fitted distances."""
+        w, h = self.viewport_size()
+        corners = self.scene.model_corners()
+        radius = float(np.linalg.norm(corners, axis=1).max())
+        fit = float(np.linalg.norm(fitted_eye(self.orbit_eye, w / max(h, 1), corners)))
+        self.set_orbit_eye(orbit_zoom(self.orbit_eye, factor, 1.05 * radius, 10.0 * fit))
+
     # -- state ----------------------------------------------------------------------------
     def _state_changed(self, changed: set[str]) -> None:
-        if "camera" in changed:
-            self._apply_interaction_style()
+        if self._at_home and changed & {"camera", "camera_position"}:
+            self.home()
         if self.overlay.probe is not None:
             self.overlay.show_vectors(None)   # the vectors belong to the old state
             self.picked.emit(None)
@@ -156,28 +221,6 @@ class SceneView(QtWidgets.QWidget):
             self._refresh_overlays()
         elif "lights" in changed:
             self.overlay.show_lights(self.overlay_flags["lights"], self.state.lights)
-
-    def _apply_interaction_style(self) -> None:
-        """Orbit: the trackball turns the camera, and the end of a drag writes the camera's
-        position back into the state (so the oracle and the scene agree on c).
-        Course: the view is fixed (identity matrices); mouse drags do nothing."""
-        iren = self.plotter.iren
-        if iren is None:
-            return
-        if self.state.camera == "orbit":
-            self.plotter.enable_trackball_style()
-            style = iren.interactor.GetInteractorStyle()
-            if style is not None and self._end_tag is None:
-                self._end_tag = style.AddObserver("EndInteractionEvent", self._interaction_ended)
-                style.AddObserver("StartInteractionEvent", lambda *_: self.set_interacting(True))
-        else:
-            self._end_tag = None
-            iren.interactor.SetInteractorStyle(vtkInteractorStyleUser())
-
-    def _interaction_ended(self, *_):
-        if not self._closed and self.state.camera == "orbit":
-            self.scene.sync_camera_to_state()
-        self.set_interacting(False)
 
     def set_interacting(self, flag: bool) -> None:
         """While the user drags (camera or slider), a large mesh is drawn by its stand-in;
@@ -240,19 +283,50 @@ class SceneView(QtWidgets.QWidget):
             self.render()
 
     def eventFilter(self, obj, ev):  # noqa: N802
+        """The plotter's keys and mouse are the view's: handled here, never passed to VTK."""
         t = ev.type()
-        if obj is self.plotter:
-            if t == QtCore.QEvent.Type.MouseButtonPress and ev.button() == QtCore.Qt.MouseButton.LeftButton:
-                self._press = ev.position()
-            elif t == QtCore.QEvent.Type.MouseButtonRelease and ev.button() == QtCore.Qt.MouseButton.LeftButton:
-                start, self._press = self._press, None
-                if start is not None:
-                    d = ev.position() - start
-                    if abs(d.x()) <= CLICK_SLOP and abs(d.y()) <= CLICK_SLOP:
-                        QtCore.QTimer.singleShot(0, lambda p=ev.position(): self._pick_later(p))
-            elif t == QtCore.QEvent.Type.Resize:
-                QtCore.QTimer.singleShot(0, self._sync_size_later)
-        return False
+        if obj is not self.plotter:
+            return False
+        if t == QtCore.QEvent.Type.Resize:
+            QtCore.QTimer.singleShot(0, self._sync_size_later)
+            return False
+        if t not in _INPUT_EVENTS or self._closed:
+            return False
+        if t == QtCore.QEvent.Type.MouseButtonPress and ev.button() == QtCore.Qt.MouseButton.LeftButton:
+            self._press = self._last = ev.position()
+            self._dragging = False
+        elif t == QtCore.QEvent.Type.MouseMove and self._press is not None:
+            self._drag(ev.position())
+        elif t == QtCore.QEvent.Type.MouseButtonRelease and ev.button() == QtCore.Qt.MouseButton.LeftButton:
+            start, self._press = self._press, None
+            if self._dragging:
+                self._dragging = False
+                self.set_interacting(False)
+            elif start is not None:
+                QtCore.QTimer.singleShot(0, lambda p=ev.position(): self._pick_later(p))
+        elif t == QtCore.QEvent.Type.Wheel:
+            if self.state.camera == "orbit":
+                notches = ev.angleDelta().y() / 120.0
+                self.zoom(ZOOM_PER_NOTCH ** -notches)
+            else:
+                self.hint.emit(COURSE_HINT)
+        return True
+
+    def _drag(self, pos) -> None:
+        d = pos - self._press
+        if not self._dragging and abs(d.x()) <= CLICK_SLOP and abs(d.y()) <= CLICK_SLOP:
+            return
+        if self.state.camera != "orbit":
+            if not self._dragging:
+                self.hint.emit(COURSE_HINT)
+            self._dragging = True
+            return
+        if not self._dragging:
+            self._dragging = True
+            self.set_interacting(True)
+        step = pos - self._last
+        self._last = pos
+        self.turn(-TURN_DEGREES_PER_PIXEL * step.x(), TURN_DEGREES_PER_PIXEL * step.y())
 
     def _pick_later(self, pos) -> None:
         if not self._closed:
@@ -287,7 +361,9 @@ QUAD_TERMS = (("ambient", "ambient: ka La"), ("diffuse", "diffuse: kd Ld max(l.n
 
 
 class QuadView(QtWidgets.QWidget):
-    """Four SceneViews: ambient, diffuse, specular, and their sum."""
+    """Four SceneViews: ambient, diffuse, specular, and their sum, turned together."""
+
+    hint = QtCore.Signal(str)
 
     def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None):
         super().__init__(parent)
@@ -298,10 +374,23 @@ class QuadView(QtWidgets.QWidget):
             s = state.copy()
             s.terms = term
             v = SceneView(s, self, title=title)
+            v.orbit_moved.connect(lambda eye, v=v: self._share_eye(v, eye))
+            v.hint.connect(self.hint)
             self.states.append(s)
             self.views.append(v)
         self._unsubscribe = state.subscribe(self._follow)
         self._closed = False
+
+    def _share_eye(self, source: SceneView, eye) -> None:
+        """One view turned or zoomed: the other three follow (their own echo blocked)."""
+        for v in self.views:
+            if v is not source:
+                blocker = QtCore.QSignalBlocker(v)
+                v.set_orbit_eye(eye)
+                blocker.unblock()
+
+    def set_orbit_eye(self, eye) -> None:
+        self._share_eye(None, eye)
 
     def resizeEvent(self, ev):  # noqa: N802
         """Four cells of exactly equal size, so the four pictures match pixel for pixel."""

@@ -1,8 +1,12 @@
-"""Small editing widgets the panels are made of: a labelled slider with a spin box, a colour button.
+"""Small editing widgets the panels are made of: combo boxes, spin boxes and sliders that leave the
+wheel to the dock unless they have focus, spin boxes that say when they refuse a value, a slider
+with a spin box, and a colour button.
 
-Both follow one rule for two-way binding: `setValue`/`setColor` move the widget
-WITHOUT emitting (the state is the source of that value already); only a user's
-edit emits `valueChanged`/`colorChanged`.
+Two rules.  Two-way binding: `setValue`/`setColor` move the widget WITHOUT emitting (the state
+is the source of that value already); only a user's edit emits `valueChanged`/`colorChanged`.
+The wheel: a control scrolls its value only once it has focus (a click or Tab gives it); over an
+unfocused control the wheel scrolls the dock, as in every Qt program that holds forms in a
+scroll area.
 """
 from __future__ import annotations
 
@@ -10,32 +14,138 @@ import math
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-__all__ = ["SliderSpin", "ColorButton"]
+__all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "spin", "file_dialog"]
 
 _STEPS = 1000
+_REFUSED_STYLE = "border: 2px solid #d33;"
+REFUSED_MS = 4000          # how long a refused field stays red
+
+
+def _wheel_needs_focus(widget: QtWidgets.QWidget) -> None:
+    widget.setFocusPolicy(QtCore.Qt.FocusPolicy.StrongFocus)
+
+
+class Combo(QtWidgets.QComboBox):
+    """A combo box that changes with the wheel only when it has focus."""
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        _wheel_needs_focus(self)
+
+    def wheelEvent(self, ev):  # noqa: N802
+        if self.hasFocus():
+            super().wheelEvent(ev)
+        else:
+            ev.ignore()
+
+
+class Slider(QtWidgets.QSlider):
+    """A horizontal slider that moves with the wheel only when it has focus."""
+
+    def __init__(self, parent=None):
+        super().__init__(QtCore.Qt.Orientation.Horizontal, parent)
+        _wheel_needs_focus(self)
+
+    def wheelEvent(self, ev):  # noqa: N802
+        if self.hasFocus():
+            super().wheelEvent(ev)
+        else:
+            ev.ignore()
+
+
+class DoubleSpin(QtWidgets.QDoubleSpinBox):
+    """A spin box that changes with the wheel only when it has focus, and says so when it refuses
+    what was typed: the field turns red for a while, its tooltip and `refused(text)` tell why."""
+
+    refused = QtCore.Signal(str)
+
+    def __init__(self, parent=None, what: str = "value"):
+        super().__init__(parent)
+        _wheel_needs_focus(self)
+        self.what = what
+        self._tip = ""
+        self._timer = QtCore.QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.timeout.connect(self._clear_refusal)
+
+    def wheelEvent(self, ev):  # noqa: N802
+        if self.hasFocus():
+            super().wheelEvent(ev)
+        else:
+            ev.ignore()
+
+    def setToolTip(self, text: str) -> None:  # noqa: N802
+        self._tip = text
+        super().setToolTip(text)
+
+    def _range_text(self) -> str:
+        return f"{self.minimum():g} to {self.maximum():g}"
+
+    def _refuse(self, why: str) -> None:
+        super().setToolTip(why if not self._tip else f"{why}\n{self._tip}")
+        self.setStyleSheet(_REFUSED_STYLE)
+        self._timer.start(REFUSED_MS)
+        self.refused.emit(why)
+
+    def _clear_refusal(self) -> None:
+        self.setStyleSheet("")
+        super().setToolTip(self._tip)
+
+    def _number(self, text: str):
+        t = text.strip()
+        for affix in (self.prefix().strip(), self.suffix().strip()):
+            if affix:
+                t = t.replace(affix, "").strip()
+        try:
+            return float(t.replace(self.locale().groupSeparator(), ""))
+        except ValueError:
+            return None
+
+    def validate(self, text, pos):  # noqa: D401
+        result = super().validate(text, pos)
+        state = result[0] if isinstance(result, tuple) else result
+        if state == QtGui.QValidator.State.Invalid and text.strip():
+            value = self._number(text)
+            if value is None:
+                self._refuse(f"{self.what}: {text.strip()!r} is not a number; it must be {self._range_text()}")
+            else:
+                self._refuse(f"{self.what}: {value:g} is outside {self._range_text()}; kept {self.value():g}")
+        return result
+
+    def fixup(self, text):  # noqa: D401
+        """What was typed cannot stand (out of range, or half a number) when editing ends."""
+        value = self._number(text)
+        if value is None:
+            self._refuse(f"{self.what}: {text.strip()!r} is not a number; kept {self.value():g}")
+        elif value < self.minimum() or value > self.maximum():
+            kept = min(max(value, self.minimum()), self.maximum())
+            self._refuse(f"{self.what}: {value:g} is outside {self._range_text()}; set to {kept:g}")
+            return self.textFromValue(kept)
+        return super().fixup(text)
 
 
 class SliderSpin(QtWidgets.QWidget):
-    """A slider and a spin box showing one number; linear or logarithmic slider scale."""
+    """A slider and a spin box showing one number over one range [lo, hi]; the slider's scale is
+    linear, or logarithmic over [`log_from`, hi] with its first notch for lo (e.g. shininess 0)."""
 
     valueChanged = QtCore.Signal(float)
     dragging = QtCore.Signal(bool)        # the slider's handle is held (True) or let go (False)
+    refused = QtCore.Signal(str)          # a typed value the spin box would not take, and why
 
-    def __init__(self, lo: float, hi: float, *, log: bool = False, decimals: int = 3,
-                 spin_range: tuple[float, float] | None = None, step: float | None = None,
-                 parent: QtWidgets.QWidget | None = None):
+    def __init__(self, lo: float, hi: float, *, log_from: float | None = None, decimals: int = 3,
+                 step: float | None = None, what: str = "value", parent: QtWidgets.QWidget | None = None):
         super().__init__(parent)
-        if log and lo <= 0:
-            raise ValueError("a logarithmic slider needs lo > 0")
-        self.lo, self.hi, self.log = float(lo), float(hi), log
-        self.slider = QtWidgets.QSlider(QtCore.Qt.Orientation.Horizontal)
+        if log_from is not None and not lo < log_from < hi:
+            raise ValueError("a logarithmic slider needs lo < log_from < hi")
+        self.lo, self.hi, self.log_from = float(lo), float(hi), log_from
+        self.slider = Slider()
         self.slider.setRange(0, _STEPS)
         self.slider.setPageStep(_STEPS // 20)
-        self.spin = QtWidgets.QDoubleSpinBox()
+        self.spin = DoubleSpin(what=what)
         self.spin.setDecimals(decimals)
-        slo, shi = spin_range if spin_range else (lo, hi)
-        self.spin.setRange(slo, shi)
-        self.spin.setSingleStep(step if step is not None else (hi - lo) / 100 if not log else 1.0)
+        self.spin.refused.connect(self.refused)
+        self.spin.setRange(lo, hi)
+        self.spin.setSingleStep(step if step is not None else (hi - lo) / 100 if log_from is None else 1.0)
         self.spin.setKeyboardTracking(False)
         self.spin.setMinimumWidth(80)
         lay = QtWidgets.QHBoxLayout(self)
@@ -51,17 +161,20 @@ class SliderSpin(QtWidgets.QWidget):
     # -- mapping -----------------------------------------------------------------
     def to_slider(self, v: float) -> int:
         v = min(max(v, self.lo), self.hi)
-        if self.log:
-            t = (math.log(v) - math.log(self.lo)) / (math.log(self.hi) - math.log(self.lo))
-        else:
-            t = (v - self.lo) / (self.hi - self.lo)
-        return int(round(t * _STEPS))
+        if self.log_from is None:
+            return int(round((v - self.lo) / (self.hi - self.lo) * _STEPS))
+        if v < self.log_from:
+            return 0
+        t = (math.log(v) - math.log(self.log_from)) / (math.log(self.hi) - math.log(self.log_from))
+        return 1 + int(round(t * (_STEPS - 1)))
 
     def from_slider(self, i: int) -> float:
-        t = i / _STEPS
-        if self.log:
-            return math.exp(math.log(self.lo) + t * (math.log(self.hi) - math.log(self.lo)))
-        return self.lo + t * (self.hi - self.lo)
+        if self.log_from is None:
+            return self.lo + i / _STEPS * (self.hi - self.lo)
+        if i <= 0:
+            return self.lo
+        t = (i - 1) / (_STEPS - 1)
+        return math.exp(math.log(self.log_from) + t * (math.log(self.hi) - math.log(self.log_from)))
 
     # -- value ---------------------------------------------------------------------
     def value(self) -> float:
@@ -89,6 +202,19 @@ class SliderSpin(QtWidgets.QWidget):
         self.slider.setValue(self.to_slider(v))
         self.slider.blockSignals(False)
         self.valueChanged.emit(float(v))
+
+
+def spin(lo: float, hi: float, decimals: int = 2, step: float = 0.1, prefix: str = "", suffix: str = "",
+         what: str = "value") -> DoubleSpin:
+    """A DoubleSpin over [lo, hi] that emits only when editing ends (no keyboard tracking)."""
+    s = DoubleSpin(what=what)
+    s.setRange(lo, hi)
+    s.setDecimals(decimals)
+    s.setSingleStep(step)
+    s.setKeyboardTracking(False)
+    s.setPrefix(prefix)
+    s.setSuffix(suffix)
+    return s
 
 
 class ColorButton(QtWidgets.QPushButton):

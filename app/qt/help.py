@@ -1,0 +1,91 @@
+"""The Help menu's windows: About (the versions and the OpenGL renderer), the keyboard and mouse
+shortcuts, and the documentation pages (docs/*.md, installed with the program)."""
+from __future__ import annotations
+
+import platform
+
+import vtkmodules
+from PySide6 import QtCore, QtGui, QtWidgets
+
+from .. import __version__
+from ..docs import FOLDER, PAGES
+
+__all__ = ["about_text", "AboutDialog", "ShortcutsDialog", "DocsWindow", "GESTURES"]
+
+# what the 3-D view does with the mouse (its keys are the menus' shortcuts)
+GESTURES = (("left click", "probe the point: p, n, l, v, r and the terms in the readout"),
+            ("left drag (orbit camera)", "turn the model"),
+            ("wheel (orbit camera)", "nearer or farther"),
+            ("drop a file on the window", "open it"))
+
+
+def gl_renderer(render_window) -> str:
+    """The OpenGL renderer string VTK's window reports (what draws the pictures)."""
+    for line in (render_window.ReportCapabilities() or "").splitlines():
+        if line.lower().startswith("opengl renderer string"):
+            return line.split(":", 1)[1].strip()
+    return "unknown"
+
+
+def about_text(render_window) -> str:
+    return (f"Shading Lab {__version__}\n"
+            f"Python {platform.python_version()}, VTK {vtkmodules.__version__}, "
+            f"Qt {QtCore.qVersion()} (PySide6)\n"
+            f"OpenGL: {gl_renderer(render_window)}")
+
+
+class AboutDialog(QtWidgets.QMessageBox):
+    def __init__(self, render_window, parent=None):
+        super().__init__(QtWidgets.QMessageBox.Icon.Information, "About Shading Lab", about_text(render_window),
+                         QtWidgets.QMessageBox.StandardButton.Ok, parent)
+        self.setInformativeText("The lecture's Phong shading of a triangle mesh, live and offscreen. MIT licence.")
+        self.setTextInteractionFlags(QtCore.Qt.TextInteractionFlag.TextSelectableByMouse)
+
+
+class ShortcutsDialog(QtWidgets.QDialog):
+    """Every menu action with a shortcut, and the view's mouse gestures."""
+
+    def __init__(self, actions, parent=None):
+        super().__init__(parent)
+        self.setWindowTitle("Keyboard and mouse")
+        rows = [(a.text().replace("&", ""), a.shortcut().toString(QtGui.QKeySequence.SequenceFormat.NativeText))
+                for a in actions if not a.shortcut().isEmpty()] + list(GESTURES)
+        self.table = QtWidgets.QTableWidget(len(rows), 2)
+        self.table.setHorizontalHeaderLabels(["what", "key or gesture"])
+        for i, (what, key) in enumerate(rows):
+            self.table.setItem(i, 0, QtWidgets.QTableWidgetItem(what))
+            self.table.setItem(i, 1, QtWidgets.QTableWidgetItem(key))
+        self.table.resizeColumnsToContents()
+        self.table.horizontalHeader().setStretchLastSection(True)
+        self.table.setEditTriggers(QtWidgets.QAbstractItemView.EditTrigger.NoEditTriggers)
+        lay = QtWidgets.QVBoxLayout(self)
+        lay.addWidget(self.table)
+        buttons = QtWidgets.QDialogButtonBox(QtWidgets.QDialogButtonBox.StandardButton.Close)
+        buttons.rejected.connect(self.reject)
+        lay.addWidget(buttons)
+        self.resize(520, 420)
+
+
+class DocsWindow(QtWidgets.QDialog):
+    """The documentation pages, rendered from their Markdown (pictures included)."""
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.setWindowTitle("Shading Lab documentation")
+        self.pages = QtWidgets.QListWidget()
+        self.pages.addItems(list(PAGES.values()))
+        self.pages.setMaximumWidth(200)
+        self.browser = QtWidgets.QTextBrowser()
+        self.browser.setSearchPaths([str(FOLDER)])
+        self.browser.setOpenExternalLinks(True)
+        lay = QtWidgets.QHBoxLayout(self)
+        lay.addWidget(self.pages)
+        lay.addWidget(self.browser, 1)
+        self.pages.currentRowChanged.connect(self.show_page)
+        self.pages.setCurrentRow(0)
+        self.resize(980, 700)
+
+    def show_page(self, row: int) -> None:
+        name = list(PAGES)[max(row, 0)]
+        self.browser.setSource(QtCore.QUrl.fromLocalFile(str(FOLDER / name)),
+                               QtGui.QTextDocument.ResourceType.MarkdownResource)

@@ -1,0 +1,76 @@
+"""The window's status bar: messages that are never cut off, and short counters on the right.
+
+A message wider than the room left of the counters is shown elided, whole in the tooltip;
+the counters (vertices and faces, the normals source, the last frame) are short, with the
+long form (the box centre and lengths) in their tooltips.
+"""
+from __future__ import annotations
+
+from PySide6 import QtCore, QtGui, QtWidgets
+
+from meshio_course.mesh import bounding_box
+
+__all__ = ["StatusBar"]
+
+
+class StatusBar(QtWidgets.QStatusBar):
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.message_label = QtWidgets.QLabel("")
+        self.message_label.setObjectName("status_message")
+        self.message_label.setSizePolicy(QtWidgets.QSizePolicy.Policy.Ignored,
+                                         QtWidgets.QSizePolicy.Policy.Preferred)
+        self.addWidget(self.message_label, 1)
+        self.counts = QtWidgets.QLabel("no model")
+        self.normals = QtWidgets.QLabel("")
+        self.frame = QtWidgets.QLabel("")
+        for w in (self.counts, self.normals, self.frame):
+            self.addPermanentWidget(w)
+        self.full_text = ""
+        self._timer = QtCore.QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.timeout.connect(lambda: self.show_text(""))
+
+    def show_text(self, text: str, ms: int = 0) -> None:
+        """Show `text` (for `ms` milliseconds; 0: until the next one), elided to fit, whole in
+        the tooltip."""
+        self.full_text = text
+        self._fit()
+        if ms:
+            self._timer.start(ms)
+        else:
+            self._timer.stop()
+
+    def showMessage(self, text: str, timeout: int = 0) -> None:  # noqa: N802 (Qt's name)
+        self.show_text(text, timeout)
+
+    def currentMessage(self) -> str:  # noqa: N802
+        return self.full_text
+
+    def _fit(self) -> None:
+        metrics = QtGui.QFontMetrics(self.message_label.font())
+        width = max(self.message_label.width(), 40)
+        self.message_label.setText(metrics.elidedText(self.full_text, QtCore.Qt.TextElideMode.ElideMiddle, width))
+        self.message_label.setToolTip(self.full_text)
+
+    def resizeEvent(self, ev):  # noqa: N802
+        super().resizeEvent(ev)
+        self._fit()
+
+    def show_mesh(self, mesh) -> None:
+        if mesh is None:
+            self.counts.setText("no model")
+            self.counts.setToolTip("")
+            return
+        c, lengths = bounding_box(mesh.points)
+        self.counts.setText(f"{mesh.n_points:,} vertices, {mesh.n_faces:,} faces")
+        self.counts.setToolTip("centre ({:.6g}, {:.6g}, {:.6g}), box {:.6g} x {:.6g} x {:.6g}".format(*c, *lengths))
+
+    def show_normals(self, source: str) -> None:
+        self.normals.setText(f"normals: {source}")
+        self.normals.setToolTip("where the shaded normals come from (Lighting > normals)")
+
+    def show_frame(self, ms: float, stand_in: bool) -> None:
+        self.frame.setText(f"{ms:.0f} ms" + (" LOD" if stand_in else ""))
+        self.frame.setToolTip("the last frame's time" + (", drawn with the level-of-detail stand-in"
+                                                          if stand_in else ""))
