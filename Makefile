@@ -4,9 +4,11 @@
 PY      ?= python3
 VENV    := .venv
 BIN     := $(VENV)/bin
-# Qt's xcb platform plugin and its libraries, and Xvfb for the suite's display
+# Qt's xcb platform plugin and its libraries, Xvfb for the suite's display, and xdotool with a
+# small window manager (openbox) for the end-to-end test of the window
 SYSPKGS := xvfb libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 \
-           libxcb-xinerama0 libxcb-shape0 libxcb-randr0 libxcb-xkb1 libxkbcommon-x11-0 libxcb-cursor0
+           libxcb-xinerama0 libxcb-shape0 libxcb-randr0 libxcb-xkb1 libxkbcommon-x11-0 libxcb-cursor0 \
+           xdotool openbox
 
 .PHONY: run test sysdeps venv teapot baselines screenshot charts bench clean
 

@@ -36,13 +36,13 @@ from .panels.widgets import file_dialog
 from .settings import AppSettings
 from .status import StatusBar
 
-__all__ = ["MainWindow", "run", "OPEN_FILTERS", "DOCK_WIDTH"]
+__all__ = ["MainWindow", "run", "OPEN_FILTERS", "DOCK_SHARE"]
 
 MESH_PATTERNS = "*.obj *.txt *.mesh *.course *.ply *.stl *.vtp *.vtk"
 OPEN_FILTERS = (f"All supported meshes ({MESH_PATTERNS});;Course meshes (*.obj *.txt *.mesh *.course);;"
                 "Wavefront OBJ (*.obj);;PLY (*.ply);;STL (*.stl);;VTK PolyData (*.vtp);;Legacy VTK (*.vtk);;"
                 "All files (*)")
-DOCK_WIDTH = 300          # the docks' column at first; the view takes the rest
+DOCK_SHARE = 0.36         # the docks' column takes at most this share of the window at first
 
 
 def recent_label(index: int, path: str) -> str:
@@ -72,6 +72,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.quad = None
         self._closing = False
         self._hidden_docks: list = []        # the docks Ctrl+D hid, shown again by the next
+        self._docks_fitted = False
 
         # -- central view -----------------------------------------------------------------
         self.central = QtWidgets.QWidget()
@@ -123,7 +124,6 @@ class MainWindow(QtWidgets.QMainWindow):
             if geometry is not None:
                 self.settings.notices.append("settings: the saved window geometry is invalid; using the default")
             self.resize(1200, 760)
-        self.resizeDocks([self.panel], [DOCK_WIDTH], QtCore.Qt.Orientation.Horizontal)
         eye = self.settings.orbit_eye()
         if eye is not None:
             self.view.set_orbit_eye(eye)
@@ -176,6 +176,16 @@ class MainWindow(QtWidgets.QMainWindow):
         h.addAction("&About Shading Lab", self.show_about)
         for a in self.findChildren(QtGui.QAction):
             a.setShortcutContext(QtCore.Qt.ShortcutContext.WindowShortcut)
+
+    def showEvent(self, ev):  # noqa: N802
+        """At the first show: the docks' column as wide as its forms want, up to DOCK_SHARE of the
+        window, so the view gets most of it at every size."""
+        super().showEvent(ev)
+        if not self._docks_fitted:
+            self._docks_fitted = True
+            want = self.panel.widget().widget().sizeHint().width() + 30
+            self.resizeDocks([self.panel], [min(want, int(DOCK_SHARE * self.width()))],
+                             QtCore.Qt.Orientation.Horizontal)
 
     def _history_changed(self) -> None:
         self.act_undo.setEnabled(self.history.can_undo())
@@ -446,10 +456,18 @@ class MainWindow(QtWidgets.QMainWindow):
 
 # -- entry point ------------------------------------------------------------------------------------------
 def run(path: str, settings_path: str | None = None) -> int:
-    """Start the Qt application with one window on `path`; returns the exit code."""
+    """Start the Qt application with one window on `path`; when it closes, end the process.
+
+    Everything the window keeps (settings, state, views) is written when it closes; what is
+    left is the interpreter's own teardown of the VTK, Qt and NumPy objects, which takes
+    about a second and saves nothing, so the process ends at once instead (`os._exit`, after
+    the output is flushed)."""
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     app.setApplicationName("Shading Lab")
     app.setOrganizationName("ShadingLab")
     win = MainWindow(path, settings=AppSettings(settings_path) if settings_path else None)
     win.show()
-    return int(app.exec())
+    code = int(app.exec())
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
