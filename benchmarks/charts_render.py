@@ -23,7 +23,7 @@ from meshio_course.normals import vertex_normals
 from meshio_course.teapot import tessellate_teapot
 from shading_lab.core.state import ShadingState
 from shading_lab.render.headless import HeadlessView
-from shading_lab.render.lod import cluster, lod_target
+from shading_lab.render.lod import INTERACTIVE_FRAME, FrameBudget, cluster
 from shading_lab.render.tessellation import choose_level
 
 matplotlib.use("Agg")     # charts to files, whatever display there is
@@ -48,17 +48,20 @@ def frame_times(view, frames: int = 12) -> float:
 
 
 def render_cost(size=(800, 600), steps=TEAPOT_STEPS, log=print):
-    """Rows: triangles, full-mesh frame seconds, stand-in triangles and frame seconds."""
+    """Rows: triangles, full-mesh frame seconds, stand-in triangles and frame seconds; the
+    stand-in's size chosen by a FrameBudget that learns from the full meshes' frames, as the
+    window's does."""
     rows = []
     state = ShadingState(camera="orbit")
+    budget = FrameBudget()
     with HeadlessView(state, size) as view:
-        view.scene.lod_enabled = False     # stand-ins are made here, not behind the timing's back
         for k in steps:
             points, faces, _ = tessellate_teapot(k)
             normals = vertex_normals(points, faces, "angle")
             view.scene.set_mesh(CourseMesh(points, faces, normals))
             full = frame_times(view)
-            target = lod_target(len(faces), size)
+            budget.record(len(faces), full)
+            target = budget.stand_in_size(len(faces))
             lod_faces, lod_t = len(faces), full
             if target is not None:
                 p, f, n = cluster(points, faces, normals, target)

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from shading_lab.render.lod import LodCache, cluster, lod_target
+from shading_lab.render.lod import INTERACTIVE_FRAME, FrameBudget, LodCache, cluster
 from meshio_course.teapot import tessellate_teapot
 
 
@@ -15,12 +15,30 @@ def big_teapot():
     return points, faces, vertex_normals(points, faces, "angle")
 
 
-def test_lod_target_only_for_meshes_large_for_the_viewport():
-    assert lod_target(1024, (800, 600)) is None
-    target = lod_target(2_000_000, (800, 600))
-    assert target is not None and target < 200_000
-    # a smaller window asks for fewer triangles
-    assert lod_target(2_000_000, (400, 300)) < target
+def test_the_budget_learns_this_machines_frame_time():
+    """Frames of 10k and 1M triangles measured at 5 ms and 205 ms: t = 3 ms + 0.2 us per triangle."""
+    b = FrameBudget()
+    for n, s in [(10_000, 0.005), (1_000_000, 0.205), (10_000, 0.009), (1_000_000, 0.4)]:
+        b.record(n, s)           # the slower repeats (the machine busy) do not count
+    rate = 0.2 / 990_000
+    assert b.rate == pytest.approx(rate, rel=1e-9)
+    assert b.seconds_for(500_000) == pytest.approx(0.005 + rate * 490_000, rel=1e-9)
+    target = b.stand_in_size(2_000_000)
+    assert b.seconds_for(target) <= INTERACTIVE_FRAME and b.seconds_for(1.3 * target) > 0.8 * INTERACTIVE_FRAME
+    assert b.stand_in_size(100_000) is None               # it draws in time by itself
+    assert b.heavy(1_000_000) and not b.heavy(400_000)    # 0.2 s and 0.08 s against STILL_FRAME, 0.1 s
+    # a machine four times slower gets a stand-in a quarter of the size
+    slow = FrameBudget()
+    for n, s in [(10_000, 0.012), (1_000_000, 0.81)]:
+        slow.record(n, s)
+    assert slow.stand_in_size(2_000_000) == pytest.approx(target / 4, rel=0.1)
+
+
+def test_before_it_has_seen_two_sizes_the_budget_keeps_its_default_rate():
+    b = FrameBudget(default_rate=1e-6)
+    for _ in range(3):
+        b.record(50_000, 0.06)
+    assert b.rate == 1e-6 and b.seconds_for(50_000) == pytest.approx(0.06)
 
 
 def test_cluster_hits_the_budget_and_keeps_the_shape(big_teapot):
@@ -161,13 +179,16 @@ def test_scene_uses_the_stand_in_only_while_interacting(big_teapot):
     size = (200, 150)
     with HeadlessView(state, size) as view:
         scene = view.scene
+        scene.lod_budget = FrameBudget()                  # the default rate: 147k triangles need one
         scene.set_mesh(mesh)
         before = view.grab()
         assert scene.wait_for_lod(timeout=120)
         assert not scene.lod_shown                        # computed, but not used while still
         scene.set_interacting(True)
         assert scene.lod_shown
-        assert scene._poly.GetNumberOfCells() < len(faces) / 5
+        target = scene.lod_budget.stand_in_size(len(faces))
+        assert scene._poly.GetNumberOfCells() < len(faces) / 2
+        assert 0.6 * target <= scene._poly.GetNumberOfCells() <= 1.5 * target
         moving = view.grab()
         # the stand-in looks like the teapot: same place, similar shading
         cover_full, cover_lod = before.sum(2) > before[0, 0].sum(), moving.sum(2) > moving[0, 0].sum()

@@ -5,11 +5,14 @@ by content) with every failure, expected or not, as `LoadError`: one line naming
 file, never a traceback in front of the user.  `meshio_course.ReadCancelled` passes
 through when `progress` returned False.
 
-`MeshLoader` runs `read_mesh` in a QThread.  For a file larger than
-`threshold_bytes` it shows a QProgressDialog whose Cancel button stops the
-reader at its next chunk; smaller files load without a dialog (they take a few
-milliseconds).  It emits `loaded(mesh, path)`, `failed(message, path)` or
-`cancelled(path)`, always on the GUI thread, and exactly one of them per `start`.
+`MeshLoader` runs `read_mesh` in a QThread, then `prepare(mesh)` when given (what the
+window needs before the mesh can go on screen, such as the stand-in of a large mesh: the
+GUI thread only swaps it in).  For a file larger than `threshold_bytes` it shows a
+QProgressDialog (reading the first 80%, preparing the rest) whose Cancel button stops the
+work at its next chunk or stage; smaller files load without a dialog (they take a few
+milliseconds).  It emits `loaded(mesh, extra, path)` (extra: what `prepare` returned),
+`failed(message, path)` or `cancelled(path)`, always on the GUI thread, and exactly one of
+them per `start`.
 """
 from __future__ import annotations
 
@@ -24,6 +27,7 @@ from meshio_course.format import ReadCancelled
 __all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
 
 DIALOG_THRESHOLD = 2_000_000   # bytes: above this a progress dialog shows
+READ_SHARE = 800               # of 1000 steps: the reading; `prepare` has the rest
 
 
 class LoadError(Exception):
@@ -50,18 +54,21 @@ def read_mesh(path, progress=None):
 
 
 class _Worker(QtCore.QObject):
-    progressed = QtCore.Signal(int, int)
-    done = QtCore.Signal(object)
+    progressed = QtCore.Signal(int, str)      # steps of 1000, what is being done
+    done = QtCore.Signal(object, object)
     failed = QtCore.Signal(str)
     cancelled = QtCore.Signal()
 
-    def __init__(self, path: str, cancel_flag: threading.Event):
+    def __init__(self, path: str, cancel_flag: threading.Event, prepare=None):
         super().__init__()
         self.path = path
         self.cancel_flag = cancel_flag
+        self.prepare = prepare
+        self._name = os.path.basename(path)
 
     def _progress(self, done: int, total: int) -> bool:
-        self.progressed.emit(int(min(done, 2**31 - 1)), int(min(total, 2**31 - 1)))
+        if total > 0:
+            self.progressed.emit(int(READ_SHARE * min(done, total) / total), f"Reading {self._name}...")
         return not self.cancel_flag.is_set()
 
     @QtCore.Slot()
@@ -72,6 +79,15 @@ class _Worker(QtCore.QObject):
             mesh = read_mesh(self.path, progress=self._progress)
             if self.cancel_flag.is_set():
                 raise ReadCancelled("cancelled")
+            extra = None
+            if self.prepare is not None:
+                self.progressed.emit(READ_SHARE, f"Preparing {self._name} for the screen...")
+                try:
+                    extra = self.prepare(mesh)
+                except ValueError as e:
+                    raise LoadError(_one_line(self.path, e)) from None
+                if self.cancel_flag.is_set():
+                    raise ReadCancelled("cancelled")
         except ReadCancelled:
             self.cancelled.emit()
         except LoadError as e:
@@ -79,19 +95,21 @@ class _Worker(QtCore.QObject):
         except BaseException as e:  # noqa: BLE001
             self.failed.emit(_one_line(self.path, e))
         else:
-            self.done.emit(mesh)
+            self.done.emit(mesh, extra)
 
 
 class MeshLoader(QtCore.QObject):
     """Loads one file at a time in a background thread; see the module docstring."""
 
-    loaded = QtCore.Signal(object, str)
+    loaded = QtCore.Signal(object, object, str)
     failed = QtCore.Signal(str, str)
     cancelled = QtCore.Signal(str)
 
-    def __init__(self, parent: QtWidgets.QWidget | None = None, threshold_bytes: int = DIALOG_THRESHOLD):
+    def __init__(self, parent: QtWidgets.QWidget | None = None, threshold_bytes: int = DIALOG_THRESHOLD,
+                 prepare=None):
         super().__init__(parent)
         self.parent_widget = parent
+        self.prepare = prepare
         self.threshold_bytes = threshold_bytes
         self.dialog: QtWidgets.QProgressDialog | None = None
         self._thread: QtCore.QThread | None = None
@@ -126,7 +144,7 @@ class MeshLoader(QtCore.QObject):
             dlg.show()
             self.dialog = dlg
         thread = QtCore.QThread(self)
-        worker = _Worker(path, self._cancel)
+        worker = _Worker(path, self._cancel, self.prepare)
         worker.moveToThread(thread)
         thread.started.connect(worker.run)
         worker.progressed.connect(self._on_progress)
@@ -148,9 +166,11 @@ class MeshLoader(QtCore.QObject):
         return self._thread.wait(ms)
 
     # -- worker results (GUI thread) ------------------------------------------------
-    def _on_progress(self, done: int, total: int) -> None:
-        if self.dialog is not None and total > 0:
-            self.dialog.setValue(int(1000 * min(done, total) / total))
+    def _on_progress(self, steps: int, label: str) -> None:
+        if self.dialog is not None:
+            self.dialog.setValue(steps)
+            if self.dialog.labelText() != label:
+                self.dialog.setLabelText(label)
 
     def _finish(self) -> None:
         thread, worker = self._thread, self._worker
@@ -167,9 +187,9 @@ class MeshLoader(QtCore.QObject):
             self.dialog.deleteLater()
             self.dialog = None
 
-    def _on_done(self, mesh) -> None:
+    def _on_done(self, mesh, extra) -> None:
         self._finish()
-        self.loaded.emit(mesh, self._path)
+        self.loaded.emit(mesh, extra, self._path)
 
     def _on_failed(self, message: str) -> None:
         self._finish()

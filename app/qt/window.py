@@ -8,7 +8,9 @@ follows it, and `StateHistory` makes every change undoable (Edit > Undo, Ctrl+Z;
 drag is one step).  Files: File > Open (Ctrl+O), Open Recent (last 10), Reload (F5),
 Export Screenshot (Ctrl+Shift+S), Quit (Ctrl+Q), or drop a file on the window.  Small files
 are read at once; a file above `loader.threshold_bytes` is read in a background thread behind
-a progress dialog that can cancel.  A bad file shows its one-line error in a (non-blocking)
+a progress dialog that can cancel; a mesh too large for this machine's frames also gets its
+stand-in made there, and is then drawn by it, its still frames the full mesh (see
+`panels/view.py`).  A bad file shows its one-line error in a (non-blocking)
 message box, kept in `last_message`, and the model on screen stays.  Geometry, last folder,
 recent files, the state and the orbit camera's view persist through `AppSettings`.
 
@@ -24,6 +26,8 @@ import time
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ..core.state import FIELDS, ShadingState
+from ..render.lod import STAND_IN_FRAME, FrameBudget, stand_in
+from ..render.scene import check_drawable
 from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
 from .loading import LoadError, MeshLoader, read_mesh
@@ -35,6 +39,7 @@ from .panels.view import QuadView, SceneView
 from .panels.widgets import file_dialog
 from .settings import AppSettings
 from .status import StatusBar
+from .stills import StillFrames
 
 __all__ = ["MainWindow", "run", "OPEN_FILTERS", "DOCK_SHARE"]
 
@@ -77,7 +82,9 @@ class MainWindow(QtWidgets.QMainWindow):
         # -- central view -----------------------------------------------------------------
         self.central = QtWidgets.QWidget()
         self.stack = QtWidgets.QStackedLayout(self.central)
-        self.view = SceneView(self.state, self.central)
+        self.budget = FrameBudget()            # frame times on this machine, shared by every view
+        self.stills = StillFrames(self.budget, self)
+        self.view = SceneView(self.state, self.central, budget=self.budget, stills=self.stills)
         self.stack.addWidget(self.view)
         self.setCentralWidget(self.central)
         self.view.picked.connect(self._picked)
@@ -109,7 +116,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.surface.error.connect(self.show_error)
 
         # -- loading ---------------------------------------------------------------------------
-        self.loader = MeshLoader(self)
+        self.loader = MeshLoader(self, prepare=self._prepare)
         self.loader.loaded.connect(self._loaded)
         self.loader.failed.connect(lambda msg, p: self.show_error(msg))
         self.loader.cancelled.connect(lambda p: self.statusBar().showMessage(f"loading {p} cancelled", 5000))
@@ -179,13 +186,26 @@ class MainWindow(QtWidgets.QMainWindow):
 
     def showEvent(self, ev):  # noqa: N802
         """At the first show: the docks' column as wide as its forms want, up to DOCK_SHARE of the
-        window, so the view gets most of it at every size."""
+        window, so the view gets most of it at every size (again once the first layout has
+        run: Qt may lay the docks out anew after the first show)."""
         super().showEvent(ev)
         if not self._docks_fitted:
             self._docks_fitted = True
-            want = self.panel.widget().widget().sizeHint().width() + 30
-            self.resizeDocks([self.panel], [min(want, int(DOCK_SHARE * self.width()))],
-                             QtCore.Qt.Orientation.Horizontal)
+            self._fit_docks()
+            QtCore.QTimer.singleShot(0, self._fit_docks)
+
+    def _fit_docks(self, limit: int | None = None) -> None:
+        want = self.panel.widget().widget().sizeHint().width() + 30
+        width = min(want, int(DOCK_SHARE * self.width())) if limit is None else limit
+        self.resizeDocks([self.panel], [width], QtCore.Qt.Orientation.Horizontal)
+
+    def resizeEvent(self, ev):  # noqa: N802
+        """A narrower window narrows the docks' column too, to DOCK_SHARE of it at most (Qt
+        alone would take it all from the view)."""
+        super().resizeEvent(ev)
+        limit = int(DOCK_SHARE * self.width())
+        if self._docks_fitted and ev.size().width() < ev.oldSize().width() and self.panel.width() > limit:
+            self._fit_docks(limit)
 
     def _history_changed(self) -> None:
         self.act_undo.setEnabled(self.history.can_undo())
@@ -206,7 +226,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.statusBar().show_normals(self.state.normals_source)
 
     def _frame(self, ms: float) -> None:
-        self.statusBar().show_frame(ms, self.view.scene.lod_shown)
+        self.statusBar().show_frame(ms, self.view.stand_in_shown)
 
     def notice(self, text: str) -> None:
         """A non-fatal one-line notice: status bar and stderr."""
@@ -248,28 +268,37 @@ class MainWindow(QtWidgets.QMainWindow):
         except LoadError as e:
             self.show_error(str(e))
             return False
-        return self._loaded(mesh, path)
+        return self._loaded(mesh, None, path)
 
-    def show_mesh(self, mesh, title: str) -> None:
-        """Put `mesh` on screen (the view and the 2x2 view). If the scene refuses it, the
-        previous model stays and the error propagates."""
+    def _prepare(self, mesh):
+        """In the loader's thread: the stand-in of a mesh too large for this machine's frames
+        (None for one drawn whole), so that the GUI thread only swaps it in."""
+        if not self.budget.heavy(mesh.n_faces):
+            return None
+        check_drawable(mesh)
+        return stand_in(mesh, self.state, self.budget.triangles_for(STAND_IN_FRAME))
+
+    def show_mesh(self, mesh, title: str, stand_in_mesh=None) -> None:
+        """Put `mesh` on screen (the view and the 2x2 view), drawn by `stand_in_mesh` when it
+        is heavy. If the scene refuses it, the previous model stays and the error propagates."""
+        previous = (self.view.mesh, self.view.stand_in_mesh)
         try:
-            self.view.set_mesh(mesh)
+            self.view.set_mesh(mesh, stand_in_mesh)
             if self.quad is not None:
-                self.quad.set_mesh(mesh)
+                self.quad.set_mesh(mesh, self.view.stand_in_mesh)
         except Exception:
-            if self.quad is not None and self.view.mesh is not None:
-                self.quad.set_mesh(self.view.mesh)
+            if self.quad is not None and previous[0] is not None:
+                self.quad.set_mesh(*previous)
             raise
         self.setWindowTitle(f"Shading Lab - {title}")
         self.readout.show_probe(None)
         self._update_status()
         self.mesh_changed.emit(mesh)
 
-    def _loaded(self, mesh, path: str) -> bool:
+    def _loaded(self, mesh, stand_in_mesh, path: str) -> bool:
         t0 = time.perf_counter()
         try:
-            self.show_mesh(mesh, os.path.basename(path))
+            self.show_mesh(mesh, os.path.basename(path), stand_in_mesh)
         except Exception as e:  # noqa: BLE001 -- the scene refused it: keep the previous model
             text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
             self.show_error(text if path in text else f"{path}: {text}")
@@ -414,13 +443,13 @@ class MainWindow(QtWidgets.QMainWindow):
         self.act_quad.setChecked(on)
         self.act_quad.blockSignals(False)
         if on and self.quad is None:
-            self.quad = QuadView(self.state, self.central)
+            self.quad = QuadView(self.state, self.central, budget=self.budget, stills=self.stills)
             self.quad.hint.connect(lambda t: self.statusBar().showMessage(t, 4000))
             self.stack.addWidget(self.quad)
             self.stack.setCurrentWidget(self.quad)
             QtWidgets.QApplication.processEvents()
             if self.view.mesh is not None:
-                self.quad.set_mesh(self.view.mesh)
+                self.quad.set_mesh(self.view.mesh, self.view.stand_in_mesh)
             self.quad.set_overlays(self.panel.overlays())
             self.quad.set_orbit_eye(self.view.orbit_eye)
         elif not on and self.quad is not None:
@@ -451,6 +480,7 @@ class MainWindow(QtWidgets.QMainWindow):
             if self.quad is not None:
                 self.set_quad_view(False)
             self.view.close_view()
+            self.stills.close()
         super().closeEvent(ev)
 
 

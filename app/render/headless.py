@@ -16,7 +16,7 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 from vtkmodules.vtkRenderingCore import vtkRenderWindow
-from vtkmodules.vtkRenderingOpenGL2 import vtkXOpenGLRenderWindow
+from vtkmodules.vtkRenderingOpenGL2 import vtkEGLRenderWindow, vtkXOpenGLRenderWindow
 
 from ..core.state import ShadingState
 from .scene import ShadingScene
@@ -26,11 +26,14 @@ __all__ = ["render_image", "HeadlessView", "MAX_SIZE"]
 MAX_SIZE = 16384     # pixels on a side
 
 
-def _offscreen_window():
+def _offscreen_window(egl: bool = False):
     """An offscreen render window that needs no display: EGL.  Inside a running Qt program
     (whose views draw through GLX on the same display) an offscreen X window instead, since
     Qt making its own GLX context current between two of our frames leaves an EGL context
-    drawing garbage, while VTK's X window takes its context back before every frame."""
+    drawing garbage, while VTK's X window takes its context back before every frame; `egl`
+    insists on EGL, for a thread of its own that no other context ever shares."""
+    if egl:
+        return vtkEGLRenderWindow()
     qt = sys.modules.get("PySide6.QtWidgets")
     app = qt.QApplication.instance() if qt is not None else None
     if app is not None and os.environ.get("DISPLAY") and app.topLevelWidgets():
@@ -47,13 +50,13 @@ class HeadlessView:
     """
 
     def __init__(self, state: ShadingState, size=(800, 600), *, transparent: bool = False,
-                 fxaa: bool = False):
+                 fxaa: bool = False, egl: bool = False):
         w, h = int(size[0]), int(size[1])
         if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
             raise ValueError(f"image size must be between 1x1 and {MAX_SIZE}x{MAX_SIZE}, got {w}x{h}")
         self.size = (w, h)
         self.transparent = bool(transparent)
-        win = _offscreen_window()
+        win = _offscreen_window(egl)
         win.SetOffScreenRendering(1)
         win.SetMultiSamples(0)
         if self.transparent:
@@ -67,6 +70,11 @@ class HeadlessView:
             ren.SetBackgroundAlpha(0.0)
         win.AddRenderer(ren)
         self.scene.set_viewport_size(w, h)
+
+    def resize(self, width: int, height: int) -> None:
+        self.size = (int(width), int(height))
+        self.window.SetSize(*self.size)
+        self.scene.set_viewport_size(*self.size)
 
     def grab(self) -> np.ndarray:
         w, h = self.size

@@ -1,43 +1,132 @@
-"""Level of detail: a simplified stand-in for a mesh with more triangles than the window shows.
+"""Level of detail: a stand-in for a mesh that this machine cannot draw at an interactive rate.
 
-Owned here: the rule that decides when a mesh is large for the viewport (`lod_target`),
-the simplification itself (`cluster`: vertex clustering on a uniform grid, NumPy only,
-so it runs in a background thread while the GUI stays live) and `LodCache`, which computes
-each stand-in once, off the caller's thread, and keeps it.  The scene draws the stand-in
-only while the user interacts and the full mesh when still, so a still frame is the
-full-mesh render itself.
+Owned here: `FrameBudget`, which learns from the frames the window draws how long a frame
+of n triangles takes on the running machine and so how large a stand-in may be; the
+simplification itself (`cluster`: vertex clustering on a uniform grid, NumPy only, so it
+runs in a background thread while the GUI stays live); and `LodCache`, which computes each
+stand-in once, off the caller's thread, and keeps it.  A mesh whose frames would miss
+INTERACTIVE_FRAME is drawn by its stand-in while the user interacts; one whose still frames
+would miss STILL_FRAME is drawn by its stand-in on screen always, its still frames coming
+from a thread of their own (`still.py`).  Either way a still frame is the full mesh exactly.
 """
 from __future__ import annotations
 
 import threading
+from collections import deque
 from concurrent.futures import Future, ThreadPoolExecutor
 
 import numpy as np
 
-__all__ = ["FACES_PER_PIXEL", "lod_target", "cluster", "LodCache"]
+from meshio_course.mesh import CourseMesh
 
-# Triangles worth drawing per window pixel while interacting.  At 800x600 this is
-# 72k triangles at 800x600, well inside a 30 fps frame on software OpenGL.
-FACES_PER_PIXEL = 0.15
-# A mesh gets a stand-in only when it has this many times the target's triangles.
-MIN_RATIO = 2.0
+from ..core.geometry import shading_geometry
 
+__all__ = ["FrameBudget", "INTERACTIVE_FRAME", "STILL_FRAME", "STAND_IN_FRAME", "cluster", "stand_in", "LodCache"]
 
-def lod_target(n_faces: int, viewport: tuple[int, int]) -> int | None:
-    """Triangle budget for the stand-in, or None when the mesh is small enough to draw whole."""
-    w, h = viewport
-    target = max(2000, int(FACES_PER_PIXEL * max(w, 1) * max(h, 1)))
-    return target if n_faces >= MIN_RATIO * target else None
+INTERACTIVE_FRAME = 1.0 / 30.0   # seconds: what a frame may take while the user turns or drags
+STILL_FRAME = 0.1                # seconds the window may spend on one frame without a stand-in
+STAND_IN_FRAME = 0.025           # seconds a heavy mesh's stand-in may take (it is drawn on every change)
+MIN_STAND_IN = 2000              # triangles: the coarsest stand-in
+FIT_TRIANGLES = 50_000           # frames of fewer triangles say too little about the rate
 
 
-def _cluster_once(points, faces, normals, cell):
-    lo = points.min(axis=0)
-    grid = np.floor((points - lo) / cell).astype(np.int64)
+class FrameBudget:
+    """Frame time against triangle count, learnt on the running machine: t = a + b n.
+
+    `record(triangles, seconds, pixels)` after every frame; the fit uses the last `window`
+    frames at about this many pixels (a resize by more than a quarter starts the samples
+    afresh, the line fitted so far their prior), a robust line through the cheapest frame
+    of each size: a frame slowed by the rest of the machine says little about the renderer.
+    Until frames of two clearly different sizes were seen, one of them FIT_TRIANGLES or more
+    (smaller frames are mostly overhead, their differences noise), `default_rate` (seconds
+    per triangle) stands in for b.
+    """
+
+    def __init__(self, default_overhead: float = 0.004, default_rate: float = 4e-7, window: int = 64):
+        self._samples: deque = deque(maxlen=window)
+        self._a, self._b = default_overhead, default_rate
+        self._pixels = None
+        self.learning = True
+
+    def assume(self, overhead: float, rate: float) -> None:
+        """Take t = overhead + rate n as given and stop learning (tests, benchmarks that
+        must decide the same way on any machine)."""
+        self._a, self._b = float(overhead), float(rate)
+        self.learning = False
+
+    def record(self, triangles: int, seconds: float, pixels: int | None = None) -> None:
+        if not self.learning or triangles <= 0 or not seconds > 0:
+            return
+        if pixels:
+            if self._pixels is not None and not 0.75 <= pixels / self._pixels <= 1.25:
+                self._samples.clear()
+            self._pixels = pixels
+        self._samples.append((int(triangles), float(seconds)))
+        best: dict[int, float] = {}
+        for n, s in self._samples:
+            key = int(np.log2(n) * 4)                   # sizes within 20% of each other pool
+            best[key] = min(best.get(key, np.inf), s)
+        if len(best) >= 2:
+            sizes = sorted(best)
+            small, large = sizes[0], sizes[-1]
+            n_small = min(n for n, _ in self._samples if int(np.log2(n) * 4) == small)
+            n_large = max(n for n, _ in self._samples if int(np.log2(n) * 4) == large)
+            if n_large > 4 * n_small and n_large >= FIT_TRIANGLES:
+                b = (best[large] - best[small]) / (n_large - n_small)
+                if b > 0:
+                    self._b = b
+                    self._a = max(best[small] - b * n_small, 0.0)
+        elif len(self._samples) >= 3:
+            # one size seen: keep the rate, fit the overhead to what was measured
+            n, s = min(self._samples, key=lambda x: x[1])
+            self._a = max(s - self._b * n, 0.0)
+
+    @property
+    def rate(self) -> float:
+        """Seconds per triangle."""
+        return self._b
+
+    def seconds_for(self, triangles: int) -> float:
+        return self._a + self._b * triangles
+
+    def triangles_for(self, seconds: float) -> int:
+        """The most triangles a frame of `seconds` may hold (at least MIN_STAND_IN)."""
+        return max(MIN_STAND_IN, int((0.8 * seconds - self._a) / self._b))
+
+    def stand_in_size(self, n_faces: int) -> int | None:
+        """Triangles for the interaction stand-in of a mesh of `n_faces`, or None when the
+        mesh itself keeps INTERACTIVE_FRAME (a stand-in of less than half of it is worth it)."""
+        target = self.triangles_for(INTERACTIVE_FRAME)
+        return target if n_faces > 2 * target else None
+
+    def heavy(self, n_faces: int) -> bool:
+        """True when even still frames of `n_faces` triangles would miss STILL_FRAME."""
+        return self.seconds_for(n_faces) > STILL_FRAME
+
+
+def _cell_keys(points, lo, cell):
+    """Each point's grid cell as one int64 (cells counted along x, y, z from `lo`)."""
+    grid = np.floor((points - lo) * (1.0 / cell)).astype(np.int64)
     dims = grid.max(axis=0) + 1
-    key = (grid[:, 0] * dims[1] + grid[:, 1]) * dims[2] + grid[:, 2]
+    return (grid[:, 0] * dims[1] + grid[:, 1]) * dims[2] + grid[:, 2], int(np.prod(dims))
+
+
+def _compact(key, n_cells):
+    """(inverse, k): each key's rank among the distinct keys, and how many there are.  A dense
+    table when the grid is small enough (linear time), else a sort."""
+    if n_cells <= max(4 * len(key), 1 << 20):
+        used = np.zeros(n_cells, dtype=bool)
+        used[key] = True
+        rank = np.cumsum(used, dtype=np.int64) - 1
+        return rank[key], int(rank[-1]) + 1
     _, inverse = np.unique(key, return_inverse=True)
     inverse = inverse.ravel()
-    k = int(inverse.max()) + 1
+    return inverse, int(inverse.max()) + 1
+
+
+def _cluster_once(points, faces, normals, lo, cell):
+    key, n_cells = _cell_keys(points, lo, cell)
+    inverse, k = _compact(key, n_cells)
     count = np.bincount(inverse, minlength=k).astype(np.float64)
     new_points = np.stack([np.bincount(inverse, points[:, a], k) for a in range(3)], axis=1)
     new_points /= count[:, None]
@@ -59,29 +148,54 @@ def _cluster_once(points, faces, normals, cell):
     return new_points, f[np.sort(first_rows)], new_normals
 
 
+SAMPLE = 200_000    # faces and points that size the grid (the sums use every one)
+
+
 def cluster(points, faces, normals, target_faces: int):
     """Simplify by vertex clustering to about `target_faces` triangles.
 
     Returns (points, faces, normals); normals are the normalised sums of the members'
-    normals, so the stand-in shades like the surface it replaces.
+    normals, so the stand-in shades like the surface it replaces.  The grid's cell is sized
+    on samples (the surface area from SAMPLE faces; the occupied cells, about half the
+    result's triangles, from SAMPLE points) and the mesh is clustered once.
     """
     points = np.asarray(points, dtype=np.float64)
     faces = np.asarray(faces, dtype=np.int64)
     normals = np.asarray(normals, dtype=np.float64)
     if len(faces) <= target_faces:
         return points, faces, normals
-    e = np.cross(points[faces[:, 1]] - points[faces[:, 0]], points[faces[:, 2]] - points[faces[:, 0]])
-    area = 0.5 * np.linalg.norm(e, axis=1).sum()
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    step = max(1, len(faces) // SAMPLE)
+    some = faces[::step]
+    e = np.cross(points[some[:, 1]] - points[some[:, 0]], points[some[:, 2]] - points[some[:, 0]])
+    area = 0.5 * np.linalg.norm(e, axis=1).sum() * (len(faces) / len(some))
     # a cell of side h holds about h^2 of surface, i.e. about 2 triangles of the result
-    cell = max(np.sqrt(2.0 * area / target_faces), 1e-12 * float(np.ptp(points, axis=0).max()))
-    result = _cluster_once(points, faces, normals, cell)
-    for _ in range(4):
+    cell = max(np.sqrt(2.0 * area / target_faces), 1e-12 * float((hi - lo).max()))
+    pstep = max(1, len(points) // SAMPLE)
+    sample = points[::pstep]
+    if len(sample) >= 8 * target_faces:     # enough points per cell for the sample to see them all
+        for _ in range(6):
+            cells = _compact(*_cell_keys(sample, lo, cell))[1]
+            ratio = 2.0 * cells / target_faces
+            if 0.8 <= ratio <= 1.25:
+                break
+            cell *= np.sqrt(ratio)
+    result = _cluster_once(points, faces, normals, lo, cell)
+    for _ in range(3):
         ratio = len(result[1]) / target_faces
         if 0.7 <= ratio <= 1.3:
             break
         cell *= np.sqrt(ratio)
-        result = _cluster_once(points, faces, normals, cell)
+        result = _cluster_once(points, faces, normals, lo, cell)
     return result
+
+
+def stand_in(mesh, state, target_faces: int) -> CourseMesh:
+    """The stand-in of `mesh` as the state shades it (normals source, creases): about
+    `target_faces` triangles, its normals the clustered shading normals."""
+    points, faces, normals = shading_geometry(mesh, state)
+    p, f, n = cluster(points, faces, normals, target_faces)
+    return CourseMesh(p, f, n)
 
 
 class LodCache:

@@ -35,8 +35,8 @@ import numpy as np
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
 from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkCommonDataModel import vtkPolyData
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTexture
 
 from ..core.camera import ORBIT_VIEW_ANGLE, course_projection, model_matrix_for, orbit_clipping, orbit_up
 from ..core.geometry import normal_matrix, normals_to_world, points_to_world, shading_geometry
@@ -44,9 +44,9 @@ from ..core.phong import shade
 from ..core.state import ShadingState
 from ._vtk import vtk_cells, vtk_matrix, vtk_points
 from .lights import SceneLights
-from .lod import LodCache, lod_target
+from .lod import LodCache
 
-__all__ = ["ShadingScene", "vtk_values"]
+__all__ = ["ShadingScene", "vtk_values", "check_drawable"]
 
 _MATERIAL_FIELDS = {"ka", "kd", "ks", "shininess", "specular", "color", "ka_color", "kd_color",
                     "ks_color", "terms", "lights"}
@@ -65,6 +65,19 @@ def vtk_values(state: ShadingState) -> dict:
     return {"ambient": strengths[0], "diffuse": strengths[1], "specular": strengths[2],
             "ambient_color": tuple(ta * la), "diffuse_color": tuple(td), "specular_color": tuple(ts),
             "specular_power": float(state.shininess)}
+
+
+def check_drawable(mesh) -> None:
+    """ValueError (one line) unless `mesh` has (n, 3) finite points and (m, 3) faces in range."""
+    p0, f0 = np.asarray(mesh.points), np.asarray(mesh.faces)
+    if p0.ndim != 2 or p0.shape[1] != 3 or f0.ndim != 2 or f0.shape[1] != 3:
+        raise ValueError("the mesh needs (n, 3) points and (m, 3) faces")
+    if p0.shape[0] == 0 or f0.shape[0] == 0:
+        raise ValueError("the mesh has no faces to draw")
+    if f0.min() < 0 or f0.max() >= p0.shape[0]:
+        raise ValueError("a face refers to a vertex that does not exist")
+    if not np.all(np.isfinite(p0)):
+        raise ValueError("the mesh has coordinates that are not finite numbers")
 
 
 def _face_normals(points, faces) -> np.ndarray:
@@ -98,8 +111,9 @@ class ShadingScene:
         self._lod = None           # _Surface: its stand-in while interacting (large meshes)
         self._shown = None         # which of the two is on screen
         self.interacting = False
-        self.lod_enabled = True
+        self.lod_budget = None     # a FrameBudget: stand-ins while interacting (None: never)
         self._lod_cache = None
+        self._still = None         # a still frame shown instead of the surface (see show_still)
         self.orbit_eye = None      # the orbit camera's eye when it is not the state's camera_position
 
         r = self.renderer
@@ -150,15 +164,7 @@ class ShadingScene:
 
     def set_mesh(self, mesh) -> None:
         """Show `mesh`; if it cannot be built, raise and keep the previous one."""
-        p0, f0 = np.asarray(mesh.points), np.asarray(mesh.faces)
-        if p0.ndim != 2 or p0.shape[1] != 3 or f0.ndim != 2 or f0.shape[1] != 3:
-            raise ValueError("the mesh needs (n, 3) points and (m, 3) faces")
-        if p0.shape[0] == 0 or f0.shape[0] == 0:
-            raise ValueError("the mesh has no faces to draw")
-        if f0.min() < 0 or f0.max() >= p0.shape[0]:
-            raise ValueError("a face refers to a vertex that does not exist")
-        if not np.all(np.isfinite(p0)):
-            raise ValueError("the mesh has coordinates that are not finite numbers")
+        check_drawable(mesh)
         points, faces, normals = shading_geometry(mesh, self.state)
         self.mesh = mesh
         self._set_geometry(points, faces, normals)
@@ -170,6 +176,7 @@ class ShadingScene:
         if width < 1 or height < 1:
             return
         if (width, height) != self._size:
+            self.show_still(None)
             self._size = (width, height)
             self._update_model()
             self._request_lod()        # the budget follows the window's pixel count
@@ -190,6 +197,7 @@ class ShadingScene:
         state is not changed, so the course camera's picture never depends on orbiting."""
         self.orbit_eye = None if eye is None else np.array(eye, dtype=np.float64).reshape(3)
         if self.state.camera == "orbit":
+            self.show_still(None)
             self._apply_camera(force=True)
             self._changed()
 
@@ -227,6 +235,7 @@ class ShadingScene:
 
     # -- state -> VTK -----------------------------------------------------------
     def _on_state(self, changed: set[str]) -> None:
+        self.show_still(None)          # a still frame shows one state: any change drops it
         if changed & _GEOMETRY_FIELDS and self.mesh is not None:
             points, faces, normals = shading_geometry(self.mesh, self.state)
             self._set_geometry(points, faces, normals)
@@ -261,7 +270,7 @@ class ShadingScene:
 
     def _apply_view(self) -> None:
         st = self.state
-        has_mesh = self.mesh is not None
+        has_mesh = self.mesh is not None and self._still is None
         g = st.interpolation == "gouraud"
         self.actor.SetVisibility(has_mesh and not g)
         self.gouraud_actor.SetVisibility(has_mesh and g)
@@ -350,6 +359,8 @@ class ShadingScene:
         """Draw the stand-in while the user turns the camera or drags a slider (when the mesh
         is large for the viewport and the stand-in is ready), the full mesh when still."""
         self.interacting = bool(flag)
+        if self.interacting:
+            self.show_still(None)
         if self._full is None:
             return
         if self.interacting and (self._lod is None or self._lod.key != self._lod_key()):
@@ -359,9 +370,30 @@ class ShadingScene:
             self._show(target)
             self._changed()
 
+    def refresh_lod(self) -> None:
+        """After a frame while interacting: follow the budget, which keeps learning from these
+        frames.  A stand-in of the size it now asks for is computed in the background and
+        swapped in at a later frame (refined when frames came out cheaper, coarsened when
+        dearer)."""
+        if not self.interacting or self._full is None or self._still is not None:
+            return
+        key = self._lod_key()
+        if key is None or (self._lod is not None and self._lod.key == key):
+            return
+        self._request_lod()
+        lod = self._ready_lod()
+        if lod is not None:
+            shown = self._shown is self._lod
+            self._lod = lod
+            if shown or self._shown is None:
+                self._show(lod)
+
     def _lod_key(self):
-        target = lod_target(len(self._full.faces), self._size) if self.lod_enabled else None
-        return None if target is None else (id(self._full), target)
+        target = None if self.lod_budget is None else self.lod_budget.stand_in_size(len(self._full.faces))
+        if target is None:
+            return None
+        target = int(2 ** (round(2 * np.log2(target)) / 2))     # sizes a factor sqrt(2) apart
+        return id(self._full), target
 
     def _request_lod(self) -> None:
         """Start computing the stand-in in the background when the mesh is large enough."""
@@ -384,6 +416,44 @@ class ShadingScene:
         lod.key = key
         lod.place(self._model)
         return lod
+
+    @property
+    def still_shown(self) -> bool:
+        """True while a still frame (show_still) is the picture."""
+        return self._still is not None
+
+    @property
+    def triangles_shown(self) -> int:
+        """Triangles the next frame draws (0 while a still frame stands in)."""
+        if self._still is not None or self._shown is None:
+            return 0
+        return int(len(self._shown.faces))
+
+    def show_still(self, image) -> None:
+        """Show `image` ((h, w, 3) uint8 at the viewport's size, row 0 on top) as the picture,
+        pixel for pixel, instead of drawing the surface; None draws the surface again.  The
+        overlays are drawn on top of it.  Any change of the state, the size, the orbit eye or
+        an interaction drops it (it showed one of them)."""
+        r = self.renderer
+        if image is None:
+            if self._still is not None:
+                self._still = None
+                r.TexturedBackgroundOff()
+                r.SetBackgroundTexture(None)
+                self._apply_view()
+            return
+        h, w, _ = image.shape
+        data = vtkImageData()
+        data.SetDimensions(w, h, 1)
+        data.GetPointData().SetScalars(numpy_to_vtk(np.ascontiguousarray(image[::-1]).reshape(-1, 3), deep=True))
+        texture = vtkTexture()
+        texture.SetInputData(data)
+        texture.InterpolateOff()
+        self._still = texture
+        r.SetBackgroundTexture(texture)
+        r.TexturedBackgroundOn()
+        self.actor.VisibilityOff()
+        self.gouraud_actor.VisibilityOff()
 
     def wait_for_lod(self, timeout=None) -> bool:
         """Block until the stand-in is computed (tests, benchmarks); True when there is one."""

@@ -10,7 +10,12 @@ from meshio_course.normals import vertex_normals
 from meshio_course.teapot import tessellate_teapot
 
 
+# frames of 262k triangles miss an interactive frame but keep a still one, on any machine
+LARGE_NOT_HEAVY = (0.002, 3e-7)
+
+
 def test_slider_drag_switches_the_stand_in_in_and_out(window, qtbot):
+    window.budget.assume(*LARGE_NOT_HEAVY)
     points, faces, _ = tessellate_teapot(64)                 # 262k triangles: large for the view
     window.view.set_mesh(CourseMesh(points, faces, vertex_normals(points, faces, "angle")))
     scene = window.view.scene
@@ -33,6 +38,7 @@ def test_slider_drag_switches_the_stand_in_in_and_out(window, qtbot):
 
 
 def test_camera_drag_switches_the_stand_in_in_and_out(window, qtbot):
+    window.budget.assume(*LARGE_NOT_HEAVY)
     points, faces, _ = tessellate_teapot(64)
     window.view.set_mesh(CourseMesh(points, faces, vertex_normals(points, faces, "angle")))
     window.state.camera = "orbit"                            # course mode has no camera drag

@@ -51,6 +51,7 @@ def test_orbiting_never_changes_the_course_picture(window, qtbot, tmp_path):
     again.resize(window.size())
     again.show()
     qtbot.waitExposed(again)
+    qtbot.wait(20)                                      # its first layout settles, as in the fixture
     assert again.state.camera_position == c0 and again.state.camera == "course"
     assert again.view.image().shape == course.shape
     np.testing.assert_array_equal(again.view.image(), course)

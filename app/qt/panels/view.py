@@ -7,6 +7,13 @@ scene's actors.  A click on the surface (press and release within a few pixels)
 asks `oracle.probe` for p, n, l, v, r and the three terms there, shows the
 arrows through its `Overlay`, and emits `picked(probe)`.
 
+A mesh this machine cannot draw within a still frame's budget (`render.lod.FrameBudget`,
+learnt from the view's own frames) is "heavy": the view's scene holds its stand-in, drawn
+whenever the picture changes, and the full mesh's still frame comes from `StillFrames` (a
+thread of its own) and is shown pixel for pixel as soon as it is ready; the window never
+waits for a full frame.  Lighter meshes are drawn whole, with a stand-in only while the
+user interacts.
+
 The view owns its mouse and keys: VTK's interactor (and PyVista's key bindings) get
 none of them, so nothing can change the picture behind the state's back.  In the orbit
 camera a left drag turns the eye about the model (`core.camera.orbit_turn`) and the wheel
@@ -40,8 +47,10 @@ from ...core.camera import fitted_eye, orbit_turn, orbit_zoom
 from ...core.geometry import shading_geometry
 from ...core.state import ShadingState
 from ...oracle import probe
+from ...render.lod import STAND_IN_FRAME, FrameBudget, stand_in
 from ...render.overlays import Overlay
-from ...render.scene import ShadingScene
+from ...render.scene import ShadingScene, check_drawable
+from ..stills import StillFrames
 
 __all__ = ["SceneView", "QuadView", "LIVE_INTERACTORS", "live_interactors", "make_interactor"]
 
@@ -76,10 +85,20 @@ class SceneView(QtWidgets.QWidget):
     frame_rendered = QtCore.Signal(float)   # milliseconds the frame took
     orbit_moved = QtCore.Signal(object)     # the orbit eye (3,) after a turn, a zoom or home()
     hint = QtCore.Signal(str)               # one line for the status bar (a gesture that does nothing)
+    still_shown = QtCore.Signal()           # the full mesh's still frame of a heavy mesh is on screen
 
-    def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None, title: str | None = None):
+    def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None, title: str | None = None,
+                 budget: FrameBudget | None = None, stills: StillFrames | None = None):
         super().__init__(parent)
         self.state = state
+        self.budget = budget if budget is not None else FrameBudget()
+        self._own_stills = stills is None
+        self.stills = stills if stills is not None else StillFrames(self.budget, self)
+        self.stills.ready.connect(self._still_ready)
+        self.stills.failed.connect(self._still_failed)
+        self.full_mesh = None         # a heavy mesh (the scene holds its stand-in), else None
+        self._still_token = 0
+        self._key = object()          # this view's requests to the still frames
         lay = QtWidgets.QVBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
         lay.setSpacing(0)
@@ -94,6 +113,7 @@ class SceneView(QtWidgets.QWidget):
         self.plotter.setSizePolicy(QtWidgets.QSizePolicy.Policy.Ignored, QtWidgets.QSizePolicy.Policy.Ignored)
         lay.addWidget(self.plotter, 1)
         self.scene = ShadingScene(state, renderer=self.plotter.renderer)
+        self.scene.lod_budget = self.budget
         self.plotter.renderer.camera_set = True      # PyVista must not reset the scene's camera
         self.overlay = Overlay(self.plotter.renderer)
         self.overlay_flags = {"normals": False, "box": False, "error": False, "lights": True}
@@ -115,9 +135,14 @@ class SceneView(QtWidgets.QWidget):
     def render(self) -> None:
         if self._closed:
             return
+        triangles = self.scene.triangles_shown
         t0 = time.perf_counter()
         self.plotter.render()
-        self.last_frame_ms = 1000.0 * (time.perf_counter() - t0)
+        seconds = time.perf_counter() - t0
+        w, h = self.viewport_size()
+        self.budget.record(triangles, seconds, w * h)
+        self.scene.refresh_lod()          # while interacting: the stand-in follows the budget
+        self.last_frame_ms = 1000.0 * seconds
         self.frame_rendered.emit(self.last_frame_ms)
 
     def image(self) -> np.ndarray:
@@ -151,21 +176,79 @@ class SceneView(QtWidgets.QWidget):
             if self._at_home:
                 self.home()
             self._refresh_overlays()
+            self._ask_still()
 
     # -- mesh ----------------------------------------------------------------------------
     @property
     def mesh(self):
-        return self.scene.mesh
+        """The mesh on screen (the full one, also while its stand-in is drawn)."""
+        return self.full_mesh if self.full_mesh is not None else self.scene.mesh
 
-    def set_mesh(self, mesh) -> None:
-        """Show `mesh`; raises (keeping the previous one) if the scene refuses it."""
+    @property
+    def heavy(self) -> bool:
+        return self.full_mesh is not None
+
+    @property
+    def stand_in_shown(self) -> bool:
+        """True while a stand-in is on screen instead of the full mesh (the interaction
+        stand-in, or a heavy mesh's before its still frame arrives)."""
+        return self.scene.lod_shown or (self.full_mesh is not None and not self.scene.still_shown)
+
+    @property
+    def stand_in_mesh(self):
+        """The stand-in the scene draws for a heavy mesh (None for a mesh drawn whole)."""
+        return self.scene.mesh if self.full_mesh is not None else None
+
+    def set_mesh(self, mesh, stand_in_mesh=None) -> None:
+        """Show `mesh`; raises (keeping the previous one) if the scene refuses it.  A heavy mesh
+        is drawn by its stand-in until its still frame is ready: `stand_in_mesh`, made here
+        when not given (a caller that gives one has checked `mesh` with `check_drawable`)."""
         self._sync_size()
-        self.scene.set_mesh(mesh)
+        if self.budget.heavy(mesh.n_faces):
+            if stand_in_mesh is None:
+                check_drawable(mesh)
+                stand_in_mesh = stand_in(mesh, self.state, self.budget.triangles_for(STAND_IN_FRAME))
+            self.scene.show_still(None)
+            self.scene.set_mesh(stand_in_mesh)
+            self.full_mesh = mesh
+            self._still_token += 1
+            self.stills.set_mesh(mesh, self._still_token)
+        else:
+            self.scene.set_mesh(mesh)
+            self.full_mesh = None
+            self.scene.show_still(None)
         if self._at_home:
             self.home()
         self.overlay.show_vectors(None)
         self._refresh_overlays()
+        self._ask_still()
         self.render()
+
+    # -- still frames of a heavy mesh --------------------------------------------------
+    def _ask_still(self) -> None:
+        """The picture changed (the scene dropped the still frame that showed it): ask for the
+        full mesh's new one, unless the user is still interacting."""
+        if self.full_mesh is None or self._closed:
+            return
+        self._still_token += 1
+        if self.scene.interacting or not self.isVisible():     # showEvent asks again
+            self.stills.cancel(self._key)
+            return
+        eye = self.scene.eye() if self.state.camera == "orbit" else None
+        self.stills.request(self._key, self._still_token, self.state, self.viewport_size(), eye)
+
+    def _still_ready(self, key, token: int, image) -> None:
+        if key is not self._key or token != self._still_token or self._closed or self.full_mesh is None:
+            return                    # another view's, or stale: a later change asked again
+        if image.shape[:2] != self.viewport_size()[::-1]:
+            return
+        self.scene.show_still(image)
+        self.render()
+        self.still_shown.emit()
+
+    def _still_failed(self, key, token, message: str) -> None:
+        if (key is None or key is self._key) and not self._closed:
+            self.hint.emit(f"the full frame could not be drawn: {message}")
 
     def reset_camera(self) -> None:
         """The orbit camera back home; the course camera as the state says."""
@@ -192,12 +275,16 @@ class SceneView(QtWidgets.QWidget):
                                             w / max(h, 1), self.scene.model_corners()))
         self._at_home = True
         self.orbit_moved.emit(self.orbit_eye)
+        if self.state.camera == "orbit":
+            self._ask_still()
 
     def set_orbit_eye(self, eye) -> None:
         """Put the orbit eye at `eye` (a restored or shared view), no longer at home."""
         self.scene.set_orbit_eye(eye)
         self._at_home = False
         self.orbit_moved.emit(self.orbit_eye)
+        if self.state.camera == "orbit":
+            self._ask_still()
 
     def turn(self, d_azimuth: float, d_elevation: float) -> None:
         self.set_orbit_eye(orbit_turn(self.orbit_eye, d_azimuth, d_elevation))
@@ -221,12 +308,15 @@ class SceneView(QtWidgets.QWidget):
             self._refresh_overlays()
         elif "lights" in changed:
             self.overlay.show_lights(self.overlay_flags["lights"], self.state.lights)
+        self._ask_still()
 
     def set_interacting(self, flag: bool) -> None:
         """While the user drags (camera or slider), a large mesh is drawn by its stand-in;
-        letting go draws the full mesh again."""
+        letting go draws the full mesh again (a heavy one's still frame is asked for)."""
         if not self._closed:
             self.scene.set_interacting(flag)       # re-renders through render_callback on a swap
+            if self.full_mesh is not None:
+                self._ask_still()
 
     # -- overlays ----------------------------------------------------------------------------
     def shading_geometry(self):
@@ -336,6 +426,12 @@ class SceneView(QtWidgets.QWidget):
         if not self._closed:
             self._sync_size()
 
+    def showEvent(self, ev):  # noqa: N802
+        """Shown again (the 2x2 view closed): a heavy mesh's still frame, if it is missing."""
+        super().showEvent(ev)
+        if self.full_mesh is not None and not self.scene.still_shown:
+            self._ask_still()
+
     # -- life ------------------------------------------------------------------------------------
     def close_view(self) -> None:
         """Release the scene, the overlay and the interactor (idempotent)."""
@@ -345,6 +441,9 @@ class SceneView(QtWidgets.QWidget):
         if self._unsubscribe:
             self._unsubscribe()
         self.scene.render_callback = None
+        self.stills.cancel(self._key)
+        if self._own_stills:
+            self.stills.close()
         self.overlay.clear()
         self.plotter.removeEventFilter(self)
         self.scene.close()
@@ -365,15 +464,19 @@ class QuadView(QtWidgets.QWidget):
 
     hint = QtCore.Signal(str)
 
-    def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None):
+    def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None,
+                 budget: FrameBudget | None = None, stills: StillFrames | None = None):
         super().__init__(parent)
         self.state = state
         self.states: list[ShadingState] = []
         self.views: list[SceneView] = []
+        budget = budget if budget is not None else FrameBudget()
+        self._own_stills = stills is None          # the four views share one still renderer
+        self.stills = stills if stills is not None else StillFrames(budget, self)
         for term, title in QUAD_TERMS:
             s = state.copy()
             s.terms = term
-            v = SceneView(s, self, title=title)
+            v = SceneView(s, self, title=title, budget=budget, stills=self.stills)
             v.orbit_moved.connect(lambda eye, v=v: self._share_eye(v, eye))
             v.hint.connect(self.hint)
             self.states.append(s)
@@ -406,9 +509,10 @@ class QuadView(QtWidgets.QWidget):
             for s in self.states:
                 s.update(**values)
 
-    def set_mesh(self, mesh) -> None:
+    def set_mesh(self, mesh, stand_in_mesh=None) -> None:
         for v in self.views:
-            v.set_mesh(mesh)
+            v.set_mesh(mesh, stand_in_mesh)
+            stand_in_mesh = v.stand_in_mesh       # one stand-in for the four (same geometry)
 
     def reset_camera(self) -> None:
         for v in self.views:
@@ -425,6 +529,8 @@ class QuadView(QtWidgets.QWidget):
         self._unsubscribe()
         for v in self.views:
             v.close_view()
+        if self._own_stills:
+            self.stills.close()
 
     def closeEvent(self, ev):  # noqa: N802
         self.close_view()
