@@ -132,11 +132,14 @@ def cancel(app, win, path: str, log=print) -> None:
         if when == "read":
             _spin_until(app, lambda: win.loader.dialog is not None and win.loader.dialog.value() >= 300, 300)
             state["clicked"] = time.perf_counter()
-            win.loader.dialog.cancel()
+            win.loader.dialog.findChild(QtWidgets.QPushButton).click()      # the dialog's Cancel
         _spin_until(app, lambda: "back" in state, 300)
         win.loader.prepare = prepare
         win.loader.cancelled.disconnect()
         same = win.view.mesh is before
+        if "back" not in state:
+            log(f"  {stage:<26} NOT cancelled: the load went on")
+            continue
         log(f"  {stage:<26} back after {state['back'] - state['clicked']:.2f} s, previous model kept: {same}")
 
 
