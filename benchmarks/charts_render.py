@@ -89,7 +89,7 @@ def _atomic_text(path, text):
 
 def _atomic_figure(fig, path):
     with atomic_path(path, ".png") as tmp:
-        fig.savefig(tmp, dpi=110)
+        fig.savefig(tmp, dpi=110, format="png")
 
 
 def run(out_dir="docs", log=print) -> list[str]:

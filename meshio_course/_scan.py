@@ -1,11 +1,14 @@
 """The course format's tokenizer: numba kernels that turn text bytes into float64 values.
 
 Owned here: splitting on any whitespace, skipping `#` and `//` comments to the end of
-the line, parsing numbers (correctly rounded on the fast path; tokens the fast path
-cannot round exactly are handed back to Python's float()), and locating a token's
+the line, parsing numbers (correctly rounded on the fast paths: Clinger's for up to 2**53 and
+10**+-22, two-double arithmetic for 16 to 19 significant digits; tokens they cannot round
+for certain are handed back to Python's float()), and locating a token's
 line and column for error messages.  Everything is compiled once and cached on disk.
 """
 from __future__ import annotations
+
+import math
 
 import numpy as np
 from numba import njit
@@ -48,6 +51,44 @@ def _match_word(buf, i, end, word):
         if _lower(buf[i + j]) != word[j]:
             return False
     return True
+
+
+@njit(cache=True, inline="always")
+def _two_product(a, b):
+    """(p, e) with p = fl(a * b) and p + e = a * b exactly (Dekker, Veltkamp's split)."""
+    p = a * b
+    c = 134217729.0 * a                  # 2**27 + 1
+    ahi = c - (c - a)
+    alo = a - ahi
+    c = 134217729.0 * b
+    bhi = c - (c - b)
+    blo = b - bhi
+    return p, ((ahi * bhi - p) + ahi * blo + alo * bhi) + alo * blo
+
+
+@njit(cache=True)
+def _wide(w, e10, pow10):
+    """(value, ok) for w * 10**e10 with 2**53 < w < 2**64 and |e10| <= 22: w split into the
+    nearest double and its exact remainder, the product or quotient carried in two doubles,
+    and the sum rounded once.  ok is False when the result might lie within the carried error
+    of a rounding midpoint (or sits on a power of two); Python's float() then decides."""
+    hi = float(w)
+    hu = np.uint64(hi)
+    lo = float(np.int64(w - hu)) if w >= hu else -float(np.int64(hu - w))
+    big = pow10[abs(e10)]
+    if e10 >= 0:
+        head, err = _two_product(hi, big)
+        tail = err + lo * big
+    else:
+        head = hi / big
+        a, aerr = _two_product(head, big)
+        tail = ((hi - a) - aerr + lo) / big     # (hi - a) - aerr: the division's exact remainder
+    value = head + tail
+    rest = tail - (value - head)                 # head + tail == value + rest exactly
+    m, e = math.frexp(value)
+    half = math.ldexp(1.0, e - 54)               # half a unit in the last place of value
+    ok = m != 0.5 and abs(rest) < half * (1.0 - 2.0 ** -40)
+    return value, ok
 
 
 @njit(cache=True)
@@ -163,6 +204,9 @@ def scan(buf, pos, end, out, count, stop, pow10, slow_idx, slow_start, slow_end,
                         value = value * pow10[e10]
                     else:
                         value = value / pow10[-e10]
+                elif -22 <= e10 <= 22:
+                    value, exact = _wide(w, e10, pow10)
+                    slow = not exact
                 else:
                     slow = True
             if neg:
@@ -210,7 +254,9 @@ def locate_token(buf, target):
                 i += 1
             continue
         start = i
-        while i < n and not _is_space(buf[i]):
+        # a token ends where scan() ends it: at whitespace, '#' or '//'
+        while i < n and not _is_space(buf[i]) and buf[i] != 35 and not (
+                buf[i] == 47 and i + 1 < n and buf[i + 1] == 47):
             i += 1
         if count == target:
             return line, start - line_start + 1, start, i

@@ -2,24 +2,25 @@
 
 Formats are recognised by content, not by extension (`sniff`): the course format,
 Wavefront OBJ, PLY, STL, VTP and legacy VTK.  `load_any` turns any path into a
-`CourseMesh` or raises `CourseFormatError` with one line naming the file.  Every write
-goes to a temporary file in the target folder and is then renamed.
+`CourseMesh` or raises `CourseFormatError` with one line naming the file: the other
+formats are read by the project's own NumPy readers (`meshio_course.formats`), which check
+every count and index before using it, so no file can crash the process.  PLY is written by
+`formats.ply`, the others by VTK's writers, all through `atomic_path`.
 
-PyVista and VTK's readers are imported on first use: they are slow to load, which
-reading the course format never needs.
+PyVista and VTK's writers are imported on first use: they are slow to load, which reading
+never needs.
 """
 from __future__ import annotations
 
 import os
-import re
-import stat
 import struct
 
 import numpy as np
 
+from . import formats
 from .files import atomic_path
-from .format import UNIT_TOLERANCE, CourseFormatError, read, sniff_wavefront, write
-from .mesh import CourseMesh
+from .format import CourseFormatError, ReadCancelled, open_mesh, read, sniff_wavefront, write
+from .mesh import UNIT_TOLERANCE, CourseMesh
 
 __all__ = ["to_polydata", "from_polydata", "sniff", "load_any", "save_any", "FORMATS",
            "format_for_path"]
@@ -74,12 +75,13 @@ def from_polydata(poly, path=None) -> CourseMesh:
 def sniff(path) -> str:
     """The format of `path` by its content: course, obj, ply, stl, vtp or vtk."""
     path = os.fspath(path)
-    try:
-        size = os.path.getsize(path)
-        with open(path, "rb") as f:
-            head = f.read(4096)
-    except OSError as e:
-        raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}") from None
+    with open_mesh(path) as f:
+        size = os.fstat(f.fileno()).st_size
+        head = f.read(4096)
+    return _sniff_head(head, size)
+
+
+def _sniff_head(head: bytes, size: int) -> str:
     if head.startswith(b"\xef\xbb\xbf"):
         head = head[3:]
     stripped = head.lstrip()
@@ -100,116 +102,10 @@ def sniff(path) -> str:
     return "course"
 
 
-def _vtk_reader(fmt: str):
-    """VTK's reader for `fmt`, its module imported on first use (see the module's docstring)."""
-    if fmt == "ply":
-        from vtkmodules.vtkIOPLY import vtkPLYReader as reader
-    elif fmt in ("stl", "obj"):
-        from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
-        reader = vtkSTLReader if fmt == "stl" else vtkOBJReader
-    elif fmt == "vtp":
-        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader as reader
-    else:
-        from vtkmodules.vtkIOLegacy import vtkPolyDataReader as reader
-    return reader()
-
-
-def _run_reader(fmt: str, path: str):
-    """Run VTK's reader for `fmt`.  What VTK says while reading (errors and warnings, from the
-    reader or from the helpers it uses) is caught instead of printed, and any of it turns
-    into one CourseFormatError: a reader that complains has not read the whole file."""
-    from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow, vtkStringOutputWindow
-    reader = _vtk_reader(fmt)
-    reader.SetFileName(path)
-    previous = vtkOutputWindow.GetInstance()
-    previous.Register(None)             # keep it alive while ours stands in
-    caught = vtkStringOutputWindow()
-    verbosity = vtkLogger.GetCurrentVerbosityCutoff()
-    vtkOutputWindow.SetInstance(caught)
-    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
-    try:
-        reader.Update()
-    finally:
-        vtkOutputWindow.SetInstance(previous)
-        vtkLogger.SetStderrVerbosity(verbosity)
-    said = [block.split("\n", 1)[1] for block in caught.GetOutput().split("\n\n")
-            if "\n" in block.strip("\n") and ("ERROR" in block or "Warning" in block)]
-    if said:
-        text = " ".join(said[0].split())
-        text = re.sub(r"^\w+ \(0x[0-9a-f]+\): ", "", text)       # drop "vtkSTLReader (0x..): "
-        raise CourseFormatError(path, None, None, f"cannot be read as {fmt.upper()}: {text[:200]}")
-    return reader.GetOutput()
-
-
-_PLY_SIZES = {"char": 1, "int8": 1, "uchar": 1, "uint8": 1, "short": 2, "int16": 2, "ushort": 2,
-              "uint16": 2, "int": 4, "int32": 4, "uint": 4, "uint32": 4, "float": 4, "float32": 4,
-              "double": 8, "float64": 8}
-
-
-def _check_ply(path: str) -> None:
-    """Refuse a PLY file shorter than its header announces (checked before VTK reads it)."""
-    with open(path, "rb") as f:
-        data = f.read(1 << 16)
-        end = data.find(b"end_header")
-        if end < 0:
-            raise CourseFormatError(path, None, None, "PLY header without 'end_header'")
-        body_start = data.index(b"\n", end) + 1 if b"\n" in data[end:] else len(data)
-        header = data[:end].decode("ascii", "replace").split("\n")
-        f.seek(0, os.SEEK_END)
-        size = f.tell()
-    fmt, elements = "ascii", []
-    for line in header:
-        w = line.split()
-        if not w:
-            continue
-        if w[0] == "format" and len(w) > 1:
-            fmt = w[1]
-        elif w[0] == "element" and len(w) == 3:
-            elements.append([w[1], int(w[2]) if w[2].isdigit() else 0, 0])
-        elif w[0] == "property" and elements:
-            e = elements[-1]
-            if len(w) >= 5 and w[1] == "list":
-                least = 3 if e[0] == "face" else 0       # a face has at least three corners
-                e[2] += _PLY_SIZES.get(w[2], 1) + least * _PLY_SIZES.get(w[3], 1)
-            elif len(w) >= 3:
-                e[2] += _PLY_SIZES.get(w[1], 1)
-    counts = ", ".join(f"{n} '{name}'" for name, n, _ in elements) + " elements"
-    if fmt.startswith("binary"):
-        need = sum(n * b for _, n, b in elements)
-        have = size - body_start
-        if have < need:
-            raise CourseFormatError(path, None, None, f"truncated PLY: the header announces {counts} "
-                                    f"(at least {need} bytes), the file has {have} after the header")
-    else:
-        with open(path, "rb") as f:
-            f.seek(body_start)
-            lines = sum(1 for line in f if line.strip())
-        need = sum(n for _, n, _ in elements)
-        if lines < need:
-            raise CourseFormatError(path, None, None, f"truncated PLY: the header announces {counts} "
-                                    f"({need} lines), the file has {lines}")
-
-
-def _check_regular_file(path: str) -> None:
-    """Refuse what cannot be a mesh file: a missing path, a folder, a device, a FIFO."""
-    try:
-        mode = os.stat(path).st_mode
-    except FileNotFoundError:
-        raise CourseFormatError(path, None, None, "no such file") from None
-    except OSError as e:
-        raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}") from None
-    if stat.S_ISDIR(mode):
-        raise CourseFormatError(path, None, None, "is a folder, not a mesh file")
-    if not stat.S_ISREG(mode):
-        raise CourseFormatError(path, None, None, "not a regular file (a device, pipe or socket): "
-                                "expected a mesh file")
-
-
 def load_any(path, *, progress=None, index_base=None) -> CourseMesh:
     """Read a mesh in any supported format, recognised by content; CourseFormatError (one line,
     naming the file) for anything that is not a readable mesh."""
     path = os.fspath(path)
-    _check_regular_file(path)
     try:
         return _load(path, progress, index_base)
     except MemoryError:
@@ -222,19 +118,11 @@ def _load(path: str, progress, index_base) -> CourseMesh:
     fmt = sniff(path)
     if fmt == "course":
         return read(path, progress=progress, index_base=index_base)
-    if fmt == "ply":
-        _check_ply(path)          # VTK's PLY reader crashes on a truncated binary file
-    out = _run_reader(fmt, path)
-    if out is None or out.GetNumberOfPoints() == 0:
-        raise CourseFormatError(path, None, None, f"no points could be read (read as {fmt.upper()})")
-    if fmt == "stl":
-        out = _pyvista().wrap(out).clean(polys_to_lines=False)   # STL repeats each corner: weld them
-    try:
-        mesh = from_polydata(out, path)
-    except ValueError as e:
-        raise CourseFormatError(path, None, None, f"{e} (read as {fmt.upper()})") from None
-    if progress is not None:
-        progress(1, 1)
+    with open_mesh(path) as f:
+        data = f.read()
+    mesh = formats.read(fmt, path, data)
+    if progress is not None and progress(len(data), len(data)) is False:
+        raise ReadCancelled(path)
     return mesh
 
 
@@ -251,6 +139,24 @@ def format_for_path(path, explicit: str | None = None) -> str:
     return _EXT_FORMAT[ext]
 
 
+def _vtk_writer(fmt: str):
+    """VTK's writer for `fmt` (stl, obj, vtp or vtk), set to write binary where the format has
+    it (imported on first use, see the module's docstring)."""
+    if fmt in ("stl", "obj"):
+        from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
+        writer = vtkSTLWriter if fmt == "stl" else vtkOBJWriter
+    elif fmt == "vtp":
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter as writer
+    else:
+        from vtkmodules.vtkIOLegacy import vtkPolyDataWriter as writer
+    w = writer()
+    if fmt == "vtp":
+        w.SetDataModeToBinary()
+    elif fmt != "obj":
+        w.SetFileTypeToBinary()
+    return w
+
+
 def save_any(path, mesh: CourseMesh, fmt: str | None = None) -> None:
     """Write `mesh` as `fmt` (default: by extension), atomically."""
     path = os.fspath(path)
@@ -258,9 +164,13 @@ def save_any(path, mesh: CourseMesh, fmt: str | None = None) -> None:
     if fmt == "course":
         write(path, mesh)
         return
+    if fmt == "ply":          # vtkPLYWriter adds '.ply' to a name without it: written here
+        with atomic_path(path, FORMATS[fmt]) as tmp:
+            formats.ply.write(tmp, mesh)
+        return
+    writer = _vtk_writer(fmt)
+    writer.SetInputData(to_polydata(mesh))
     with atomic_path(path, FORMATS[fmt]) as tmp:
-        poly = to_polydata(mesh)
-        if fmt == "ply":          # vtkPLYWriter writes float32 normals only
-            poly.point_data["Normals"] = np.asarray(mesh.normals, dtype=np.float32)
-            poly.point_data.active_normals_name = "Normals"
-        poly.save(tmp, recompute_normals=False)  # keep winding and normals
+        writer.SetFileName(tmp)      # the path may have no extension: the writer is chosen here
+        if writer.Write() != 1:
+            raise OSError(f"VTK's {fmt.upper()} writer failed")

@@ -1,18 +1,28 @@
 """Atomic file writing, for every file the project writes: `atomic_path`.
 
-A writer gets a temporary path in the target's folder; when it finishes, the file is
-flushed to disk (fsync) and renamed onto the target with the permissions a new file
-gets; when it fails, the temporary file is removed.  No reader ever sees a partly
-written file.  A target that is a symbolic link is written through: the link's target
-is replaced and the link stays.  OSErrors name the target, not the temporary file.
+A writer gets a temporary path for a file in the target's folder; when it finishes, the file
+is flushed to disk (fsync), given the permissions a new file gets, and put in the target's
+place in one step; when it fails, nothing is left.  No reader ever sees a partly written
+file.  On Linux the file has no name while it is written (O_TMPFILE): the writer's path is
+`/proc/self/fd/N`, and the complete file is linked into the folder (linkat), so a process
+killed mid-write leaves nothing behind.  Where the kernel refuses that link, the complete
+file is copied to a hidden `.shading-lab-*` file beside the target and renamed over it; on
+other systems, or a file system without O_TMPFILE, the writer writes such a hidden file
+itself (a kill can leave that one).  The path may not end in the target's extension:
+writers must be told their format.  A target that is a symbolic link is written through: the link's target is
+replaced and the link stays.  OSErrors name the target, not the temporary file.
 """
 from __future__ import annotations
 
 import contextlib
+import ctypes
+import errno
 import os
 import tempfile
 
 __all__ = ["atomic_path"]
+
+_PREFIX = ".shading-lab-"
 
 
 def _read_umask() -> int:
@@ -33,15 +43,134 @@ def _read_umask() -> int:
 _UMASK = _read_umask()
 
 
+def _unnamed(folder: str):
+    """An O_TMPFILE descriptor in `folder`, or None where the system or file system has none."""
+    flag = getattr(os, "O_TMPFILE", 0)
+    if not flag or not os.path.isdir("/proc/self/fd"):
+        return None
+    try:
+        return os.open(folder, flag | os.O_RDWR | os.O_CLOEXEC, 0o600)
+    except OSError as e:
+        if e.errno in (errno.EOPNOTSUPP, errno.EISDIR, errno.EINVAL, errno.ENOENT):
+            return None           # no O_TMPFILE here (ENOENT: old kernels say so for a folder)
+        raise
+
+
+_AT_FDCWD, _AT_EMPTY_PATH, _AT_SYMLINK_FOLLOW = -100, 0x1000, 0x400
+
+
+def _libc_linkat():
+    try:
+        return ctypes.CDLL(None, use_errno=True).linkat
+    except (OSError, AttributeError):
+        return None
+
+
+_LINKAT = _libc_linkat()
+
+
+def _link(fd: int, name: str) -> bool:
+    """Give the unnamed file `fd` the new name `name`: True when done, False where the kernel
+    allows neither way (linkat of the descriptor itself, or of its /proc link).  FileExistsError
+    when `name` exists."""
+    tries = []
+    if _LINKAT is not None:
+        tries.append((fd, b"", _AT_EMPTY_PATH))
+    tries.append((_AT_FDCWD, f"/proc/self/fd/{fd}".encode(), _AT_SYMLINK_FOLLOW))
+    for dirfd, source, flags in tries:
+        if _LINKAT is None:
+            try:
+                os.link(source, name, follow_symlinks=True)
+                return True
+            except OSError as e:
+                code = e.errno
+        elif _LINKAT(dirfd, source, _AT_FDCWD, os.fsencode(name), flags) == 0:
+            return True
+        else:
+            code = ctypes.get_errno()
+        if code == errno.EEXIST:
+            raise FileExistsError(code, os.strerror(code), name)
+        if code not in (errno.EXDEV, errno.EPERM, errno.EACCES, errno.ENOENT, errno.EINVAL):
+            raise OSError(code, os.strerror(code), name)
+    return False
+
+
+def _hidden_name(folder: str) -> str:
+    return os.path.join(folder, f"{_PREFIX}{os.urandom(6).hex()}.tmp")
+
+
+def _copy_named(fd: int, folder: str) -> str:
+    """The unnamed file's bytes copied to a fresh hidden file in `folder`, flushed; its name."""
+    out, name = tempfile.mkstemp(prefix=_PREFIX, suffix=".tmp", dir=folder)
+    try:
+        offset = 0
+        while chunk := os.pread(fd, 1 << 20, offset):
+            os.write(out, chunk)
+            offset += len(chunk)
+        os.fchmod(out, 0o666 & ~_UMASK)
+        os.fsync(out)
+    except BaseException:
+        os.close(out)
+        os.unlink(name)
+        raise
+    os.close(out)
+    return name
+
+
+def _into_place(fd: int, target: str) -> None:
+    """Give the complete unnamed file `fd` the name `target`, replacing what is there in one step."""
+    folder = os.path.dirname(target)
+    try:
+        if _link(fd, target):
+            return
+        name = _copy_named(fd, folder)
+    except FileExistsError:
+        while True:         # a fresh hidden name beside the target, then renamed over it
+            name = _hidden_name(folder)
+            try:
+                if not _link(fd, name):
+                    name = _copy_named(fd, folder)
+                break
+            except FileExistsError:
+                continue
+    try:
+        os.replace(name, target)
+    except OSError:
+        os.unlink(name)
+        raise
+
+
 @contextlib.contextmanager
 def atomic_path(path, suffix: str = ""):
-    """Yield a temporary path beside `path` (beside the file it links to, for a link);
-    on success fsync it and rename it onto that file."""
+    """Yield a temporary path for a file beside `path` (beside the file it links to, for a link);
+    on success fsync it and put it in that file's place."""
     path = os.fspath(path)
     target = os.path.realpath(path)
     folder = os.path.dirname(target)
     try:
-        fd, tmp = tempfile.mkstemp(prefix=".shading-lab-", suffix=suffix, dir=folder)
+        fd = _unnamed(folder)
+    except OSError as e:
+        raise OSError(e.errno, f"cannot write here: {e.strerror}", path) from None
+    if fd is None:
+        with _named(path, target, folder, suffix) as tmp:
+            yield tmp
+        return
+    try:
+        yield f"/proc/self/fd/{fd}"
+        os.fchmod(fd, 0o666 & ~_UMASK)
+        os.fsync(fd)
+        _into_place(fd, target)
+    except OSError as e:
+        raise OSError(e.errno, e.strerror, path) from None
+    finally:
+        os.close(fd)
+
+
+@contextlib.contextmanager
+def _named(path: str, target: str, folder: str, suffix: str):
+    """The portable scheme: a hidden named file beside the target, renamed over it."""
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=_PREFIX, suffix=suffix, dir=folder)
         os.close(fd)
     except OSError as e:
         raise OSError(e.errno, f"cannot write here: {e.strerror}", path) from None

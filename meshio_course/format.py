@@ -12,14 +12,14 @@ from __future__ import annotations
 
 import os
 import re
+import stat
 
 import numpy as np
 
 from .files import atomic_path
-from .mesh import CourseMesh
-from .normals import vertex_normals
+from .mesh import CourseMesh, settle_given
 
-__all__ = ["read", "write", "CourseFormatError", "ReadCancelled", "sniff_wavefront"]
+__all__ = ["read", "write", "CourseFormatError", "ReadCancelled", "sniff_wavefront", "open_mesh"]
 
 CHUNK = 8 << 20
 # files up to this size are tokenised without the compiled kernel (numba is slow to load)
@@ -30,11 +30,11 @@ _INTEGER = re.compile(rb"[+-]?\d+")
 _ONLY_NUMBER_CHARS = re.compile(rb"[0-9eE.+\-\s]*")
 _NOT_INTEGER_CHARS = re.compile(rb"[^0-9+\-\s]")
 _SLOW_CAP = 1 << 16
+# a token ends at whitespace, '#' or '//' (as in _scan); comments run to the end of the line
+_TOKEN_OR_COMMENT = re.compile(rb"(?:#|//)[^\r\n]*|(?:[^\s#/]|/(?!/))+")
+_INT64_MAX = np.iinfo(np.int64).max
 _WAVEFRONT_KEYWORDS = {b"v", b"vn", b"vt", b"vp", b"f", b"o", b"g", b"s", b"l",
                        b"mtllib", b"usemtl"}
-# normals whose length differs from 1 by more than this are normalised (the format
-# carries about 6 significant digits, so smaller deviations are rounding, not data)
-UNIT_TOLERANCE = 1e-5
 
 
 class CourseFormatError(ValueError):
@@ -55,6 +55,56 @@ class CourseFormatError(ValueError):
 
 class ReadCancelled(Exception):
     """The progress callback asked the reader to stop."""
+
+
+def open_mesh(path):
+    """`path` opened for reading in binary, or a CourseFormatError for what cannot be a mesh
+    file: a missing path, a folder, a device, a FIFO or a socket.  The path is opened without
+    blocking and then checked, so a FIFO with no writer is refused, not waited on."""
+    path = os.fspath(path)
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0)
+    try:
+        fd = os.open(path, flags)
+    except FileNotFoundError:
+        raise CourseFormatError(path, None, None, "no such file") from None
+    except IsADirectoryError:
+        raise CourseFormatError(path, None, None, "is a folder, not a mesh file") from None
+    except OSError as e:
+        raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}") from None
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        if stat.S_ISDIR(mode):
+            raise CourseFormatError(path, None, None, "is a folder, not a mesh file")
+        raise CourseFormatError(path, None, None, "not a regular file (a device, pipe or socket): "
+                                "expected a mesh file")
+    return os.fdopen(fd, "rb")
+
+
+def _line_col(data: bytes, offset: int) -> tuple[int, int]:
+    """(line, column), 1-based, of byte `offset` of `data`; a line ends at LF, CR LF or a lone CR."""
+    head = data[:offset]
+    line = head.count(b"\n") + head.count(b"\r") - head.count(b"\r\n") + 1
+    cr = head.rfind(b"\r")
+    if cr == len(head) - 1 and data[offset:offset + 1] == b"\n":
+        cr = head.rfind(b"\r", 0, cr)                # the CR of a CR LF that offset splits
+        line -= 1
+    start = max(head.rfind(b"\n"), cr) + 1
+    return line, offset - start + 1
+
+
+def _locate_token(data: bytes, target: int) -> tuple[int, int, int, int]:
+    """(line, col, start, end) of token number `target` (header included), as _scan.locate_token."""
+    count = 0
+    for match in _TOKEN_OR_COMMENT.finditer(data):
+        if match.group().startswith((b"#", b"//")):
+            continue
+        if count == target:
+            line, col = _line_col(data, match.start())
+            return line, col, match.start(), match.end()
+        count += 1
+    line, col = _line_col(data, len(data))
+    return line, col, len(data), len(data)
 
 
 def _tokenizer():
@@ -118,30 +168,34 @@ class _Reader:
         self.progress = progress
 
     # -- errors -------------------------------------------------------------
-    def _whole(self) -> np.ndarray:
-        with open(self.path, "rb") as f:
+    def _whole(self) -> bytes:
+        with open_mesh(self.path) as f:
             data = f.read()
         if data.startswith(b"\xef\xbb\xbf"):
             data = b"   " + data[3:]
-        return np.frombuffer(data, dtype=np.uint8)
+        return data
 
     def error_at_token(self, body_index: int, message: str, show=True):
-        buf = self._whole()
-        line, col, start, end = _tokenizer().locate_token(buf, body_index + 2)
+        """The error at token `body_index` of the body (-2, -1: the header's), with its text.
+        Small files are searched by Python (no numba to load), large ones by the compiled kernel."""
+        data = self._whole()
+        if self.compiled:
+            line, col, start, end = _tokenizer().locate_token(np.frombuffer(data, np.uint8), body_index + 2)
+        else:
+            line, col, start, end = _locate_token(data, body_index + 2)
         if show:
-            text = bytes(buf[start:min(end, start + 24)]).decode("utf-8", "replace")
+            text = data[start:min(end, start + 24)].decode("utf-8", "replace")
             message = f"{message}, found '{text}'"
         return CourseFormatError(self.path, int(line), int(col), message)
 
-    def error_at_offset(self, offset: int, message: str):
-        buf = self._whole()
-        line, col = _tokenizer().locate_offset(buf, offset)
-        return CourseFormatError(self.path, int(line), int(col), message)
+    def error_at_offset(self, data: bytes, offset: int, message: str):
+        line, col = _line_col(data, offset)
+        return CourseFormatError(self.path, line, col, message)
 
     def error_at_end(self, message: str):
-        buf = self._whole()
-        line, col = _tokenizer().locate_offset(buf, buf.shape[0])
-        return CourseFormatError(self.path, int(line), None, message)
+        data = self._whole()
+        line, _ = _line_col(data, len(data))
+        return CourseFormatError(self.path, line, None, message)
 
     # -- streaming ------------------------------------------------------------
     def chunks(self, f, total):
@@ -181,12 +235,10 @@ class _Reader:
 
     def read(self, index_base):
         path = self.path
-        try:
-            total = os.path.getsize(path)
-            f = open(path, "rb")
-        except OSError as e:
-            raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}") from None
+        f = open_mesh(path)
         with f:
+            total = os.fstat(f.fileno()).st_size
+            self.compiled = total > SMALL_FILE
             head_bytes = f.read(65536)
             f.seek(0)
             if head_bytes.startswith(b"\xef\xbb\xbf"):
@@ -196,14 +248,13 @@ class _Reader:
                                         "(number of vertices and faces)")
             bad = _looks_binary(head_bytes)
             if bad >= 0:
-                raise self.error_at_offset(bad, "binary data: expected a course mesh text file "
-                                           "(a line 'n m' followed by numbers)")
+                raise self.error_at_offset(head_bytes, bad, "binary data: expected a course mesh text "
+                                           "file (a line 'n m' followed by numbers)")
             if sniff_wavefront(head_bytes):
                 raise CourseFormatError(path, None, None,
                                         "this is a Wavefront OBJ file (v/vn/f lines), not the course "
                                         "format ('n m' then numbers); convert it with "
                                         "'course-mesh convert' or read it with meshio_course.load_any")
-            self.compiled = total > SMALL_FILE
             if not self.compiled:
                 n, m, out, count, nonint = self.scan_small(f.read())
                 self.report(total, total)
@@ -232,7 +283,7 @@ class _Reader:
         """(n, m) from the two header values, or the error that names the bad one."""
         for k in range(2):
             v = head[k]
-            if head_nonint(k) or not (np.isfinite(v) and v >= 0 and v == int(v)):
+            if head_nonint(k) or not (np.isfinite(v) and 0 <= v <= 2.0 ** 53 and v == int(v)):
                 what = "number of vertices n" if k == 0 else "number of faces m"
                 raise self.error_at_token(k - 2, f"header: expected a non-negative integer ({what})")
         return int(head[0]), int(head[1])
@@ -244,18 +295,20 @@ class _Reader:
     def scan_stream(self, f, total):
         """Large files: the compiled tokenizer over one reusable buffer, chunk by chunk."""
         stream = self.chunks(f, total)
-        piece, done = next(stream)
-        # the header: two non-negative integers (the first piece ends on a line break,
-        # so it holds the header unless comments fill more than a whole buffer)
+        # the header: two non-negative integers, in however many pieces comments push it to
         head = np.zeros(2)
         state = _State(head, stop=2)
-        pos = state.run(self, piece, 0, base_index=-2, describe=lambda k: "header")
-        if state.count < 2:
+        for piece, done in stream:
+            pos = state.run(self, piece, 0, base_index=-2, describe=lambda k: "header")
+            if state.count >= 2:
+                break
+            self.report(done, total)
+        else:
             raise self.no_header(state.count)
         n, m = self.header(head, state.kinds_bad)
         # a file of B bytes holds at most B/2 + 1 numbers: never allocate beyond that
         out = np.empty(min(6 * n + 3 * m, total // 2 + 1), dtype=np.float64)
-        body = _State(out, stop=np.iinfo(np.int64).max, marks=(3 * n, 6 * n))
+        body = _State(out, stop=_INT64_MAX, marks=(min(3 * n, _INT64_MAX), min(6 * n, _INT64_MAX)))
         describe = lambda k: _describe(k, n, m, None)  # noqa: E731
         body.run(self, piece, pos, base_index=0, describe=describe)
         self.report(done, total)
@@ -352,24 +405,8 @@ class _Reader:
             raise self.error_at_token(fstart + k, f"face {k // 3}: vertex index out of range: "
                                       + expect)
         faces = _to_indices(fvals, base, self.compiled).reshape(m, 3)
-        repeated = int(np.count_nonzero((faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2])
-                                        | (faces[:, 0] == faces[:, 2])))
-        if repeated:
-            warnings.append(f"{repeated} face(s) repeat a vertex index (degenerate, kept)")
-        normals = None
-        if with_normals:
-            normals = out[3 * n:6 * n].reshape(n, 3)
-            with np.errstate(invalid="ignore", over="ignore"):
-                length = np.sqrt(np.einsum("ij,ij->i", normals, normals))
-            broken = ~np.isfinite(length) | (length == 0) | ~np.isfinite(normals).all(axis=1)
-            off = ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)
-            if off.any():
-                normals[off] /= length[off, None]
-                warnings.append(f"{int(off.sum())} normal(s) were not unit length (normalised)")
-            if broken.any():
-                normals[broken] = vertex_normals(points, faces, "angle")[broken]
-                warnings.append(f"{int(broken.sum())} normal(s) were zero, NaN or infinite "
-                                "(recomputed with angle weights)")
+        normals, said = settle_given(points, faces, out[3 * n:6 * n].reshape(n, 3) if with_normals else None)
+        warnings += said
         return CourseMesh(points, faces, normals, index_base=base, normals_given=with_normals,
                           warnings=warnings, path=self.path, weighting="angle")
 

@@ -12,9 +12,13 @@ import numpy as np
 
 from .normals import vertex_normals
 
-__all__ = ["CourseMesh", "bounding_box", "fit_matrix", "weld", "DEFAULT_MARGIN"]
+__all__ = ["CourseMesh", "bounding_box", "fit_matrix", "weld", "settle_given", "DEFAULT_MARGIN",
+           "UNIT_TOLERANCE"]
 
 DEFAULT_MARGIN = 0.05
+# normals whose length differs from 1 by more than this are normalised (the course format
+# carries about 6 significant digits, so smaller deviations are rounding, not data)
+UNIT_TOLERANCE = 1e-5
 
 
 def _frozen(a: np.ndarray, dtype, name: str, cols: int = 3) -> np.ndarray:
@@ -141,8 +145,50 @@ def fit_matrix(points, aspect: float = 1.0, margin: float = DEFAULT_MARGIN) -> n
     return m
 
 
+def settle_given(points, faces, normals=None) -> tuple[np.ndarray | None, list[str]]:
+    """What every reader does last with checked arrays: (normals, warnings).
+
+    Faces that repeat an index are counted.  Given normals (`normals` not None) whose length is
+    off 1 by more than UNIT_TOLERANCE are normalised; zero, NaN or infinite ones are recomputed
+    with angle weights for those vertices.  Lengths are taken after dividing each normal by its
+    largest component, so neither 1e-161 nor 1.8e308 under- or overflows on the way.
+    """
+    faces = np.asarray(faces)
+    warnings = []
+    repeated = int(np.count_nonzero((faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2])
+                                    | (faces[:, 0] == faces[:, 2])))
+    if repeated:
+        warnings.append(f"{repeated} face(s) repeat a vertex index (degenerate, kept)")
+    if normals is None:
+        return None, warnings
+    normals = np.asarray(normals, dtype=np.float64)
+    if not normals.flags.writeable:
+        normals = normals.copy()
+    with np.errstate(invalid="ignore", over="ignore"):
+        length = np.sqrt(np.einsum("ij,ij->i", normals, normals))
+        odd = np.flatnonzero(~((length > 1e-150) & (length < 1e150)))      # NaN included
+        big = np.max(np.abs(normals[odd]), axis=1)
+        broken = np.zeros(len(normals), bool)
+        broken[odd] = ~np.isfinite(normals[odd]).all(axis=1) | ~(big > 0)
+        fine = ~broken[odd]
+        odd, big = odd[fine], big[fine]
+        length[odd] = np.sqrt(np.einsum("ij,ij->i", normals[odd] / big[:, None],
+                                        normals[odd] / big[:, None])) * big
+    off = ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)
+    if off.any():
+        scale = np.max(np.abs(normals[off]), axis=1, keepdims=True)
+        unit = normals[off] / scale
+        normals[off] = unit / np.sqrt(np.einsum("ij,ij->i", unit, unit))[:, None]
+        warnings.append(f"{int(off.sum())} normal(s) were not unit length (normalised)")
+    if broken.any():
+        normals[broken] = vertex_normals(points, faces, "angle")[broken]
+        warnings.append(f"{int(broken.sum())} normal(s) were zero, NaN or infinite "
+                        "(recomputed with angle weights)")
+    return normals, warnings
+
+
 def weld(points, rel_tol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
-    """Merge points that agree to `rel_tol` of the largest coordinate.
+    """Merge points that agree to `rel_tol` of the largest coordinate (rel_tol 0: equal points).
 
     Returns (first, ids): the welded points are points[first], in order of first
     appearance, and input point i becomes welded point ids[i].
@@ -150,10 +196,32 @@ def weld(points, rel_tol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
     p = np.asarray(points, dtype=np.float64)
     if p.shape[0] == 0:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-    scale = float(np.abs(p).max()) or 1.0
-    keys = np.round(p / (scale * rel_tol)).astype(np.int64)
-    _, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+    if rel_tol == 0:
+        first, inverse = _equal_rows(p + 0.0)          # -0.0 and 0.0 are the same point
+    else:
+        scale = float(np.abs(p).max()) or 1.0
+        keys = np.round(p / (scale * rel_tol)).astype(np.int64)
+        _, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
     order = np.argsort(first)
     rank = np.empty_like(order)
     rank[order] = np.arange(order.size)
     return first[order], rank[inverse.ravel()]
+
+
+def _mix(x):
+    """splitmix64's finaliser: every input bit reaches every output bit."""
+    x = (x ^ (x >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    x = (x ^ (x >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return x ^ (x >> np.uint64(31))
+
+
+def _equal_rows(p):
+    """(first, inverse) of np.unique(p, axis=0), by a hash of each row's bits (one 1-D sort
+    instead of a sort of rows), checked exactly; rows that collide fall back to the row sort."""
+    bits = np.ascontiguousarray(p).view(np.uint64)
+    with np.errstate(over="ignore"):
+        h = _mix(_mix(_mix(bits[:, 0]) ^ bits[:, 1]) ^ bits[:, 2])
+    _, first, inverse = np.unique(h, return_index=True, return_inverse=True)
+    if not (p[first[inverse]] == p).all():
+        _, first, inverse = np.unique(p, axis=0, return_index=True, return_inverse=True)
+    return first, inverse

@@ -54,8 +54,8 @@ def test_convert_round_trip_through_each_format(tmp_path, teapot_path, teapot, f
     r = run_cli("convert", out, back_path, "--to", "course")
     assert r.returncode == 0, r.stderr
     back = mc.read(back_path)
-    # STL has no shared vertices: the 32 faces the collapsed rows make degenerate are lost
-    assert back.n_faces == teapot.n_faces - (32 if fmt == "stl" else 0)
+    # every face comes back, the 32 at the collapsed rows too (they repeat an index, as in the file)
+    assert back.n_faces == teapot.n_faces
     # same geometry: every original point is present (STL may reorder), same box
     c0, l0 = mc.bounding_box(teapot.points)
     c1, l1 = mc.bounding_box(back.points)
@@ -156,7 +156,7 @@ def _bad_vtk_files(folder):
     pv.Sphere().save(sphere)
     pv.Sphere().save(folder / "sphere.vtk")
     files = {"truncated binary PLY": (sphere.read_bytes()[:3000], "truncated PLY"),
-             "truncated legacy VTK": ((folder / "sphere.vtk").read_bytes()[:9000], "cannot be read as VTK"),
+             "truncated legacy VTK": ((folder / "sphere.vtk").read_bytes()[:9000], "legacy VTK: POINTS"),
              "PLY face past the vertices": (
                  b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                  b"property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
@@ -164,7 +164,7 @@ def _bad_vtk_files(folder):
              "ASCII PLY missing its lines": (
                  b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                  b"property float z\nend_header\n0 0 0\n", "truncated PLY"),
-             "corrupt STL": (b"solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0 zz\n", "cannot be read as STL")}
+             "corrupt STL": (b"solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0 zz\n", "ASCII STL")}
     return files
 
 

@@ -256,7 +256,7 @@ def test_binary_garbage(tmp_path, blob):
 
 def test_missing_file_is_a_format_error(tmp_path):
     err = error_of(tmp_path / "nope.obj")
-    assert "cannot open" in err.message
+    assert "no such file" in err.message
 
 
 # -- writer -------------------------------------------------------------------------------

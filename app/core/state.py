@@ -209,6 +209,12 @@ class ShadingState:
             raise ShadingStateError(f"{path}:{e.lineno}:{e.colno}: not valid JSON: {e.msg}") from None
         except UnicodeDecodeError:
             raise ShadingStateError(f"{path}: not a JSON text file (binary data)") from None
+        except RecursionError:
+            raise ShadingStateError(f"{path}: nested too deeply: expected a JSON object of state "
+                                    "fields") from None
+        except ValueError:           # an integer of more digits than Python converts (4300)
+            raise ShadingStateError(f"{path}: a number with too many digits: expected a JSON object "
+                                    "of state fields") from None
         try:
             return cls.from_dict(data)
         except ShadingStateError as e:
