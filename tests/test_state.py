@@ -81,3 +81,30 @@ def test_presets_keep_the_view_settings():
     assert st.shininess == 64.0
     with pytest.raises(ShadingStateError):
         st.apply_preset("nope")
+
+
+@pytest.mark.parametrize("text, fragment", [
+    ("[" * 100_000 + "]" * 100_000, "nested too deeply"),
+    ('{"ka": 1' + "0" * 400 + "}", "ka: expected a number in [0, 1], got an integer of 401 digits"),
+    ('{"ka": 1' + "0" * 5000 + "}", "a number with too many digits"),
+    ('{"light_position": [1' + "0" * 400 + ", 0, 0]}", "light_position[0]: expected a number"),
+])
+def test_state_files_that_once_raised_get_one_line(tmp_path, text, fragment):
+    path = tmp_path / "state.json"
+    path.write_text(text)
+    with pytest.raises(ShadingStateError) as info:
+        ShadingState.load(path)
+    message = str(info.value)
+    assert message.startswith(f"{path}: ") and "\n" not in message and fragment in message
+    assert len(message) < 200
+
+
+def test_render_with_a_deeply_nested_state_file_exits_2_on_one_line(tmp_path, teapot_path):
+    import subprocess
+    import sys
+    path = tmp_path / "state.json"
+    path.write_text("[" * 100_000 + "]" * 100_000)
+    r = subprocess.run([sys.executable, "-m", "shading_lab", "render", str(teapot_path), "-o",
+                        str(tmp_path / "x.png"), "--state", str(path)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "nested too deeply" in r.stderr
+    assert not (tmp_path / "x.png").exists()

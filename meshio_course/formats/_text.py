@@ -68,9 +68,13 @@ def _take_small(data: bytes, pos: int, end: int, cap: int, stop: bool):
     bad = None
     if _ONLY_NUMBER_CHARS.fullmatch(chunk) is None:
         bad = next((k for k, t in enumerate(tokens) if _NUMBER.fullmatch(t) is None), None)
+    if bad is None:
+        try:
+            values = np.array([float(t) for t in tokens[:cap]], dtype=np.float64)
+        except ValueError:          # only number characters, but not a number: '-', '1..2'
+            bad = next(k for k, t in enumerate(tokens) if _NUMBER.fullmatch(t) is None)
     if bad is not None:
         raise TokenError(token_offset(data, pos, bad), bad)
-    values = np.array([float(t) for t in tokens[:cap]], dtype=np.float64)
     if not stop:
         return values, len(tokens), end
     if not tokens:
@@ -117,7 +121,8 @@ def take(data: bytes, pos: int, end: int | None = None, cap: int | None = None,
     last one).  Raises TokenError at the first token that is not a number.
     """
     end = len(data) if end is None else end
-    cap = (end - pos) // 2 + 1 if cap is None else max(0, int(cap))
+    most = (end - pos) // 2 + 1                 # numbers that fit in the bytes: never allocate more
+    cap = most if cap is None else max(0, min(int(cap), most))
     if end - pos <= SMALL_FILE:
         return _take_small(data, pos, end, cap, stop)
     return _take_compiled(data, pos, end, cap, stop)

@@ -28,6 +28,7 @@ _IGNORED = {b"o", b"g", b"s", b"l", b"p", b"mtllib", b"usemtl", b"vp", b"cstype"
 _NOT_INDEX = np.ones(256, bool)           # bytes that cannot be in a corner or between corners
 _NOT_INDEX[list(b"0123456789+-/ \t\n\v\f\r")] = False
 _INDEX = re.compile(rb"[+-]?[0-9]+")
+_HUGE = 2 ** 53          # indices beyond this are out of range anyway: kept at this size
 
 
 _KINDS = (b"v", b"vn", b"vt", b"f")
@@ -193,7 +194,7 @@ def _corners(path, obj):
             _bad_corner(path, obj, per_face, k)
         for j, part in enumerate(parts):
             if part:
-                fields[k, j] = int(part)
+                fields[k, j] = max(-_HUGE, min(_HUGE, int(part)))
     return fields, per_face
 
 
@@ -228,7 +229,7 @@ def _uniform_corners(text: bytes, count: int):
     if found != count * len(layout):
         return None
     fields = np.zeros((count, 3), np.int64)
-    fields[:, list(layout)] = values.reshape(count, len(layout)).astype(np.int64)
+    fields[:, list(layout)] = np.clip(values.reshape(count, len(layout)), -_HUGE, _HUGE).astype(np.int64)
     return fields
 
 

@@ -140,6 +140,9 @@ def _cells(cur, words):
 
 def _counted(cur, name, flat, cells):
     """(offsets, connectivity) of `cells` count-prefixed lists in `flat`, each count checked."""
+    if cells > flat.size:
+        raise cur.error(f"{name}: {cells} cells cannot fit in the {flat.size} values announced",
+                        cur.start)
     if cells and flat.size == 4 * cells and (flat[::4] == 3).all():
         conn = flat.reshape(cells, 4)[:, 1:].reshape(-1)
         return np.arange(cells + 1, dtype=np.int64) * 3, conn

@@ -30,6 +30,7 @@ _TYPES = {"Int8": "i1", "UInt8": "u1", "Int16": "i2", "UInt16": "u2", "Int32": "
 _DEPTH = 32
 _RATIO = 1100
 _CELLS = ("Polys", "Strips")
+_PIECE = ("VTKFile", "PolyData", "Piece")
 
 
 class _Refused(Exception):
@@ -56,25 +57,23 @@ class _Document:
         stack = self.stack
         if len(stack) >= _DEPTH:
             raise _Refused(f"XML nested deeper than {_DEPTH} elements: not a VTP file")
-        parent = stack[-1] if stack else None
+        where = tuple(stack)
         stack.append(name)
-        if parent is None:
+        if not where:
             self.root = attrs if name == "VTKFile" else None
             if self.root is None:
                 raise _Refused(f"the XML's root element is <{name[:30]}>, not <VTKFile>")
-        elif name == "Piece" and parent == "PolyData":
+        elif name == "Piece" and where == ("VTKFile", "PolyData"):
             self.pieces.append({"attrs": attrs, "Normals": None})
-        elif name == "PointData" and parent == "Piece":
+        elif name == "PointData" and where == _PIECE:
             self.pieces[-1]["normals_name"] = attrs.get("Normals")
-        elif name == "DataArray" and self.pieces and len(stack) >= 2:
-            self.array = self._wanted(parent, attrs)
-        elif name == "AppendedData" and parent == "VTKFile":
+        elif name == "DataArray" and where[:3] == _PIECE and len(where) == 4:
+            self.array = self._wanted(where[3], attrs)
+        elif name == "AppendedData" and where == ("VTKFile",):
             self.appended = attrs
 
     def _wanted(self, parent, attrs):
         piece = self.pieces[-1]
-        if self.stack[-3:-1] != ["Piece", parent]:
-            return None
         if parent == "Points":
             key = "Points"
         elif parent == "PointData" and attrs.get("Name") == piece.get("normals_name"):
@@ -228,7 +227,8 @@ class _Decoder:
                 if size > len(body):
                     raise fail(self.path, f"VTP {what}: {size} bytes announced, {len(body)} there")
                 return body[:size]
-            n_blocks = np.frombuffer(base64.b64decode(text[:_chars(h)])[:h], self.header, 1)
+            first = base64.b64decode(text[:_chars(h)])[:h]
+            n_blocks = np.frombuffer(first, self.header, 1) if len(first) == h else np.zeros(0)
             if n_blocks.size == 0 or int(n_blocks[0]) > len(text):
                 raise fail(self.path, f"VTP {what}: a compressed block header that does not fit the data")
             chars = _chars(h * (3 + int(n_blocks[0])))

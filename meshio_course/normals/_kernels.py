@@ -94,17 +94,21 @@ def _bbox(p):
     return lo, hi, -1
 
 
-def _scale_of(p):
-    """An exact power of two taking the size of a sample of the points near 1 (it only
-    guards against over- and underflow, so a sample is enough)."""
+def _frame(p):
+    """(centre, s): the bounding box's centre and an exact power of two s that takes its largest
+    side into [0.5, 1) (clamped to 2**-1022 .. 2**1023: a subnormal mesh then still has edges
+    far from underflow).  Taken over every point and in halves, so no box overflows.  Raises
+    ValueError for a non-finite point."""
     if p.shape[0] == 0:
-        return 1.0
-    q = p[:: max(1, p.shape[0] // 4096)]
-    lo, hi = q.min(axis=0), q.max(axis=0)
-    diag = float(np.max(hi - lo))
-    if not diag > 0 or not np.isfinite(diag):
-        return 1.0
-    return math.ldexp(1.0, -math.frexp(diag)[1])
+        return np.zeros(3), 1.0
+    lo, hi, bad = _bbox(p)
+    if bad >= 0:
+        raise ValueError(f"points must be finite: point {bad} is {p[bad].tolist()}")
+    centre = lo * 0.5 + hi * 0.5
+    half = float(np.max(hi * 0.5 - lo * 0.5))
+    if not half > 0:
+        return centre, 1.0
+    return centre, math.ldexp(1.0, min(1023, max(-1022, -math.frexp(half)[1] - 1)))
 
 
 def _fix_isolated(p, out, vstatus):
@@ -113,27 +117,12 @@ def _fix_isolated(p, out, vstatus):
     if iso.size == 0:
         return
     centre, _ = _frame(p)
-    d = p[iso] - centre
+    d = p[iso] * 0.5 - centre * 0.5                # halves: no overflow at 1.7e308
     m = np.max(np.abs(d), axis=1, keepdims=True)
     ok = m[:, 0] > 0
     d = np.where(ok[:, None], d / np.where(m > 0, m, 1.0), 0.0)
     ln = np.linalg.norm(d, axis=1, keepdims=True)
     out[iso] = np.where(ok[:, None], d / np.where(ln > 0, ln, 1.0), [0.0, 0.0, 1.0])
-
-
-def _frame(p):
-    """(centre, scale): bbox centre and an exact power of two taking the bbox diagonal near 1.
-    Raises ValueError for a non-finite point."""
-    if p.shape[0] == 0:
-        return np.zeros(3), 1.0
-    lo, hi, bad = _bbox(p)
-    if bad >= 0:
-        raise ValueError(f"points must be finite: point {bad} is {p[bad].tolist()}")
-    centre = (lo + hi) / 2.0
-    diag = float(np.sqrt(np.sum(((hi - lo) / 2.0) ** 2))) * 2.0
-    if not diag > 0 or not np.isfinite(diag):
-        return centre, 1.0
-    return centre, math.ldexp(1.0, -math.frexp(diag)[1])
 
 
 # --------------------------------------------------------------------------- kernels
@@ -210,14 +199,17 @@ def _weights_mode(mode, cn, l01, l02, l12, d0, d1):
     return _w_max(cn, l01, l02, l12, d0, d1)
 
 
+# Faces whose squared edges (in the frame of `_frame`) sum to between these bounds take the
+# plain path: there even a sliver at the degenerate limit has a cross product whose square
+# neither under- nor overflows.  The others (faces 1e-60 of the mesh's size or smaller, edges
+# that overflowed) are recomputed in a frame of their own (`_geometry_scaled`).
+_SAFE_LO, _SAFE_HI = 2.0 ** -400, 2.0 ** 400
+
+
 @njit(cache=True, inline="always")
-def _geometry(p, i, j, k, s):
-    ax = (p[j, 0] - p[i, 0]) * s
-    ay = (p[j, 1] - p[i, 1]) * s
-    az = (p[j, 2] - p[i, 2]) * s
-    bx = (p[k, 0] - p[i, 0]) * s
-    by = (p[k, 1] - p[i, 1]) * s
-    bz = (p[k, 2] - p[i, 2]) * s
+def _shape(ax, ay, az, bx, by, bz):
+    """The face's e1 x e2, its length, squared edge lengths, corner dot products, and whether
+    it has area, from its edge vectors e1 = (ax, ay, az), e2 = (bx, by, bz)."""
     cx = ay * bz - az * by
     cy = az * bx - ax * bz
     cz = ax * by - ay * bx
@@ -235,8 +227,67 @@ def _geometry(p, i, j, k, s):
     return ok, cx, cy, cz, cn, l01, l02, l12, d0, d1
 
 
+@njit(cache=True)
+def _geometry_scaled(p, i, j, k, es):
+    """(`_shape`, u) of a face in a frame of its own: its edges (halved where the difference of
+    two huge coordinates overflows) scaled by the power of two that takes the longest near 1.
+    The face's edges in the mesh frame (scale 2**es) are the scaled ones times 2**u."""
+    ax = p[j, 0] - p[i, 0]
+    ay = p[j, 1] - p[i, 1]
+    az = p[j, 2] - p[i, 2]
+    bx = p[k, 0] - p[i, 0]
+    by = p[k, 1] - p[i, 1]
+    bz = p[k, 2] - p[i, 2]
+    half = 0
+    if not (math.isfinite(ax) and math.isfinite(ay) and math.isfinite(az) and math.isfinite(bx)
+            and math.isfinite(by) and math.isfinite(bz)):
+        ax = p[j, 0] * 0.5 - p[i, 0] * 0.5
+        ay = p[j, 1] * 0.5 - p[i, 1] * 0.5
+        az = p[j, 2] * 0.5 - p[i, 2] * 0.5
+        bx = p[k, 0] * 0.5 - p[i, 0] * 0.5
+        by = p[k, 1] * 0.5 - p[i, 1] * 0.5
+        bz = p[k, 2] * 0.5 - p[i, 2] * 0.5
+        half = 1
+    m = max(abs(ax), abs(ay), abs(az), abs(bx), abs(by), abs(bz))
+    if not (m > 0.0 and math.isfinite(m)):          # a point repeated, or not finite
+        return _shape(0.0, 0.0, 0.0, 0.0, 0.0, 0.0), 0
+    et = -math.frexp(m)[1]
+    shape = _shape(math.ldexp(ax, et), math.ldexp(ay, et), math.ldexp(az, et),
+                   math.ldexp(bx, et), math.ldexp(by, et), math.ldexp(bz, et))
+    return shape, es + half - et
+
+
+@njit(cache=True, inline="always")
+def _frame_factor(mode, u):
+    """What a face's weights are multiplied by when its shape was taken with edges 2**-u of
+    their size in the mesh frame: area weights go as edge**2, max weights as edge**-2,
+    constant and angle weights not at all.  Clamped, so that no weight overflows."""
+    if mode == 1:
+        return math.ldexp(1.0, max(-1074, 2 * u))
+    if mode == 3:
+        return math.ldexp(1.0, min(960, -2 * u))
+    return 1.0
+
+
+@njit(cache=True, inline="always")
+def _geometry(p, i, j, k, s, es, mode):
+    """(`_shape`, weight factor) of face (i, j, k): its edges scaled by s = 2**es, or, when
+    their squared lengths leave [_SAFE_LO, _SAFE_HI], `_geometry_scaled` and its factor."""
+    ax = (p[j, 0] - p[i, 0]) * s
+    ay = (p[j, 1] - p[i, 1]) * s
+    az = (p[j, 2] - p[i, 2]) * s
+    bx = (p[k, 0] - p[i, 0]) * s
+    by = (p[k, 1] - p[i, 1]) * s
+    bz = (p[k, 2] - p[i, 2]) * s
+    size = ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz
+    if _SAFE_LO < size < _SAFE_HI:
+        return _shape(ax, ay, az, bx, by, bz), 1.0
+    shape, u = _geometry_scaled(p, i, j, k, es)
+    return shape, _frame_factor(mode, u)
+
+
 @njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
-def _accumulate_area(p, faces, s, acc, f0, f1):
+def _accumulate_area(p, faces, s, es, acc, base, f0, f1):
     """`_accumulate_range` for area weights, written out lean."""
     bad = 0
     n = p.shape[0]
@@ -253,13 +304,28 @@ def _accumulate_area(p, faces, s, acc, f0, f1):
         bx = (p[k, 0] - p[i, 0]) * s
         by = (p[k, 1] - p[i, 1]) * s
         bz = (p[k, 2] - p[i, 2]) * s
-        cx = ay * bz - az * by
-        cy = az * bx - ax * bz
-        cz = ax * by - ay * bx
-        cn = math.sqrt(cx * cx + cy * cy + cz * cz)
-        if not cn > DEGENERATE_TOL * (ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz):
-            bad += 1
-            continue
+        size = ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz
+        if _SAFE_LO < size < _SAFE_HI:
+            cx = ay * bz - az * by
+            cy = az * bx - ax * bz
+            cz = ax * by - ay * bx
+            cn = math.sqrt(cx * cx + cy * cy + cz * cz)
+            if not cn > DEGENERATE_TOL * size:
+                bad += 1
+                continue
+        else:
+            (ok, cx, cy, cz, cn, l01, l02, l12, d0, d1), u = _geometry_scaled(p, i, j, k, es)
+            if not ok:
+                bad += 1
+                continue
+            g = _frame_factor(1, u)
+            cx *= g
+            cy *= g
+            cz *= g
+            cn *= g
+        i -= base
+        j -= base
+        k -= base
         acc[i, 0] += cx
         acc[i, 1] += cy
         acc[i, 2] += cz
@@ -276,14 +342,14 @@ def _accumulate_area(p, faces, s, acc, f0, f1):
 
 
 @njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
-def _accumulate_range(p, faces, s, mode, acc, f0, f1):
-    """Add faces f0..f1 into acc (n, 4): xyz = sum w (e1 x e2), [3] = sum w |e1 x e2|.
-    Returns how many faces were skipped, or -1 - f for the first face f with an index
-    out of range (nothing after it is added)."""
+def _accumulate_range(p, faces, s, es, mode, acc, base, f0, f1):
+    """Add faces f0..f1 into acc, whose row r is vertex base + r: xyz = sum w (e1 x e2),
+    [3] = sum w |e1 x e2|.  Returns how many faces were skipped, or -1 - f for the first
+    face f with an index out of range (nothing after it is added)."""
     bad = 0
     n = p.shape[0]
     if mode == 1:                                 # area: the lean loop (the most used one)
-        return _accumulate_area(p, faces, s, acc, f0, f1)
+        return _accumulate_area(p, faces, s, es, acc, base, f0, f1)
     fa = faces[f0:f1]      # a slice: the loop index is provably >= 0 (no wraparound checks)
     for f in range(fa.shape[0]):
         i = fa[f, 0]
@@ -291,11 +357,17 @@ def _accumulate_range(p, faces, s, mode, acc, f0, f1):
         k = fa[f, 2]
         if not (0 <= i < n and 0 <= j < n and 0 <= k < n):
             return -1 - (f0 + f)                         # index out of range: the caller raises
-        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+        (ok, cx, cy, cz, cn, l01, l02, l12, d0, d1), g = _geometry(p, i, j, k, s, es, mode)
         if not ok:
             bad += 1
             continue
         w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
+        w0 *= g
+        w1 *= g
+        w2 *= g
+        i -= base
+        j -= base
+        k -= base
         acc[i, 0] += w0 * cx
         acc[i, 1] += w0 * cy
         acc[i, 2] += w0 * cz
@@ -312,7 +384,7 @@ def _accumulate_range(p, faces, s, mode, acc, f0, f1):
 
 
 @njit(cache=True)
-def _face_status(p, faces, s):
+def _face_status(p, faces, s, es):
     m = faces.shape[0]
     status = np.zeros(m, np.uint8)
     for f in range(m):
@@ -322,34 +394,37 @@ def _face_status(p, faces, s):
         if i == j or j == k or i == k:
             status[f] = FACE_REPEATED
             continue
-        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+        (ok, cx, cy, cz, cn, l01, l02, l12, d0, d1), g = _geometry(p, i, j, k, s, es, 0)
         if not ok:
             status[f] = FACE_DEGENERATE
     return status
 
 
-@njit(cache=True, nogil=True)
-def _finalize_slow(x, y, z, w, out, v, vstatus, p, centre):
-    """Finalize one vertex off the fast path: rescaled, cancelled or isolated.  Returns
-    1 when the vertex is flagged."""
+@njit(cache=True, nogil=True, inline="always")
+def _finalize(x, y, z, w, out, v, vstatus):
+    """Normalise vertex v's sum (x, y, z) with weight w into out[v]; returns 1 when the vertex
+    is flagged (isolated: no weight; cancelled: the sum is too short for its weight)."""
+    ln2 = x * x + y * y + z * z
+    if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:     # fast path: no over/underflow
+        ln = math.sqrt(ln2)
+        if ln > CANCEL_TOL * w:
+            inv = 1.0 / ln
+            out[v, 0] = x * inv
+            out[v, 1] = y * inv
+            out[v, 2] = z * inv
+            return 0
     m = max(abs(x), abs(y), abs(z))
     if w > 0.0 and m > 0.0:
         x /= m
         y /= m
         z /= m
         ln = math.sqrt(x * x + y * y + z * z)
-        if ln * m > CANCEL_TOL * w:
+        if ln > CANCEL_TOL * (w / m):
             out[v, 0] = x / ln
             out[v, 1] = y / ln
             out[v, 2] = z / ln
             return 0
-    if w > 0.0:
-        vstatus[v] = VERT_CANCELLED      # filled by _fix_cancelled
-        out[v, 0] = 0.0
-        out[v, 1] = 0.0
-        out[v, 2] = 1.0
-        return 1
-    vstatus[v] = VERT_ISOLATED           # filled by _fix_isolated
+    vstatus[v] = VERT_CANCELLED if w > 0.0 else VERT_ISOLATED   # filled in afterwards
     out[v, 0] = 0.0
     out[v, 1] = 0.0
     out[v, 2] = 1.0
@@ -357,59 +432,59 @@ def _finalize_slow(x, y, z, w, out, v, vstatus, p, centre):
 
 
 @njit(cache=True)
-def _vertex_normals_serial(p, faces, s, mode, centre):
+def _vertex_normals_serial(p, faces, s, es, mode):
     n = p.shape[0]
     out = np.empty((n, 3), np.float64)
     vstatus = np.zeros(n, np.uint8)
     acc = np.zeros((n, 4), np.float64)
-    bad = _accumulate_range(p, faces, s, mode, acc, 0, faces.shape[0])
+    bad = _accumulate_range(p, faces, s, es, mode, acc, 0, 0, faces.shape[0])
     if bad < 0:
         return out, vstatus, bad, 0
     flagged = 0
     for v in range(n):
-        x = acc[v, 0]
-        y = acc[v, 1]
-        z = acc[v, 2]
-        w = acc[v, 3]
-        ln2 = x * x + y * y + z * z
-        if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:     # fast path: no over/underflow
-            ln = math.sqrt(ln2)
-            if ln > CANCEL_TOL * w:
-                inv = 1.0 / ln
-                out[v, 0] = x * inv
-                out[v, 1] = y * inv
-                out[v, 2] = z * inv
-                continue
-        flagged += _finalize_slow(x, y, z, w, out, v, vstatus, p, centre)
+        flagged += _finalize(acc[v, 0], acc[v, 1], acc[v, 2], acc[v, 3], out, v, vstatus)
     return out, vstatus, bad, flagged
 
 
 @njit(cache=True, nogil=True)
-def _reduce_range(accs, out, vstatus, p, centre, v0, v1):
-    """Sum the per-thread buffers for vertices v0..v1 and normalise; returns the number
-    of flagged vertices."""
-    nt = accs.shape[0]
+def _lane_windows(faces, bounds, n):
+    """(first, last) vertex index each lane's faces touch, clamped to 0..n-1; lane q holds
+    faces bounds[q]..bounds[q+1]."""
+    lanes = bounds.shape[0] - 1
+    first = np.full(lanes, n - 1, np.int64)
+    last = np.zeros(lanes, np.int64)
+    for q in range(lanes):
+        lo = n - 1
+        hi = 0
+        for f in range(bounds[q], bounds[q + 1]):
+            for c in range(3):
+                v = min(max(faces[f, c], 0), n - 1)
+                lo = min(lo, v)
+                hi = max(hi, v)
+        first[q] = lo
+        last[q] = max(hi, lo)
+    return first, last
+
+
+@njit(cache=True, nogil=True)
+def _reduce_lanes(accs, rows, first, last, out, vstatus, v0, v1):
+    """Sum, in lane order, the lanes' partial sums for vertices v0..v1 (lane q's row for vertex
+    v is rows[q] + v - first[q]) and normalise; returns the number of flagged vertices."""
+    lanes = first.shape[0]
     flagged = 0
     for v in range(max(v0, 0), min(v1, out.shape[0])):
-        x = accs[0, v, 0]
-        y = accs[0, v, 1]
-        z = accs[0, v, 2]
-        w = accs[0, v, 3]
-        for t in range(1, nt):
-            x += accs[t, v, 0]
-            y += accs[t, v, 1]
-            z += accs[t, v, 2]
-            w += accs[t, v, 3]
-        ln2 = x * x + y * y + z * z
-        if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:
-            ln = math.sqrt(ln2)
-            if ln > CANCEL_TOL * w:
-                inv = 1.0 / ln
-                out[v, 0] = x * inv
-                out[v, 1] = y * inv
-                out[v, 2] = z * inv
-                continue
-        flagged += _finalize_slow(x, y, z, w, out, v, vstatus, p, centre)
+        x = 0.0
+        y = 0.0
+        z = 0.0
+        w = 0.0
+        for q in range(lanes):
+            if first[q] <= v <= last[q]:
+                r = rows[q] + v - first[q]
+                x += accs[r, 0]
+                y += accs[r, 1]
+                z += accs[r, 2]
+                w += accs[r, 3]
+        flagged += _finalize(x, y, z, w, out, v, vstatus)
     return flagged
 
 
@@ -426,48 +501,61 @@ def _pool(workers):
 
 
 def _run_blocks(nthreads, nblocks, job):
-    """Run job(thread, block) for every block; threads take the next free block (so a
-    thread the OS preempts just does fewer).  The calling thread works too."""
+    """Run job(block) for every block; threads take the next free block (so a thread the OS
+    preempts just does fewer).  The calling thread works too."""
     counter = itertools.count()
 
-    def worker(t):
+    def worker():
         while True:
             b = next(counter)          # atomic under the GIL
             if b >= nblocks:
                 return
-            job(t, b)
-    futures = [_pool(nthreads - 1).submit(worker, t) for t in range(1, nthreads)]
-    worker(0)
+            job(b)
+    futures = [_pool(nthreads - 1).submit(worker) for _ in range(1, nthreads)]
+    worker()
     for fut in futures:
         fut.result()
 
 
-def _vertex_normals_par(p, faces, s, mode, centre, nthreads):
-    """Parallel version of `_vertex_normals_serial`: Python threads run the nogil
-    kernels on blocks of faces, each into its own buffer, then on blocks of vertices."""
+def _lanes_for(m):
+    """Lanes of a large mesh: a number that depends on m alone (never on the threads), so
+    that the sums, and the normals, are the same bits however many threads run them."""
+    return min(LANES, max(2, m // 100_000))
+
+
+def _vertex_normals_lanes(p, faces, s, es, mode, nthreads):
+    """The normals of a large mesh: its faces cut into `_lanes_for(m)` runs, each summed in
+    face order into a buffer of its own (covering the vertices it touches), by `nthreads`
+    threads taking lanes as they come free; then, per vertex, the lanes summed in lane order
+    and normalised, in blocks of vertices.  Results do not depend on the threads."""
     n, m = p.shape[0], faces.shape[0]
     out = np.empty((n, 3), np.float64)
     vstatus = np.zeros(n, np.uint8)
-    accs = np.zeros((nthreads, n, 4), np.float64)
-    nb = (m + _BLOCK - 1) // _BLOCK
-    bads = np.zeros(max(nb, 1), np.int64)
+    lanes = _lanes_for(m)
+    bounds = (np.arange(lanes + 1, dtype=np.int64) * m) // lanes
+    first, last = _lane_windows(faces, bounds, n)
+    rows = np.zeros(lanes + 1, np.int64)
+    np.cumsum(last - first + 1, out=rows[1:])
+    accs = np.zeros((int(rows[-1]), 4), np.float64)
+    bads = np.zeros(lanes, np.int64)
 
-    def acc_job(t, b):
-        bads[b] = _accumulate_range(p, faces, s, mode, accs[t], b * _BLOCK, min(m, (b + 1) * _BLOCK))
-    _run_blocks(nthreads, nb, acc_job)
+    def acc_job(q):
+        bads[q] = _accumulate_range(p, faces, s, es, mode, accs[rows[q]:rows[q + 1]], first[q],
+                                    bounds[q], bounds[q + 1])
+    _run_blocks(min(nthreads, lanes), lanes, acc_job)
     if bads.min() < 0:
         return out, vstatus, int(bads[bads < 0].max()), 0
     nvb = (n + _VBLOCK - 1) // _VBLOCK
     flags = np.zeros(max(nvb, 1), np.int64)
 
-    def red_job(t, b):
-        flags[b] = _reduce_range(accs, out, vstatus, p, centre, b * _VBLOCK, (b + 1) * _VBLOCK)
+    def red_job(b):
+        flags[b] = _reduce_lanes(accs, rows, first, last, out, vstatus, b * _VBLOCK, (b + 1) * _VBLOCK)
     _run_blocks(nthreads, nvb, red_job)
     return out, vstatus, int(bads.sum()), int(flags.sum())
 
 
 @njit(cache=True)
-def _fix_cancelled(p, faces, s, mode, vstatus, out):
+def _fix_cancelled(p, faces, s, es, mode, vstatus, out):
     """Cancelled vertices take the unit normal of their heaviest incident face."""
     n = p.shape[0]
     best = np.full(n, -1.0)
@@ -475,7 +563,7 @@ def _fix_cancelled(p, faces, s, mode, vstatus, out):
         i = faces[f, 0]
         j = faces[f, 1]
         k = faces[f, 2]
-        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+        (ok, cx, cy, cz, cn, l01, l02, l12, d0, d1), g = _geometry(p, i, j, k, s, es, mode)
         if not ok:
             continue
         w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
@@ -483,7 +571,7 @@ def _fix_cancelled(p, faces, s, mode, vstatus, out):
             v = faces[f, c]
             if vstatus[v] != VERT_CANCELLED:
                 continue
-            w = (w0 if c == 0 else (w1 if c == 1 else w2)) * cn
+            w = (w0 if c == 0 else (w1 if c == 1 else w2)) * g * cn
             if w > best[v]:
                 best[v] = w
                 out[v, 0] = cx / cn
@@ -492,11 +580,12 @@ def _fix_cancelled(p, faces, s, mode, vstatus, out):
 
 
 @njit(cache=True)
-def _face_normals_kernel(p, faces, s):
+def _face_normals_kernel(p, faces, s, es):
     m = faces.shape[0]
     out = np.zeros((m, 3), np.float64)
     for f in range(m):
-        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, faces[f, 0], faces[f, 1], faces[f, 2], s)
+        (ok, cx, cy, cz, cn, l01, l02, l12, d0, d1), g = _geometry(p, faces[f, 0], faces[f, 1],
+                                                                   faces[f, 2], s, es, 0)
         if ok:
             out[f, 0] = cx / cn
             out[f, 1] = cy / cn
@@ -508,12 +597,19 @@ def _face_normals_kernel(p, faces, s):
 def face_normals(points, faces):
     p, f = _prepare(points, faces)
     _, s = _frame(p)
-    return _face_normals_kernel(p, f, s)
+    return _face_normals_kernel(p, f, s, _exponent(s))
+
+
+def _exponent(s: float) -> int:
+    """k for the power of two s = 2**k."""
+    return math.frexp(s)[1] - 1
 
 
 # Meshes with fewer faces run the serial kernel (a thread launch costs more than
-# it saves there); set to a huge number to force serial everywhere.
+# it saves there); set to a huge number to force serial everywhere.  Larger ones are cut
+# into lanes (at most LANES), summed apart and then in lane order, whatever the threads.
 PARALLEL_MIN_FACES = 200_000
+LANES = 8
 
 
 FORCE_THREADS = None     # an int overrides the choice (benchmarks)
@@ -554,25 +650,23 @@ def _compute(points, faces, weighting, want_status=False):
     if weighting not in _MODE:
         raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
     p, f = _prepare(points, faces, check_faces=False)    # the kernels check the indices
-    s = _scale_of(p)
-    centre = np.zeros(3)
+    _, s = _frame(p)                                     # raises for a non-finite point
+    es = _exponent(s)
     mode = _MODE[weighting]
     nt = _threads_for(f.shape[0], mode)
     t0 = time.perf_counter()
-    if nt > 1:
-        out, vstatus, bad, flagged = _vertex_normals_par(p, f, s, mode, centre, nt)
+    if f.shape[0] >= PARALLEL_MIN_FACES:
+        out, vstatus, bad, flagged = _vertex_normals_lanes(p, f, s, es, mode, nt)
     else:
-        out, vstatus, bad, flagged = _vertex_normals_serial(p, f, s, mode, centre)
+        out, vstatus, bad, flagged = _vertex_normals_serial(p, f, s, es, mode)
     _record(mode, nt, f.shape[0], time.perf_counter() - t0)
     if bad < 0:
         _raise_range(f, p.shape[0], -1 - bad)
-    if bad or flagged:
-        _frame(p)                          # raises for a non-finite point (skipped or isolated)
     if flagged:
         _fix_isolated(p, out, vstatus)
     if flagged and (vstatus == VERT_CANCELLED).any():
-        _fix_cancelled(p, f, s, mode, vstatus, out)
-    status = _face_status(p, f, s) if want_status else None
+        _fix_cancelled(p, f, s, es, mode, vstatus, out)
+    status = _face_status(p, f, s, es) if want_status else None
     return p, f, out, status, vstatus
 
 
@@ -675,7 +769,7 @@ def orient(points, faces):
     nf[flip] = nf[flip][:, [0, 2, 1]]
     # signed volume per closed component (in a local frame, float64)
     centre, s = _frame(p)
-    q = (p - centre) * s
+    q = (p * 0.5 - centre * 0.5) * s          # halves: no overflow; the volume's sign is all we need
     a, b, c = q[nf[:, 0]], q[nf[:, 1]], q[nf[:, 2]]
     vol6 = np.einsum("ij,ij->i", a, np.cross(b, c))
     vol6[~valid] = 0.0
