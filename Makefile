@@ -10,7 +10,7 @@ SYSPKGS := xvfb libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 
            libxcb-xinerama0 libxcb-shape0 libxcb-randr0 libxcb-xkb1 libxkbcommon-x11-0 libxcb-cursor0 \
            xdotool openbox
 
-.PHONY: run test sysdeps venv teapot baselines screenshot charts bench clean
+.PHONY: run test sysdeps venv teapot baselines screenshot charts bench fuzz clean
 
 venv:
 	@sh tools/venv.sh $(VENV) $(PY)
@@ -57,6 +57,11 @@ bench: sysdeps venv
 	$(BIN)/python -m benchmarks.bench_gui
 	$(BIN)/python -m benchmarks.bench_lod
 	$(BIN)/python -m benchmarks.bench_lights
+
+# The fuzz soak: 100,000 mutated course files and 10,000 of the other formats, each read in a
+# supervised child process; exits non-zero on any exception but the clean error, crash or hang.
+fuzz: venv
+	$(BIN)/python -m tests.fuzz
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache

@@ -85,7 +85,7 @@ def test_presets_keep_the_view_settings():
 
 @pytest.mark.parametrize("text, fragment", [
     ("[" * 100_000 + "]" * 100_000, "nested too deeply"),
-    ('{"ka": 1' + "0" * 400 + "}", "ka: expected a number in [0, 1], got an integer of 401 digits"),
+    ('{"ka": 1' + "0" * 400 + "}", "ka: expected a number in [0, 1], got a number too large to hold"),
     ('{"ka": 1' + "0" * 5000 + "}", "a number with too many digits"),
     ('{"light_position": [1' + "0" * 400 + ", 0, 0]}", "light_position[0]: expected a number"),
 ])

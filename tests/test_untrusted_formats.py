@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 import meshio_course as mc
+from tests.fuzz.cases import vtk_variants
 
 TRI = (b"element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
        b"element face 1\nproperty list uchar int vertex_indices\nend_header\n")
@@ -124,68 +125,11 @@ def test_byte_mutated_binary_plys_are_read_or_refused_never_crash(tmp_path):
 
 
 # -- what the readers accept agrees with VTK's readers -----------------------------------------
-
-def _variants(folder):
-    """(label, path) of a sphere (normals included) and a quad plane in every variant VTK writes."""
-    import pyvista as pv
-    from vtkmodules.vtkFiltersCore import vtkStripper
-    from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
-    from vtkmodules.vtkIOPLY import vtkPLYWriter
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-    sphere = pv.Sphere(theta_resolution=9, phi_resolution=7).compute_normals()
-    quads = pv.Plane(i_resolution=3, j_resolution=2)
-    strip = vtkStripper()
-    strip.SetInputData(sphere)
-    strip.Update()
-    strips = pv.wrap(strip.GetOutput())
-    out = []
-    for name, mesh in (("sphere", sphere), ("quads", quads)):
-        for binary in (True, False):
-            for ext in (".ply", ".vtk", ".vtp"):
-                path = folder / f"{name}-{binary}{ext}"
-                mesh.save(path, binary=binary)
-                out.append((path.name, path))
-        path = folder / f"{name}.obj"
-        mesh.save(path)
-        out.append((path.name, path))
-    w = vtkPLYWriter()
-    w.SetInputData(sphere)
-    w.SetFileTypeToBinary()
-    w.SetDataByteOrderToBigEndian()
-    w.SetFileName(str(folder / "sphere-big-endian.ply"))
-    w.Write()
-    out.append(("sphere-big-endian.ply", folder / "sphere-big-endian.ply"))
-    for version in (42, 51):
-        for binary in (True, False):
-            lw = vtkPolyDataWriter()
-            lw.SetInputData(strips)
-            lw.SetFileVersion(version)
-            lw.SetFileTypeToBinary() if binary else lw.SetFileTypeToASCII()
-            path = folder / f"strips-{version}-{binary}.vtk"
-            lw.SetFileName(str(path))
-            lw.Write()
-            out.append((path.name, path))
-    for mode in ("binary", "appended-raw", "appended-base64"):
-        for compressor in ("none", "zlib", "lzma"):
-            for mesh_name, mesh in (("sphere", sphere), ("strips", strips)):
-                xw = vtkXMLPolyDataWriter()
-                xw.SetInputData(mesh)
-                xw.SetDataModeToBinary() if mode == "binary" else xw.SetDataModeToAppended()
-                xw.SetEncodeAppendedData(mode == "appended-base64")
-                {"none": xw.SetCompressorTypeToNone, "zlib": xw.SetCompressorTypeToZLib,
-                 "lzma": xw.SetCompressorTypeToLZMA}[compressor]()
-                if compressor == "zlib":
-                    xw.SetHeaderTypeToUInt64()
-                path = folder / f"{mesh_name}-{mode}-{compressor}.vtp"
-                xw.SetFileName(str(path))
-                xw.Write()
-                out.append((path.name, path))
-    return out
-
-
 def test_every_variant_vtk_writes_reads_as_vtk_reads_it(tmp_path):
     import pyvista as pv
-    for label, path in _variants(tmp_path):
+    for label, path in vtk_variants(tmp_path):
+        if label.endswith(".stl"):          # VTK's reader merges STL corners its own way: below
+            continue
         ours = mc.load_any(path)
         theirs = pv.read(path).triangulate()
         # binary data is the same bits; text is read to float64, where VTK keeps float32

@@ -1,7 +1,7 @@
 """Numbers in the other formats' text: runs of whitespace-separated numbers read into float64.
 
 `take(data, pos, end, cap)` reads the numbers of data[pos:end] (or the first `cap` of them
-when `stop` is set) with the course format's number grammar: up to `SMALL_FILE` bytes by
+when `stop` is set) with the course format's number grammar: up to `format.SMALL_FILE` bytes by
 Python's `bytes.split` and `float`, larger runs by the compiled tokenizer (`_scan`, imported
 on first use: numba is slow to load).  A token that is not a number raises `TokenError` with
 its byte offset; `#` and `/` are never part of these formats' numbers.  `line_col` turns an
@@ -13,7 +13,8 @@ import re
 
 import numpy as np
 
-from ..format import _NUMBER, _ONLY_NUMBER_CHARS, SMALL_FILE
+from .. import format as course_format
+from ..format import _NUMBER, _ONLY_NUMBER_CHARS
 
 __all__ = ["take", "TokenError", "line_col", "token_offset", "integers"]
 
@@ -44,7 +45,7 @@ def line_col(data: bytes, offset: int) -> tuple[int, int]:
 
 def token_offset(data: bytes, pos: int, k: int) -> int:
     """Byte offset of token number k (0-based) of data[pos:], or len(data) when there are fewer."""
-    if len(data) - pos <= SMALL_FILE:
+    if len(data) - pos <= course_format.SMALL_FILE:
         for j, match in enumerate(_TOKEN.finditer(data, pos)):
             if j == k:
                 return match.start()
@@ -123,14 +124,17 @@ def take(data: bytes, pos: int, end: int | None = None, cap: int | None = None,
     end = len(data) if end is None else end
     most = (end - pos) // 2 + 1                 # numbers that fit in the bytes: never allocate more
     cap = most if cap is None else max(0, min(int(cap), most))
-    if end - pos <= SMALL_FILE:
+    if end - pos <= course_format.SMALL_FILE:            # the course reader's threshold
         return _take_small(data, pos, end, cap, stop)
     return _take_compiled(data, pos, end, cap, stop)
 
 
-def integers(values: np.ndarray) -> int:
-    """Position of the first value that is not an integer of at most 2**53 in size, or -1."""
-    ok = (values == np.floor(values)) & (np.abs(values) <= 2.0 ** 53)
-    if ok.all():
-        return -1
-    return int(np.argmin(ok))
+def integers(values: np.ndarray, block: int = 1 << 20) -> int:
+    """Position of the first value that is not an integer of at most 2**53 in size, or -1
+    (checked a block at a time, so the temporaries stay small)."""
+    for start in range(0, values.size, block):
+        v = values[start:start + block]
+        ok = (v == np.floor(v)) & (np.abs(v) <= 2.0 ** 53)
+        if not ok.all():
+            return start + int(np.argmin(ok))
+    return -1

@@ -320,10 +320,13 @@ def _ascii_uniform(path, data, pos, e, rec, layout, k):
     out, col = {}, 0
     for p, c in zip(e.props, layout):
         if c:
-            items = rec[:, col + 1:col + c].reshape(-1)
-            _check_integers(path, data, pos, e, p, items, lambda q: k + (q // (c - 1)) * rec.shape[1]
-                            + col + 1 + q % (c - 1))
-            out[p[0]] = (items, np.arange(e.count + 1, dtype=np.int64) * (c - 1))
+            block = rec[:, col + 1:col + c]
+            rows = max(1, (1 << 20) // max(c - 1, 1))          # a block of rows at a time
+            for r0 in range(0, e.count, rows):
+                part = block[r0:r0 + rows].reshape(-1)
+                _check_integers(path, data, pos, e, p, part, lambda q: k + (r0 + q // (c - 1)) * rec.shape[1]
+                                + col + 1 + q % (c - 1))
+            out[p[0]] = (block.astype(np.int64).reshape(-1), np.arange(e.count + 1, dtype=np.int64) * (c - 1))
             col += c
         else:
             out[p[0]] = rec[:, col]
@@ -400,6 +403,7 @@ def read(path: str, data: bytes):
         items, offsets = tables["face"][key]
         faces = polygons(path, np.asarray(items, dtype=np.int64), offsets, len(points), "PLY face",
                          places["face"])
+    del tables, v                    # the body's numbers: freed before the mesh is finished
     return finish(path, points, faces, normals, where=places["vertex"])
 
 

@@ -8,9 +8,9 @@ for numbers at the ends of what a reader must expect, and the counts in headers 
 """
 from __future__ import annotations
 
-import os
 import re
 import tempfile
+from pathlib import Path
 
 import numpy as np
 
@@ -121,66 +121,72 @@ def other_case(rng, seeds: list[tuple[str, bytes]]) -> bytes:
     return mutate(data, rng)
 
 
-def other_seeds() -> list[tuple[str, bytes]]:
-    """(name, bytes) of a small mesh in every variant of the other formats (written once)."""
+def vtk_variants(folder) -> list[tuple[str, Path]]:
+    """(label, path) of small meshes in every variant VTK writes, saved in `folder`: a sphere
+    with normals and a quad plane as PLY (binary, ASCII, big-endian), STL, OBJ, legacy VTK and
+    VTP; the sphere in triangle strips as legacy VTK 4.2 and 5.1 (binary, ASCII) and VTP; VTP in
+    ascii, binary and appended (raw, base64) data, uncompressed, zlib (64-bit headers) or LZMA."""
     import pyvista as pv
     from vtkmodules.vtkFiltersCore import vtkStripper
     from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
     from vtkmodules.vtkIOPLY import vtkPLYWriter
     from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
-    tri = pv.Sphere(theta_resolution=6, phi_resolution=5).compute_normals()
+    folder = Path(folder)
+    sphere = pv.Sphere(theta_resolution=9, phi_resolution=7).compute_normals()
     quads = pv.Plane(i_resolution=3, j_resolution=2)
     strip = vtkStripper()
-    strip.SetInputData(tri)
+    strip.SetInputData(sphere)
     strip.Update()
     strips = pv.wrap(strip.GetOutput())
-    seeds = []
+    out = []
+    for name, mesh in (("sphere", sphere), ("quads", quads)):
+        for binary in (True, False):
+            for ext in (".ply", ".vtk", ".vtp"):
+                out.append(folder / f"{name}-{binary}{ext}")
+                mesh.save(out[-1], binary=binary)
+            out.append(folder / f"{name}-{binary}.stl")
+            mesh.triangulate().save(out[-1], binary=binary)
+        out.append(folder / f"{name}.obj")
+        mesh.save(out[-1])
+    w = vtkPLYWriter()
+    w.SetInputData(sphere)
+    w.SetFileTypeToBinary()
+    w.SetDataByteOrderToBigEndian()
+    out.append(folder / "sphere-big-endian.ply")
+    w.SetFileName(str(out[-1]))
+    w.Write()
+    for version in (42, 51):
+        for binary in (True, False):
+            lw = vtkPolyDataWriter()
+            lw.SetInputData(strips)
+            lw.SetFileVersion(version)
+            lw.SetFileTypeToBinary() if binary else lw.SetFileTypeToASCII()
+            out.append(folder / f"strips-{version}-{binary}.vtk")
+            lw.SetFileName(str(out[-1]))
+            lw.Write()
+    for mode in ("binary", "appended-raw", "appended-base64"):
+        for compressor in ("none", "zlib", "lzma"):
+            for name, mesh in (("sphere", sphere), ("strips", strips)):
+                xw = vtkXMLPolyDataWriter()
+                xw.SetInputData(mesh)
+                xw.SetDataModeToBinary() if mode == "binary" else xw.SetDataModeToAppended()
+                xw.SetEncodeAppendedData(mode == "appended-base64")
+                {"none": xw.SetCompressorTypeToNone, "zlib": xw.SetCompressorTypeToZLib,
+                 "lzma": xw.SetCompressorTypeToLZMA}[compressor]()
+                if compressor == "zlib":
+                    xw.SetHeaderTypeToUInt64()
+                out.append(folder / f"{name}-{mode}-{compressor}.vtp")
+                xw.SetFileName(str(out[-1]))
+                xw.Write()
+    return [(p.name, p) for p in out]
+
+
+def other_seeds() -> list[tuple[str, bytes]]:
+    """(name, bytes) of every `vtk_variants` file and of two hand-written ones (OBJ with texture
+    coordinates, negative indices, a quad and a line; STL with two solids)."""
     with tempfile.TemporaryDirectory() as tmp:
-        def saved(label, write):
-            path = os.path.join(tmp, "seed")
-            write(path)
-            with open(path, "rb") as f:
-                seeds.append((label, f.read()))
-        def by_pyvista(mesh, ext, **kw):
-            def write(path):
-                mesh.save(path + ext, **kw)
-                os.replace(path + ext, path)
-            return write
-        for mesh_name, mesh in (("tri", tri), ("quads", quads)):
-            for binary in (True, False):
-                saved(f"ply {mesh_name} {binary}", by_pyvista(mesh, ".ply", binary=binary))
-                saved(f"stl {mesh_name} {binary}", by_pyvista(mesh.triangulate(), ".stl", binary=binary))
-            saved(f"obj {mesh_name}", by_pyvista(mesh, ".obj"))
-        w = vtkPLYWriter()
-        w.SetInputData(tri)
-        w.SetFileTypeToBinary()
-        w.SetDataByteOrderToBigEndian()
-        w.SetFileName(os.path.join(tmp, "big.ply"))
-        saved("ply big-endian", lambda p: (w.Write(), os.replace(os.path.join(tmp, "big.ply"), p)))
-        for mesh_name, mesh in (("tri", tri), ("strips", strips)):
-            for version in (42, 51):
-                for binary in (True, False):
-                    lw = vtkPolyDataWriter()
-                    lw.SetInputData(mesh)
-                    lw.SetFileVersion(version)
-                    lw.SetFileTypeToBinary() if binary else lw.SetFileTypeToASCII()
-                    saved(f"vtk {mesh_name} {version} {binary}",
-                          lambda p, x=lw: (x.SetFileName(p), x.Write()))
-            for mode in ("ascii", "binary", "appended raw", "appended base64"):
-                for compressor in ("none", "zlib", "lzma"):
-                    if mode == "ascii" and compressor != "none":
-                        continue
-                    xw = vtkXMLPolyDataWriter()
-                    xw.SetInputData(mesh)
-                    {"ascii": xw.SetDataModeToAscii, "binary": xw.SetDataModeToBinary}.get(
-                        mode, xw.SetDataModeToAppended)()
-                    xw.SetEncodeAppendedData(mode == "appended base64")
-                    {"none": xw.SetCompressorTypeToNone, "zlib": xw.SetCompressorTypeToZLib,
-                     "lzma": xw.SetCompressorTypeToLZMA}[compressor]()
-                    if compressor == "zlib":
-                        xw.SetHeaderTypeToUInt64()
-                    saved(f"vtp {mesh_name} {mode} {compressor}", lambda p, x=xw: (x.SetFileName(p), x.Write()))
+        seeds = [(label, path.read_bytes()) for label, path in vtk_variants(tmp)]
     seeds.append(("obj hand", b"# hand-written\nmtllib x.mtl\no thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0 1\n"
                                b"vt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\ng g1\nusemtl m\ns off\n"
                                b"f 1/1/1 2/2/1 3/3/1\nf -3/-2/-1 -1/-1/-1 -2/-3/-1\nf 1 2 4 3\nl 1 2\n"))

@@ -87,15 +87,16 @@ def plan(args):
         yield (kind, k, WEIGHTINGS[int(rng.integers(0, 4))]), data
 
 
-def run(args, command=None, log=print) -> dict[str, Counter]:
-    """Run the soak; returns {case kind: Counter of outcomes}."""
+def run(args, command=None, cases=None, log=print) -> dict[str, Counter]:
+    """Run the soak (the cases of `plan(args)`, or `cases`: ((kind, index, weighting), bytes)
+    pairs, through `command`, the worker); returns {case kind: Counter of outcomes}."""
     command = command or [sys.executable, "-m", "tests.fuzz.worker"]
     keep = Path(args.keep)
     counts = {"course": Counter(), "other": Counter()}
     shm = "/dev/shm" if os.path.isdir("/dev/shm") else None
     with tempfile.TemporaryDirectory(dir=shm) as folder:
         workers = [Worker(folder, i, command) for i in range(args.workers)]
-        cases = plan(args)
+        cases = iter(plan(args) if cases is None else cases)
         busy: list[Worker] = []
         idle = list(workers)
         exhausted = False
