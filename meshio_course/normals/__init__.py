@@ -7,19 +7,21 @@ sin(angle)/(|e1||e2|) (max, Max 1999; exact for points on a sphere).
 Numerics (one rule each; nothing returned is ever NaN or Inf):
 * Frame: coordinates are converted to float64 (float32 input too) and every
   triangle is computed from its edge vectors p1-p0, p2-p0, i.e. in a frame local
-  to that triangle, then scaled by one exact power of two chosen from the whole
-  bounding box (taken in halves, so no box overflows).  A face whose scaled edges
-  would under- or overflow on the way (one 1e-60 of the mesh's size, or edges
-  between coordinates near +-1.7e308) is scaled by a power of two of its own,
-  and its weights corrected by the exact factor (area weights go as edge^2, max
-  weights as edge^-2; clamped so no sum overflows).  Results therefore do not
-  depend on an offset (1e6, 1e8) nor on the absolute size of the mesh, anywhere
-  between the smallest subnormal and the largest finite double, beyond the
-  input's own rounding; points that are NaN or infinite are a ValueError.
-* Reproducible: a mesh of PARALLEL_MIN_FACES faces or more is summed in lanes
-  (contiguous runs of faces, their number fixed by the face count alone), each
-  in face order, then lane by lane in order; the threads only decide who sums a
-  lane, so the result is the same bits for any number of threads, every run.
+  to that triangle, then scaled by one exact power of two chosen from the bounding
+  box of a sample of the points (taken in halves, so no box overflows).  A face
+  whose scaled edges would under- or overflow on the way (one 1e-60 of the mesh's
+  size, edges between coordinates near +-1.7e308, or a face the sample misjudged)
+  is computed in a power-of-two frame of its own, in a second pass, and its
+  weights corrected by the exact factor (area weights go as edge^2, max weights
+  as edge^-2; clamped so no sum overflows).  Results therefore do not depend on an
+  offset (1e6, 1e8) nor on the absolute size of the mesh, anywhere between the
+  smallest subnormal and the largest finite double, beyond the input's own
+  rounding; a NaN or infinite point is a ValueError.
+* Reproducible: from PARALLEL_MIN_FACES faces on, each thread owns a run of
+  vertices and adds, over all faces in face order, only to its own; one thread
+  adds every face, in the same order, to all three corners.  Every vertex sums
+  the same terms in the same order, so the normals are the same bits for any
+  number of threads and on every run.
 * Degenerate face (zero area, including a zero-length edge; the test is relative:
   |e1 x e2| <= 1e-13 (|e1|^2 + |e2|^2), e1, e2 the edges from the first corner)
   and repeated index (i == j etc.): the face is skipped for every weighting and

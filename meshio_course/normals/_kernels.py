@@ -76,22 +76,42 @@ def _check_faces(f, n):
 
 @njit(cache=True, nogil=True)
 def _bbox(p):
-    """(lo, hi, first non-finite point or -1) in one pass."""
-    lo = np.full(3, np.inf)
-    hi = np.full(3, -np.inf)
+    """(lo, hi, first non-finite point or -1) in one pass (a NaN or an infinity turns the
+    running x * 0 into NaN; only then is the bad point looked for)."""
+    x0 = y0 = z0 = np.inf
+    x1 = y1 = z1 = -np.inf
+    check = 0.0
     for i in range(p.shape[0]):
         x = p[i, 0]
         y = p[i, 1]
         z = p[i, 2]
-        if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
-            return lo, hi, i
-        lo[0] = min(lo[0], x)
-        hi[0] = max(hi[0], x)
-        lo[1] = min(lo[1], y)
-        hi[1] = max(hi[1], y)
-        lo[2] = min(lo[2], z)
-        hi[2] = max(hi[2], z)
-    return lo, hi, -1
+        check += x * 0.0 + y * 0.0 + z * 0.0
+        x0 = min(x0, x)
+        x1 = max(x1, x)
+        y0 = min(y0, y)
+        y1 = max(y1, y)
+        z0 = min(z0, z)
+        z1 = max(z1, z)
+    bad = -1
+    if check != 0.0:
+        for i in range(p.shape[0]):
+            if not (math.isfinite(p[i, 0]) and math.isfinite(p[i, 1]) and math.isfinite(p[i, 2])):
+                bad = i
+                break
+    return np.array([x0, y0, z0]), np.array([x1, y1, z1]), bad
+
+
+def _scale_of(p):
+    """The scale of `_frame` from a sample of the points: it only keeps most faces on the plain
+    path (a face the sample misjudges is computed in a frame of its own), so a sample will do."""
+    if p.shape[0] == 0:
+        return 1.0
+    q = p[:: max(1, p.shape[0] // 4096)]
+    with np.errstate(invalid="ignore"):
+        half = float(np.max(q.max(axis=0) * 0.5 - q.min(axis=0) * 0.5))
+    if not (half > 0 and math.isfinite(half)):
+        return 1.0
+    return math.ldexp(1.0, min(1023, max(-1022, -math.frexp(half)[1] - 1)))
 
 
 def _frame(p):
@@ -199,10 +219,10 @@ def _weights_mode(mode, cn, l01, l02, l12, d0, d1):
     return _w_max(cn, l01, l02, l12, d0, d1)
 
 
-# Faces whose squared edges (in the frame of `_frame`) sum to between these bounds take the
-# plain path: there even a sliver at the degenerate limit has a cross product whose square
-# neither under- nor overflows.  The others (faces 1e-60 of the mesh's size or smaller, edges
-# that overflowed) are recomputed in a frame of their own (`_geometry_scaled`).
+# Faces whose squared edges (in the frame of `_frame`) sum to between these bounds take the plain
+# path: there even a sliver at the degenerate limit has a cross product whose square neither
+# under- nor overflows.  The others (faces 1e-60 of the mesh's size or smaller, edges that
+# overflowed) are computed in a frame of their own (`_geometry_scaled`), in a second pass.
 _SAFE_LO, _SAFE_HI = 2.0 ** -400, 2.0 ** 400
 
 
@@ -228,10 +248,10 @@ def _shape(ax, ay, az, bx, by, bz):
 
 
 @njit(cache=True)
-def _geometry_scaled(p, i, j, k, es):
-    """(`_shape`, u) of a face in a frame of its own: its edges (halved where the difference of
-    two huge coordinates overflows) scaled by the power of two that takes the longest near 1.
-    The face's edges in the mesh frame (scale 2**es) are the scaled ones times 2**u."""
+def _geometry_scaled(p, i, j, k, es, mode):
+    """`_geometry` of a face in a frame of its own: its edges (halved where the difference of two
+    huge coordinates overflows) scaled by the power of two that takes the longest near 1; the
+    last value is the factor its weights are corrected by (`_frame_factor`)."""
     ax = p[j, 0] - p[i, 0]
     ay = p[j, 1] - p[i, 1]
     az = p[j, 2] - p[i, 2]
@@ -249,12 +269,18 @@ def _geometry_scaled(p, i, j, k, es):
         bz = p[k, 2] * 0.5 - p[i, 2] * 0.5
         half = 1
     m = max(abs(ax), abs(ay), abs(az), abs(bx), abs(by), abs(bz))
-    if not (m > 0.0 and math.isfinite(m)):          # a point repeated, or not finite
-        return _shape(0.0, 0.0, 0.0, 0.0, 0.0, 0.0), 0
-    et = -math.frexp(m)[1]
-    shape = _shape(math.ldexp(ax, et), math.ldexp(ay, et), math.ldexp(az, et),
-                   math.ldexp(bx, et), math.ldexp(by, et), math.ldexp(bz, et))
-    return shape, es + half - et
+    et = 0
+    if m > 0.0 and math.isfinite(m):               # else a point repeated: no area below
+        et = -math.frexp(m)[1]
+        ax = math.ldexp(ax, et)
+        ay = math.ldexp(ay, et)
+        az = math.ldexp(az, et)
+        bx = math.ldexp(bx, et)
+        by = math.ldexp(by, et)
+        bz = math.ldexp(bz, et)
+    ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _shape(ax, ay, az, bx, by, bz)
+    # the scaled edges times 2**u are the edges in the mesh frame (scale 2**es)
+    return ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, _frame_factor(mode, es + half - et)
 
 
 @njit(cache=True, inline="always")
@@ -270,42 +296,72 @@ def _frame_factor(mode, u):
 
 
 @njit(cache=True, inline="always")
+def _size(ax, ay, az, bx, by, bz):
+    """|e1|^2 + |e2|^2, the one expression every loop sorts faces by (`_SAFE_LO`, `_SAFE_HI`)."""
+    return ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz
+
+
+@njit(cache=True, inline="always")
+def _edges(p, i, j, k, s):
+    return ((p[j, 0] - p[i, 0]) * s, (p[j, 1] - p[i, 1]) * s, (p[j, 2] - p[i, 2]) * s,
+            (p[k, 0] - p[i, 0]) * s, (p[k, 1] - p[i, 1]) * s, (p[k, 2] - p[i, 2]) * s)
+
+
+@njit(cache=True, inline="always")
 def _geometry(p, i, j, k, s, es, mode):
-    """(`_shape`, weight factor) of face (i, j, k): its edges scaled by s = 2**es, or, when
-    their squared lengths leave [_SAFE_LO, _SAFE_HI], `_geometry_scaled` and its factor."""
-    ax = (p[j, 0] - p[i, 0]) * s
-    ay = (p[j, 1] - p[i, 1]) * s
-    az = (p[j, 2] - p[i, 2]) * s
-    bx = (p[k, 0] - p[i, 0]) * s
-    by = (p[k, 1] - p[i, 1]) * s
-    bz = (p[k, 2] - p[i, 2]) * s
-    size = ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz
-    if _SAFE_LO < size < _SAFE_HI:
-        return _shape(ax, ay, az, bx, by, bz), 1.0
-    shape, u = _geometry_scaled(p, i, j, k, es)
-    return shape, _frame_factor(mode, u)
+    """`_shape` of face (i, j, k) from its edges scaled by s = 2**es, and the factor its weights
+    take (1), or `_geometry_scaled` for a face off the plain path.  (The accumulation loops
+    spell this out and leave the scaled faces to a pass of their own: faster code.)"""
+    ax, ay, az, bx, by, bz = _edges(p, i, j, k, s)
+    g = 1.0
+    if _SAFE_LO < _size(ax, ay, az, bx, by, bz) < _SAFE_HI:
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _shape(ax, ay, az, bx, by, bz)
+    else:
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g = _geometry_scaled(p, i, j, k, es, mode)
+    return ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g
 
 
-@njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
-def _accumulate_area(p, faces, s, es, acc, base, f0, f1):
-    """`_accumulate_range` for area weights, written out lean."""
+@njit(cache=True, inline="always")
+def _add(acc, v, w, cx, cy, cz, cn):
+    """acc[v] += w * (cx, cy, cz, cn)."""
+    acc[v, 0] += w * cx
+    acc[v, 1] += w * cy
+    acc[v, 2] += w * cz
+    acc[v, 3] += w * cn
+
+
+@njit(cache=True, inline="always")
+def _sum_plain(p, faces, s, mode, acc, v0, v1, ranged):
+    """The first pass: add the faces on the plain path into acc (n, 4) at their corners (with
+    `ranged`, only those in v0..v1-1; faces with none there are passed over): xyz = sum
+    w (e1 x e2), [3] = sum w |e1 x e2|.  Each vertex sums its faces in face order whatever the
+    range, so ranges summed apart equal one sum over all.  Returns (faces skipped, or -1 - f
+    for the first face f with an index out of range, nothing after it added; faces left to
+    `_accumulate_scaled`).  Area weights take a lean loop of their own (the most used)."""
     bad = 0
+    scaled = 0
     n = p.shape[0]
-    fa = faces[f0:f1]      # a slice: the loop index is provably >= 0 (no wraparound checks)
-    for f in range(fa.shape[0]):
-        i = fa[f, 0]
-        j = fa[f, 1]
-        k = fa[f, 2]
+    hi = hj = hk = True
+    for f in range(faces.shape[0]):
+        i = faces[f, 0]
+        j = faces[f, 1]
+        k = faces[f, 2]
         if not (0 <= i < n and 0 <= j < n and 0 <= k < n):
-            return -1 - (f0 + f)
-        ax = (p[j, 0] - p[i, 0]) * s
-        ay = (p[j, 1] - p[i, 1]) * s
-        az = (p[j, 2] - p[i, 2]) * s
-        bx = (p[k, 0] - p[i, 0]) * s
-        by = (p[k, 1] - p[i, 1]) * s
-        bz = (p[k, 2] - p[i, 2]) * s
-        size = ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz
-        if _SAFE_LO < size < _SAFE_HI:
+            return -1 - f, scaled                        # index out of range: the caller raises
+        if ranged and not (v0 <= min(i, j, k) and max(i, j, k) < v1):    # not all its own
+            hi = v0 <= i < v1
+            hj = v0 <= j < v1
+            hk = v0 <= k < v1
+            if not (hi or hj or hk):
+                continue
+        elif ranged:
+            hi = hj = hk = True
+        ax, ay, az, bx, by, bz = _edges(p, i, j, k, s)
+        size = _size(ax, ay, az, bx, by, bz)
+        if not _SAFE_LO < size < _SAFE_HI:
+            scaled += 1                                  # left to _accumulate_scaled
+            continue
+        if mode == 1:
             cx = ay * bz - az * by
             cy = az * bx - ax * bz
             cz = ax * by - ay * bx
@@ -313,74 +369,80 @@ def _accumulate_area(p, faces, s, es, acc, base, f0, f1):
             if not cn > DEGENERATE_TOL * size:
                 bad += 1
                 continue
+            w0 = w1 = w2 = 1.0
         else:
-            (ok, cx, cy, cz, cn, l01, l02, l12, d0, d1), u = _geometry_scaled(p, i, j, k, es)
+            ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _shape(ax, ay, az, bx, by, bz)
             if not ok:
                 bad += 1
                 continue
-            g = _frame_factor(1, u)
-            cx *= g
-            cy *= g
-            cz *= g
-            cn *= g
-        i -= base
-        j -= base
-        k -= base
-        acc[i, 0] += cx
-        acc[i, 1] += cy
-        acc[i, 2] += cz
-        acc[i, 3] += cn
-        acc[j, 0] += cx
-        acc[j, 1] += cy
-        acc[j, 2] += cz
-        acc[j, 3] += cn
-        acc[k, 0] += cx
-        acc[k, 1] += cy
-        acc[k, 2] += cz
-        acc[k, 3] += cn
-    return bad
+            w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
+        if hi:
+            _add(acc, i, w0, cx, cy, cz, cn)
+        if hj:
+            _add(acc, j, w1, cx, cy, cz, cn)
+        if hk:
+            _add(acc, k, w2, cx, cy, cz, cn)
+    return bad, scaled
 
 
 @njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
-def _accumulate_range(p, faces, s, es, mode, acc, base, f0, f1):
-    """Add faces f0..f1 into acc, whose row r is vertex base + r: xyz = sum w (e1 x e2),
-    [3] = sum w |e1 x e2|.  Returns how many faces were skipped, or -1 - f for the first
-    face f with an index out of range (nothing after it is added)."""
-    bad = 0
-    n = p.shape[0]
-    if mode == 1:                                 # area: the lean loop (the most used one)
-        return _accumulate_area(p, faces, s, es, acc, base, f0, f1)
-    fa = faces[f0:f1]      # a slice: the loop index is provably >= 0 (no wraparound checks)
-    for f in range(fa.shape[0]):
-        i = fa[f, 0]
-        j = fa[f, 1]
-        k = fa[f, 2]
-        if not (0 <= i < n and 0 <= j < n and 0 <= k < n):
-            return -1 - (f0 + f)                         # index out of range: the caller raises
-        (ok, cx, cy, cz, cn, l01, l02, l12, d0, d1), g = _geometry(p, i, j, k, s, es, mode)
+def _accumulate_all(p, faces, s, mode, acc):
+    """`_sum_plain` into every vertex (the serial kernel of meshes below PARALLEL_MIN_FACES)."""
+    if mode == 1:
+        return _sum_plain(p, faces, s, 1, acc, 0, 0, False)
+    return _sum_plain(p, faces, s, mode, acc, 0, 0, False)
+
+
+@njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
+def _accumulate_range(p, faces, s, mode, acc, v0, v1):
+    """`_sum_plain` into vertices v0..v1-1 only (larger meshes, on any number of threads)."""
+    if mode == 1:
+        return _sum_plain(p, faces, s, 1, acc, v0, v1, True)
+    return _sum_plain(p, faces, s, mode, acc, v0, v1, True)
+
+
+@njit(cache=True, nogil=True, fastmath={"contract"})   # the same size expression as the first pass
+def _accumulate_scaled(p, faces, s, es, mode, acc, v0, v1):
+    """The second pass: add the faces off the plain path (in face order) at their corners in
+    v0..v1-1, each computed in a frame of its own (`_geometry_scaled`) with its weights
+    corrected.  The indices were checked by the first pass."""
+    for f in range(faces.shape[0]):
+        i = faces[f, 0]
+        j = faces[f, 1]
+        k = faces[f, 2]
+        hi = v0 <= i < v1
+        hj = v0 <= j < v1
+        hk = v0 <= k < v1
+        if not (hi or hj or hk):
+            continue
+        ax, ay, az, bx, by, bz = _edges(p, i, j, k, s)
+        if _SAFE_LO < _size(ax, ay, az, bx, by, bz) < _SAFE_HI:
+            continue
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g = _geometry_scaled(p, i, j, k, es, mode)
         if not ok:
-            bad += 1
             continue
         w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
-        w0 *= g
-        w1 *= g
-        w2 *= g
-        i -= base
-        j -= base
-        k -= base
-        acc[i, 0] += w0 * cx
-        acc[i, 1] += w0 * cy
-        acc[i, 2] += w0 * cz
-        acc[i, 3] += w0 * cn
-        acc[j, 0] += w1 * cx
-        acc[j, 1] += w1 * cy
-        acc[j, 2] += w1 * cz
-        acc[j, 3] += w1 * cn
-        acc[k, 0] += w2 * cx
-        acc[k, 1] += w2 * cy
-        acc[k, 2] += w2 * cz
-        acc[k, 3] += w2 * cn
-    return bad
+        if hi:
+            _add(acc, i, w0 * g, cx, cy, cz, cn)
+        if hj:
+            _add(acc, j, w1 * g, cx, cy, cz, cn)
+        if hk:
+            _add(acc, k, w2 * g, cx, cy, cz, cn)
+
+
+def _accumulate(p, faces, s, es, mode, acc, v0, v1, ranged=True):
+    """Both passes for vertices v0..v1-1 (every vertex when not `ranged`); returns how many
+    faces the first pass did not add (skipped, or left to the second), or -1 - f for a face
+    with an index out of range."""
+    if ranged:
+        bad, scaled = _accumulate_range(p, faces, s, mode, acc, v0, v1)
+    else:
+        bad, scaled = _accumulate_all(p, faces, s, mode, acc)
+    if bad < 0:
+        return bad
+    if scaled:
+        _accumulate_scaled(p, faces, s, es, mode, acc, v0, v1)
+    return bad + scaled
 
 
 @njit(cache=True)
@@ -394,25 +456,16 @@ def _face_status(p, faces, s, es):
         if i == j or j == k or i == k:
             status[f] = FACE_REPEATED
             continue
-        (ok, cx, cy, cz, cn, l01, l02, l12, d0, d1), g = _geometry(p, i, j, k, s, es, 0)
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g = _geometry(p, i, j, k, s, es, 0)
         if not ok:
             status[f] = FACE_DEGENERATE
     return status
 
 
-@njit(cache=True, nogil=True, inline="always")
-def _finalize(x, y, z, w, out, v, vstatus):
-    """Normalise vertex v's sum (x, y, z) with weight w into out[v]; returns 1 when the vertex
-    is flagged (isolated: no weight; cancelled: the sum is too short for its weight)."""
-    ln2 = x * x + y * y + z * z
-    if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:     # fast path: no over/underflow
-        ln = math.sqrt(ln2)
-        if ln > CANCEL_TOL * w:
-            inv = 1.0 / ln
-            out[v, 0] = x * inv
-            out[v, 1] = y * inv
-            out[v, 2] = z * inv
-            return 0
+@njit(cache=True, nogil=True)
+def _finalize_slow(x, y, z, w, out, v, vstatus):
+    """Finalize one vertex off the fast path: rescaled, cancelled or isolated.  Returns
+    1 when the vertex is flagged."""
     m = max(abs(x), abs(y), abs(z))
     if w > 0.0 and m > 0.0:
         x /= m
@@ -431,61 +484,38 @@ def _finalize(x, y, z, w, out, v, vstatus):
     return 1
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
+def _finalize_range(acc, out, vstatus, v0, v1):
+    """Normalise the sums of vertices v0..v1-1 into out; returns how many were flagged."""
+    flagged = 0
+    for v in range(max(v0, 0), min(v1, out.shape[0])):
+        x = acc[v, 0]
+        y = acc[v, 1]
+        z = acc[v, 2]
+        w = acc[v, 3]
+        ln2 = x * x + y * y + z * z
+        if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:     # fast path: no over/underflow
+            ln = math.sqrt(ln2)
+            if ln > CANCEL_TOL * w:
+                inv = 1.0 / ln
+                out[v, 0] = x * inv
+                out[v, 1] = y * inv
+                out[v, 2] = z * inv
+                continue
+        flagged += _finalize_slow(x, y, z, w, out, v, vstatus)
+    return flagged
+
+
 def _vertex_normals_serial(p, faces, s, es, mode):
+    """One thread, every vertex: the same sums, term for term, as `_vertex_normals_par`."""
     n = p.shape[0]
     out = np.empty((n, 3), np.float64)
     vstatus = np.zeros(n, np.uint8)
     acc = np.zeros((n, 4), np.float64)
-    bad = _accumulate_range(p, faces, s, es, mode, acc, 0, 0, faces.shape[0])
+    bad = _accumulate(p, faces, s, es, mode, acc, 0, n, ranged=False)
     if bad < 0:
         return out, vstatus, bad, 0
-    flagged = 0
-    for v in range(n):
-        flagged += _finalize(acc[v, 0], acc[v, 1], acc[v, 2], acc[v, 3], out, v, vstatus)
-    return out, vstatus, bad, flagged
-
-
-@njit(cache=True, nogil=True)
-def _lane_windows(faces, bounds, n):
-    """(first, last) vertex index each lane's faces touch, clamped to 0..n-1; lane q holds
-    faces bounds[q]..bounds[q+1]."""
-    lanes = bounds.shape[0] - 1
-    first = np.full(lanes, n - 1, np.int64)
-    last = np.zeros(lanes, np.int64)
-    for q in range(lanes):
-        lo = n - 1
-        hi = 0
-        for f in range(bounds[q], bounds[q + 1]):
-            for c in range(3):
-                v = min(max(faces[f, c], 0), n - 1)
-                lo = min(lo, v)
-                hi = max(hi, v)
-        first[q] = lo
-        last[q] = max(hi, lo)
-    return first, last
-
-
-@njit(cache=True, nogil=True)
-def _reduce_lanes(accs, rows, first, last, out, vstatus, v0, v1):
-    """Sum, in lane order, the lanes' partial sums for vertices v0..v1 (lane q's row for vertex
-    v is rows[q] + v - first[q]) and normalise; returns the number of flagged vertices."""
-    lanes = first.shape[0]
-    flagged = 0
-    for v in range(max(v0, 0), min(v1, out.shape[0])):
-        x = 0.0
-        y = 0.0
-        z = 0.0
-        w = 0.0
-        for q in range(lanes):
-            if first[q] <= v <= last[q]:
-                r = rows[q] + v - first[q]
-                x += accs[r, 0]
-                y += accs[r, 1]
-                z += accs[r, 2]
-                w += accs[r, 3]
-        flagged += _finalize(x, y, z, w, out, v, vstatus)
-    return flagged
+    return out, vstatus, bad, _finalize_range(acc, out, vstatus, 0, n)
 
 
 _POOL = None
@@ -517,40 +547,29 @@ def _run_blocks(nthreads, nblocks, job):
         fut.result()
 
 
-def _lanes_for(m):
-    """Lanes of a large mesh: a number that depends on m alone (never on the threads), so
-    that the sums, and the normals, are the same bits however many threads run them."""
-    return min(LANES, max(2, m // 100_000))
-
-
-def _vertex_normals_lanes(p, faces, s, es, mode, nthreads):
-    """The normals of a large mesh: its faces cut into `_lanes_for(m)` runs, each summed in
-    face order into a buffer of its own (covering the vertices it touches), by `nthreads`
-    threads taking lanes as they come free; then, per vertex, the lanes summed in lane order
-    and normalised, in blocks of vertices.  Results do not depend on the threads."""
-    n, m = p.shape[0], faces.shape[0]
+def _vertex_normals_par(p, faces, s, es, mode, nthreads):
+    """`_vertex_normals_serial` on `nthreads` threads: each owns a run of vertices and sums,
+    over all faces in face order, the contributions to its own (the others it passes over),
+    into one shared buffer; then blocks of vertices are normalised.  Every vertex sums the
+    same terms in the same order as the serial kernel: the same bits for any threads."""
+    n = p.shape[0]
     out = np.empty((n, 3), np.float64)
     vstatus = np.zeros(n, np.uint8)
-    lanes = _lanes_for(m)
-    bounds = (np.arange(lanes + 1, dtype=np.int64) * m) // lanes
-    first, last = _lane_windows(faces, bounds, n)
-    rows = np.zeros(lanes + 1, np.int64)
-    np.cumsum(last - first + 1, out=rows[1:])
-    accs = np.zeros((int(rows[-1]), 4), np.float64)
-    bads = np.zeros(lanes, np.int64)
+    acc = np.zeros((n, 4), np.float64)
+    cuts = (np.arange(nthreads + 1, dtype=np.int64) * n) // nthreads
+    bads = np.zeros(nthreads, np.int64)
 
-    def acc_job(q):
-        bads[q] = _accumulate_range(p, faces, s, es, mode, accs[rows[q]:rows[q + 1]], first[q],
-                                    bounds[q], bounds[q + 1])
-    _run_blocks(min(nthreads, lanes), lanes, acc_job)
+    def acc_job(t):
+        bads[t] = _accumulate(p, faces, s, es, mode, acc, cuts[t], cuts[t + 1])
+    _run_blocks(nthreads, nthreads, acc_job)
     if bads.min() < 0:
-        return out, vstatus, int(bads[bads < 0].max()), 0
+        return out, vstatus, int(bads.min()), 0
     nvb = (n + _VBLOCK - 1) // _VBLOCK
     flags = np.zeros(max(nvb, 1), np.int64)
 
-    def red_job(b):
-        flags[b] = _reduce_lanes(accs, rows, first, last, out, vstatus, b * _VBLOCK, (b + 1) * _VBLOCK)
-    _run_blocks(nthreads, nvb, red_job)
+    def fin_job(b):
+        flags[b] = _finalize_range(acc, out, vstatus, b * _VBLOCK, (b + 1) * _VBLOCK)
+    _run_blocks(nthreads, nvb, fin_job)
     return out, vstatus, int(bads.sum()), int(flags.sum())
 
 
@@ -563,7 +582,7 @@ def _fix_cancelled(p, faces, s, es, mode, vstatus, out):
         i = faces[f, 0]
         j = faces[f, 1]
         k = faces[f, 2]
-        (ok, cx, cy, cz, cn, l01, l02, l12, d0, d1), g = _geometry(p, i, j, k, s, es, mode)
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g = _geometry(p, i, j, k, s, es, mode)
         if not ok:
             continue
         w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
@@ -584,8 +603,8 @@ def _face_normals_kernel(p, faces, s, es):
     m = faces.shape[0]
     out = np.zeros((m, 3), np.float64)
     for f in range(m):
-        (ok, cx, cy, cz, cn, l01, l02, l12, d0, d1), g = _geometry(p, faces[f, 0], faces[f, 1],
-                                                                   faces[f, 2], s, es, 0)
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g = _geometry(p, faces[f, 0], faces[f, 1],
+                                                                 faces[f, 2], s, es, 0)
         if ok:
             out[f, 0] = cx / cn
             out[f, 1] = cy / cn
@@ -606,10 +625,8 @@ def _exponent(s: float) -> int:
 
 
 # Meshes with fewer faces run the serial kernel (a thread launch costs more than
-# it saves there); set to a huge number to force serial everywhere.  Larger ones are cut
-# into lanes (at most LANES), summed apart and then in lane order, whatever the threads.
+# it saves there); set to a huge number to force serial everywhere.
 PARALLEL_MIN_FACES = 200_000
-LANES = 8
 
 
 FORCE_THREADS = None     # an int overrides the choice (benchmarks)
@@ -650,18 +667,20 @@ def _compute(points, faces, weighting, want_status=False):
     if weighting not in _MODE:
         raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
     p, f = _prepare(points, faces, check_faces=False)    # the kernels check the indices
-    _, s = _frame(p)                                     # raises for a non-finite point
+    s = _scale_of(p)
     es = _exponent(s)
     mode = _MODE[weighting]
     nt = _threads_for(f.shape[0], mode)
     t0 = time.perf_counter()
-    if f.shape[0] >= PARALLEL_MIN_FACES:
-        out, vstatus, bad, flagged = _vertex_normals_lanes(p, f, s, es, mode, nt)
+    if nt > 1:
+        out, vstatus, bad, flagged = _vertex_normals_par(p, f, s, es, mode, nt)
     else:
         out, vstatus, bad, flagged = _vertex_normals_serial(p, f, s, es, mode)
     _record(mode, nt, f.shape[0], time.perf_counter() - t0)
     if bad < 0:
         _raise_range(f, p.shape[0], -1 - bad)
+    if bad or flagged:
+        _frame(p)                # a non-finite point leaves a face out or a vertex alone: raises
     if flagged:
         _fix_isolated(p, out, vstatus)
     if flagged and (vstatus == VERT_CANCELLED).any():
