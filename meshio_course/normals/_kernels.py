@@ -76,35 +76,59 @@ def _check_faces(f, n):
 
 @njit(cache=True, nogil=True)
 def _bbox(p):
-    """(lo, hi, first non-finite point or -1) in one pass."""
-    lo = np.full(3, np.inf)
-    hi = np.full(3, -np.inf)
+    """(lo, hi, first non-finite point or -1) in one pass (a NaN or an infinity turns the
+    running x * 0 into NaN; only then is the bad point looked for)."""
+    x0 = y0 = z0 = np.inf
+    x1 = y1 = z1 = -np.inf
+    check = 0.0
     for i in range(p.shape[0]):
         x = p[i, 0]
         y = p[i, 1]
         z = p[i, 2]
-        if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
-            return lo, hi, i
-        lo[0] = min(lo[0], x)
-        hi[0] = max(hi[0], x)
-        lo[1] = min(lo[1], y)
-        hi[1] = max(hi[1], y)
-        lo[2] = min(lo[2], z)
-        hi[2] = max(hi[2], z)
-    return lo, hi, -1
+        check += x * 0.0 + y * 0.0 + z * 0.0
+        x0 = min(x0, x)
+        x1 = max(x1, x)
+        y0 = min(y0, y)
+        y1 = max(y1, y)
+        z0 = min(z0, z)
+        z1 = max(z1, z)
+    bad = -1
+    if check != 0.0:
+        for i in range(p.shape[0]):
+            if not (math.isfinite(p[i, 0]) and math.isfinite(p[i, 1]) and math.isfinite(p[i, 2])):
+                bad = i
+                break
+    return np.array([x0, y0, z0]), np.array([x1, y1, z1]), bad
 
 
 def _scale_of(p):
-    """An exact power of two taking the size of a sample of the points near 1 (it only
-    guards against over- and underflow, so a sample is enough)."""
+    """The scale of `_frame` from a sample of the points: it only keeps most faces on the plain
+    path (a face the sample misjudges is computed in a frame of its own), so a sample will do."""
     if p.shape[0] == 0:
         return 1.0
     q = p[:: max(1, p.shape[0] // 4096)]
-    lo, hi = q.min(axis=0), q.max(axis=0)
-    diag = float(np.max(hi - lo))
-    if not diag > 0 or not np.isfinite(diag):
+    with np.errstate(invalid="ignore"):
+        half = float(np.max(q.max(axis=0) * 0.5 - q.min(axis=0) * 0.5))
+    if not (half > 0 and math.isfinite(half)):
         return 1.0
-    return math.ldexp(1.0, -math.frexp(diag)[1])
+    return math.ldexp(1.0, min(1023, max(-1022, -math.frexp(half)[1] - 1)))
+
+
+def _frame(p):
+    """(centre, s): the bounding box's centre and an exact power of two s that takes its largest
+    side into [0.5, 1) (clamped to 2**-1022 .. 2**1023: a subnormal mesh then still has edges
+    far from underflow).  Taken over every point and in halves, so no box overflows.  Raises
+    ValueError for a non-finite point."""
+    if p.shape[0] == 0:
+        return np.zeros(3), 1.0
+    lo, hi, bad = _bbox(p)
+    if bad >= 0:
+        raise ValueError(f"points must be finite: point {bad} is {p[bad].tolist()}")
+    centre = lo * 0.5 + hi * 0.5
+    half = float(np.max(hi * 0.5 - lo * 0.5))
+    if not half > 0:
+        return centre, 1.0
+    return centre, math.ldexp(1.0, min(1023, max(-1022, -math.frexp(half)[1] - 1)))
 
 
 def _fix_isolated(p, out, vstatus):
@@ -113,27 +137,12 @@ def _fix_isolated(p, out, vstatus):
     if iso.size == 0:
         return
     centre, _ = _frame(p)
-    d = p[iso] - centre
+    d = p[iso] * 0.5 - centre * 0.5                # halves: no overflow at 1.7e308
     m = np.max(np.abs(d), axis=1, keepdims=True)
     ok = m[:, 0] > 0
     d = np.where(ok[:, None], d / np.where(m > 0, m, 1.0), 0.0)
     ln = np.linalg.norm(d, axis=1, keepdims=True)
     out[iso] = np.where(ok[:, None], d / np.where(ln > 0, ln, 1.0), [0.0, 0.0, 1.0])
-
-
-def _frame(p):
-    """(centre, scale): bbox centre and an exact power of two taking the bbox diagonal near 1.
-    Raises ValueError for a non-finite point."""
-    if p.shape[0] == 0:
-        return np.zeros(3), 1.0
-    lo, hi, bad = _bbox(p)
-    if bad >= 0:
-        raise ValueError(f"points must be finite: point {bad} is {p[bad].tolist()}")
-    centre = (lo + hi) / 2.0
-    diag = float(np.sqrt(np.sum(((hi - lo) / 2.0) ** 2))) * 2.0
-    if not diag > 0 or not np.isfinite(diag):
-        return centre, 1.0
-    return centre, math.ldexp(1.0, -math.frexp(diag)[1])
 
 
 # --------------------------------------------------------------------------- kernels
@@ -210,14 +219,17 @@ def _weights_mode(mode, cn, l01, l02, l12, d0, d1):
     return _w_max(cn, l01, l02, l12, d0, d1)
 
 
+# Faces whose squared edges (in the frame of `_frame`) sum to between these bounds take the plain
+# path: there even a sliver at the degenerate limit has a cross product whose square neither
+# under- nor overflows.  The others (faces 1e-60 of the mesh's size or smaller, edges that
+# overflowed) are computed in a frame of their own (`_geometry_scaled`), in a second pass.
+_SAFE_LO, _SAFE_HI = 2.0 ** -400, 2.0 ** 400
+
+
 @njit(cache=True, inline="always")
-def _geometry(p, i, j, k, s):
-    ax = (p[j, 0] - p[i, 0]) * s
-    ay = (p[j, 1] - p[i, 1]) * s
-    az = (p[j, 2] - p[i, 2]) * s
-    bx = (p[k, 0] - p[i, 0]) * s
-    by = (p[k, 1] - p[i, 1]) * s
-    bz = (p[k, 2] - p[i, 2]) * s
+def _shape(ax, ay, az, bx, by, bz):
+    """The face's e1 x e2, its length, squared edge lengths, corner dot products, and whether
+    it has area, from its edge vectors e1 = (ax, ay, az), e2 = (bx, by, bz)."""
     cx = ay * bz - az * by
     cy = az * bx - ax * bz
     cz = ax * by - ay * bx
@@ -235,84 +247,206 @@ def _geometry(p, i, j, k, s):
     return ok, cx, cy, cz, cn, l01, l02, l12, d0, d1
 
 
-@njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
-def _accumulate_area(p, faces, s, acc, f0, f1):
-    """`_accumulate_range` for area weights, written out lean."""
+@njit(cache=True)
+def _geometry_scaled(p, i, j, k, es, mode):
+    """`_geometry` of a face in a frame of its own: its edges (halved where the difference of two
+    huge coordinates overflows) scaled by the power of two that takes the longest near 1; the
+    last value is the factor its weights are corrected by (`_frame_factor`)."""
+    ax = p[j, 0] - p[i, 0]
+    ay = p[j, 1] - p[i, 1]
+    az = p[j, 2] - p[i, 2]
+    bx = p[k, 0] - p[i, 0]
+    by = p[k, 1] - p[i, 1]
+    bz = p[k, 2] - p[i, 2]
+    half = 0
+    if not (math.isfinite(ax) and math.isfinite(ay) and math.isfinite(az) and math.isfinite(bx)
+            and math.isfinite(by) and math.isfinite(bz)):
+        ax = p[j, 0] * 0.5 - p[i, 0] * 0.5
+        ay = p[j, 1] * 0.5 - p[i, 1] * 0.5
+        az = p[j, 2] * 0.5 - p[i, 2] * 0.5
+        bx = p[k, 0] * 0.5 - p[i, 0] * 0.5
+        by = p[k, 1] * 0.5 - p[i, 1] * 0.5
+        bz = p[k, 2] * 0.5 - p[i, 2] * 0.5
+        half = 1
+    m = max(abs(ax), abs(ay), abs(az), abs(bx), abs(by), abs(bz))
+    et = 0
+    if m > 0.0 and math.isfinite(m):               # else a point repeated: no area below
+        et = -math.frexp(m)[1]
+        ax = math.ldexp(ax, et)
+        ay = math.ldexp(ay, et)
+        az = math.ldexp(az, et)
+        bx = math.ldexp(bx, et)
+        by = math.ldexp(by, et)
+        bz = math.ldexp(bz, et)
+    ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _shape(ax, ay, az, bx, by, bz)
+    # the scaled edges times 2**u are the edges in the mesh frame (scale 2**es)
+    return ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, _frame_factor(mode, es + half - et)
+
+
+@njit(cache=True, inline="always")
+def _frame_factor(mode, u):
+    """What a face's weights are multiplied by when its shape was taken with edges 2**-u of
+    their size in the mesh frame: area weights go as edge**2, max weights as edge**-2,
+    constant and angle weights not at all.  Clamped, so that no weight overflows."""
+    if mode == 1:
+        return math.ldexp(1.0, max(-1074, 2 * u))
+    if mode == 3:
+        return math.ldexp(1.0, min(960, -2 * u))
+    return 1.0
+
+
+@njit(cache=True, inline="always")
+def _size(ax, ay, az, bx, by, bz):
+    """|e1|^2 + |e2|^2, the one expression every loop sorts faces by (`_SAFE_LO`, `_SAFE_HI`)."""
+    return ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz
+
+
+@njit(cache=True, inline="always")
+def _edges(p, i, j, k, s):
+    return ((p[j, 0] - p[i, 0]) * s, (p[j, 1] - p[i, 1]) * s, (p[j, 2] - p[i, 2]) * s,
+            (p[k, 0] - p[i, 0]) * s, (p[k, 1] - p[i, 1]) * s, (p[k, 2] - p[i, 2]) * s)
+
+
+@njit(cache=True, inline="always")
+def _geometry(p, i, j, k, s, es, mode):
+    """`_shape` of face (i, j, k) from its edges scaled by s = 2**es, and the factor its weights
+    take (1), or `_geometry_scaled` for a face off the plain path.  (The accumulation loops
+    spell this out and leave the scaled faces to a pass of their own: faster code.)"""
+    ax, ay, az, bx, by, bz = _edges(p, i, j, k, s)
+    g = 1.0
+    if _SAFE_LO < _size(ax, ay, az, bx, by, bz) < _SAFE_HI:
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _shape(ax, ay, az, bx, by, bz)
+    else:
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g = _geometry_scaled(p, i, j, k, es, mode)
+    return ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g
+
+
+@njit(cache=True, inline="always")
+def _add(acc, v, w, cx, cy, cz, cn):
+    """acc[v] += w * (cx, cy, cz, cn)."""
+    acc[v, 0] += w * cx
+    acc[v, 1] += w * cy
+    acc[v, 2] += w * cz
+    acc[v, 3] += w * cn
+
+
+@njit(cache=True, inline="always")
+def _sum_plain(p, faces, s, mode, acc, v0, v1, ranged):
+    """The first pass: add the faces on the plain path into acc (n, 4) at their corners (with
+    `ranged`, only those in v0..v1-1; faces with none there are passed over): xyz = sum
+    w (e1 x e2), [3] = sum w |e1 x e2|.  Each vertex sums its faces in face order whatever the
+    range, so ranges summed apart equal one sum over all.  Returns (faces skipped, or -1 - f
+    for the first face f with an index out of range, nothing after it added; faces left to
+    `_accumulate_scaled`).  Area weights take a lean loop of their own (the most used)."""
     bad = 0
+    scaled = 0
     n = p.shape[0]
-    fa = faces[f0:f1]      # a slice: the loop index is provably >= 0 (no wraparound checks)
-    for f in range(fa.shape[0]):
-        i = fa[f, 0]
-        j = fa[f, 1]
-        k = fa[f, 2]
+    hi = hj = hk = True
+    for f in range(faces.shape[0]):
+        i = faces[f, 0]
+        j = faces[f, 1]
+        k = faces[f, 2]
         if not (0 <= i < n and 0 <= j < n and 0 <= k < n):
-            return -1 - (f0 + f)
-        ax = (p[j, 0] - p[i, 0]) * s
-        ay = (p[j, 1] - p[i, 1]) * s
-        az = (p[j, 2] - p[i, 2]) * s
-        bx = (p[k, 0] - p[i, 0]) * s
-        by = (p[k, 1] - p[i, 1]) * s
-        bz = (p[k, 2] - p[i, 2]) * s
-        cx = ay * bz - az * by
-        cy = az * bx - ax * bz
-        cz = ax * by - ay * bx
-        cn = math.sqrt(cx * cx + cy * cy + cz * cz)
-        if not cn > DEGENERATE_TOL * (ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz):
-            bad += 1
+            return -1 - f, scaled                        # index out of range: the caller raises
+        if ranged and not (v0 <= min(i, j, k) and max(i, j, k) < v1):    # not all its own
+            hi = v0 <= i < v1
+            hj = v0 <= j < v1
+            hk = v0 <= k < v1
+            if not (hi or hj or hk):
+                continue
+        elif ranged:
+            hi = hj = hk = True
+        ax, ay, az, bx, by, bz = _edges(p, i, j, k, s)
+        size = _size(ax, ay, az, bx, by, bz)
+        if not _SAFE_LO < size < _SAFE_HI:
+            scaled += 1                                  # left to _accumulate_scaled
             continue
-        acc[i, 0] += cx
-        acc[i, 1] += cy
-        acc[i, 2] += cz
-        acc[i, 3] += cn
-        acc[j, 0] += cx
-        acc[j, 1] += cy
-        acc[j, 2] += cz
-        acc[j, 3] += cn
-        acc[k, 0] += cx
-        acc[k, 1] += cy
-        acc[k, 2] += cz
-        acc[k, 3] += cn
-    return bad
+        if mode == 1:
+            cx = ay * bz - az * by
+            cy = az * bx - ax * bz
+            cz = ax * by - ay * bx
+            cn = math.sqrt(cx * cx + cy * cy + cz * cz)
+            if not cn > DEGENERATE_TOL * size:
+                bad += 1
+                continue
+            w0 = w1 = w2 = 1.0
+        else:
+            ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _shape(ax, ay, az, bx, by, bz)
+            if not ok:
+                bad += 1
+                continue
+            w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
+        if hi:
+            _add(acc, i, w0, cx, cy, cz, cn)
+        if hj:
+            _add(acc, j, w1, cx, cy, cz, cn)
+        if hk:
+            _add(acc, k, w2, cx, cy, cz, cn)
+    return bad, scaled
 
 
 @njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
-def _accumulate_range(p, faces, s, mode, acc, f0, f1):
-    """Add faces f0..f1 into acc (n, 4): xyz = sum w (e1 x e2), [3] = sum w |e1 x e2|.
-    Returns how many faces were skipped, or -1 - f for the first face f with an index
-    out of range (nothing after it is added)."""
-    bad = 0
-    n = p.shape[0]
-    if mode == 1:                                 # area: the lean loop (the most used one)
-        return _accumulate_area(p, faces, s, acc, f0, f1)
-    fa = faces[f0:f1]      # a slice: the loop index is provably >= 0 (no wraparound checks)
-    for f in range(fa.shape[0]):
-        i = fa[f, 0]
-        j = fa[f, 1]
-        k = fa[f, 2]
-        if not (0 <= i < n and 0 <= j < n and 0 <= k < n):
-            return -1 - (f0 + f)                         # index out of range: the caller raises
-        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+def _accumulate_all(p, faces, s, mode, acc):
+    """`_sum_plain` into every vertex (the serial kernel of meshes below PARALLEL_MIN_FACES)."""
+    if mode == 1:
+        return _sum_plain(p, faces, s, 1, acc, 0, 0, False)
+    return _sum_plain(p, faces, s, mode, acc, 0, 0, False)
+
+
+@njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
+def _accumulate_range(p, faces, s, mode, acc, v0, v1):
+    """`_sum_plain` into vertices v0..v1-1 only (larger meshes, on any number of threads)."""
+    if mode == 1:
+        return _sum_plain(p, faces, s, 1, acc, v0, v1, True)
+    return _sum_plain(p, faces, s, mode, acc, v0, v1, True)
+
+
+@njit(cache=True, nogil=True, fastmath={"contract"})   # the same size expression as the first pass
+def _accumulate_scaled(p, faces, s, es, mode, acc, v0, v1):
+    """The second pass: add the faces off the plain path (in face order) at their corners in
+    v0..v1-1, each computed in a frame of its own (`_geometry_scaled`) with its weights
+    corrected.  The indices were checked by the first pass."""
+    for f in range(faces.shape[0]):
+        i = faces[f, 0]
+        j = faces[f, 1]
+        k = faces[f, 2]
+        hi = v0 <= i < v1
+        hj = v0 <= j < v1
+        hk = v0 <= k < v1
+        if not (hi or hj or hk):
+            continue
+        ax, ay, az, bx, by, bz = _edges(p, i, j, k, s)
+        if _SAFE_LO < _size(ax, ay, az, bx, by, bz) < _SAFE_HI:
+            continue
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g = _geometry_scaled(p, i, j, k, es, mode)
         if not ok:
-            bad += 1
             continue
         w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
-        acc[i, 0] += w0 * cx
-        acc[i, 1] += w0 * cy
-        acc[i, 2] += w0 * cz
-        acc[i, 3] += w0 * cn
-        acc[j, 0] += w1 * cx
-        acc[j, 1] += w1 * cy
-        acc[j, 2] += w1 * cz
-        acc[j, 3] += w1 * cn
-        acc[k, 0] += w2 * cx
-        acc[k, 1] += w2 * cy
-        acc[k, 2] += w2 * cz
-        acc[k, 3] += w2 * cn
-    return bad
+        if hi:
+            _add(acc, i, w0 * g, cx, cy, cz, cn)
+        if hj:
+            _add(acc, j, w1 * g, cx, cy, cz, cn)
+        if hk:
+            _add(acc, k, w2 * g, cx, cy, cz, cn)
+
+
+def _accumulate(p, faces, s, es, mode, acc, v0, v1, ranged=True):
+    """Both passes for vertices v0..v1-1 (every vertex when not `ranged`); returns how many
+    faces the first pass did not add (skipped, or left to the second), or -1 - f for a face
+    with an index out of range."""
+    if ranged:
+        bad, scaled = _accumulate_range(p, faces, s, mode, acc, v0, v1)
+    else:
+        bad, scaled = _accumulate_all(p, faces, s, mode, acc)
+    if bad < 0:
+        return bad
+    if scaled:
+        _accumulate_scaled(p, faces, s, es, mode, acc, v0, v1)
+    return bad + scaled
 
 
 @njit(cache=True)
-def _face_status(p, faces, s):
+def _face_status(p, faces, s, es):
     m = faces.shape[0]
     status = np.zeros(m, np.uint8)
     for f in range(m):
@@ -322,14 +456,14 @@ def _face_status(p, faces, s):
         if i == j or j == k or i == k:
             status[f] = FACE_REPEATED
             continue
-        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g = _geometry(p, i, j, k, s, es, 0)
         if not ok:
             status[f] = FACE_DEGENERATE
     return status
 
 
 @njit(cache=True, nogil=True)
-def _finalize_slow(x, y, z, w, out, v, vstatus, p, centre):
+def _finalize_slow(x, y, z, w, out, v, vstatus):
     """Finalize one vertex off the fast path: rescaled, cancelled or isolated.  Returns
     1 when the vertex is flagged."""
     m = max(abs(x), abs(y), abs(z))
@@ -338,35 +472,23 @@ def _finalize_slow(x, y, z, w, out, v, vstatus, p, centre):
         y /= m
         z /= m
         ln = math.sqrt(x * x + y * y + z * z)
-        if ln * m > CANCEL_TOL * w:
+        if ln > CANCEL_TOL * (w / m):
             out[v, 0] = x / ln
             out[v, 1] = y / ln
             out[v, 2] = z / ln
             return 0
-    if w > 0.0:
-        vstatus[v] = VERT_CANCELLED      # filled by _fix_cancelled
-        out[v, 0] = 0.0
-        out[v, 1] = 0.0
-        out[v, 2] = 1.0
-        return 1
-    vstatus[v] = VERT_ISOLATED           # filled by _fix_isolated
+    vstatus[v] = VERT_CANCELLED if w > 0.0 else VERT_ISOLATED   # filled in afterwards
     out[v, 0] = 0.0
     out[v, 1] = 0.0
     out[v, 2] = 1.0
     return 1
 
 
-@njit(cache=True)
-def _vertex_normals_serial(p, faces, s, mode, centre):
-    n = p.shape[0]
-    out = np.empty((n, 3), np.float64)
-    vstatus = np.zeros(n, np.uint8)
-    acc = np.zeros((n, 4), np.float64)
-    bad = _accumulate_range(p, faces, s, mode, acc, 0, faces.shape[0])
-    if bad < 0:
-        return out, vstatus, bad, 0
+@njit(cache=True, nogil=True)
+def _finalize_range(acc, out, vstatus, v0, v1):
+    """Normalise the sums of vertices v0..v1-1 into out; returns how many were flagged."""
     flagged = 0
-    for v in range(n):
+    for v in range(max(v0, 0), min(v1, out.shape[0])):
         x = acc[v, 0]
         y = acc[v, 1]
         z = acc[v, 2]
@@ -380,37 +502,20 @@ def _vertex_normals_serial(p, faces, s, mode, centre):
                 out[v, 1] = y * inv
                 out[v, 2] = z * inv
                 continue
-        flagged += _finalize_slow(x, y, z, w, out, v, vstatus, p, centre)
-    return out, vstatus, bad, flagged
-
-
-@njit(cache=True, nogil=True)
-def _reduce_range(accs, out, vstatus, p, centre, v0, v1):
-    """Sum the per-thread buffers for vertices v0..v1 and normalise; returns the number
-    of flagged vertices."""
-    nt = accs.shape[0]
-    flagged = 0
-    for v in range(max(v0, 0), min(v1, out.shape[0])):
-        x = accs[0, v, 0]
-        y = accs[0, v, 1]
-        z = accs[0, v, 2]
-        w = accs[0, v, 3]
-        for t in range(1, nt):
-            x += accs[t, v, 0]
-            y += accs[t, v, 1]
-            z += accs[t, v, 2]
-            w += accs[t, v, 3]
-        ln2 = x * x + y * y + z * z
-        if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:
-            ln = math.sqrt(ln2)
-            if ln > CANCEL_TOL * w:
-                inv = 1.0 / ln
-                out[v, 0] = x * inv
-                out[v, 1] = y * inv
-                out[v, 2] = z * inv
-                continue
-        flagged += _finalize_slow(x, y, z, w, out, v, vstatus, p, centre)
+        flagged += _finalize_slow(x, y, z, w, out, v, vstatus)
     return flagged
+
+
+def _vertex_normals_serial(p, faces, s, es, mode):
+    """One thread, every vertex: the same sums, term for term, as `_vertex_normals_par`."""
+    n = p.shape[0]
+    out = np.empty((n, 3), np.float64)
+    vstatus = np.zeros(n, np.uint8)
+    acc = np.zeros((n, 4), np.float64)
+    bad = _accumulate(p, faces, s, es, mode, acc, 0, n, ranged=False)
+    if bad < 0:
+        return out, vstatus, bad, 0
+    return out, vstatus, bad, _finalize_range(acc, out, vstatus, 0, n)
 
 
 _POOL = None
@@ -426,48 +531,50 @@ def _pool(workers):
 
 
 def _run_blocks(nthreads, nblocks, job):
-    """Run job(thread, block) for every block; threads take the next free block (so a
-    thread the OS preempts just does fewer).  The calling thread works too."""
+    """Run job(block) for every block; threads take the next free block (so a thread the OS
+    preempts just does fewer).  The calling thread works too."""
     counter = itertools.count()
 
-    def worker(t):
+    def worker():
         while True:
             b = next(counter)          # atomic under the GIL
             if b >= nblocks:
                 return
-            job(t, b)
-    futures = [_pool(nthreads - 1).submit(worker, t) for t in range(1, nthreads)]
-    worker(0)
+            job(b)
+    futures = [_pool(nthreads - 1).submit(worker) for _ in range(1, nthreads)]
+    worker()
     for fut in futures:
         fut.result()
 
 
-def _vertex_normals_par(p, faces, s, mode, centre, nthreads):
-    """Parallel version of `_vertex_normals_serial`: Python threads run the nogil
-    kernels on blocks of faces, each into its own buffer, then on blocks of vertices."""
-    n, m = p.shape[0], faces.shape[0]
+def _vertex_normals_par(p, faces, s, es, mode, nthreads):
+    """`_vertex_normals_serial` on `nthreads` threads: each owns a run of vertices and sums,
+    over all faces in face order, the contributions to its own (the others it passes over),
+    into one shared buffer; then blocks of vertices are normalised.  Every vertex sums the
+    same terms in the same order as the serial kernel: the same bits for any threads."""
+    n = p.shape[0]
     out = np.empty((n, 3), np.float64)
     vstatus = np.zeros(n, np.uint8)
-    accs = np.zeros((nthreads, n, 4), np.float64)
-    nb = (m + _BLOCK - 1) // _BLOCK
-    bads = np.zeros(max(nb, 1), np.int64)
+    acc = np.zeros((n, 4), np.float64)
+    cuts = (np.arange(nthreads + 1, dtype=np.int64) * n) // nthreads
+    bads = np.zeros(nthreads, np.int64)
 
-    def acc_job(t, b):
-        bads[b] = _accumulate_range(p, faces, s, mode, accs[t], b * _BLOCK, min(m, (b + 1) * _BLOCK))
-    _run_blocks(nthreads, nb, acc_job)
+    def acc_job(t):
+        bads[t] = _accumulate(p, faces, s, es, mode, acc, cuts[t], cuts[t + 1])
+    _run_blocks(nthreads, nthreads, acc_job)
     if bads.min() < 0:
-        return out, vstatus, int(bads[bads < 0].max()), 0
+        return out, vstatus, int(bads.min()), 0
     nvb = (n + _VBLOCK - 1) // _VBLOCK
     flags = np.zeros(max(nvb, 1), np.int64)
 
-    def red_job(t, b):
-        flags[b] = _reduce_range(accs, out, vstatus, p, centre, b * _VBLOCK, (b + 1) * _VBLOCK)
-    _run_blocks(nthreads, nvb, red_job)
+    def fin_job(b):
+        flags[b] = _finalize_range(acc, out, vstatus, b * _VBLOCK, (b + 1) * _VBLOCK)
+    _run_blocks(nthreads, nvb, fin_job)
     return out, vstatus, int(bads.sum()), int(flags.sum())
 
 
 @njit(cache=True)
-def _fix_cancelled(p, faces, s, mode, vstatus, out):
+def _fix_cancelled(p, faces, s, es, mode, vstatus, out):
     """Cancelled vertices take the unit normal of their heaviest incident face."""
     n = p.shape[0]
     best = np.full(n, -1.0)
@@ -475,7 +582,7 @@ def _fix_cancelled(p, faces, s, mode, vstatus, out):
         i = faces[f, 0]
         j = faces[f, 1]
         k = faces[f, 2]
-        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, i, j, k, s)
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g = _geometry(p, i, j, k, s, es, mode)
         if not ok:
             continue
         w0, w1, w2 = _weights_mode(mode, cn, l01, l02, l12, d0, d1)
@@ -483,7 +590,7 @@ def _fix_cancelled(p, faces, s, mode, vstatus, out):
             v = faces[f, c]
             if vstatus[v] != VERT_CANCELLED:
                 continue
-            w = (w0 if c == 0 else (w1 if c == 1 else w2)) * cn
+            w = (w0 if c == 0 else (w1 if c == 1 else w2)) * g * cn
             if w > best[v]:
                 best[v] = w
                 out[v, 0] = cx / cn
@@ -492,11 +599,12 @@ def _fix_cancelled(p, faces, s, mode, vstatus, out):
 
 
 @njit(cache=True)
-def _face_normals_kernel(p, faces, s):
+def _face_normals_kernel(p, faces, s, es):
     m = faces.shape[0]
     out = np.zeros((m, 3), np.float64)
     for f in range(m):
-        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1 = _geometry(p, faces[f, 0], faces[f, 1], faces[f, 2], s)
+        ok, cx, cy, cz, cn, l01, l02, l12, d0, d1, g = _geometry(p, faces[f, 0], faces[f, 1],
+                                                                 faces[f, 2], s, es, 0)
         if ok:
             out[f, 0] = cx / cn
             out[f, 1] = cy / cn
@@ -508,7 +616,12 @@ def _face_normals_kernel(p, faces, s):
 def face_normals(points, faces):
     p, f = _prepare(points, faces)
     _, s = _frame(p)
-    return _face_normals_kernel(p, f, s)
+    return _face_normals_kernel(p, f, s, _exponent(s))
+
+
+def _exponent(s: float) -> int:
+    """k for the power of two s = 2**k."""
+    return math.frexp(s)[1] - 1
 
 
 # Meshes with fewer faces run the serial kernel (a thread launch costs more than
@@ -555,24 +668,24 @@ def _compute(points, faces, weighting, want_status=False):
         raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
     p, f = _prepare(points, faces, check_faces=False)    # the kernels check the indices
     s = _scale_of(p)
-    centre = np.zeros(3)
+    es = _exponent(s)
     mode = _MODE[weighting]
     nt = _threads_for(f.shape[0], mode)
     t0 = time.perf_counter()
     if nt > 1:
-        out, vstatus, bad, flagged = _vertex_normals_par(p, f, s, mode, centre, nt)
+        out, vstatus, bad, flagged = _vertex_normals_par(p, f, s, es, mode, nt)
     else:
-        out, vstatus, bad, flagged = _vertex_normals_serial(p, f, s, mode, centre)
+        out, vstatus, bad, flagged = _vertex_normals_serial(p, f, s, es, mode)
     _record(mode, nt, f.shape[0], time.perf_counter() - t0)
     if bad < 0:
         _raise_range(f, p.shape[0], -1 - bad)
     if bad or flagged:
-        _frame(p)                          # raises for a non-finite point (skipped or isolated)
+        _frame(p)                # a non-finite point leaves a face out or a vertex alone: raises
     if flagged:
         _fix_isolated(p, out, vstatus)
     if flagged and (vstatus == VERT_CANCELLED).any():
-        _fix_cancelled(p, f, s, mode, vstatus, out)
-    status = _face_status(p, f, s) if want_status else None
+        _fix_cancelled(p, f, s, es, mode, vstatus, out)
+    status = _face_status(p, f, s, es) if want_status else None
     return p, f, out, status, vstatus
 
 
@@ -675,7 +788,7 @@ def orient(points, faces):
     nf[flip] = nf[flip][:, [0, 2, 1]]
     # signed volume per closed component (in a local frame, float64)
     centre, s = _frame(p)
-    q = (p - centre) * s
+    q = (p * 0.5 - centre * 0.5) * s          # halves: no overflow; the volume's sign is all we need
     a, b, c = q[nf[:, 0]], q[nf[:, 1]], q[nf[:, 2]]
     vol6 = np.einsum("ij,ij->i", a, np.cross(b, c))
     vol6[~valid] = 0.0
