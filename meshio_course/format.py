@@ -10,6 +10,7 @@ message of a `CourseFormatError` is written in this module.
 """
 from __future__ import annotations
 
+import importlib.util
 import os
 import re
 
@@ -58,8 +59,12 @@ class ReadCancelled(Exception):
 
 
 def _tokenizer():
-    """The compiled tokenizer, imported on first use: numba is slow to load, which a small
-    file (split by Python) never needs."""
+    """The streaming tokenizer, imported on first use: the compiled one (numba is slow to load,
+    which a small file, split by Python, never needs), or where numba cannot be imported
+    (ParaView's own Python) the NumPy one, with the same rules, errors and progress."""
+    if importlib.util.find_spec("numba") is None:
+        from . import _scan_numpy
+        return _scan_numpy
     from . import _scan
     return _scan
 

@@ -14,13 +14,17 @@ TETRA_POINTS = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
 TETRA_FACES = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
 
 
-@pytest.fixture(autouse=True, params=["python", "compiled"])
+@pytest.fixture(autouse=True, params=["python", "compiled", "numpy"])
 def tokenizer(request, monkeypatch):
-    """Every test runs through both tokenizers: Python's split/float for small files and
-    the compiled streaming kernel for large ones (forced here by a zero size threshold)."""
+    """Every test runs through the three tokenizers: Python's split/float for small files,
+    the compiled streaming kernel for large ones (forced here by a zero size threshold), and
+    the NumPy streaming one that replaces it where numba cannot be imported."""
+    import meshio_course._scan_numpy as numpy_scan
     import meshio_course.format as fmt
-    if request.param == "compiled":
+    if request.param != "python":
         monkeypatch.setattr(fmt, "SMALL_FILE", -1)
+    if request.param == "numpy":
+        monkeypatch.setattr(fmt, "_tokenizer", lambda: numpy_scan)
     return request.param
 
 

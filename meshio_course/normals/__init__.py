@@ -32,11 +32,16 @@ Numerics (one rule each; nothing returned is ever NaN or Inf):
 The weightings and the kernels that apply them are in `_kernels.py`, compiled with
 numba.  numba is slow to load (a large share of a start-up), so the kernels are imported
 on the first call: reading a file that has good normals and shading it never loads numba.
+Where numba cannot be imported, `vertex_normals` runs `_numpy.py` (the other functions
+need numba).
 """
 from __future__ import annotations
 
+import importlib.util
+
 import numpy as np
 
+from . import _numpy
 from .reports import WEIGHTINGS, EdgeReport, NormalsReport, OrientReport
 
 __all__ = ["WEIGHTINGS", "face_normals", "vertex_normals", "vertex_normals_report",
@@ -48,6 +53,14 @@ def _compiled():
     """The compiled kernels, imported on first use (numba is slow to load)."""
     from . import _kernels
     return _kernels
+
+
+def _vertex_kernels():
+    """What computes vertex normals: the compiled kernels, or where numba cannot be imported
+    (ParaView's own Python) their NumPy counterpart `_numpy`, under the same rules."""
+    if importlib.util.find_spec("numba") is None:
+        return _numpy
+    return _compiled()
 
 
 def face_normals(points, faces) -> np.ndarray:
@@ -64,7 +77,7 @@ def vertex_normals(points, faces, weighting: str = "angle") -> np.ndarray:
 
     `weighting` is one of `constant`, `area`, `angle`, `max`.
     """
-    return _compiled().vertex_normals(points, faces, weighting)
+    return _vertex_kernels().vertex_normals(points, faces, weighting)
 
 
 def vertex_normals_report(points, faces, weighting: str = "angle") -> tuple[np.ndarray, NormalsReport]:

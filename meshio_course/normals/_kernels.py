@@ -18,10 +18,8 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 from numba import njit
 
+from ._numpy import CANCEL_TOL, DEGENERATE_TOL, radial, scale_of
 from .reports import WEIGHTINGS, NormalsReport, OrientReport, edge_census, edges_sorted
-
-DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (|e1|^2 + |e2|^2): zero area
-CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
 
 _BLOCK = 65536           # faces per work item of the parallel path
 _VBLOCK = 65536          # vertices per work item of its reduction
@@ -94,31 +92,13 @@ def _bbox(p):
     return lo, hi, -1
 
 
-def _scale_of(p):
-    """An exact power of two taking the size of a sample of the points near 1 (it only
-    guards against over- and underflow, so a sample is enough)."""
-    if p.shape[0] == 0:
-        return 1.0
-    q = p[:: max(1, p.shape[0] // 4096)]
-    lo, hi = q.min(axis=0), q.max(axis=0)
-    diag = float(np.max(hi - lo))
-    if not diag > 0 or not np.isfinite(diag):
-        return 1.0
-    return math.ldexp(1.0, -math.frexp(diag)[1])
-
-
 def _fix_isolated(p, out, vstatus):
     """Isolated vertices: the unit vector from the bounding-box centre, +z on the centre."""
     iso = np.flatnonzero(vstatus == VERT_ISOLATED)
     if iso.size == 0:
         return
     centre, _ = _frame(p)
-    d = p[iso] - centre
-    m = np.max(np.abs(d), axis=1, keepdims=True)
-    ok = m[:, 0] > 0
-    d = np.where(ok[:, None], d / np.where(m > 0, m, 1.0), 0.0)
-    ln = np.linalg.norm(d, axis=1, keepdims=True)
-    out[iso] = np.where(ok[:, None], d / np.where(ln > 0, ln, 1.0), [0.0, 0.0, 1.0])
+    out[iso] = radial(p[iso], centre)
 
 
 def _frame(p):
@@ -554,7 +534,7 @@ def _compute(points, faces, weighting, want_status=False):
     if weighting not in _MODE:
         raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
     p, f = _prepare(points, faces, check_faces=False)    # the kernels check the indices
-    s = _scale_of(p)
+    s = scale_of(p)
     centre = np.zeros(3)
     mode = _MODE[weighting]
     nt = _threads_for(f.shape[0], mode)

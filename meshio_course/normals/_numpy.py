@@ -1,0 +1,147 @@
+"""Vertex normals in NumPy alone: `vertex_normals` where numba cannot be imported (ParaView's
+own Python, for one), under the rules of the compiled kernels (`_kernels`), and what both
+share: the two tolerances, `scale_of` and `radial`.
+
+The same frame (edge vectors from each face's first corner, scaled by an exact power of
+two), the same weightings, degenerate test, isolated and cancelled vertices.  Results differ
+only in the last bits: angles (NumPy's arctan2 for the kernel's rational approximation,
+both within 2 ulp) and the order of the sums (faces are taken a block at a time, so memory
+stays near the output).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .reports import WEIGHTINGS
+
+__all__ = ["vertex_normals", "scale_of", "radial", "DEGENERATE_TOL", "CANCEL_TOL"]
+
+DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (|e1|^2 + |e2|^2): zero area
+CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
+_BLOCK = 1 << 20         # faces per step
+
+
+def scale_of(p) -> float:
+    """An exact power of two taking the size of a sample of the points near 1 (it only
+    guards against over- and underflow, so a sample is enough)."""
+    if p.shape[0] == 0:
+        return 1.0
+    q = p[:: max(1, p.shape[0] // 4096)]
+    lo, hi = q.min(axis=0), q.max(axis=0)
+    diag = float(np.max(hi - lo))
+    if not diag > 0 or not np.isfinite(diag):
+        return 1.0
+    return math.ldexp(1.0, -math.frexp(diag)[1])
+
+
+def radial(points, centre) -> np.ndarray:
+    """Unit vectors from `centre` to `points` (the isolated vertices' normals), +z on it."""
+    d = points - centre
+    m = np.max(np.abs(d), axis=1, keepdims=True)
+    ok = m[:, 0] > 0
+    d = np.where(ok[:, None], d / np.where(m > 0, m, 1.0), 0.0)
+    ln = np.linalg.norm(d, axis=1, keepdims=True)
+    return np.where(ok[:, None], d / np.where(ln > 0, ln, 1.0), [0.0, 0.0, 1.0])
+
+
+def _arrays(points, faces):
+    p = np.ascontiguousarray(points, dtype=np.float64)
+    if p.ndim != 2 or p.shape[1] != 3:
+        raise ValueError(f"points must have shape (n, 3), got {p.shape}")
+    f = np.asarray(faces)
+    f = np.ascontiguousarray(f.reshape(0, 3) if f.size == 0 else f, dtype=np.int64)
+    if f.ndim != 2 or f.shape[1] != 3:
+        raise ValueError(f"faces must have shape (m, 3), got {f.shape}")
+    bad = np.flatnonzero(((f < 0) | (f >= p.shape[0])).any(axis=1))
+    if bad.size:
+        found = [int(x) for x in f[bad[0]] if not 0 <= x < p.shape[0]][0]
+        raise ValueError(f"face {bad[0]} index out of range: found {found}, "
+                         f"expected 0..{p.shape[0] - 1}")
+    return p, f
+
+
+def _faces(p, f, s, mode):
+    """Per face: ok (not degenerate), e1 x e2, |e1 x e2| and the three corner weights."""
+    a = (p[f[:, 1]] - p[f[:, 0]]) * s
+    b = (p[f[:, 2]] - p[f[:, 0]]) * s
+    c = np.cross(a, b)
+    cn = np.sqrt(np.einsum("ij,ij->i", c, c))
+    l01 = np.einsum("ij,ij->i", a, a)
+    l02 = np.einsum("ij,ij->i", b, b)
+    d = b - a
+    l12 = np.einsum("ij,ij->i", d, d)
+    ok = cn > DEGENERATE_TOL * (l01 + l02)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if mode == "constant":
+            w = np.repeat((1.0 / cn)[:, None], 3, axis=1)
+        elif mode == "area":
+            w = np.ones((f.shape[0], 3))
+        elif mode == "angle":
+            a0 = np.arctan2(cn, np.einsum("ij,ij->i", a, b))
+            a1 = np.arctan2(cn, -np.einsum("ij,ij->i", a, d))
+            a2 = np.maximum(math.pi - a0 - a1, 0.0)
+            w = np.stack([a0, a1, a2], axis=1) / cn[:, None]
+        else:
+            w = 1.0 / np.stack([l01 * l02, l01 * l12, l12 * l02], axis=1)
+    return ok, c, cn, w
+
+
+def vertex_normals(points, faces, weighting: str = "angle") -> np.ndarray:
+    """Unit vertex normals (n, 3), as `meshio_course.normals.vertex_normals` computes them."""
+    if weighting not in WEIGHTINGS:
+        raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
+    p, f = _arrays(points, faces)
+    n = p.shape[0]
+    s = scale_of(p)
+    acc = np.zeros((4, n))
+    for lo in range(0, f.shape[0], _BLOCK):
+        fb = f[lo:lo + _BLOCK]
+        ok, c, cn, w = _faces(p, fb, s, weighting)
+        corners = fb[ok].ravel()                       # face by face, corner by corner
+        wk = w[ok].ravel()
+        for axis in range(3):
+            acc[axis] += np.bincount(corners, np.repeat(c[ok, axis], 3) * wk, minlength=n)
+        acc[3] += np.bincount(corners, np.repeat(cn[ok], 3) * wk, minlength=n)
+    xyz, total = acc[:3].T, acc[3]
+    out = np.tile([0.0, 0.0, 1.0], (n, 1))
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        ln2 = np.einsum("ij,ij->i", xyz, xyz)
+        root = np.sqrt(ln2)
+        fast = (total > 0) & (ln2 > 1e-280) & (ln2 < 1e280) & (root > CANCEL_TOL * total)
+        out[fast] = xyz[fast] * (1.0 / root[fast])[:, None]
+        m = np.max(np.abs(xyz), axis=1)
+        scaled = xyz / np.where(m > 0, m, 1.0)[:, None]     # off the fast path: rescaled first
+        ln = np.sqrt(np.einsum("ij,ij->i", scaled, scaled))
+        rescued = ~fast & (total > 0) & (m > 0) & (ln * m > CANCEL_TOL * total)
+        out[rescued] = scaled[rescued] / ln[rescued, None]
+    isolated = np.flatnonzero(~(total > 0))
+    cancelled = np.flatnonzero((total > 0) & ~fast & ~rescued)
+    if isolated.size or cancelled.size:
+        if not np.isfinite(p).all():
+            bad = int(np.argmin(np.isfinite(p).all(axis=1)))
+            raise ValueError(f"points must be finite: point {bad} is {p[bad].tolist()}")
+    if isolated.size:
+        out[isolated] = radial(p[isolated], (p.min(axis=0) + p.max(axis=0)) / 2.0)
+    if cancelled.size:
+        _heaviest_face(p, f, s, weighting, cancelled, out)
+    return out
+
+
+def _heaviest_face(p, f, s, weighting, vertices, out) -> None:
+    """Cancelled vertices take the unit normal of their heaviest incident face (the first
+    of equal ones)."""
+    best = np.full(p.shape[0], -1.0)
+    want = np.zeros(p.shape[0], dtype=bool)
+    want[vertices] = True
+    for lo in range(0, f.shape[0], _BLOCK):
+        fb = f[lo:lo + _BLOCK]
+        ok, c, cn, w = _faces(p, fb, s, weighting)
+        for k in np.flatnonzero(ok & want[fb].any(axis=1)):
+            for corner in range(3):
+                v = fb[k, corner]
+                weight = w[k, corner] * cn[k]
+                if want[v] and weight > best[v]:
+                    best[v] = weight
+                    out[v] = c[k] / cn[k]

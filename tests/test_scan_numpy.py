@@ -1,0 +1,96 @@
+"""The NumPy tokenizer against the compiled one: the same statuses, counts, error offsets,
+values (bit for bit), marks and token locations on random text, good and bad."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from meshio_course import _scan, _scan_numpy
+
+GOOD = ["0", "1", "-2.5", "+.5", "5.", "1e3", "1E-3", "-1.25e+02", "0.1", "-0", "007", "-0.0",
+        "3.141592653589793238462643", "1e-310", "123456789012345678901234", "9007199254740993",
+        "2.2250738585072011e-308", "nan", "-Inf", "infinity", "NaN", "12345678901234567",
+        "0.000000000000000000001234", "1e400", "-9.97231e-09", "40.6266", "18"]
+BAD = ["abc", "1.2.3", "--1", "1-2", "+", ".", "1e", "e5", "1e5.3", "1/2", "infin", "nanx",
+       "1_0", "0x10", "\u00e9".encode().decode("latin-1"), "1e+", "+-1"]
+SEPARATORS = [" ", "\n", "\r\n", "\t", "  ", "\r", " # a comment 1 2\n", "// c\n", "#\n",
+              "\n\n", " // x y\r\n"]
+
+
+def _text(rng, n, bad_rate):
+    parts = []
+    for _ in range(n):
+        pool = BAD if rng.random() < bad_rate else GOOD
+        parts.append(pool[rng.integers(len(pool))])
+        if rng.random() < 0.05:
+            parts.append("#glued 5 6" if rng.random() < 0.5 else "//glued")
+        parts.append(SEPARATORS[rng.integers(len(SEPARATORS))])
+    return "".join(parts).encode("latin-1")
+
+
+def _run(module, data, stop, cap, marks):
+    buf = np.frombuffer(data, dtype=np.uint8)
+    out = np.full(cap, -7.0)
+    m = np.array([marks[0], marks[1], -1, -1], dtype=np.int64)
+    slow = [np.empty(1 << 16, dtype=np.int64) for _ in range(3)]
+    count, pos = 0, 0
+    while True:
+        status, pos, count, n_slow, err = module.scan(buf, pos, buf.shape[0], out, count, stop,
+                                                      module._POW10, *slow, 0, m)
+        for j in range(n_slow):
+            k = slow[0][j]
+            if k < cap:
+                out[k] = float(bytes(buf[slow[1][j]:slow[2][j]]))
+        if status != module.SLOW_FULL:
+            return status, pos, count, err, out, m
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_scan_agrees_with_the_compiled_kernel(seed):
+    rng = np.random.default_rng(seed)
+    data = _text(rng, int(rng.integers(1, 400)), bad_rate=0.0 if seed % 2 else 0.01)
+    stop = int(rng.integers(1, 500)) if seed % 5 == 0 else np.iinfo(np.int64).max
+    cap = int(rng.integers(0, 500))
+    marks = (int(rng.integers(0, 50)), int(rng.integers(0, 300)))
+    a = _run(_scan, data, stop, cap, marks)
+    b = _run(_scan_numpy, data, stop, cap, marks)
+    if a[0] == _scan.BAD_TOKEN:           # the caller raises: status, count and offset matter
+        assert (a[0], a[2], a[3]) == (b[0], b[2], b[3])
+    else:
+        assert a[:4] == b[:4]
+        np.testing.assert_array_equal(a[4].view(np.int64), b[4].view(np.int64))   # bit for bit
+        np.testing.assert_array_equal(a[5], b[5])
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_locations_agree_with_the_compiled_kernel(seed):
+    rng = np.random.default_rng(100 + seed)
+    data = _text(rng, int(rng.integers(1, 300)), bad_rate=0.05)
+    buf = np.frombuffer(data, dtype=np.uint8)
+    for target in list(rng.integers(0, 400, 12)) + [0, 10 ** 6]:
+        assert _scan.locate_token(buf, int(target)) == _scan_numpy.locate_token(buf, int(target))
+    for offset in list(rng.integers(0, buf.shape[0] + 5, 12)) + [0, buf.shape[0]]:
+        assert _scan.locate_offset(buf, int(offset)) == _scan_numpy.locate_offset(buf, int(offset))
+
+
+def test_blocks_of_a_large_buffer_locate_like_one(monkeypatch):
+    rng = np.random.default_rng(7)
+    data = _text(rng, 3000, bad_rate=0.0)
+    buf = np.frombuffer(data, dtype=np.uint8)
+    whole = [_scan_numpy.locate_token(buf, t) for t in (0, 1234, 2999, 5000)]
+    monkeypatch.setattr(_scan_numpy, "_BLOCK", 97)       # many blocks, lines across them
+    assert [_scan_numpy.locate_token(buf, t) for t in (0, 1234, 2999, 5000)] == whole
+    assert whole == [_scan.locate_token(buf, t) for t in (0, 1234, 2999, 5000)]
+
+
+def test_index_helpers_agree_with_the_compiled_kernel(monkeypatch):
+    monkeypatch.setattr(_scan_numpy, "_BLOCK", 5)
+    for values in ([3.0, 1.0, 7.0, 2.0, 9.0, 0.0, 4.0], [1.0, 2.5, 3.0], [np.nan, 1.0, 5.0],
+                   [2.0, 1e16, 1.0], []):
+        v = np.array(values, dtype=np.float64)
+        assert _scan.index_stats(v) == _scan_numpy.index_stats(v)
+    a = np.array([3.0, 1.0, 7.0, 2.0, 9.0, 0.0, 4.0, 1.0])
+    b = a.copy()
+    _scan.to_indices_inplace(a, 1)
+    _scan_numpy.to_indices_inplace(b, 1)
+    np.testing.assert_array_equal(a.view(np.int64), b.view(np.int64))
