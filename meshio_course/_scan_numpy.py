@@ -16,7 +16,7 @@ import re
 import numpy as np
 
 __all__ = ["scan", "locate_token", "locate_offset", "index_stats", "to_indices_inplace",
-           "OK", "STOPPED", "BAD_TOKEN", "SLOW_FULL"]
+           "count_tokens", "OK", "STOPPED", "BAD_TOKEN", "SLOW_FULL"]
 
 # status codes returned by scan(), as in `_scan` (SLOW_FULL never happens here)
 OK, STOPPED, BAD_TOKEN, SLOW_FULL = 0, 1, 2, 3
@@ -27,6 +27,7 @@ _INTEGER = re.compile(rb"[+-]?\d+")
 _EXACT = 2 ** 53
 _PLAIN_LEN = 18           # a plain token of up to 18 digits fits an int64 exactly
 _BLOCK = 1 << 22          # bytes (or values) per step where a whole file is walked
+_ROWS = 1 << 16           # tokens per block of the digit matrix
 
 
 def _space(b: np.ndarray) -> np.ndarray:
@@ -71,6 +72,12 @@ def _tokens(b: np.ndarray):
         sep |= inside
     starts, ends = _runs(~sep)
     return starts, ends, sep
+
+
+def count_tokens(buf) -> int:
+    """How many tokens a whole chunk holds, as `scan` splits them (numbers or not)."""
+    b = np.asarray(buf)
+    return int(_tokens(b)[0].size) if b.size else 0
 
 
 def _parse(b, starts, ends, sep, pow10):
@@ -128,10 +135,13 @@ def _parse_plain(b, starts, ends, plain, dpos, values, nonint, pow10) -> int:
     width = int((end - start).max())
     stripped = np.concatenate([np.full(width, 32, dtype=np.uint8), np.delete(b, dpos)])
     new_end = end - np.searchsorted(dpos, end) + width
-    rows = np.lib.stride_tricks.sliding_window_view(stripped, width)[new_end - width]
-    digits = rows - np.uint8(48)
-    digits[(digits >= 10) | (np.arange(width)[None, :] < (width - ndig)[:, None])] = 0
-    w = digits.astype(np.float64) @ (10.0 ** np.arange(width - 1, -1, -1))
+    windows = np.lib.stride_tricks.sliding_window_view(stripped, width)
+    powers = 10.0 ** np.arange(width - 1, -1, -1)
+    w = np.empty(where.size)
+    for a in range(0, where.size, _ROWS):           # a block of tokens at a time: bounded memory
+        digits = windows[new_end[a:a + _ROWS] - width] - np.uint8(48)
+        digits[(digits >= 10) | (np.arange(width)[None, :] < (width - ndig[a:a + _ROWS])[:, None])] = 0
+        w[a:a + _ROWS] = digits.astype(np.float64) @ powers
     v = w / pow10[np.minimum(frac, 22)]
     v[first == 45] *= -1.0
     values[where] = v
@@ -158,6 +168,7 @@ def scan(buf, pos, end, out, count, stop, pow10, slow_idx, slow_start, slow_end,
     room = stop - count
     if starts.size > room:
         status, next_pos = STOPPED, pos + int(starts[room])
+        b, sep = b[:starts[room]], sep[:starts[room]]
         starts, ends = starts[:room], ends[:room]
     values, nonint, bad = _parse(b, starts, ends, sep, pow10)
     if bad >= 0:

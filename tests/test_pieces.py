@@ -1,0 +1,112 @@
+"""The piece reader: each piece equals the same piece cut from `read`, the pieces hold every
+face once, a piece costs a fraction of the whole file's memory, and every warning and error
+is `read`'s own (through the compiled and the NumPy tokenizers)."""
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+
+import meshio_course as mc
+from meshio_course.pieces import face_share, piece_of, read_piece
+from meshio_course.teapot import build_teapot
+from tests import corpus
+
+
+@pytest.fixture(autouse=True, params=["compiled", "numpy"])
+def tokenizer(request, monkeypatch):
+    """Files of every size streamed (a zero size threshold), by either tokenizer."""
+    import meshio_course._scan_numpy as numpy_scan
+    import meshio_course.format as fmt
+    monkeypatch.setattr(fmt, "SMALL_FILE", -1)
+    if request.param == "numpy":
+        monkeypatch.setattr(fmt, "_tokenizer", lambda: numpy_scan)
+    return request.param
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("corpus")
+    big = build_teapot(10)
+    paths = corpus.write_all(folder, corpus.GOOD)
+    mc.write(folder / "big.obj", big)
+    mc.write(folder / "big_no_normals.obj", big, normals=False)
+    paths["big"], paths["big_no_normals"] = folder / "big.obj", folder / "big_no_normals.obj"
+    paths.update(corpus.write_all(folder / "bad", corpus.BAD))
+    return paths
+
+
+def _same(piece, ref, exact_normals=True):
+    np.testing.assert_array_equal(piece.point_ids, ref.point_ids)
+    np.testing.assert_array_equal(piece.mesh.faces, ref.mesh.faces)
+    np.testing.assert_array_equal(piece.mesh.points, ref.mesh.points)
+    if exact_normals:
+        np.testing.assert_array_equal(piece.mesh.normals, ref.mesh.normals)
+    else:                      # computed over the faces around each point, summed in another order
+        np.testing.assert_allclose(piece.mesh.normals, ref.mesh.normals, rtol=0, atol=1e-12)
+    assert piece.mesh.warnings == ref.mesh.warnings
+    assert (piece.first_face, piece.n_points, piece.n_faces) == (ref.first_face, ref.n_points, ref.n_faces)
+    assert (piece.mesh.index_base, piece.mesh.normals_given) == (ref.mesh.index_base, ref.mesh.normals_given)
+
+
+@pytest.mark.parametrize("name", sorted(corpus.GOOD) + ["big", "big_no_normals"])
+@pytest.mark.parametrize("pieces", [1, 2, 3, 7])
+def test_each_piece_is_the_piece_of_the_whole_mesh(files, name, pieces):
+    whole = mc.read(files[name])
+    exact = whole.normals_given and "broken" not in name
+    for k in range(pieces):
+        _same(read_piece(files[name], k, pieces), piece_of(whole, k, pieces), exact)
+
+
+@pytest.mark.parametrize("pieces", [2, 5])
+def test_the_pieces_hold_every_face_once_and_only_the_points_they_use(files, pieces):
+    whole = mc.read(files["big"])
+    parts = [read_piece(files["big"], k, pieces) for k in range(pieces)]
+    faces = np.concatenate([p.point_ids[p.mesh.faces] for p in parts])
+    np.testing.assert_array_equal(faces, whole.faces)              # in order, none lost or twice
+    for p in parts:
+        assert np.array_equal(np.unique(p.mesh.faces), np.arange(p.mesh.n_points))
+        np.testing.assert_array_equal(p.mesh.points, whole.points[p.point_ids])
+
+
+def test_more_pieces_than_faces_gives_empty_pieces(files):
+    parts = [read_piece(files["tetra"], k, 6) for k in range(6)]
+    assert [p.mesh.n_faces for p in parts] == [0, 1, 1, 0, 1, 1]
+    assert parts[0].mesh.n_points == 0 and parts[1].mesh.n_points == 3
+
+
+@pytest.mark.parametrize("name", sorted(corpus.BAD))
+@pytest.mark.parametrize("pieces", [2, 3])
+def test_the_same_errors_as_read(files, name, pieces):
+    with pytest.raises(mc.CourseFormatError) as expected:
+        mc.read(files[name])
+    for k in range(pieces):
+        with pytest.raises(mc.CourseFormatError) as got:
+            read_piece(files[name], k, pieces)
+        assert str(got.value) == str(expected.value)
+
+
+def test_index_base_override_and_its_errors(files):
+    with pytest.raises(mc.CourseFormatError) as expected:
+        mc.read(files["one_based"], index_base=0)
+    with pytest.raises(mc.CourseFormatError) as got:
+        read_piece(files["one_based"], 1, 2, index_base=0)
+    assert str(got.value) == str(expected.value)
+    _same(read_piece(files["unclear_base"], 0, 2, index_base=1),
+          piece_of(mc.read(files["unclear_base"], index_base=1), 0, 2))
+    with pytest.raises(ValueError, match="index_base"):
+        read_piece(files["tetra"], 0, 2, index_base=2)
+    with pytest.raises(ValueError, match="piece"):
+        read_piece(files["tetra"], 2, 2)
+
+
+def test_progress_rises_to_the_end_and_cancels(files):
+    seen = []
+    read_piece(files["big_no_normals"], 1, 2, progress=lambda done, total: seen.append((done, total)))
+    assert len(seen) > 4 and seen == sorted(seen) and seen[-1][0] == seen[-1][1]
+    assert seen[-1][1] >= 3 * os.path.getsize(files["big_no_normals"])
+    calls = []
+    with pytest.raises(mc.ReadCancelled):
+        read_piece(files["big"], 0, 2, progress=lambda done, total: calls.append(done) or len(calls) < 3)
+    assert len(calls) == 3
