@@ -6,7 +6,8 @@ import pytest
 
 from tests.helpers import uv_sphere
 
-from shading_lab.render.scene import ShadingScene, vtk_values
+from shading_lab.core.vtk_lighting import vtk_values
+from shading_lab.render.scene import ShadingScene
 from shading_lab.core.state import ShadingState
 from meshio_course.mesh import CourseMesh, fit_matrix
 

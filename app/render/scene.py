@@ -1,21 +1,13 @@
 """The VTK scene: one ShadingState drives a vtkProperty, a scene vtkLight and the camera.
 
 Owned here: `ShadingScene` (the surface actors, the light and the camera of one
-vtkRenderer, kept in step with the state) and `vtk_values(state)` (the mapping of
-the lecture's Phong parameters onto VTK, a pure function).  It builds on the core
-(the formula, the cameras, what is shaded) and never on the oracle it is tested
+vtkRenderer, kept in step with the state).  It builds on the core (the formula, the
+cameras, what is shaded, VTK's lighting numbers) and never on the oracle it is tested
 against.  No Qt here.
 
-How the formula I = Ka La + Kd Ld max(l.n,0) + Ks Ls max(r.v,0)^s reaches VTK's shader
-(VTK computes  Ambient*AmbientColor + Diffuse*DiffuseColor*lightColor*df
-+ Specular*SpecularColor*lightColor*sf  with lightColor = light colour * intensity):
+How the formula reaches VTK's shader (the vtkProperty and vtkLight numbers are
+`core.vtk_lighting.vtk_values`, which ParaView's representations share):
 
-* La: VTK ignores a light's ambient colour, so it is folded in: AmbientColor = tint*La.
-* Ld: the light's colour * intensity = Ld (colour Ld/max(Ld), intensity max(Ld)).
-* Ls: the light colour multiplies specular too, so SpecularColor = tint*Ls/Ld per
-  channel; where a channel has Ld = 0 but Ls > 0 the ratio does not exist and the
-  light turns white (intensity 1) with Ld folded into DiffuseColor and Ls into
-  SpecularColor instead.  Both give exactly the formula.
 * shininess: vtkProperty clamps SpecularPower to 128, so a fragment-shader
   replacement sets VTK's `specularPower` from a custom uniform (any value).
   VTK evaluates max(1e-5, r.v)^s, so for 0 < s < 1 it leaves a floor (1e-5)^s.
@@ -50,44 +42,17 @@ from ..core.camera import ORBIT_VIEW_ANGLE, course_projection, model_matrix_for,
 from ..core.geometry import normal_matrix, normals_to_world, points_to_world, shading_geometry
 from ..core.phong import shade
 from ..core.state import ShadingState
+from ..core.vtk_lighting import vtk_values
 from ._vtk import vtk_cells, vtk_matrix, vtk_points
 from .lod import LodCache, lod_target
 
-__all__ = ["ShadingScene", "vtk_values"]
+__all__ = ["ShadingScene"]
 
 _SHININESS_UNIFORM = "shadingLabShininess"
 _LIGHT_FIELDS = {"la", "ld", "ls", "light_position", "light_positional"}
 _MATERIAL_FIELDS = {"ka", "kd", "ks", "shininess", "color", "ka_color", "kd_color",
                     "ks_color", "terms"} | _LIGHT_FIELDS
 _GEOMETRY_FIELDS = {"normals_source", "crease_angle"}
-
-
-def vtk_values(state: ShadingState) -> dict:
-    """The vtkProperty and vtkLight settings that make VTK compute the state's formula."""
-    Ka, Kd, Ks = (np.asarray(k, dtype=np.float64) for k in state.coefficients())
-    ta = np.asarray(state.ka_color or state.color, dtype=np.float64)
-    td = np.asarray(state.kd_color or state.color, dtype=np.float64)
-    ts = np.asarray(state.ks_color or (1.0, 1.0, 1.0), dtype=np.float64)
-    La, Ld, Ls = (np.asarray(x, dtype=np.float64) for x in (state.la, state.ld, state.ls))
-    strengths = tuple(k if used else 0.0 for k, used in
-                      zip((state.ka, state.kd, state.ks), state.selected_terms()))
-    peak = float(Ld.max())
-    ratio_ok = bool(np.all((Ld > 0) | (Ls == 0)))
-    if ratio_ok and peak > 0:
-        light_color, intensity = Ld / peak, peak
-        diffuse_color = td
-        specular_color = ts * np.divide(Ls, Ld, out=np.zeros(3), where=Ld > 0)
-    else:  # fold both light colours into the material, white light
-        light_color, intensity = np.ones(3), 1.0
-        diffuse_color = td * Ld
-        specular_color = ts * Ls
-    return {
-        "ambient": strengths[0], "diffuse": strengths[1], "specular": strengths[2],
-        "ambient_color": tuple(ta * La), "diffuse_color": tuple(diffuse_color),
-        "specular_color": tuple(specular_color), "specular_power": float(state.shininess),
-        "light_color": tuple(light_color), "light_intensity": float(intensity),
-        "light_position": tuple(state.light_position), "light_positional": bool(state.light_positional),
-    }
 
 
 def _face_normals(points, faces) -> np.ndarray:

@@ -1,0 +1,131 @@
+"""The course format as a VTK algorithm: `CourseReader`, a reader of vtkPolyData in pieces.
+
+VTK's data model only (no rendering), so it runs in any VTK with Python: pip's `vtk`,
+ParaView's pvpython, pvbatch and pvserver (where the plugin `plugin/CourseFormat.py` adds
+ParaView's proxy to it).  The output is what `meshio_course.read` gives: float64 points, the
+faces as triangles, float64 point normals ("Normals", the active normals), plus the file's
+index of each point and face (the global ids "GlobalPointIds" and "GlobalCellIds").
+
+Pieces: the reader sets CAN_HANDLE_PIECE_REQUEST; asked for piece k of N it returns the
+faces of its share and only the points they use (`meshio_course.pieces.read_piece`), so
+memory per process falls with N and the union of the pieces is the mesh.
+
+Messages: an error is one line, the `CourseFormatError` (path:line:col: what was expected
+and found), and the output is empty (the request itself succeeds, so that VTK's executive
+adds no report of its own); warnings are `read`'s, one line
+each, prefixed with the path; both go to VTK's output window (ParaView's Output Messages)
+from piece 0 only, since every piece checks the whole file.
+"""
+from __future__ import annotations
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
+from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkStreamingDemandDrivenPipeline
+
+from ..convert import sniff
+from ..format import CourseFormatError, ReadCancelled
+from ..pieces import read_piece
+
+__all__ = ["CourseReader", "EXTENSIONS", "INDEX_BASES", "polydata"]
+
+# what the course format is saved as (".obj" is shared with Wavefront OBJ: the content tells)
+EXTENSIONS = ("obj", "course")
+# the IndexBase setting: -1 detects (read's default), 0 and 1 force one
+INDEX_BASES = {-1: None, 0: 0, 1: 1}
+
+
+def polydata(piece) -> vtkPolyData:
+    """A vtkPolyData of a `meshio_course.pieces.Piece`: its points, triangles, normals and ids."""
+    mesh = piece.mesh
+    pd = vtkPolyData()
+    pts = vtkPoints()
+    pts.SetData(numpy_to_vtk(np.ascontiguousarray(mesh.points), deep=True))
+    pd.SetPoints(pts)
+    faces = np.ascontiguousarray(mesh.faces, dtype=np.int64)
+    cells = vtkCellArray()
+    cells.SetData(numpy_to_vtkIdTypeArray(np.arange(0, 3 * faces.shape[0] + 1, 3, dtype=np.int64), deep=True),
+                  numpy_to_vtkIdTypeArray(faces.reshape(-1), deep=True))
+    pd.SetPolys(cells)
+    normals = numpy_to_vtk(np.ascontiguousarray(mesh.normals), deep=True)
+    normals.SetName("Normals")
+    pd.GetPointData().SetNormals(normals)
+    for data, ids, name in ((pd.GetPointData(), piece.point_ids, "GlobalPointIds"),
+                            (pd.GetCellData(), piece.first_face + np.arange(faces.shape[0]), "GlobalCellIds")):
+        arr = numpy_to_vtkIdTypeArray(np.ascontiguousarray(ids, dtype=np.int64), deep=True)
+        arr.SetName(name)
+        data.SetGlobalIds(arr)
+    return pd
+
+
+class CourseReader(VTKPythonAlgorithmBase):
+    """Reads a course-format file (FileName) into vtkPolyData, in pieces when asked."""
+
+    def __init__(self):
+        VTKPythonAlgorithmBase.__init__(self, nInputPorts=0, nOutputPorts=1, outputType="vtkPolyData")
+        self._file_name = ""
+        self._index_base = -1
+
+    def SetFileName(self, name):
+        name = "" if name is None else str(name)
+        if name != self._file_name:
+            self._file_name = name
+            self.Modified()
+
+    def GetFileName(self):
+        return self._file_name
+
+    def SetIndexBase(self, base):
+        """-1: detect (1-based when the indices run from 1 to n), 0 or 1: force."""
+        base = int(base)
+        if base not in INDEX_BASES:
+            raise ValueError(f"IndexBase must be -1 (detect), 0 or 1, got {base}")
+        if base != self._index_base:
+            self._index_base = base
+            self.Modified()
+
+    def GetIndexBase(self):
+        return self._index_base
+
+    @staticmethod
+    def CanReadFile(name) -> int:
+        """1 when `name` holds the course format by its content (not PLY, STL, VTK, Wavefront OBJ)."""
+        try:
+            return int(sniff(name) == "course")
+        except CourseFormatError:
+            return 0
+
+    def RequestInformation(self, request, inInfo, outInfo):
+        outInfo.GetInformationObject(0).Set(vtkAlgorithm.CAN_HANDLE_PIECE_REQUEST(), 1)
+        return 1
+
+    def RequestData(self, request, inInfo, outInfo):
+        info = outInfo.GetInformationObject(0)
+        sddp = vtkStreamingDemandDrivenPipeline
+        piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
+        pieces = info.Get(sddp.UPDATE_NUMBER_OF_PIECES()) if info.Has(sddp.UPDATE_NUMBER_OF_PIECES()) else 1
+        out = vtkPolyData.GetData(outInfo)
+        try:
+            if not self._file_name:
+                raise CourseFormatError(None, None, None, "no file name given (FileName)")
+            part = read_piece(self._file_name, piece, pieces, index_base=INDEX_BASES[self._index_base],
+                              progress=self._progress)
+        except CourseFormatError as e:
+            if piece == 0:
+                vtkOutputWindow.GetInstance().DisplayErrorText(f"{e}\n")
+            out.Initialize()
+            return 1           # the one line above says it all: no second report from the executive
+        except ReadCancelled:
+            out.Initialize()
+            return 1
+        out.ShallowCopy(polydata(part))
+        if piece == 0:
+            for w in part.mesh.warnings:
+                vtkOutputWindow.GetInstance().DisplayWarningText(f"{self._file_name}: {w}\n")
+        return 1
+
+    def _progress(self, done, total):
+        self.UpdateProgress(done / total if total else 1.0)
+        return not self.GetAbortExecute()
