@@ -3,20 +3,35 @@
 VTK tests render through EGL (no display needed).  Qt needs an X server to host a
 VTK render window (QT_QPA_PLATFORM=offscreen cannot), so when no DISPLAY is set the
 suite starts its own Xvfb on a free display number and stops it at the end.
+The ParaView tests (tests/paraview) run only with --paraview (`make test-paraview`).
 """
 from __future__ import annotations
 
 import os
 import sys
+from pathlib import Path
 
 import pytest
 
 from meshio_course.resources import TEAPOT
 from tools.xvfb import ensure_display
 
+PARAVIEW_TESTS = Path(__file__).resolve().parent / "paraview"
+
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 os.environ.setdefault("PYVISTA_OFF_SCREEN", "true")
 os.environ.setdefault("QT_QPA_PLATFORM", "xcb")
+
+
+def pytest_addoption(parser):
+    parser.addoption("--paraview", action="store_true",
+                     help="run the ParaView tests in tests/paraview (make test-paraview)")
+
+
+def pytest_ignore_collect(collection_path, config):
+    if collection_path == PARAVIEW_TESTS and not config.getoption("--paraview"):
+        return True
+    return None
 
 
 def pytest_configure(config):

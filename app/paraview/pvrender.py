@@ -1,0 +1,99 @@
+"""pvbatch script: render a mesh under a shading state with ParaView's own properties.
+
+    pvbatch pvrender.py FILE -o out.png [--state state.json] [--size 800x600]
+    mpiexec -n 4 pvbatch pvrender.py FILE -o out.png ...    (each rank reads and draws a piece)
+
+`shading-lab paraview` builds and runs this command line.  A FILE in the course format is read
+by the course reader plugin (in pieces under MPI), any other by ParaView's own readers; the
+state is `ShadingState.load`'s JSON (default: the defaults) and `state.apply_state` applies
+it.  What ParaView cannot express of it is one warning on stderr; bad input is one line on
+stderr and exit status 2; the picture is written atomically.
+
+Run by pvbatch as a file, never imported: it loads the plugin (through its loader, which
+also works on ParaView 5.11.0 with Python 3.11), which makes `meshio_course` importable in
+ParaView's Python, makes `shading_lab` importable the same way, and only then imports
+either, hence the imports below that.
+"""
+import runpy
+import sys
+from pathlib import Path
+
+from paraview import simple
+
+HERE = Path(__file__).resolve().parent
+runpy.run_path(str(HERE.parents[1] / "meshio_course" / "paraview" / "loader.py"))
+sys.modules["CourseFormat"].expose("shading_lab", HERE.parent)
+
+from meshio_course.cli.args import OneLineParser  # noqa: E402
+from meshio_course.convert import sniff  # noqa: E402
+from meshio_course.files import atomic_path  # noqa: E402
+from meshio_course.format import CourseFormatError  # noqa: E402
+from shading_lab.core.state import ShadingState, ShadingStateError  # noqa: E402
+from shading_lab.paraview.state import apply_state  # noqa: E402
+
+NAME = "shading-lab paraview"
+
+
+class _Bad(Exception):
+    """Bad input: one line."""
+
+
+def _size(text):
+    try:
+        w, h = (int(t) for t in text.lower().split("x"))
+    except ValueError:
+        raise _Bad(f"--size: expected WIDTHxHEIGHT such as 800x600, got {text!r}") from None
+    if not (1 <= w <= 16384 and 1 <= h <= 16384):
+        raise _Bad(f"--size: width and height must be between 1 and 16384, got {text!r}")
+    return w, h
+
+
+def _source(path):
+    """The reader of `path`: the course reader for the course format, else ParaView's."""
+    if sniff(path) == "course":
+        source = simple.CourseMeshReader(FileName=path)
+    else:
+        source = simple.OpenDataFile(path)
+        if source is None:
+            raise _Bad(f"{path}: ParaView has no reader for this file")
+    source.UpdatePipeline()
+    if source.GetDataInformation().GetNumberOfPoints() == 0:
+        raise _Bad(f"{path}: nothing to draw (the reader's message is above)")
+    return source
+
+
+def main(argv) -> int:
+    p = OneLineParser(prog="pvrender.py", error_name=NAME,
+                      description="Render a mesh under a shading state with ParaView (pvbatch).")
+    p.add_argument("file", metavar="FILE", help="mesh: the course format, or any format ParaView reads")
+    p.add_argument("-o", "--output", required=True, help="picture to write (.png)")
+    p.add_argument("--state", help="a shading state JSON file (default: the default state)")
+    p.add_argument("--size", default="800x600", help="WIDTHxHEIGHT in pixels (default 800x600)")
+    args = p.parse_args(argv)
+    try:
+        if not args.output.lower().endswith(".png"):
+            raise _Bad(f"{args.output}: expected a .png picture")
+        size = _size(args.size)
+        state = ShadingState.load(args.state) if args.state else ShadingState()
+        source = _source(args.file)
+        view = simple.CreateRenderView()
+        warning = apply_state(state, source, view, size)
+        simple.Render(view)
+        with atomic_path(args.output, ".png") as tmp:
+            simple.SaveScreenshot(tmp, view, ImageResolution=list(size), TransparentBackground=0)
+    except (_Bad, ShadingStateError, CourseFormatError) as e:
+        print(f"{NAME}: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        print(f"{NAME}: error: {e.filename + ': ' if e.filename else ''}{e.strerror or e}", file=sys.stderr)
+        return 2
+    if warning:
+        print(f"{NAME}: warning: {warning}", file=sys.stderr)
+    return 0
+
+
+status = main(sys.argv[1:])
+if status:                      # only then: sys.exit with a render window still open upsets X
+    for old in simple.GetViews():
+        simple.Delete(old)
+    sys.exit(status)
