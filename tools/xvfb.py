@@ -25,7 +25,10 @@ def ensure_display(size: str = "1600x1000x24") -> str:
     if exe is None:
         raise RuntimeError("no DISPLAY and no Xvfb to start one (install it: make sysdeps)")
     r, w = os.pipe()
-    _XVFB = subprocess.Popen([exe, "-displayfd", str(w), "-screen", "0", size, "-nolisten", "tcp"],
+    # -noreset: without it the server resets whenever its last client leaves, and a client
+    # connecting during that reset is turned away (programs that connect again and again,
+    # such as pvbatch runs, then fail now and then)
+    _XVFB = subprocess.Popen([exe, "-displayfd", str(w), "-screen", "0", size, "-nolisten", "tcp", "-noreset"],
                              pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.close(w)
     with os.fdopen(r) as f:

@@ -14,69 +14,81 @@ numbers).  How each part of the state is expressed:
 * interpolation: `phong` is ParaView's Gouraud (VTK's OpenGL2 mapper lights per fragment
   with interpolated, renormalised normals), `flat` is Flat.  True `gouraud` (the formula at
   the vertices) has no property: shown as phong, and warned.
-* the model matrix is the representation's UserTransform; the view's FXAA, orientation
-  axes and colour palette are off, its Background the state's.
+* the model matrix is the representation's UserTransform (`core.camera.model_matrix_for`);
+  the view's FXAA, orientation axes and colour palette are off, its Background the state's.
 * `orbit`: the perspective camera itself (30 degrees, at c, looking at the origin, the
   same up vector), the model fitted with aspect 1: the same picture.
-* `course`: VTK's projection cannot be given as a property, so the course camera is a
-  parallel one at c looking down -z (v = (c - p)/|c - p| as in the course, VTK taking v
-  from the camera's position for parallel projections too) with ParallelScale 1, and the
-  model fitted uniformly by the course's scale.  At aspect 1 that is the course picture;
-  at any other aspect the course squeezes the model by the aspect (`fit_matrix`) and lets
-  the window stretch it back, which ParaView's projection cannot: the silhouette is the
-  same, the shading is computed on the unsqueezed model, and that is warned.  A viewer c
-  off the z axis would shift a parallel camera's picture: warned.
-* shininess above 128 (vtkProperty's limit), normals other than the file's, crease
-  splitting: no property; warned.
+* `course`: identity view and projection up to the depth flip, with the model fitted to
+  the window's aspect.  A projection is no property; the nearest camera is a parallel one at
+  c looking down -z (VTK takes v = (c - p)/|c - p| from the camera's position for parallel
+  projections too, as the course does), whose window is centred on c and keeps the
+  proportions.  The representation's ShaderReplacements (vertex-shader lines after VTK's
+  own) then map that window onto the course's: x_ndc = x, y_ndc = y, whatever the aspect
+  and c; and, the model matrix scaling unevenly off aspect 1, they make each vertex's normal
+  unit before it is interpolated (the VTK scene pre-scales its normals for the same end).
+  The picture is the course's.
+* shininess above 128, where vtkProperty stops SpecularPower: a fragment-shader line sets
+  VTK's `specularPower` to it (as the VTK scene does with a uniform).
+* normals other than the file's and crease splitting, and the wireframe representation
+  (ParaView's Wireframe lights its lines otherwise than the VTK scene): warned.
 """
 from __future__ import annotations
+
+import json
 
 import numpy as np
 from paraview import simple
 
-from meshio_course.mesh import fit_matrix
-
-from ..core.camera import ORBIT_VIEW_ANGLE, orbit_up
+from ..core.camera import ORBIT_VIEW_ANGLE, model_matrix_for, orbit_up
 from ..core.state import ShadingState
 from ..core.vtk_lighting import vtk_values
 
-__all__ = ["apply_state", "unexpressed", "model_matrix"]
+__all__ = ["apply_state", "unexpressed", "shader_replacements"]
 
 MAX_SPECULAR_POWER = 128.0
 
 
-def unexpressed(state: ShadingState, size) -> list[str]:
-    """What of `state` ParaView's properties cannot express at `size` (width, height)."""
-    w, h = size
+def unexpressed(state: ShadingState) -> list[str]:
+    """What of `state` ParaView cannot express."""
     out = []
     if state.interpolation == "gouraud":
         out.append("interpolation 'gouraud' (ParaView lights per fragment: shown as phong)")
-    if state.shininess > MAX_SPECULAR_POWER:
-        out.append(f"shininess {state.shininess:g} (SpecularPower stops at {MAX_SPECULAR_POWER:g})")
     if state.normals_source != "file":
         out.append(f"normals_source '{state.normals_source}' (the reader's normals are shown)")
     if state.crease_angle > 0:
         out.append(f"crease_angle {state.crease_angle:g} (no vertex splitting)")
-    if state.camera == "course" and w != h:
-        out.append(f"the course camera at {w}x{h} (no anisotropic projection: same silhouette, "
-                   "shading on the unsqueezed model)")
-    if state.camera == "course" and any(state.camera_position[:2]):
-        out.append("the course camera with the viewer off the z axis (a parallel camera centres "
-                   "its picture on the viewer)")
+    if state.representation == "wireframe":
+        out.append("representation 'wireframe' (ParaView's Wireframe lights its lines otherwise)")
     return out
 
 
-def model_matrix(bounds, state: ShadingState, size) -> np.ndarray:
-    """The representation's UserTransform: the model fitted as the camera mode fits it, with
-    the course's aspect correction taken out (ParaView's parallel projection keeps it)."""
-    lo, hi = np.asarray(bounds[0::2], dtype=np.float64), np.asarray(bounds[1::2], dtype=np.float64)
-    corners = np.array([lo, hi])
-    if state.camera != "course":
-        return fit_matrix(corners, 1.0)
-    m = fit_matrix(corners, size[0] / size[1])
-    s = m[2, 2]                                   # the uniform scale before the aspect correction
-    return np.diag([s, s, s, 1.0]) @ np.block([[np.eye(3), -((lo + hi) / 2.0)[:, None]],
-                                               [np.zeros((1, 3)), np.ones((1, 1))]])
+def _course_window(state: ShadingState, size):
+    """(parallel scale, x and y factors and offsets) of the course camera: the parallel window,
+    centred on c, holds the fitted model; the factors map it onto x_ndc = x, y_ndc = y."""
+    w, h = size
+    aspect = w / h
+    cx, cy = (float(t) for t in state.camera_position[:2])
+    scale = max(1.0, 1.0 / aspect) + max(abs(cx), abs(cy))
+    return scale, (scale * aspect, cx), (scale, cy)
+
+
+def shader_replacements(state: ShadingState, size) -> list[dict]:
+    """ShaderReplacements entries: the course camera's window and unit normals per vertex (its
+    model matrix scales unevenly), and a shininess above 128."""
+    out = []
+    if state.camera == "course":
+        _, (fx, ox), (fy, oy) = _course_window(state, size)
+        out.append({"type": "vertex", "original": "//VTK::PositionVC::Impl", "replace_all": False,
+                    "replacement": "//VTK::PositionVC::Impl\n"
+                                   f"  gl_Position.x = gl_Position.x * {fx!r} + {ox!r} * gl_Position.w;\n"
+                                   f"  gl_Position.y = gl_Position.y * {fy!r} + {oy!r} * gl_Position.w;\n"})
+        out.append({"type": "vertex", "original": "//VTK::Normal::Impl", "replace_all": False,
+                    "replacement": "//VTK::Normal::Impl\n"
+                                   "  normalVCVSOutput = normalize(normalVCVSOutput);\n"})
+    if state.shininess > MAX_SPECULAR_POWER:
+        out.append({"type": "fragment", "original": "//VTK::Normal::Impl", "replace_all": False,
+                    "replacement": f"//VTK::Normal::Impl\n  specularPower = {float(state.shininess)!r};\n"})
+    return out
 
 
 def apply_state(state: ShadingState, source, view=None, size=(800, 600)) -> str | None:
@@ -96,14 +108,18 @@ def apply_state(state: ShadingState, source, view=None, size=(800, 600)) -> str 
     display.DiffuseColor = list(v["diffuse_color"])
     display.SpecularColor = list(v["specular_color"])
     display.SpecularPower = min(v["specular_power"], MAX_SPECULAR_POWER)
-    display.UserTransform = model_matrix(source.GetDataInformation().GetBounds(), state, (w, h)).ravel().tolist()
+    lo, hi = np.asarray(source.GetDataInformation().GetBounds(), dtype=np.float64).reshape(3, 2).T
+    display.UserTransform = model_matrix_for(np.array([lo, hi]), state.camera, w / h).ravel().tolist()
+    replacements = shader_replacements(state, (w, h))
+    display.UseShaderReplacements = int(bool(replacements))
+    display.ShaderReplacements = json.dumps(replacements)
     _light(view, v)
     _camera(view, state, (w, h))
     view.UseColorPaletteForBackground = 0
     view.Background = list(state.background)
     view.UseFXAA = 0
     view.OrientationAxesVisibility = 0
-    missing = unexpressed(state, (w, h))
+    missing = unexpressed(state)
     return "ParaView cannot express " + "; ".join(missing) if missing else None
 
 
@@ -133,8 +149,7 @@ def _camera(view, state: ShadingState, size) -> None:
         view.CameraPosition = c.tolist()
         view.CameraFocalPoint = (c - [0.0, 0.0, 1.0]).tolist()
         view.CameraViewUp = [0.0, 1.0, 0.0]
-        w, h = size
-        view.CameraParallelScale = max(1.0, h / w)    # the course's window: [-1, 1] on its short side
+        view.CameraParallelScale = _course_window(state, size)[0]
     else:
         if not np.any(c):
             c = np.array([0.0, 0.0, 5.0])

@@ -20,14 +20,15 @@ EXECUTABLES = ("pvpython", "pvbatch", "mpiexec", "paraview")
 class ParaView:
     """ParaView's executables, run with an environment of their own."""
 
-    def __init__(self, paths):
+    def __init__(self, paths, display):
         self.paths = paths
+        self.display = display
         self.loader = LOADER
 
-    @staticmethod
-    def env():
+    def env(self):
         env = {k: v for k, v in os.environ.items()
                if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV", "VTK_DEFAULT_OPENGL_WINDOW")}
+        env["DISPLAY"] = self.display
         env["OMPI_ALLOW_RUN_AS_ROOT"] = env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
         env["OMPI_MCA_rmaps_base_oversubscribe"] = "1"      # more ranks than cores is allowed
         return env
@@ -48,4 +49,4 @@ def paraview():
         pytest.fail(f"not installed: {', '.join(missing)} (make test-paraview installs them)")
     if not os.environ.get("DISPLAY"):
         pytest.fail("no DISPLAY: Debian's ParaView renders through an X server (the suite's Xvfb)")
-    return ParaView(paths)
+    return ParaView(paths, os.environ["DISPLAY"])
