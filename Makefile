@@ -1,4 +1,5 @@
-# Shading Lab: `make run` (the main job, on the bundled teapot) and `make test` (the whole suite).
+# Shading Lab: `make run` (the main job, on the bundled teapot) and `make test` (the whole suite);
+# `make test-paraview` (the ParaView plugin's tests) installs ParaView and Open MPI first.
 # Both make .venv when it is missing or broken and install the project into it (tools/venv.sh);
 # system packages come from tools/sysdeps.sh (apt-get as root or with sudo, else a list).
 PY      ?= python3
@@ -8,7 +9,10 @@ BIN     := $(VENV)/bin
 SYSPKGS := xvfb libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 \
            libxcb-xinerama0 libxcb-shape0 libxcb-randr0 libxcb-xkb1 libxkbcommon-x11-0 libxcb-cursor0
 
-.PHONY: run test sysdeps venv teapot baselines screenshot charts bench clean
+# ParaView with MPI (its own Python 3 and NumPy) and the MPI launcher, for make test-paraview
+PVPKGS  := paraview openmpi-bin
+
+.PHONY: run test test-paraview sysdeps venv teapot baselines screenshot charts bench clean
 
 venv:
 	@sh tools/venv.sh $(VENV) $(PY)
@@ -25,6 +29,11 @@ run: venv
 
 test: sysdeps venv
 	$(BIN)/python -m pytest -q
+
+# The ParaView plugin and the shading state in ParaView: pvpython, pvbatch under mpiexec, the GUI.
+test-paraview: sysdeps venv
+	@sh tools/sysdeps.sh $(PVPKGS)
+	$(BIN)/python -m pytest -q --paraview tests/paraview
 
 # Regenerate resources/teapot.obj from resources/newell_teapot.txt.
 teapot: venv

@@ -1,4 +1,5 @@
-"""`shading-lab`: the window on a mesh, `shading-lab render` (offscreen), or the headless fallback.
+"""`shading-lab`: the window on a mesh, `shading-lab render` (offscreen), `shading-lab paraview`
+(the same through ParaView), or the headless fallback.
 
 `shading-lab [FILE]` opens the window on FILE (default: the bundled teapot).  Where no
 window can open (no display, or a Qt platform plugin that cannot load) it says why in
@@ -20,7 +21,7 @@ from ..core.state import ShadingState
 from ..qt.display import display_available, platform_problem
 from ..render.headless import render_image
 from ..render.images import save_image
-from . import render
+from . import paraview, render
 
 __all__ = ["main", "build_parser", "headless"]
 
@@ -67,7 +68,8 @@ def headless(path: str, output: str | None, why: str) -> int:
 
 def build_parser() -> OneLineParser:
     p = OneLineParser(prog="shading-lab", description="Shading Lab: the Phong model on a mesh, live.",
-                      epilog="`shading-lab render FILE -o out.png ...` renders without a window.")
+                      epilog="`shading-lab render FILE -o out.png ...` renders without a window; "
+                             "`shading-lab paraview FILE -o out.png ...` renders it with ParaView.")
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     p.add_argument("file", nargs="?", default=str(TEAPOT),
                    help="mesh to open (course format, OBJ, PLY, STL, VTP, VTK); default: the bundled teapot")
@@ -80,6 +82,8 @@ def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv and argv[0] == "render":
         return render.main(argv[1:])
+    if argv and argv[0] == "paraview":
+        return paraview.main(argv[1:])
     args = build_parser().parse_args(glue_negative_values(argv))
     ok, why = display_available()
     if ok:

@@ -1,8 +1,9 @@
 """The layers run one way, checked over the source of every module (no imports executed).
 
-meshio_course <- core <- render <- qt <- cli, the oracle on the core alone; the format
-library never imports the application, nothing imports in a cycle, and the imports a
-module makes inside functions are only of the heavy dependencies it says it defers.
+meshio_course <- core <- render <- qt <- cli, the oracle and ParaView's module on the core
+alone; the format library never imports the application, nothing imports in a cycle, and
+the imports a module makes inside functions are only of the heavy dependencies it says it
+defers.
 """
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ ROOT = Path(__file__).resolve().parents[2]
 PACKAGES = {"meshio_course": ROOT / "meshio_course", "meshio_course.resources": ROOT / "resources",
             "shading_lab": ROOT / "app"}
 # shading_lab's layers, lowest first; a module may import its own layer and those below
-LAYERS = {"core": 0, "oracle": 1, "render": 1, "qt": 2, "cli": 3}
+LAYERS = {"core": 0, "oracle": 1, "render": 1, "paraview": 1, "qt": 2, "cli": 3}
 # what a module may import inside a function: dependencies that take a noticeable time to
 # load and that the module's docstring says it loads on first use
 DEFERRED = ("numba", "sympy", "pyvista", "PIL", "PySide6", "vtkmodules.vtkIO", "vtkmodules.vtkCommonCore",
@@ -94,6 +95,12 @@ def test_every_module_is_seen():
     assert "meshio_course.resources" in MODULES and len(MODULES) > 40
 
 
+def test_only_the_paraview_modules_import_paraview():
+    bad = [(n, mod) for n in MODULES for mod, _, _ in _imports(n)
+           if mod.split(".")[0] == "paraview" and ".paraview" not in n]
+    assert bad == []
+
+
 def test_the_format_library_never_imports_the_application_qt_or_rendering():
     bad = [(n, mod, line) for n in MODULES if n.startswith("meshio_course")
            for mod, line, _ in _imports(n)
@@ -115,12 +122,16 @@ def test_layers_import_only_downwards(name):
             assert not target.startswith("shading_lab.oracle"), f"{name}:{line}: the scene must not use the oracle"
         if name.startswith("shading_lab.oracle"):
             assert target.startswith("shading_lab.core"), f"{name}:{line}: the oracle uses the core alone"
+        if name.startswith("shading_lab.paraview"):
+            assert target.startswith(("shading_lab.core", "shading_lab.paraview")), \
+                f"{name}:{line}: ParaView's module uses the core alone"
 
 
 @pytest.mark.parametrize("layer, forbidden", [
     ("core", ("vtkmodules", "vtk", "pyvista", "PySide6", "pyvistaqt", "numba")),
     ("oracle", ("vtkmodules", "vtk", "pyvista", "PySide6", "pyvistaqt")),
     ("render", ("PySide6", "pyvistaqt", "pyvista")),
+    ("paraview", ("PySide6", "pyvistaqt", "pyvista", "numba", "vtkmodules")),
 ])
 def test_lower_layers_use_no_higher_technology(layer, forbidden):
     bad = [(n, mod, line) for n in MODULES if n.startswith(f"shading_lab.{layer}")

@@ -95,7 +95,9 @@ def outside(tmp_path):
 def test_the_wheel_holds_the_packages_their_data_and_the_licence(built):
     names = zipfile.ZipFile(built[1]).namelist()
     for name in DATA + ("meshio_course/py.typed", "shading_lab/py.typed", "shading_lab/core/phong.py",
-                        "shading_lab/qt/panels/view.py", "meshio_course/normals/_kernels.py"):
+                        "shading_lab/qt/panels/view.py", "meshio_course/normals/_kernels.py",
+                        "meshio_course/paraview/plugin/CourseFormat.py", "meshio_course/paraview/loader.py",
+                        "shading_lab/paraview/pvrender.py", "meshio_course/_scan_numpy.py"):
         assert name in names, name
     assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
     tops = {n.split("/")[0] for n in names}

@@ -11,6 +11,9 @@ phong picture).
 """
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 from PIL import Image
@@ -86,3 +89,16 @@ def test_every_part_paraview_cannot_express_is_named_in_one_warning(paraview, tm
     assert len(warnings) == 1
     for part in ("'gouraud'", "normals_source 'area'", "crease_angle 40", "'wireframe'"):
         assert part in warnings[0], part
+
+
+def test_shading_lab_paraview_on_two_ranks_draws_the_render_picture(paraview, tmp_path):
+    state = ShadingState(camera="orbit", camera_position=(2.0, 3.0, 4.0), shininess=150.0)
+    path = tmp_path / "state.json"
+    state.save(path)
+    out = tmp_path / "two_ranks.png"
+    r = subprocess.run([sys.executable, "-m", "shading_lab", "paraview", str(TEAPOT), "-o", str(out),
+                        "--state", str(path), "--size", "320x240", "-n", "2"],
+                       capture_output=True, text=True, timeout=600, env=paraview.env())
+    assert r.returncode == 0, r.stderr[:3000]
+    pv = np.asarray(Image.open(out).convert("RGB")).astype(np.float64) / 255.0
+    _compare("cli_two_ranks", pv, render_image(mc.read(TEAPOT), state, (320, 240)) / 255.0, state)
