@@ -28,6 +28,7 @@ _EXACT = 2 ** 53
 _PLAIN_LEN = 18           # a plain token of up to 18 digits fits an int64 exactly
 _BLOCK = 1 << 22          # bytes (or values) per step where a whole file is walked
 _ROWS = 1 << 16           # tokens per block of the digit matrix
+_SCAN_BLOCK = 1 << 20     # bytes per block that scan() tokenizes at once
 
 
 def _space(b: np.ndarray) -> np.ndarray:
@@ -157,22 +158,32 @@ def scan(buf, pos, end, out, count, stop, pow10, slow_idx, slow_start, slow_end,
     file), storing values in out[count...] while count < out.size; as `_scan.scan`.
 
     Returns (status, pos, count, n_slow, err_pos); `marks` is int64[4] as in `_scan.scan`.
-    On BAD_TOKEN, pos is the bad token's first byte, like err_pos.
-    The slow-token arrays are not used: every value is final when this returns.
+    On BAD_TOKEN, pos is the bad token's first byte, like err_pos.  The slow-token arrays
+    are not used: every value is final when this returns.  The chunk is taken a block of
+    lines at a time (no token or comment crosses a line break), so memory stays near a block.
     """
-    b = np.asarray(buf[pos:end])
+    for a, z in _blocks(np.asarray(buf[pos:end]), _SCAN_BLOCK):
+        status, next_pos, count, err = _scan_block(np.asarray(buf[pos + a:pos + z]), pos + a,
+                                                   out, count, stop, pow10, marks)
+        if status != OK:
+            return status, next_pos, count, n_slow, err
+    return OK, end, count, n_slow, -1
+
+
+def _scan_block(b, base, out, count, stop, pow10, marks):
+    """`scan` on one block of whole lines starting at offset `base`: (status, pos, count, err)."""
     if b.size == 0:
-        return OK, end, count, n_slow, -1
+        return OK, base + b.size, count, -1
     starts, ends, sep = _tokens(b)
-    status, next_pos = OK, end
+    status, next_pos = OK, base + b.size
     room = stop - count
     if starts.size > room:
-        status, next_pos = STOPPED, pos + int(starts[room])
+        status, next_pos = STOPPED, base + int(starts[room])
         b, sep = b[:starts[room]], sep[:starts[room]]
         starts, ends = starts[:room], ends[:room]
     values, nonint, bad = _parse(b, starts, ends, sep, pow10)
     if bad >= 0:
-        return BAD_TOKEN, pos + int(starts[bad]), count + bad, n_slow, pos + int(starts[bad])
+        return BAD_TOKEN, base + int(starts[bad]), count + bad, base + int(starts[bad])
     k = starts.size
     cap = out.shape[0]
     if count < cap:
@@ -184,20 +195,25 @@ def scan(buf, pos, end, out, count, stop, pow10, slow_idx, slow_start, slow_end,
             hit = flagged[flagged >= marks[j]]
             if hit.size:
                 marks[2 + j] = hit[0]
-    return status, next_pos, count + k, n_slow, -1
+    return status, next_pos, count + k, -1
 
 
-def _blocks(buf: np.ndarray):
-    """(start, end) of blocks of about _BLOCK bytes of `buf`, each ending after a line break
-    (the last at the end of the buffer)."""
+def _blocks(buf: np.ndarray, size: int = 0):
+    """(start, end) of blocks of about `size` (default _BLOCK) bytes of `buf`, each ending after
+    a line break (the last at the end of the buffer)."""
     n = buf.shape[0]
+    size = size or _BLOCK
     start = 0
     while start < n:
-        end = min(n, start + _BLOCK)
+        end = min(n, start + size)
         if end < n:
-            cut = np.flatnonzero(_line_ends(buf[start:end]))
+            tail = max(start, end - 4096)           # the last line break is nearly always near
+            cut = np.flatnonzero(_line_ends(buf[tail:end]))
+            if not cut.size:
+                tail = start
+                cut = np.flatnonzero(_line_ends(buf[start:end]))
             if cut.size:
-                end = start + int(cut[-1]) + 1
+                end = tail + int(cut[-1]) + 1
             else:
                 more = np.flatnonzero(_line_ends(buf[end:]))
                 end = end + int(more[0]) + 1 if more.size else n

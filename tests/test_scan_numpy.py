@@ -46,7 +46,9 @@ def _run(module, data, stop, cap, marks):
 
 
 @pytest.mark.parametrize("seed", range(40))
-def test_scan_agrees_with_the_compiled_kernel(seed):
+def test_scan_agrees_with_the_compiled_kernel(seed, monkeypatch):
+    if seed % 3 == 0:
+        monkeypatch.setattr(_scan_numpy, "_SCAN_BLOCK", 61)     # many blocks of lines
     rng = np.random.default_rng(seed)
     data = _text(rng, int(rng.integers(1, 400)), bad_rate=0.0 if seed % 2 else 0.01)
     stop = int(rng.integers(1, 500)) if seed % 5 == 0 else np.iinfo(np.int64).max

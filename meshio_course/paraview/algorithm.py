@@ -38,23 +38,27 @@ INDEX_BASES = {-1: None, 0: 0, 1: 1}
 
 
 def polydata(piece) -> vtkPolyData:
-    """A vtkPolyData of a `meshio_course.pieces.Piece`: its points, triangles, normals and ids."""
+    """A vtkPolyData of a `meshio_course.pieces.Piece`: its points, triangles, normals and ids.
+
+    VTK reads the piece's arrays in place (no copy: a 10M-triangle mesh would otherwise be
+    in memory twice); each VTK array keeps its NumPy array alive for as long as it lives.
+    """
     mesh = piece.mesh
     pd = vtkPolyData()
     pts = vtkPoints()
-    pts.SetData(numpy_to_vtk(np.ascontiguousarray(mesh.points), deep=True))
+    pts.SetData(numpy_to_vtk(np.ascontiguousarray(mesh.points), deep=False))
     pd.SetPoints(pts)
     faces = np.ascontiguousarray(mesh.faces, dtype=np.int64)
     cells = vtkCellArray()
-    cells.SetData(numpy_to_vtkIdTypeArray(np.arange(0, 3 * faces.shape[0] + 1, 3, dtype=np.int64), deep=True),
-                  numpy_to_vtkIdTypeArray(faces.reshape(-1), deep=True))
+    cells.SetData(numpy_to_vtkIdTypeArray(np.arange(0, 3 * faces.shape[0] + 1, 3, dtype=np.int64), deep=False),
+                  numpy_to_vtkIdTypeArray(faces.reshape(-1), deep=False))
     pd.SetPolys(cells)
-    normals = numpy_to_vtk(np.ascontiguousarray(mesh.normals), deep=True)
+    normals = numpy_to_vtk(np.ascontiguousarray(mesh.normals), deep=False)
     normals.SetName("Normals")
     pd.GetPointData().SetNormals(normals)
     for data, ids, name in ((pd.GetPointData(), piece.point_ids, "GlobalPointIds"),
                             (pd.GetCellData(), piece.first_face + np.arange(faces.shape[0]), "GlobalCellIds")):
-        arr = numpy_to_vtkIdTypeArray(np.ascontiguousarray(ids, dtype=np.int64), deep=True)
+        arr = numpy_to_vtkIdTypeArray(np.ascontiguousarray(ids, dtype=np.int64), deep=False)
         arr.SetName(name)
         data.SetGlobalIds(arr)
     return pd

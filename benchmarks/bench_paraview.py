@@ -1,0 +1,174 @@
+"""ParaView benchmark: the course reader plugin against ParaView's own readers, on 1 and 2 ranks.
+
+Generates, in a temporary folder, Newell's teapot at 396x396 samples per patch (10.0M
+triangles; `--steps` to change) as a course file, a binary PLY and a VTP (VTK's XML, binary),
+then reads each with pvbatch, serially and under `mpiexec -n 2`, a fresh run each time:
+the course file with the plugin (ParaView's Python has no numba: its NumPy tokenizer and, on
+2 ranks, a piece per rank), the others with ParaView's vtkPLYReader and XML reader.  For
+each run: the wall time of UpdatePipeline (on every rank at once; best of `--repeat`), and
+per rank the resident high-water mark (VmHWM) and its rise above the rank's resident set
+before the read, with the points and faces the rank holds.  Prints the table and the
+ratios plugin / ParaView's reader, and how loaded the machine was (load average and the
+spread of the repeats).  Needs pvbatch, mpiexec and a display (a private Xvfb is started
+when none is set).
+
+    python -m benchmarks.bench_paraview [--steps 396] [--repeat 2] [--json out.json]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import meshio_course as mc
+from meshio_course.convert import save_any
+from meshio_course.paraview import LOADER
+from meshio_course.teapot import build_teapot
+from tools.xvfb import ensure_display
+
+RUN = r'''
+import json, runpy, sys, time
+kind, path, loader = sys.argv[1], sys.argv[2], sys.argv[3]
+from paraview import servermanager, simple
+PROBE = """
+import numpy as np
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+status = dict(l.split(':', 1) for l in open('/proc/self/status') if ':' in l)
+kb = lambda k: float(status[k].split()[0])
+inp = self.GetInput()
+for name, value in (('rss', kb('VmRSS')), ('hwm', kb('VmHWM')),
+                    ('points', inp.GetNumberOfPoints() if inp is not None else 0),
+                    ('cells', inp.GetNumberOfCells() if inp is not None else 0)):
+    a = vtkDoubleArray(); a.SetName(name); a.InsertNextValue(value)
+    self.GetOutput().GetFieldData().AddArray(a)
+"""
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+def probe(source=None):
+    p = simple.ProgrammableFilter(Input=source) if source is not None else simple.ProgrammableSource()
+    p.OutputDataSetType = "vtkTable"
+    p.Script = PROBE
+    p.UpdatePipeline()
+    out = []
+    for r in range(ranks):
+        fd = servermanager.Fetch(p, r).GetFieldData()
+        out.append({fd.GetArray(i).GetName(): fd.GetArray(i).GetValue(0) for i in range(fd.GetNumberOfArrays())})
+    return out
+if kind == "course":
+    runpy.run_path(loader)
+before = probe()
+t0 = time.perf_counter()
+reader = simple.CourseMeshReader(FileName=path) if kind == "course" else simple.OpenDataFile(path)
+reader.UpdatePipeline()
+seconds = time.perf_counter() - t0
+after = probe(reader)
+print("RESULT " + json.dumps({"seconds": seconds, "ranks": ranks, "reader": reader.GetXMLName(),
+      "per_rank": [{"before_kb": b["rss"], "hwm_kb": a["hwm"], "points": a["points"], "cells": a["cells"]}
+                   for b, a in zip(before, after)]}))
+'''
+
+
+def _env():
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV",
+                                                             "VTK_DEFAULT_OPENGL_WINDOW")}
+    env["OMPI_ALLOW_RUN_AS_ROOT"] = env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
+    env["OMPI_MCA_rmaps_base_oversubscribe"] = "1"
+    return env
+
+
+def run(script, kind, path, ranks):
+    cmd = ["pvbatch", str(script), kind, str(path), str(LOADER)]
+    if ranks > 1:
+        cmd = ["mpiexec", "-n", str(ranks)] + cmd
+    r = subprocess.run(cmd, capture_output=True, text=True, env=_env(), timeout=3600)
+    line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
+    if r.returncode != 0 or line is None:
+        raise RuntimeError(f"{' '.join(cmd)} failed ({r.returncode}): {r.stderr[-2000:]}")
+    return json.loads(line[len("RESULT "):])
+
+
+def _load():
+    with open("/proc/loadavg") as f:
+        return f.read().split()[0]
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--steps", type=int, default=396, help="samples per patch side (396: 10.0M faces)")
+    p.add_argument("--repeat", type=int, default=2, help="runs per configuration (best time kept)")
+    p.add_argument("--json", help="also write the results as JSON here")
+    args = p.parse_args(argv)
+    missing = [t for t in ("pvbatch", "mpiexec") if shutil.which(t) is None]
+    if missing:
+        print(f"bench_paraview: not installed: {', '.join(missing)} (make test-paraview installs them)",
+              file=sys.stderr)
+        return 2
+    ensure_display()
+    loads = [_load()]
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        t0 = time.perf_counter()
+        mesh = build_teapot(args.steps)
+        files = {"course": tmp / "teapot.obj", "ply": tmp / "teapot.ply", "vtp": tmp / "teapot.vtp"}
+        mc.write(files["course"], mesh)
+        save_any(files["ply"], mesh)
+        save_any(files["vtp"], mesh)
+        n, m = mesh.n_points, mesh.n_faces
+        del mesh
+        print(f"teapot {args.steps}: {n:,} points, {m:,} faces; generated in {time.perf_counter() - t0:.0f} s; "
+              + ", ".join(f"{k} {f.stat().st_size / 1e6:.0f} MB" for k, f in files.items()))
+        script = tmp / "run.py"
+        script.write_text(RUN)
+        results = {}
+        for ranks in (1, 2):
+            for kind in ("course", "ply", "vtp"):
+                runs = [run(script, kind, files[kind], ranks) for _ in range(args.repeat)]
+                loads.append(_load())
+                best = min(runs, key=lambda r: r["seconds"])
+                best["all_seconds"] = [r["seconds"] for r in runs]
+                best["hwm_kb_max"] = max(max(pr["hwm_kb"] for pr in r["per_rank"]) for r in runs)
+                results[f"{kind}-{ranks}"] = best
+                print(_line(kind, ranks, best), flush=True)
+    print()
+    for ranks in (1, 2):
+        c = results[f"course-{ranks}"]
+        for peer in ("ply", "vtp"):
+            o = results[f"{peer}-{ranks}"]
+            print(f"{ranks} rank(s): plugin / {peer} reader: time {c['seconds'] / o['seconds']:.1f}x, "
+                  f"peak per rank {_peak(c) / _peak(o):.2f}x")
+    c1, c2 = results["course-1"], results["course-2"]
+    print(f"plugin, 2 ranks / 1 rank: time {c2['seconds'] / c1['seconds']:.2f}x, "
+          f"peak per rank {_peak(c2) / _peak(c1):.2f}x, "
+          f"rise per rank {_rise(c2) / _rise(c1):.2f}x")
+    spread = max(max(r["all_seconds"]) / min(r["all_seconds"]) for r in results.values())
+    print(f"machine: {os.cpu_count()} cores; load average (1 min) {' -> '.join(loads)}; "
+          f"slowest/fastest repeat up to {spread:.2f}x")
+    if args.json:
+        Path(args.json).write_text(json.dumps({"steps": args.steps, "points": n, "faces": m,
+                                               "loads": loads, "results": results}, indent=2))
+    return 0
+
+
+def _peak(r):
+    return max(pr["hwm_kb"] for pr in r["per_rank"])
+
+
+def _rise(r):
+    return max(pr["hwm_kb"] - pr["before_kb"] for pr in r["per_rank"])
+
+
+def _line(kind, ranks, r):
+    ranks_text = "; ".join(f"rank {i}: {pr['cells']:,.0f} faces, {pr['points']:,.0f} points, "
+                           f"VmHWM {pr['hwm_kb'] / 1024:.0f} MB (+{(pr['hwm_kb'] - pr['before_kb']) / 1024:.0f})"
+                           for i, pr in enumerate(r["per_rank"]))
+    times = "/".join(f"{s:.1f}" for s in r["all_seconds"])
+    return f"{kind:6s} {ranks} rank(s) [{r['reader']}]: {r['seconds']:.1f} s (runs {times} s); {ranks_text}"
+
+
+if __name__ == "__main__":
+    sys.exit(main())
