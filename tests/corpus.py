@@ -11,14 +11,15 @@ TETRA_POINTS = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
 TETRA_FACES = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
 
 
-def tetra_text(base=0, normals=True):
+def tetra_text(base=0, normals=True, sep="\n"):
+    """A tetrahedron in the course format: `base`-based indices, with or without normals."""
     rows = ["4 4"] + [" ".join(f"{x:g}" for x in p) for p in TETRA_POINTS]
     if normals:
         n = TETRA_POINTS - 0.25
         n /= np.linalg.norm(n, axis=1)[:, None]
         rows += [" ".join(f"{x:.9g}" for x in r) for r in n]
     rows += [" ".join(str(i + base) for i in f) for f in TETRA_FACES]
-    return "\n".join(rows) + "\n"
+    return sep.join(rows) + "\n"
 
 
 def _broken_normals():

@@ -9,9 +9,7 @@ from hypothesis import given, settings, strategies as st
 
 import meshio_course as mc
 from meshio_course import CourseFormatError
-
-TETRA_POINTS = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
-TETRA_FACES = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+from tests.corpus import TETRA_FACES, TETRA_POINTS, tetra_text
 
 
 @pytest.fixture(autouse=True, params=["python", "compiled", "numpy"])
@@ -26,16 +24,6 @@ def tokenizer(request, monkeypatch):
     if request.param == "numpy":
         monkeypatch.setattr(fmt, "_tokenizer", lambda: numpy_scan)
     return request.param
-
-
-def tetra_text(base=0, normals=True, sep="\n"):
-    rows = ["4 4"] + [" ".join(f"{x:g}" for x in p) for p in TETRA_POINTS]
-    if normals:
-        n = TETRA_POINTS - 0.25
-        n /= np.linalg.norm(n, axis=1)[:, None]
-        rows += [" ".join(f"{x:.9g}" for x in r) for r in n]
-    rows += [" ".join(str(i + base) for i in f) for f in TETRA_FACES]
-    return sep.join(rows) + "\n"
 
 
 def write_text(tmp_path, text, name="m.obj"):
