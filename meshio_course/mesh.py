@@ -13,7 +13,7 @@ import numpy as np
 from .normals import vertex_normals
 
 __all__ = ["CourseMesh", "bounding_box", "fit_matrix", "weld", "settle_given", "DEFAULT_MARGIN",
-           "UNIT_TOLERANCE"]
+           "UNIT_TOLERANCE", "normal_lengths", "unit_rows"]
 
 DEFAULT_MARGIN = 0.05
 # normals whose length differs from 1 by more than this are normalised (the course format
@@ -145,6 +145,30 @@ def fit_matrix(points, aspect: float = 1.0, margin: float = DEFAULT_MARGIN) -> n
     return m
 
 
+def normal_lengths(normals) -> tuple[np.ndarray, np.ndarray]:
+    """(lengths, broken) of rows of normals: broken ones are zero, NaN or infinite.  A row
+    whose squared length would under- or overflow is measured after dividing it by its largest
+    component, so 1e-161 and 1.8e308 get their true lengths."""
+    normals = np.asarray(normals, dtype=np.float64)
+    with np.errstate(invalid="ignore", over="ignore"):
+        length = np.sqrt(np.einsum("ij,ij->i", normals, normals))
+        odd = np.flatnonzero(~((length > 1e-150) & (length < 1e150)))      # NaN included
+        big = np.max(np.abs(normals[odd]), axis=1)
+        broken = np.zeros(len(normals), bool)
+        broken[odd] = ~np.isfinite(normals[odd]).all(axis=1) | ~(big > 0)
+        fine = ~broken[odd]
+        odd, big = odd[fine], big[fine]
+        length[odd] = np.sqrt(np.einsum("ij,ij->i", normals[odd] / big[:, None],
+                                        normals[odd] / big[:, None])) * big
+    return length, broken
+
+
+def unit_rows(normals) -> np.ndarray:
+    """Rows of finite non-zero normals scaled to unit length (by their largest component first)."""
+    unit = normals / np.max(np.abs(normals), axis=1, keepdims=True)
+    return unit / np.sqrt(np.einsum("ij,ij->i", unit, unit))[:, None]
+
+
 def settle_given(points, faces, normals=None) -> tuple[np.ndarray | None, list[str]]:
     """What every reader does last with checked arrays: (normals, warnings).
 
@@ -164,21 +188,10 @@ def settle_given(points, faces, normals=None) -> tuple[np.ndarray | None, list[s
     normals = np.asarray(normals, dtype=np.float64)
     if not normals.flags.writeable:
         normals = normals.copy()
-    with np.errstate(invalid="ignore", over="ignore"):
-        length = np.sqrt(np.einsum("ij,ij->i", normals, normals))
-        odd = np.flatnonzero(~((length > 1e-150) & (length < 1e150)))      # NaN included
-        big = np.max(np.abs(normals[odd]), axis=1)
-        broken = np.zeros(len(normals), bool)
-        broken[odd] = ~np.isfinite(normals[odd]).all(axis=1) | ~(big > 0)
-        fine = ~broken[odd]
-        odd, big = odd[fine], big[fine]
-        length[odd] = np.sqrt(np.einsum("ij,ij->i", normals[odd] / big[:, None],
-                                        normals[odd] / big[:, None])) * big
+    length, broken = normal_lengths(normals)
     off = ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)
     if off.any():
-        scale = np.max(np.abs(normals[off]), axis=1, keepdims=True)
-        unit = normals[off] / scale
-        normals[off] = unit / np.sqrt(np.einsum("ij,ij->i", unit, unit))[:, None]
+        normals[off] = unit_rows(normals[off])
         warnings.append(f"{int(off.sum())} normal(s) were not unit length (normalised)")
     if broken.any():
         normals[broken] = vertex_normals(points, faces, "angle")[broken]

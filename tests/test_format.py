@@ -9,29 +9,21 @@ from hypothesis import given, settings, strategies as st
 
 import meshio_course as mc
 from meshio_course import CourseFormatError
-
-TETRA_POINTS = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
-TETRA_FACES = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+from tests.corpus import TETRA_FACES, TETRA_POINTS, tetra_text
 
 
-@pytest.fixture(autouse=True, params=["python", "compiled"])
+@pytest.fixture(autouse=True, params=["python", "compiled", "numpy"])
 def tokenizer(request, monkeypatch):
-    """Every test runs through both tokenizers: Python's split/float for small files and
-    the compiled streaming kernel for large ones (forced here by a zero size threshold)."""
+    """Every test runs through the three tokenizers: Python's split/float for small files,
+    the compiled streaming kernel for large ones (forced here by a zero size threshold), and
+    the NumPy streaming one that replaces it where numba cannot be imported."""
+    import meshio_course._scan_numpy as numpy_scan
     import meshio_course.format as fmt
-    if request.param == "compiled":
+    if request.param != "python":
         monkeypatch.setattr(fmt, "SMALL_FILE", -1)
+    if request.param == "numpy":
+        monkeypatch.setattr(fmt, "_tokenizer", lambda: numpy_scan)
     return request.param
-
-
-def tetra_text(base=0, normals=True, sep="\n"):
-    rows = ["4 4"] + [" ".join(f"{x:g}" for x in p) for p in TETRA_POINTS]
-    if normals:
-        n = TETRA_POINTS - 0.25
-        n /= np.linalg.norm(n, axis=1)[:, None]
-        rows += [" ".join(f"{x:.9g}" for x in r) for r in n]
-    rows += [" ".join(str(i + base) for i in f) for f in TETRA_FACES]
-    return sep.join(rows) + "\n"
 
 
 def write_text(tmp_path, text, name="m.obj"):

@@ -1,9 +1,9 @@
 """The VTK scene: one ShadingState drives a vtkProperty, the scene's lights and the camera.
 
 Owned here: `ShadingScene` (the surface actors, the lights and the camera of one
-vtkRenderer, kept in step with the state) and `vtk_values(state)` (the material's mapping
-onto a vtkProperty, a pure function).  It builds on the core (the formula, the cameras,
-what is shaded) and never on the oracle it is tested against.  No Qt here.
+vtkRenderer, kept in step with the state).  It builds on the core (the formula, the
+cameras, what is shaded, the material's VTK numbers `core.vtk_lighting.vtk_values`) and
+never on the oracle it is tested against.  No Qt here.
 
 How the formula (`core.phong`) reaches the screen:
 
@@ -42,29 +42,16 @@ from ..core.camera import ORBIT_VIEW_ANGLE, course_projection, model_matrix_for,
 from ..core.geometry import normal_matrix, normals_to_world, points_to_world, shading_geometry
 from ..core.phong import shade
 from ..core.state import ShadingState
+from ..core.vtk_lighting import vtk_values
 from ._vtk import vtk_cells, vtk_matrix, vtk_points
 from .lights import SceneLights
 from .lod import LodCache
 
-__all__ = ["ShadingScene", "vtk_values", "check_drawable"]
+__all__ = ["ShadingScene", "check_drawable"]
 
 _MATERIAL_FIELDS = {"ka", "kd", "ks", "shininess", "specular", "color", "ka_color", "kd_color",
                     "ks_color", "terms", "lights"}
 _GEOMETRY_FIELDS = {"normals_source", "crease_angle"}
-
-
-def vtk_values(state: ShadingState) -> dict:
-    """The vtkProperty settings of the state's material: strengths (term isolation applied)
-    and colours, the ambient colour carrying the sum of La over the lights that are on."""
-    ta = np.asarray(state.ka_color or state.color, dtype=np.float64)
-    td = np.asarray(state.kd_color or state.color, dtype=np.float64)
-    ts = np.asarray(state.ks_color or (1.0, 1.0, 1.0), dtype=np.float64)
-    la = sum((np.asarray(light.la, dtype=np.float64) for light in state.lights if light.on), np.zeros(3))
-    strengths = tuple(k if used else 0.0 for k, used in
-                      zip((state.ka, state.kd, state.ks), state.selected_terms()))
-    return {"ambient": strengths[0], "diffuse": strengths[1], "specular": strengths[2],
-            "ambient_color": tuple(ta * la), "diffuse_color": tuple(td), "specular_color": tuple(ts),
-            "specular_power": float(state.shininess)}
 
 
 def check_drawable(mesh) -> None:

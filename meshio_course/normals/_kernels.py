@@ -18,10 +18,8 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 from numba import njit
 
+from ._numpy import CANCEL_TOL, DEGENERATE_TOL, radial, scale_of
 from .reports import WEIGHTINGS, NormalsReport, OrientReport, edge_census, edges_sorted
-
-DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (|e1|^2 + |e2|^2): zero area
-CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
 
 _BLOCK = 65536           # faces per work item of the parallel path
 _VBLOCK = 65536          # vertices per work item of its reduction
@@ -101,19 +99,6 @@ def _bbox(p):
     return np.array([x0, y0, z0]), np.array([x1, y1, z1]), bad
 
 
-def _scale_of(p):
-    """The scale of `_frame` from a sample of the points: it only keeps most faces on the plain
-    path (a face the sample misjudges is computed in a frame of its own), so a sample will do."""
-    if p.shape[0] == 0:
-        return 1.0
-    q = p[:: max(1, p.shape[0] // 4096)]
-    with np.errstate(invalid="ignore"):
-        half = float(np.max(q.max(axis=0) * 0.5 - q.min(axis=0) * 0.5))
-    if not (half > 0 and math.isfinite(half)):
-        return 1.0
-    return math.ldexp(1.0, min(1023, max(-1022, -math.frexp(half)[1] - 1)))
-
-
 def _frame(p):
     """(centre, s): the bounding box's centre and an exact power of two s that takes its largest
     side into [0.5, 1) (clamped to 2**-1022 .. 2**1023: a subnormal mesh then still has edges
@@ -137,12 +122,7 @@ def _fix_isolated(p, out, vstatus):
     if iso.size == 0:
         return
     centre, _ = _frame(p)
-    d = p[iso] * 0.5 - centre * 0.5                # halves: no overflow at 1.7e308
-    m = np.max(np.abs(d), axis=1, keepdims=True)
-    ok = m[:, 0] > 0
-    d = np.where(ok[:, None], d / np.where(m > 0, m, 1.0), 0.0)
-    ln = np.linalg.norm(d, axis=1, keepdims=True)
-    out[iso] = np.where(ok[:, None], d / np.where(ln > 0, ln, 1.0), [0.0, 0.0, 1.0])
+    out[iso] = radial(p[iso], centre)
 
 
 # --------------------------------------------------------------------------- kernels
@@ -667,7 +647,7 @@ def _compute(points, faces, weighting, want_status=False):
     if weighting not in _MODE:
         raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
     p, f = _prepare(points, faces, check_faces=False)    # the kernels check the indices
-    s = _scale_of(p)
+    s = scale_of(p)
     es = _exponent(s)
     mode = _MODE[weighting]
     nt = _threads_for(f.shape[0], mode)
