@@ -6,7 +6,8 @@ that machine noise hits both alike, and the median wall time of each is compared
 The ratio shading-lab / f3d is the figure of merit (target <= 1.0).  f3d cannot
 read the course format, so it gets the same mesh (points, normals, faces) as a
 Wavefront OBJ written once before timing.  A bare VTK script (PNG writer, no
-project code) is timed too, for orientation.
+project code) is timed too, for orientation.  Last, the start-up budget of one render of
+ours (imports, context creation, read, render, encode: `benchmarks.render_stages`).
 
     python -m benchmarks.bench_screenshot [--runs 7] [--size 800x600]
 """
@@ -111,6 +112,8 @@ def main(argv=None) -> int:
         print(f"ratio shading-lab / f3d = {ratio:.2f}  (target <= 1.0: {'met' if ratio <= 1.0 else 'NOT met'})")
     else:
         print("ratio to f3d not available (f3d not installed or failed)")
+    subprocess.run([sys.executable, "-m", "benchmarks.render_stages", str(TEAPOT), "--size", f"{w}x{h}"],
+                   env=env, check=True)
     return 0
 
 

@@ -18,8 +18,11 @@ _TINY = 1e-12
 def unit(a, fallback=(0.0, 0.0, 1.0)) -> np.ndarray:
     """Rows of `a` scaled to unit length; `fallback` where a row is zero or not finite."""
     a = np.asarray(a, dtype=np.float64)
-    n = np.linalg.norm(a, axis=-1, keepdims=True)
+    with np.errstate(over="ignore", invalid="ignore"):
+        n = np.sqrt(np.einsum("...i,...i->...", a, a))[..., None]
     ok = np.isfinite(n) & (n > _TINY)
+    if ok.all():
+        return a / n
     return np.where(ok, a / np.where(ok, n, 1.0), np.asarray(fallback, dtype=np.float64))
 
 
@@ -31,22 +34,25 @@ def normal_matrix(M) -> np.ndarray:
 
 def points_to_world(M, points) -> np.ndarray:
     M = np.asarray(M, dtype=np.float64)
-    return np.asarray(points, dtype=np.float64) @ M[:3, :3].T + M[:3, 3]
+    return (M[:3, :3] @ np.asarray(points, dtype=np.float64).T).T + M[:3, 3]   # (3, n): BLAS's quick shape
 
 
 def normals_to_world(M, normals) -> np.ndarray:
     """Unit world normals of model-space `normals` under the model matrix M."""
-    return unit(np.asarray(normals, dtype=np.float64) @ normal_matrix(M).T)
+    return unit((normal_matrix(M) @ np.asarray(normals, dtype=np.float64).T).T)
 
 
 def _repair_normals(points, faces, normals) -> np.ndarray:
     """Unit normals; zero-length or non-finite ones are replaced by the area-weighted normal
     of their faces (the radial fallback where the vertex has no valid face)."""
-    n = np.array(normals, dtype=np.float64)
-    length = np.linalg.norm(n, axis=1)
+    n = np.asarray(normals, dtype=np.float64)
+    with np.errstate(over="ignore", invalid="ignore"):
+        length = np.sqrt(np.einsum("ij,ij->i", n, n))
     bad = ~np.isfinite(length) | (length <= _TINY)
-    if bad.any():
-        n[bad] = vertex_normals(points, faces, "area")[bad]
+    if not bad.any():
+        return n / length[:, None]          # what unit(n) gives, without measuring twice
+    n = n.copy()
+    n[bad] = vertex_normals(points, faces, "area")[bad]
     return unit(n)
 
 

@@ -44,6 +44,7 @@ from ..core.phong import shade
 from ..core.state import ShadingState
 from ..core.vtk_lighting import vtk_values
 from ._vtk import vtk_cells, vtk_matrix, vtk_points
+from .cull import CULL_FACES, VisibleCells
 from .lights import SceneLights
 from .lod import LodCache
 
@@ -102,6 +103,7 @@ class ShadingScene:
         self._lod_cache = None
         self._still = None         # a still frame shown instead of the surface (see show_still)
         self.orbit_eye = None      # the orbit camera's eye when it is not the state's camera_position
+        self._visible = VisibleCells()   # the full surface cut to the faces this view can see
 
         r = self.renderer
         r.RemoveAllLights()
@@ -317,6 +319,32 @@ class ShadingScene:
                 if used is None or not np.array_equal(eye, used):
                     self._update_gouraud()
         self.lights.before_render(self._camera)
+        self._cull()
+
+    def _cull(self) -> None:
+        """Hand the mappers only the faces that can cover a pixel centre (`cull.py`) when the
+        full surface of a large mesh is drawn filled without multisampling; else all of it."""
+        s = self._shown
+        if s is None:
+            return
+        win = self.renderer.GetRenderWindow()
+        w, h = self.renderer.GetSize()
+        if not (s is self._full and len(s.faces) >= CULL_FACES and self._still is None and w > 0 and h > 0
+                and self.state.representation == "surface" and win is not None and win.GetMultiSamples() == 0):
+            s.ensure_cells()
+            self._inputs(s.poly, s.gpoly)
+            return
+        P = self._camera.GetCompositeProjectionTransformMatrix(w / h, -1.0, 1.0)
+        mvp = np.array([[P.GetElement(i, j) for j in range(4)] for i in range(4)]) @ self._model
+        self._visible.update((s, mvp.tobytes(), w, h), s.points, s.faces, mvp, (w, h), s.poly, s.gpoly,
+                             s.cell_normals)
+        self._inputs(self._visible.poly, self._visible.gpoly)
+
+    def _inputs(self, poly, gpoly) -> None:
+        if self._mapper.GetInput() is not poly:
+            self._mapper.SetInputData(poly)
+        if self._gmapper.GetInput() is not gpoly:
+            self._gmapper.SetInputData(gpoly)
 
     # -- geometry ---------------------------------------------------------------
     def _set_geometry(self, points, faces, normals) -> None:
@@ -328,6 +356,8 @@ class ShadingScene:
 
     def _show(self, surface) -> None:
         self._shown = surface
+        if len(surface.faces) < CULL_FACES:      # never culled: its cells now
+            surface.ensure_cells()
         if self.state.interpolation == "flat":
             surface.ensure_cell_normals()
         self._mapper.SetInputData(surface.poly)
@@ -482,43 +512,55 @@ class ShadingScene:
 class _Surface:
     """One drawable version of the surface: its arrays, the lit and the Gouraud vtkPolyData
     (sharing points and cells, which VTK reads in place from the NumPy arrays), and what
-    only some modes need, made on first use: face normals (flat) and world-space copies
-    of points and normals (the per-vertex formula of gouraud).  A 10M-triangle mesh thus
-    costs its arrays, the cell offsets and one array of pre-scaled normals."""
+    only some modes need, made on first use: the cells (when drawn whole, not culled), face
+    normals (flat) and world-space copies of points and normals (the per-vertex formula of
+    gouraud).  A 10M-triangle mesh drawn culled thus costs its arrays and one float32 array
+    of pre-scaled normals."""
 
     def __init__(self, points, faces, normals):
         self.points = np.ascontiguousarray(points, dtype=np.float64)
         self.faces = np.ascontiguousarray(faces, dtype=np.int64)
         self.normals = normals
         pts = vtk_points(self.points)
-        cells, offsets = vtk_cells(self.faces)
-        self._keep = (offsets,)
+        self._keep = ()
         self.poly, self.gpoly = vtkPolyData(), vtkPolyData()
         for poly in (self.poly, self.gpoly):
             poly.SetPoints(pts)
-            poly.SetPolys(cells)
         self.model = None
         self._world = None
-        self.has_cell_normals = False
+        self.cell_normals = None       # (m, 3) face normals once flat has asked for them
         self.eye_used = None
         self.key = None
 
+    def ensure_cells(self) -> None:
+        """The faces as the polydata's cells, made when the surface is first drawn whole (a
+        culled surface draws the cells of `cull.VisibleCells` instead)."""
+        if self._keep:
+            return
+        cells, offsets = vtk_cells(self.faces)
+        self._keep = (offsets,)
+        for poly in (self.poly, self.gpoly):
+            poly.SetPolys(cells)
+            poly.Modified()
+
     def ensure_cell_normals(self) -> None:
         """Each face's geometric normal as cell data (what `flat` shades with)."""
-        if self.has_cell_normals:
+        if self.cell_normals is not None:
             return
-        cn = numpy_to_vtk(_face_normals(self.points, self.faces), deep=True)
+        self.cell_normals = _face_normals(self.points, self.faces)
+        cn = numpy_to_vtk(self.cell_normals, deep=False)
         cn.SetName("Normals")
         self.poly.GetCellData().SetNormals(cn)
         self.poly.Modified()
-        self.has_cell_normals = True
 
     def place(self, M: np.ndarray) -> None:
         """Follow the model matrix: normals pre-scaled so that VTK's normal matrix (the
         inverse transpose of M) maps them to unit vectors."""
-        length = np.linalg.norm(self.normals @ normal_matrix(M).T, axis=1)
+        mapped = normal_matrix(M) @ self.normals.T           # (3, n): the shape BLAS is quick at
+        length = np.sqrt(np.einsum("ij,ij->j", mapped, mapped))
         length[length <= 1e-300] = 1.0
-        scaled = numpy_to_vtk(self.normals / length[:, None], deep=True)
+        # float32, as VTK would convert them for the GPU anyway: the same bits, half the memory
+        scaled = numpy_to_vtk((self.normals / length[:, None]).astype(np.float32), deep=True)
         scaled.SetName("Normals")
         self.poly.GetPointData().SetNormals(scaled)
         self.poly.Modified()
