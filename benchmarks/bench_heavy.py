@@ -122,10 +122,10 @@ def cancel(app, win, path: str, log=print) -> None:
         state = {}
         prepare = win.loader.prepare
         if when == "prepare":
-            def slow_prepare(mesh, prepare=prepare):
+            def slow_prepare(mesh, stop, prepare=prepare):
                 state["clicked"] = time.perf_counter()
                 win.loader.cancel()                      # the click lands as the stand-in starts
-                return prepare(mesh)
+                return prepare(mesh, stop)
             win.loader.prepare = slow_prepare
         win.loader.cancelled.connect(lambda p: state.setdefault("back", time.perf_counter()))
         win.open_path(path)

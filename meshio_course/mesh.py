@@ -44,6 +44,7 @@ class CourseMesh:
                  weighting: str = "angle"):
         self._points = _frozen(points, np.float64, "points")
         self._faces = _frozen(faces, np.int64, "faces")
+        self._box = None
         n, f = self._points.shape[0], self._faces
         if f.size and (f.min() < 0 or f.max() >= n):
             k = int(np.argmax(((f < 0) | (f >= n)).any(axis=1)))
@@ -75,6 +76,7 @@ class CourseMesh:
             raise ValueError(f"new points shape {value.shape} != {self._points.shape}")
         self._points = value
         self._normals = None  # stale: recomputed on next read
+        self._box = None
 
     @property
     def faces(self) -> np.ndarray:
@@ -93,6 +95,13 @@ class CourseMesh:
         if value.shape != self._points.shape:
             raise ValueError(f"normals shape {value.shape} != points shape {self._points.shape}")
         self._normals = value
+
+    def bounding_box(self) -> tuple[np.ndarray, np.ndarray]:
+        """(center, lengths) of the points' box (`bounding_box`), computed once: the points
+        are read-only, and a large mesh's box is a pass over all of them."""
+        if self._box is None:
+            self._box = bounding_box(self._points)
+        return self._box
 
     @property
     def n_points(self) -> int:

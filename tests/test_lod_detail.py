@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from shading_lab.render.lod import INTERACTIVE_FRAME, FrameBudget, LodCache, cluster
+from shading_lab.render.lod import INTERACTIVE_FRAME, FrameBudget, LodCache, Stopped, cluster
 from meshio_course.teapot import tessellate_teapot
 
 
@@ -214,3 +214,16 @@ def test_small_meshes_never_get_a_stand_in(teapot_path):
         assert not view.scene.wait_for_lod(timeout=5)
         view.scene.set_interacting(True)
         assert not view.scene.lod_shown
+
+
+@pytest.mark.parametrize("after", [0, 1, 3])
+def test_cluster_stops_between_its_steps_when_asked(big_teapot, after):
+    points, faces, normals = big_teapot
+    asked = []
+
+    def stop():
+        asked.append(1)
+        return len(asked) > after
+    with pytest.raises(Stopped):
+        cluster(points, faces, normals, 20_000, stop)
+    assert len(asked) == after + 1          # it left at the first question answered yes

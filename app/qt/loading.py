@@ -5,9 +5,10 @@ by content) with every failure, expected or not, as `LoadError`: one line naming
 file, never a traceback in front of the user.  `meshio_course.ReadCancelled` passes
 through when `progress` returned False.
 
-`MeshLoader` runs `read_mesh` in a QThread, then `prepare(mesh)` when given (what the
-window needs before the mesh can go on screen, such as the stand-in of a large mesh: the
-GUI thread only swaps it in).  For a file larger than `threshold_bytes` it shows a
+`MeshLoader` runs `read_mesh` in a QThread, then `prepare(mesh, stop)` when given (what
+the window needs before the mesh can go on screen, such as the stand-in of a large mesh:
+the GUI thread only swaps it in; `stop()` turns True once the load is cancelled, and
+`prepare` should then leave soon).  For a file larger than `threshold_bytes` it shows a
 QProgressDialog (reading the first 80%, preparing the rest) whose Cancel button stops the
 work at its next chunk or stage; smaller files load without a dialog (they take a few
 milliseconds).  It emits `loaded(mesh, extra, path)` (extra: what `prepare` returned),
@@ -77,13 +78,14 @@ class _Worker(QtCore.QObject):
             if self.cancel_flag.is_set():
                 raise ReadCancelled("cancelled")
             mesh = read_mesh(self.path, progress=self._progress)
+            mesh.bounding_box()                    # computed here, not on the GUI thread
             if self.cancel_flag.is_set():
                 raise ReadCancelled("cancelled")
             extra = None
             if self.prepare is not None:
                 self.progressed.emit(READ_SHARE, f"Preparing {self._name} for the screen...")
                 try:
-                    extra = self.prepare(mesh)
+                    extra = self.prepare(mesh, self.cancel_flag.is_set)
                 except ValueError as e:
                     raise LoadError(_one_line(self.path, e)) from None
                 if self.cancel_flag.is_set():

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-from meshio_course.mesh import bounding_box
 
 __all__ = ["StatusBar"]
 
@@ -62,7 +61,7 @@ class StatusBar(QtWidgets.QStatusBar):
             self.counts.setText("no model")
             self.counts.setToolTip("")
             return
-        c, lengths = bounding_box(mesh.points)
+        c, lengths = mesh.bounding_box()
         self.counts.setText(f"{mesh.n_points:,} vertices, {mesh.n_faces:,} faces")
         self.counts.setToolTip("centre ({:.6g}, {:.6g}, {:.6g}), box {:.6g} x {:.6g} x {:.6g}".format(*c, *lengths))
 

@@ -26,7 +26,7 @@ import time
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ..core.state import FIELDS, ShadingState
-from ..render.lod import STAND_IN_FRAME, FrameBudget, stand_in
+from ..render.lod import STAND_IN_FRAME, FrameBudget, Stopped, stand_in
 from ..render.scene import check_drawable
 from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
@@ -270,13 +270,17 @@ class MainWindow(QtWidgets.QMainWindow):
             return False
         return self._loaded(mesh, None, path)
 
-    def _prepare(self, mesh):
+    def _prepare(self, mesh, stop):
         """In the loader's thread: the stand-in of a mesh too large for this machine's frames
-        (None for one drawn whole), so that the GUI thread only swaps it in."""
+        (None for one drawn whole, or when `stop()` says the load was cancelled), so that the
+        GUI thread only swaps it in."""
         if not self.budget.heavy(mesh.n_faces):
             return None
         check_drawable(mesh)
-        return stand_in(mesh, self.state, self.budget.triangles_for(STAND_IN_FRAME))
+        try:
+            return stand_in(mesh, self.state, self.budget.triangles_for(STAND_IN_FRAME), stop)
+        except Stopped:
+            return None
 
     def show_mesh(self, mesh, title: str, stand_in_mesh=None) -> None:
         """Put `mesh` on screen (the view and the 2x2 view), drawn by `stand_in_mesh` when it

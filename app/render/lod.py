@@ -21,7 +21,8 @@ from meshio_course.mesh import CourseMesh
 
 from ..core.geometry import shading_geometry
 
-__all__ = ["FrameBudget", "INTERACTIVE_FRAME", "STILL_FRAME", "STAND_IN_FRAME", "cluster", "stand_in", "LodCache"]
+__all__ = ["FrameBudget", "INTERACTIVE_FRAME", "STILL_FRAME", "STAND_IN_FRAME", "cluster", "stand_in", "LodCache",
+           "Stopped"]
 
 INTERACTIVE_FRAME = 1.0 / 30.0   # seconds: what a frame may take while the user turns or drags
 STILL_FRAME = 0.1                # seconds the window may spend on one frame without a stand-in
@@ -104,6 +105,15 @@ class FrameBudget:
         return self.seconds_for(n_faces) > STILL_FRAME
 
 
+class Stopped(Exception):
+    """`cluster` was asked to stop (its `stop()` returned True)."""
+
+
+def _check(stop) -> None:
+    if stop is not None and stop():
+        raise Stopped
+
+
 def _cell_keys(points, lo, cell):
     """Each point's grid cell as one int64 (cells counted along x, y, z from `lo`)."""
     grid = np.floor((points - lo) * (1.0 / cell)).astype(np.int64)
@@ -124,13 +134,17 @@ def _compact(key, n_cells):
     return inverse, int(inverse.max()) + 1
 
 
-def _cluster_once(points, faces, normals, lo, cell):
+def _cluster_once(points, faces, normals, lo, cell, stop=None):
     key, n_cells = _cell_keys(points, lo, cell)
+    _check(stop)
     inverse, k = _compact(key, n_cells)
+    _check(stop)
     count = np.bincount(inverse, minlength=k).astype(np.float64)
     new_points = np.stack([np.bincount(inverse, points[:, a], k) for a in range(3)], axis=1)
     new_points /= count[:, None]
+    _check(stop)
     new_normals = np.stack([np.bincount(inverse, normals[:, a], k) for a in range(3)], axis=1)
+    _check(stop)
     length = np.linalg.norm(new_normals, axis=1)
     # clusters whose normals cancel (thin walls folded into one cell) keep a member's normal
     weak = length < 1e-6
@@ -140,6 +154,7 @@ def _cluster_once(points, faces, normals, lo, cell):
         new_normals[weak] = normals[first[weak]]
         length[weak] = np.linalg.norm(new_normals[weak], axis=1)
     new_normals /= np.where(length > 0, length, 1.0)[:, None]
+    _check(stop)
     f = inverse[faces]
     keep = (f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])
     f = f[keep]
@@ -151,9 +166,11 @@ def _cluster_once(points, faces, normals, lo, cell):
 SAMPLE = 200_000    # faces and points that size the grid (the sums use every one)
 
 
-def cluster(points, faces, normals, target_faces: int):
+def cluster(points, faces, normals, target_faces: int, stop=None):
     """Simplify by vertex clustering to about `target_faces` triangles.
 
+    `stop` (a callable, optional) is asked between the steps; when it returns True the work
+    ends with `Stopped` (a cancelled load leaves at once).
     Returns (points, faces, normals); normals are the normalised sums of the members'
     normals, so the stand-in shades like the surface it replaces.  The grid's cell is sized
     on samples (the surface area from SAMPLE faces; the occupied cells, about half the
@@ -180,21 +197,23 @@ def cluster(points, faces, normals, target_faces: int):
             if 0.8 <= ratio <= 1.25:
                 break
             cell *= np.sqrt(ratio)
-    result = _cluster_once(points, faces, normals, lo, cell)
+    result = _cluster_once(points, faces, normals, lo, cell, stop)
     for _ in range(3):
         ratio = len(result[1]) / target_faces
         if 0.7 <= ratio <= 1.3:
             break
         cell *= np.sqrt(ratio)
-        result = _cluster_once(points, faces, normals, lo, cell)
+        result = _cluster_once(points, faces, normals, lo, cell, stop)
     return result
 
 
-def stand_in(mesh, state, target_faces: int) -> CourseMesh:
+def stand_in(mesh, state, target_faces: int, stop=None) -> CourseMesh:
     """The stand-in of `mesh` as the state shades it (normals source, creases): about
-    `target_faces` triangles, its normals the clustered shading normals."""
+    `target_faces` triangles, its normals the clustered shading normals.  `stop`: as for
+    `cluster`."""
     points, faces, normals = shading_geometry(mesh, state)
-    p, f, n = cluster(points, faces, normals, target_faces)
+    _check(stop)
+    p, f, n = cluster(points, faces, normals, target_faces, stop)
     return CourseMesh(p, f, n)
 
 

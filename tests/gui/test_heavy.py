@@ -112,7 +112,14 @@ def test_cancelling_a_heavy_load_keeps_the_model_on_screen(window, qtbot, tmp_pa
     path = tmp_path / "teapot32.obj"
     mc.write(path, _teapot())
     window.loader.threshold_bytes = 1
-    window.loader.prepare = lambda mesh: window.loader.cancel()      # cancelled while preparing
+    window.loader.prepare = lambda mesh, stop: window.loader.cancel()      # cancelled while preparing
     with qtbot.waitSignal(window.loader.cancelled, timeout=120000):
         assert window.open_path(path)
     assert window.view.mesh is before and not window.view.heavy
+
+
+def test_preparing_a_heavy_mesh_leaves_when_the_load_is_cancelled(window):
+    window.budget.assume(*HEAVY)
+    mesh = _teapot()
+    assert window._prepare(mesh, lambda: False) is not None
+    assert window._prepare(mesh, lambda: True) is None

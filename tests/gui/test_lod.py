@@ -51,4 +51,4 @@ def test_camera_drag_switches_the_stand_in_in_and_out(window, qtbot):
     assert scene.lod_shown
     qtbot.mouseRelease(view.plotter, QtCore.Qt.MouseButton.LeftButton, pos=QtCore.QPoint(w // 2 + 30, h // 2))
     assert not scene.lod_shown
-    assert scene._poly.GetNumberOfCells() == len(faces)
+    assert scene.triangles_shown == len(faces)

@@ -204,19 +204,23 @@ class SceneView(QtWidgets.QWidget):
         is drawn by its stand-in until its still frame is ready: `stand_in_mesh`, made here
         when not given (a caller that gives one has checked `mesh` with `check_drawable`)."""
         self._sync_size()
-        if self.budget.heavy(mesh.n_faces):
-            if stand_in_mesh is None:
-                check_drawable(mesh)
-                stand_in_mesh = stand_in(mesh, self.state, self.budget.triangles_for(STAND_IN_FRAME))
-            self.scene.show_still(None)
-            self.scene.set_mesh(stand_in_mesh)
-            self.full_mesh = mesh
-            self._still_token += 1
-            self.stills.set_mesh(mesh, self._still_token)
-        else:
-            self.scene.set_mesh(mesh)
-            self.full_mesh = None
-            self.scene.show_still(None)
+        self.scene.render_callback = None          # one frame at the end, not one per step
+        try:
+            if self.budget.heavy(mesh.n_faces):
+                if stand_in_mesh is None:
+                    check_drawable(mesh)
+                    stand_in_mesh = stand_in(mesh, self.state, self.budget.triangles_for(STAND_IN_FRAME))
+                self.scene.show_still(None)
+                self.scene.set_mesh(stand_in_mesh)
+                self.full_mesh = mesh
+                self._still_token += 1
+                self.stills.set_mesh(mesh, self._still_token)
+            else:
+                self.scene.set_mesh(mesh)
+                self.full_mesh = None
+                self.scene.show_still(None)
+        finally:
+            self.scene.render_callback = self.render
         if self._at_home:
             self.home()
         self.overlay.show_vectors(None)
