@@ -465,14 +465,17 @@ def _finalize_slow(x, y, z, w, out, v, vstatus):
 
 
 @njit(cache=True, nogil=True)
-def _finalize_range(acc, out, vstatus, v0, v1):
-    """Normalise the sums of vertices v0..v1-1 into out; returns how many were flagged."""
+def _finalize_range(acc, out, vstatus, v0, v1, dest):
+    """Normalise the sums of vertices v0..v1-1 into out (row v, or row dest[v] of a renumbered
+    mesh: `_first_use`; `dest` empty for none); returns how many were flagged."""
     flagged = 0
-    for v in range(max(v0, 0), min(v1, out.shape[0])):
-        x = acc[v, 0]
-        y = acc[v, 1]
-        z = acc[v, 2]
-        w = acc[v, 3]
+    renumbered = dest.shape[0] > 0
+    for u in range(max(v0, 0), min(v1, acc.shape[0])):
+        v = dest[u] if renumbered else u
+        x = acc[u, 0]
+        y = acc[u, 1]
+        z = acc[u, 2]
+        w = acc[u, 3]
         ln2 = x * x + y * y + z * z
         if w > 0.0 and ln2 > 1e-280 and ln2 < 1e280:     # fast path: no over/underflow
             ln = math.sqrt(ln2)
@@ -486,8 +489,12 @@ def _finalize_range(acc, out, vstatus, v0, v1):
     return flagged
 
 
-def _vertex_normals_serial(p, faces, s, es, mode):
-    """One thread, every vertex: the same sums, term for term, as `_vertex_normals_par`."""
+_SAME = np.zeros(0, np.int64)      # `dest` of a mesh in its own numbering
+
+
+def _vertex_normals_serial(p, faces, s, es, mode, dest=_SAME):
+    """One thread, every vertex: the same sums, term for term, as `_vertex_normals_par`.
+    Vertex v's normal goes to row v, or to row dest[v] (`_vertex_normals_renumbered`)."""
     n = p.shape[0]
     out = np.empty((n, 3), np.float64)
     vstatus = np.zeros(n, np.uint8)
@@ -495,7 +502,7 @@ def _vertex_normals_serial(p, faces, s, es, mode):
     bad = _accumulate(p, faces, s, es, mode, acc, 0, n, ranged=False)
     if bad < 0:
         return out, vstatus, bad, 0
-    return out, vstatus, bad, _finalize_range(acc, out, vstatus, 0, n)
+    return out, vstatus, bad, _finalize_range(acc, out, vstatus, 0, n, dest)
 
 
 _POOL = None
@@ -527,20 +534,27 @@ def _run_blocks(nthreads, nblocks, job):
         fut.result()
 
 
-def _vertex_normals_par(p, faces, s, es, mode, nthreads):
-    """`_vertex_normals_serial` on `nthreads` threads: each owns a run of vertices and sums,
-    over all faces in face order, the contributions to its own (the others it passes over),
-    into one shared buffer; then blocks of vertices are normalised.  Every vertex sums the
-    same terms in the same order as the serial kernel: the same bits for any threads."""
+def _cuts(n, nthreads):
+    """The runs of vertices the threads own: thread t owns cuts[t]..cuts[t+1]-1."""
+    return (np.arange(nthreads + 1, dtype=np.int64) * n) // nthreads
+
+
+def _vertex_normals_par(p, faces, s, es, mode, nthreads, dest=_SAME, spans=None):
+    """`_vertex_normals_serial` on `nthreads` threads: each owns a run of vertices (`_cuts`) and
+    sums, over all faces in face order (or faces spans[t]..spans[t+1]-1 of a renumbered mesh,
+    which hold every face that touches its run), the contributions to its own (the others it
+    passes over), into one shared buffer; then blocks of vertices are normalised.  Every vertex
+    sums the same terms in the same order as the serial kernel: the same bits for any threads."""
     n = p.shape[0]
     out = np.empty((n, 3), np.float64)
     vstatus = np.zeros(n, np.uint8)
     acc = np.zeros((n, 4), np.float64)
-    cuts = (np.arange(nthreads + 1, dtype=np.int64) * n) // nthreads
+    cuts = _cuts(n, nthreads)
     bads = np.zeros(nthreads, np.int64)
 
     def acc_job(t):
-        bads[t] = _accumulate(p, faces, s, es, mode, acc, cuts[t], cuts[t + 1])
+        ft = faces if spans is None else faces[spans[t, 0]:spans[t, 1]]
+        bads[t] = _accumulate(p, ft, s, es, mode, acc, cuts[t], cuts[t + 1])
     _run_blocks(nthreads, nthreads, acc_job)
     if bads.min() < 0:
         return out, vstatus, int(bads.min()), 0
@@ -548,9 +562,135 @@ def _vertex_normals_par(p, faces, s, es, mode, nthreads):
     flags = np.zeros(max(nvb, 1), np.int64)
 
     def fin_job(b):
-        flags[b] = _finalize_range(acc, out, vstatus, b * _VBLOCK, (b + 1) * _VBLOCK)
+        flags[b] = _finalize_range(acc, out, vstatus, b * _VBLOCK, (b + 1) * _VBLOCK, dest)
     _run_blocks(nthreads, nvb, fin_job)
     return out, vstatus, int(bads.sum()), int(flags.sum())
+
+
+# --------------------------------------------------------------------------- locality
+# A vertex's sum runs over its faces in face order whatever the vertices' numbering, so the
+# normals of a mesh renumbered internally are the same bits; what the numbering changes is the
+# speed.  Faces that use vertices far apart in memory (points sorted by a coordinate, shuffled)
+# make every gather and every sum a cache miss; renumbered in the order the faces first use
+# them, the same faces touch neighbouring rows.  Below RENUMBER_MIN_FACES the points and sums
+# fit in cache and numbering does not matter; set it to a huge number to never renumber.
+RENUMBER_MIN_FACES = 65536
+_WINDOWS, _WINDOW = 16, 512     # the sample `_poor_locality` judges by
+
+
+def _poor_locality(faces, n):
+    """Whether renumbering pays: in most of 16 windows of 512 consecutive faces, the faces are
+    coherent (they touch at most one vertex per face, as strips and grids do: shuffled faces
+    touch three, and no numbering helps them) and scattered (the vertices they touch fall in
+    more than half as many runs of 16 consecutive numbers, where a mesh in a good order packs
+    them into a few runs)."""
+    m = faces.shape[0]
+    if m < RENUMBER_MIN_FACES or n < 2:
+        return False
+    return 2 * _scattered_windows(faces, n, np.linspace(0, m - _WINDOW, _WINDOWS).astype(np.int64),
+                                  _WINDOW) > _WINDOWS
+
+
+@njit(cache=True, nogil=True)
+def _scattered_windows(faces, n, starts, size):
+    """How many of the windows faces[start:start+size] are coherent and scattered
+    (`_poor_locality`); vertices and runs are told apart by marks, window by window."""
+    seen = np.zeros(n, np.uint8)
+    seen_run = np.zeros((n >> 4) + 1, np.uint8)
+    votes = 0
+    for q in range(starts.shape[0]):
+        mark = q % 255 + 1
+        touched = 0
+        runs = 0
+        for f in range(starts[q], starts[q] + size):
+            for k in range(3):
+                v = faces[f, k]
+                if 0 <= v < n and seen[v] != mark:
+                    seen[v] = mark
+                    touched += 1
+                    if seen_run[v >> 4] != mark:
+                        seen_run[v >> 4] = mark
+                        runs += 1
+        votes += touched <= size and 2 * runs > touched
+    return votes
+
+
+@njit(cache=True, nogil=True)
+def _first_use(p, faces, new, old, born, nf, pn):
+    """Number the vertices in the order the faces first use them (those no face uses last, in
+    their own order): new[v] is vertex v's new number, old[c] the vertex numbered c, born[c]
+    the face that first used it (m for none), nf the faces and pn the points renumbered.
+    Returns how many vertices faces use, or -1 - f for the first face f with an index out of
+    range."""
+    n = p.shape[0]
+    m = faces.shape[0]
+    c = 0
+    for f in range(m):
+        for k in range(3):
+            v = faces[f, k]
+            if not 0 <= v < n:
+                return -1 - f
+            w = new[v]
+            if w < 0:
+                w = c
+                new[v] = c
+                old[c] = v
+                born[c] = f
+                c += 1
+            nf[f, k] = w
+    used = c
+    for v in range(n):
+        if new[v] < 0:
+            new[v] = c
+            old[c] = v
+            born[c] = m
+            c += 1
+    for c in range(n):                  # a gather of its own: no branch to stall the loads
+        v = old[c]
+        pn[c, 0] = p[v, 0]
+        pn[c, 1] = p[v, 1]
+        pn[c, 2] = p[v, 2]
+    return used
+
+
+@njit(cache=True, nogil=True)
+def _spans(nf, born, cuts):
+    """Faces lo..hi-1 that hold every face touching vertices cuts[t]..cuts[t+1]-1 of a mesh in
+    first-use numbering: none before the face that first used cuts[t] (an earlier face uses
+    only vertices numbered before it), none after the last face with a corner below cuts[t+1]
+    (found from the end)."""
+    m = nf.shape[0]
+    nt = cuts.shape[0] - 1
+    spans = np.zeros((nt, 2), np.int64)
+    for t in range(nt):
+        lo = born[cuts[t]] if cuts[t] < born.shape[0] else m
+        hi = m
+        while hi > lo and min(nf[hi - 1, 0], nf[hi - 1, 1], nf[hi - 1, 2]) >= cuts[t + 1]:
+            hi -= 1
+        spans[t, 0] = lo
+        spans[t, 1] = max(lo, hi)
+    return spans
+
+
+def _vertex_normals_renumbered(p, faces, s, es, mode, nthreads):
+    """The normals of a mesh with poor locality (`_poor_locality`): computed on the mesh in
+    first-use numbering (`_first_use`), by the serial or the parallel kernel, and written back
+    to the caller's rows.  The same bits as the mesh's own numbering: every vertex sums the
+    same faces in face order."""
+    n = p.shape[0]
+    idx = np.int32 if n < 2 ** 31 else np.int64
+    new = np.full(n, -1, idx)
+    old = np.empty(n, idx)
+    born = np.empty(n, idx)
+    nf = np.empty(faces.shape, idx)
+    pn = np.empty_like(p)
+    used = _first_use(p, faces, new, old, born, nf, pn)
+    if used < 0:
+        return np.empty((n, 3), np.float64), np.zeros(n, np.uint8), used, 0
+    if nthreads > 1:
+        spans = _spans(nf, born, _cuts(n, nthreads))
+        return _vertex_normals_par(pn, nf, s, es, mode, nthreads, old, spans)
+    return _vertex_normals_serial(pn, nf, s, es, mode, old)
 
 
 @njit(cache=True)
@@ -614,33 +754,32 @@ THREADS = max(1, min(8, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaf
                    else (os.cpu_count() or 1)))
 
 
-_RATE = {}               # (weighting mode, threads) -> smoothed seconds per face, big meshes
+_RATE = {}               # (weighting mode, renumbered, threads) -> smoothed seconds per face
 _CALLS = [0]
 
 
-def _threads_for(m, mode=1):
+def _threads_for(m, mode=1, renumbered=False):
     """Threads for a mesh of m faces: 1 below PARALLEL_MIN_FACES; above it, whichever of
-    serial and THREADS threads has been faster on this machine lately (each is tried
-    first, then the slower one again every 8th call).  On a shared machine a preempted
-    worker can make the parallel path slower than the serial one, so this is measured,
-    not assumed."""
+    serial and THREADS threads has been faster on this machine lately for this weighting and
+    path (each is tried first, then the slower one again every 8th call).  On a shared
+    machine a preempted worker can make the parallel path slower than the serial one, so
+    this is measured, not assumed."""
     if FORCE_THREADS:
         return int(FORCE_THREADS)
     if m < PARALLEL_MIN_FACES or THREADS == 1:
         return 1
     for t in (THREADS, 1):
-        if (mode, t) not in _RATE:
+        if (mode, renumbered, t) not in _RATE:
             return t
-    best, other = sorted((THREADS, 1), key=lambda t: _RATE[mode, t])
+    best, other = sorted((THREADS, 1), key=lambda t: _RATE[mode, renumbered, t])
     _CALLS[0] += 1
     return other if _CALLS[0] % 8 == 0 else best
 
 
-def _record(mode, threads, m, seconds):
+def _record(key, m, seconds):
     if m >= PARALLEL_MIN_FACES and not FORCE_THREADS:
         r = seconds / m
-        k = (mode, threads)
-        _RATE[k] = r if k not in _RATE else 0.7 * _RATE[k] + 0.3 * r
+        _RATE[key] = r if key not in _RATE else 0.7 * _RATE[key] + 0.3 * r
 
 
 def _compute(points, faces, weighting, want_status=False):
@@ -650,13 +789,16 @@ def _compute(points, faces, weighting, want_status=False):
     s = scale_of(p)
     es = _exponent(s)
     mode = _MODE[weighting]
-    nt = _threads_for(f.shape[0], mode)
+    renumber = _poor_locality(f, p.shape[0])
+    nt = _threads_for(f.shape[0], mode, renumber)
     t0 = time.perf_counter()
-    if nt > 1:
+    if renumber:
+        out, vstatus, bad, flagged = _vertex_normals_renumbered(p, f, s, es, mode, nt)
+    elif nt > 1:
         out, vstatus, bad, flagged = _vertex_normals_par(p, f, s, es, mode, nt)
     else:
         out, vstatus, bad, flagged = _vertex_normals_serial(p, f, s, es, mode)
-    _record(mode, nt, f.shape[0], time.perf_counter() - t0)
+    _record((mode, renumber, nt), f.shape[0], time.perf_counter() - t0)
     if bad < 0:
         _raise_range(f, p.shape[0], -1 - bad)
     if bad or flagged:
@@ -865,8 +1007,11 @@ def _all_roots(parent):
 def warm_up():
     p = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
     t = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    s = scale_of(p)
     for w in WEIGHTINGS:
         vertex_normals(p, t, w)
+        _vertex_normals_renumbered(p, t, s, _exponent(s), _MODE[w], 1)
+        _vertex_normals_renumbered(p, t, s, _exponent(s), _MODE[w], 2)
     face_normals(p, t)
     orient(p, t)
     split_creases(p, t, 30.0)

@@ -1,0 +1,76 @@
+"""Vertex normals do not depend on the vertices' order: the same bits in the file's order, sorted
+by coordinate and shuffled, once the permutation is undone.
+
+The promise (meshio_course/normals/__init__.py): every vertex sums its faces in face order, so
+renumbering the vertices (as the caller may, or as the kernels do internally for locality)
+changes no bit.  The mesh is the teapot at 40 steps (102,400 triangles), large enough for the
+kernels to renumber the sorted and shuffled orders and to leave the file's order as it is.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from meshio_course.normals import WEIGHTINGS, _kernels as K, _numpy, vertex_normals, vertex_normals_report
+from meshio_course.teapot import tessellate_teapot
+
+
+def permuted(p, f, perm):
+    """The mesh with vertex perm[i] renumbered i (faces keep their order and corners)."""
+    inv = np.empty_like(perm)
+    inv[perm] = np.arange(perm.size)
+    return p[perm], inv[f]
+
+
+@pytest.fixture(scope="module")
+def orders():
+    p, f, _ = tessellate_teapot(40)
+    assert f.shape[0] >= K.RENUMBER_MIN_FACES
+    rng = np.random.default_rng(3)
+    perms = {"file": np.arange(p.shape[0]),
+             "sorted": np.lexsort((p[:, 2], p[:, 1], p[:, 0])),
+             "random": rng.permutation(p.shape[0])}
+    return {name: (*permuted(p, f, perm), perm) for name, perm in perms.items()}
+
+
+def test_the_kernels_renumber_the_scattered_orders_only(orders):
+    chosen = {name: K._poor_locality(f, p.shape[0]) for name, (p, f, _) in orders.items()}
+    assert chosen == {"file": False, "sorted": True, "random": True}
+    p, f, _ = orders["file"]
+    shuffled_faces = f[np.random.default_rng(4).permutation(f.shape[0])]
+    assert not K._poor_locality(shuffled_faces, p.shape[0])   # no numbering helps those
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+@pytest.mark.parametrize("weighting", WEIGHTINGS)
+def test_the_same_bits_in_every_vertex_order(orders, weighting, threads, monkeypatch):
+    monkeypatch.setattr(K, "FORCE_THREADS", threads)
+    results = {}
+    for name, (p, f, perm) in orders.items():
+        n = vertex_normals(p, f, weighting)
+        back = np.empty_like(n)
+        back[perm] = n
+        results[name] = back
+    for name in ("sorted", "random"):
+        assert np.array_equal(results[name], results["file"]), (weighting, threads, name)
+    p, f, _ = orders["file"]
+    np.testing.assert_allclose(results["random"], _numpy.vertex_normals(p, f, weighting),
+                               rtol=0, atol=1e-12)
+
+
+def test_renumbered_meshes_keep_every_rule(orders):
+    """Isolated and cancelled vertices and bad indices, on a shuffled (renumbered) mesh."""
+    p, f, perm = orders["random"]
+    assert K._poor_locality(f, p.shape[0])
+    n = p.shape[0]
+    p2 = np.concatenate([p, [[5.0, 0, 0]]])                 # vertex n: on no face
+    f2 = np.concatenate([f, f[:1][:, [0, 2, 1]]])           # face 0 again, wound oppositely
+    normals, rep = vertex_normals_report(p2, f2, "area")
+    assert list(rep.isolated) == [n]
+    d = p2[n] - (p2.min(0) + p2.max(0)) / 2
+    np.testing.assert_allclose(normals[n], d / np.linalg.norm(d), atol=1e-15)
+    assert np.isfinite(normals).all()
+    bad = f.copy()
+    bad[77777, 2] = -4
+    with pytest.raises(ValueError, match="face 77777 index out of range: found -4"):
+        vertex_normals(p, bad, "angle")
