@@ -1,11 +1,14 @@
 """Vertex-normal speed: Shading Lab against libigl, VTK, trimesh, Open3D and pymeshlab.
 
-Builds Newell's teapot at 160 x 160 cells per patch (about 1.6M triangles), then times,
-in this one process, median of 5 after a warm-up, every weighting of
-`meshio_course.normals.vertex_normals` (forced serial, forced parallel, and the default,
-which picks whichever has measured faster in this process) and every installed peer routine for the
-same weighting; prints Mtri/s and the ratio of the project's default path to the fastest
-peer per weighting, and whether the target (ratio >= 1) is met.
+Builds Newell's teapot at 160 x 160 cells per patch (about 1.6M triangles) in three vertex
+orders (the file's, sorted by coordinate, a random permutation; faces keep their order),
+then times, in this one process, every weighting of `meshio_course.normals.vertex_normals`
+(the default, which picks whichever of serial and parallel has measured faster in this
+process, forced serial, forced parallel) and every installed peer routine for the same
+weighting, interleaved (one run of each in turn), median of 5 after a warm-up; prints Mtri/s,
+the ratio of the project's default path to the fastest peer per weighting and order, whether
+the target (ratio >= 1) is met, and whether the normals are the same bits in every order
+once the permutation is undone.
 Also measures, in fresh interpreters, the first call (import + cached kernels) and a
 first call with an empty numba cache (the one-off compile).
 
@@ -49,14 +52,42 @@ def first_call(cache_dir=None) -> float:
     return float(out.stdout.strip().splitlines()[-1])
 
 
-def median_time(fn, repeat):
-    fn()
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
+def interleaved(fns, repeat):
+    """Median seconds of each of `fns`, run in turn `repeat` times after one warm-up each, so
+    that the machine's slow spells fall on all of them alike."""
+    for fn in fns:
         fn()
-        ts.append(time.perf_counter() - t0)
-    return float(np.median(ts))
+    ts = [[] for _ in fns]
+    for _ in range(repeat):
+        for fn, t in zip(fns, ts):
+            t0 = time.perf_counter()
+            fn()
+            t.append(time.perf_counter() - t0)
+    return [float(np.median(t)) for t in ts]
+
+
+def orders(p, f, seed=1):
+    """The mesh in three vertex orders, (name, points, faces, perm) with vertex perm[i] numbered
+    i: the file's, sorted by coordinate (x, then y, then z) and a random permutation.  Faces
+    keep their order and corners; only their indices are remapped."""
+    out = []
+    for name, perm in (("file", np.arange(p.shape[0])),
+                       ("sorted", np.lexsort((p[:, 2], p[:, 1], p[:, 0]))),
+                       ("random", np.random.default_rng(seed).permutation(p.shape[0]))):
+        inv = np.empty_like(perm)
+        inv[perm] = np.arange(perm.size)
+        out.append((name, np.ascontiguousarray(p[perm]), np.ascontiguousarray(inv[f]), perm))
+    return out
+
+
+def forced(threads, w):
+    def run(p, f):
+        K.FORCE_THREADS = threads
+        try:
+            return N.vertex_normals(p, f, w)
+        finally:
+            K.FORCE_THREADS = None
+    return run
 
 
 def main(argv=None) -> int:
@@ -78,7 +109,8 @@ def main(argv=None) -> int:
         with contextlib.redirect_stdout(Tee()):
             rc = _run(args)
         text = ("# Vertex-normal speed (`benchmarks/bench_normals.py`)\n\n"
-                "Same process, median of 5 after a warm-up; Mtri/s = million triangles per "
+                "Same process, three vertex orders, runs interleaved, median of 5 after a warm-up; "
+                "Mtri/s = million triangles per "
                 "second.  Ratios are peer time over the project's default path.\n\n```\n"
                 + buf.getvalue() + "```\n")
         tmp = args.md + ".tmp"
@@ -103,50 +135,52 @@ def _run(args) -> int:
           f"cache, {cold:.2f} s with an empty cache (one-off compile)")
 
     rate = lambda sec: m / sec / 1e6
-    results = {w: [] for w in N.WEIGHTINGS}
+    peers = study.peer_methods(notice=lambda s: print("notice:", s))
+    summary, identity = [], []
+    print(f"\n{'order':7s} {'weighting':10s} {'method':36s} {'ms':>9s} {'Mtri/s':>8s}")
+    meshes = orders(p, f)
     for w in N.WEIGHTINGS:
-        try:
-            K.FORCE_THREADS = 1
-            ts = median_time(lambda: N.vertex_normals(p, f, w), args.repeat)
-            results[w].append(("project (serial)", ts, None))
-            K.FORCE_THREADS = K.THREADS
-            tp = median_time(lambda: N.vertex_normals(p, f, w), args.repeat)
-            results[w].append((f"project ({K.THREADS} threads)", tp, None))
-        finally:
-            K.FORCE_THREADS = None
-        td = median_time(lambda: N.vertex_normals(p, f, w), args.repeat)
-        results[w].append(("project default (measured choice)", td, True))
-    for meth in study.peer_methods(notice=lambda s: print("notice:", s)):
-        try:
-            st = meth.prepare(p, f)
-            t = median_time(lambda: meth.run(st), args.repeat)
-        except Exception as exc:
-            print(f"notice: {meth.name} failed: {exc}")
-            continue
-        results[meth.weighting].append((meth.name, t, False))
-
-    print()
-    print(f"{'weighting':10s} {'method':36s} {'ms':>9s} {'Mtri/s':>8s}")
-    summary = []
-    for w in N.WEIGHTINGS:
-        for name, t, _ in results[w]:
-            print(f"{w:10s} {name:36s} {1e3 * t:9.1f} {rate(t):8.1f}")
-        ours = min(t for _, t, mine in results[w] if mine)          # the default path
-        peers = [(t, name) for name, t, mine in results[w] if mine is False]
-        if peers:
-            best_t, best = min(peers)
-            ratio = best_t / ours
-            summary.append(f"{w:10s} project {rate(ours):6.1f} Mtri/s vs fastest peer {best} "
-                           f"{rate(best_t):6.1f} Mtri/s: ratio {ratio:.2f}x "
-                           f"({'target met' if ratio >= 1 else 'target NOT met'})")
-            for t, name in sorted(peers):
-                summary.append(f"{'':10s}   vs {name:34s} {t / ours:6.2f}x")
-        else:
-            summary.append(f"{w:10s} project {rate(ours):6.1f} Mtri/s (no peer installed)")
+        back = {}
+        for oname, po, fo, perm in meshes:
+            names = ["project default (measured choice)", "project (serial)",
+                     f"project ({K.THREADS} threads)"]
+            fns = [lambda: N.vertex_normals(po, fo, w), lambda: forced(1, w)(po, fo),
+                   lambda: forced(K.THREADS, w)(po, fo)]
+            for meth in (mt for mt in peers if mt.weighting == w):
+                try:
+                    st = meth.prepare(po, fo)
+                    meth.run(st)
+                except Exception as exc:
+                    print(f"notice: {meth.name} failed: {exc}")
+                    continue
+                names.append(meth.name)
+                fns.append(lambda meth=meth, st=st: meth.run(st))
+            times = interleaved(fns, args.repeat)
+            for name, t in zip(names, times):
+                print(f"{oname:7s} {w:10s} {name:36s} {1e3 * t:9.1f} {rate(t):8.1f}")
+            out = N.vertex_normals(po, fo, w)
+            back[oname] = np.empty_like(out)
+            back[oname][perm] = out
+            ours = times[0]
+            if len(times) > 3:
+                best_t, best = min(zip(times[3:], names[3:]))
+                ratio = best_t / ours
+                summary.append(f"{oname:7s} {w:10s} project {rate(ours):6.1f} Mtri/s vs fastest "
+                               f"peer {best:30s} {rate(best_t):6.1f} Mtri/s: ratio {ratio:.2f}x "
+                               f"({'target met' if ratio >= 1 else 'target NOT met'})")
+            else:
+                summary.append(f"{oname:7s} {w:10s} project {rate(ours):6.1f} Mtri/s (no peer)")
+        for oname in ("sorted", "random"):
+            diff = float(np.max(np.abs(back[oname] - back["file"])))
+            same = np.array_equal(back[oname], back["file"])
+            identity.append(f"{w:10s} {oname} vs file: "
+                            + ("identical (every bit)" if same else f"differs, max {diff:.3g}"))
         print()
-    print("ratios (peer time / time of the project's default path; >= 1 means the project is at "
+    print("ratios (fastest peer's time / the project's default path; >= 1: the project is at "
           "least as fast):")
     print("\n".join(summary))
+    print("\nnormals after undoing the permutation:")
+    print("\n".join(identity))
     return 0
 
 
