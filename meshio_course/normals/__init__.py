@@ -22,6 +22,12 @@ Numerics (one rule each; nothing returned is ever NaN or Inf):
   adds every face, in the same order, to all three corners.  Every vertex sums
   the same terms in the same order, so the normals are the same bits for any
   number of threads and on every run.
+* Vertex order: the normals do not depend on how the vertices are numbered (the
+  same bits once the permutation is undone), since each vertex sums its faces in
+  face order whatever its number.  A large mesh whose faces use vertices far apart
+  in memory (points sorted by a coordinate, shuffled) is renumbered internally in
+  the order the faces first use them, which keeps the sums in cache, and the
+  results are written back to the caller's rows; faces are never reordered.
 * Degenerate face (zero area, including a zero-length edge; the test is relative:
   |e1 x e2| <= 1e-13 (|e1|^2 + |e2|^2), e1, e2 the edges from the first corner)
   and repeated index (i == j etc.): the face is skipped for every weighting and
