@@ -49,10 +49,7 @@ def polydata(piece) -> vtkPolyData:
     pts.SetData(numpy_to_vtk(np.ascontiguousarray(mesh.points), deep=False))
     pd.SetPoints(pts)
     faces = np.ascontiguousarray(mesh.faces, dtype=np.int64)
-    cells = vtkCellArray()
-    cells.SetData(numpy_to_vtkIdTypeArray(np.arange(0, 3 * faces.shape[0] + 1, 3, dtype=np.int64), deep=False),
-                  numpy_to_vtkIdTypeArray(faces.reshape(-1), deep=False))
-    pd.SetPolys(cells)
+    pd.SetPolys(_triangles(faces))
     normals = numpy_to_vtk(np.ascontiguousarray(mesh.normals), deep=False)
     normals.SetName("Normals")
     pd.GetPointData().SetNormals(normals)
@@ -62,6 +59,22 @@ def polydata(piece) -> vtkPolyData:
         arr.SetName(name)
         data.SetGlobalIds(arr)
     return pd
+
+
+def _triangles(faces) -> vtkCellArray:
+    """A vtkCellArray of the triangles `faces` (int64, contiguous), over their memory in place.
+
+    `vtkCellArray.SetData` may hold arrays of its own over the memory of the arrays it is given
+    (VTK 9.2, ParaView 5.11's, shallow-copies them into new ones), so the NumPy arrays are tied
+    to the arrays it holds, not to the ones passed in, which are gone when this returns.
+    """
+    flat = faces.reshape(-1)
+    offsets = np.arange(0, flat.shape[0] + 1, 3, dtype=np.int64)
+    cells = vtkCellArray()
+    cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=False), numpy_to_vtkIdTypeArray(flat, deep=False))
+    cells.GetOffsetsArray()._numpy_reference = offsets
+    cells.GetConnectivityArray()._numpy_reference = flat
+    return cells
 
 
 class CourseReader(VTKPythonAlgorithmBase):
