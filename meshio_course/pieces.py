@@ -26,7 +26,7 @@ import numpy as np
 
 from . import _scan_numpy
 from .format import _Reader, _State           # the reader's own chunks and tokenizer loop
-from .format import CourseFormatError, ReadCancelled, read
+from .format import ReadCancelled, read
 from .mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
 from .normals import vertex_normals
 
@@ -71,6 +71,14 @@ class _Refused(Exception):
     """Something in the file is wrong: `read` says what."""
 
 
+class _Chunks(_Reader):
+    """The reader's chunks and tokenizer loop; a token that is not a number is refused at once
+    (`read` then locates it and says what it is), so no pass reads the whole file."""
+
+    def error_at_token(self, body_index, message, show=True):
+        return _Refused()
+
+
 class _Stream:
     """The file read chunk by chunk as often as asked, through the reader's own chunks and
     tokenizer; progress counts every pass."""
@@ -81,7 +89,7 @@ class _Stream:
         self.progress = progress
         self.total = max(1, self.size) * passes
         self.done = 0
-        self.reader = _Reader(path, None)
+        self.reader = _Chunks(path, None)
         self.first: list[int] = []       # the index (header included) of each chunk's first token
         self.count: list[int] = []       # how many tokens each chunk holds
         self.buffer = np.empty(0)
@@ -119,10 +127,7 @@ class _Stream:
         """The values of chunk c's tokens, and whether one at or after local index
         `integers_from` is not written as an integer."""
         state = _State(self.buffer, stop=_ALL, marks=(max(0, integers_from), _ALL))
-        try:
-            state.run(self.reader, arr, 0, base_index=0, describe=lambda k: "")
-        except CourseFormatError:
-            raise _Refused from None
+        state.run(self.reader, arr, 0, base_index=0, describe=lambda k: "")
         if state.count != self.count[c]:
             raise _Refused
         return self.buffer[:state.count], bool(state.marks[2] >= 0)
@@ -252,10 +257,7 @@ def read_piece(path, piece: int, pieces: int, *, index_base=None, progress=None)
 def _read_piece(path, piece, pieces, index_base, progress):
     stream = _Stream(path, progress, passes=4)
     count = stream.count_tokens()
-    head = np.zeros(2)
-    for _, arr, _ in stream.chunks(upto=1, report=False):
-        _State(head, stop=2).run(stream.reader, arr, 0, base_index=-2, describe=lambda k: "header")
-    n, m = int(head[0]), int(head[1])
+    n, m = _header(stream)
     if count - 2 not in (3 * n + 3 * m, 6 * n + 3 * m):
         raise _Refused
     with_normals = count - 2 == 6 * n + 3 * m
@@ -298,6 +300,19 @@ def _read_piece(path, piece, pieces, index_base, progress):
     part = CourseMesh(points, mine, normals, index_base=base,
                       normals_given=with_normals, warnings=warnings, path=path, weighting="angle")
     return Piece(part, ids, share[0], n, m)
+
+
+def _header(stream):
+    """(n, m): the first two tokens, however many chunks comments push them across, checked as
+    `read` checks them."""
+    head = np.zeros(2)
+    state = _State(head, stop=2)
+    for _, arr, _ in stream.chunks(upto=2, report=False):
+        state.run(stream.reader, arr, 0, base_index=-2, describe=lambda k: "header")
+    if state.count < 2 or state.kinds_bad(1) or not all(
+            np.isfinite(v) and 0 <= v <= 2.0 ** 53 and v == int(v) for v in head):
+        raise _Refused
+    return int(head[0]), int(head[1])
 
 
 def _angle_normals(stream, fstart, m, n, base, needy_ids, pts, known):

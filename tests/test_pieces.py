@@ -110,3 +110,54 @@ def test_progress_rises_to_the_end_and_cancels(files):
     with pytest.raises(mc.ReadCancelled):
         read_piece(files["big"], 0, 2, progress=lambda done, total: calls.append(done) or len(calls) < 3)
     assert len(calls) == 3
+
+
+def _tetra_with(head: str) -> str:
+    return head + corpus.tetra_text().split("\n", 1)[1]
+
+
+# files whose header, tokens and normals reach across small chunks (256 bytes)
+EDGES = {
+    "header_after_many_chunks": "# comment\n" * 200 + corpus.tetra_text(),
+    "header_split_across_chunks": _tetra_with("4\n" + "# comment\n" * 100 + "4\n"),
+    "comments_glued_to_tokens": _tetra_with("4 4#c\n").replace("1 0 0\n", "1 0 0//c\n", 1),
+    "digits_16_to_19": _tetra_with("4 4\n").replace("1 0 0\n", "1.0000000000000001110 0 -12345678901234567e-16\n", 1),
+    "normals_at_the_ends_of_floats": "3 1\n0 0 0\n1 0 0\n0 1 0\n" + "# pad\n" * 60
+                                     + "1e-161 0 0\n1.7e308 0.577 0.577\n3e-320 4e-320 0\n0 1 2\n",
+}
+# bad input found only after the first chunk, where `read`'s first look does not reach
+LATE_BAD = {
+    "word": "# pad\n" * 60 + corpus.BAD["word"],
+    "nan_header_split": "nan\n" + "# pad\n" * 60 + "1\n0 0 0\n",
+    "fraction_header_split": "3\n" + "# pad\n" * 60 + "1.5\n0 0 0\n1 0 0\n0 1 0\n0 1 2\n",
+    "nan_coordinate": "# pad\n" * 60 + corpus.BAD["nan_coordinate"],
+    "index_out_of_range": corpus.BAD["index_out_of_range"].replace("\n", "\n# pad\n" * 8),
+}
+
+
+@pytest.fixture
+def small_chunks(monkeypatch):
+    import meshio_course.format as fmt
+    monkeypatch.setattr(fmt, "CHUNK", 256)
+
+
+@pytest.mark.parametrize("name", sorted(EDGES))
+def test_pieces_stream_files_whose_parts_cross_chunks(tmp_path, small_chunks, monkeypatch, name):
+    path = corpus.write_all(tmp_path, {name: EDGES[name]})[name]
+    whole = mc.read(path)
+    expected = [piece_of(whole, k, 2) for k in range(2)]
+    import meshio_course.pieces as pieces
+    monkeypatch.setattr(pieces, "piece_of", lambda *a: pytest.fail("fell back to read"))
+    for k in range(2):
+        _same(read_piece(path, k, 2), expected[k])
+
+
+@pytest.mark.parametrize("name", sorted(LATE_BAD))
+def test_bad_input_beyond_the_first_chunk_gives_reads_error(tmp_path, small_chunks, name):
+    path = corpus.write_all(tmp_path, {name: LATE_BAD[name]})[name]
+    with pytest.raises(mc.CourseFormatError) as expected:
+        mc.read(path)
+    for k in range(2):
+        with pytest.raises(mc.CourseFormatError) as got:
+            read_piece(path, k, 2)
+        assert str(got.value) == str(expected.value)
