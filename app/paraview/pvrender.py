@@ -14,11 +14,13 @@ also works on ParaView 5.11.0 with Python 3.11), which makes `meshio_course` imp
 ParaView's Python, makes `shading_lab` importable the same way, and only then imports
 either, hence the imports below that.
 """
+import errno
 import runpy
 import sys
 from pathlib import Path
 
-from paraview import simple
+from paraview import servermanager, simple
+from vtkmodules.vtkIOImage import vtkPNGWriter
 
 HERE = Path(__file__).resolve().parent
 runpy.run_path(str(HERE.parents[1] / "meshio_course" / "paraview" / "loader.py"))
@@ -62,6 +64,29 @@ def _source(path):
     return source
 
 
+def _save_png(view, size, path):
+    """The view's picture at `size` (w, h) written as PNG to `path`, whatever its name.
+
+    ParaView's SaveScreenshot picks the format by the name's extension, and `atomic_path`'s
+    file may have none (an unnamed file, /proc/self/fd/N): the picture is taken by the same
+    screenshot proxy (the composited picture, under MPI) and written by VTK's PNG writer.
+    """
+    controller = servermanager.ParaViewPipelineController()
+    options = servermanager.misc.SaveScreenshot()
+    controller.PreInitializeProxy(options)
+    options.View = view
+    options.UpdateDefaultsAndVisibilities("picture.png")
+    controller.PostInitializeProxy(options)
+    options.ImageResolution = list(size)
+    options.TransparentBackground = 0
+    writer = vtkPNGWriter()
+    writer.SetInputData(options.SMProxy.CaptureImage())
+    writer.SetFileName(str(path))
+    writer.Write()
+    if writer.GetErrorCode():
+        raise OSError(errno.EIO, f"cannot write the picture (VTK's error code {writer.GetErrorCode()})")
+
+
 def main(argv) -> int:
     p = OneLineParser(prog="pvrender.py", error_name=NAME,
                       description="Render a mesh under a shading state with ParaView (pvbatch).")
@@ -80,7 +105,7 @@ def main(argv) -> int:
         warning = apply_state(state, source, view, size)
         simple.Render(view)
         with atomic_path(args.output, ".png") as tmp:
-            simple.SaveScreenshot(tmp, view, ImageResolution=list(size), TransparentBackground=0)
+            _save_png(view, size, tmp)
     except (_Bad, ShadingStateError, CourseFormatError) as e:
         print(f"{NAME}: error: {e}", file=sys.stderr)
         return 2
