@@ -96,3 +96,85 @@ def test_index_helpers_agree_with_the_compiled_kernel(monkeypatch):
     _scan.to_indices_inplace(a, 1)
     _scan_numpy.to_indices_inplace(b, 1)
     np.testing.assert_array_equal(a.view(np.int64), b.view(np.int64))
+
+
+def _wide_tokens(rng, count):
+    """Numbers of 16 to 19 significant digits (the compiled kernel's two-double path) and exact
+    midpoints between neighbouring doubles written with 19 and 20 digits (its hand-back)."""
+    from decimal import Decimal, getcontext
+    getcontext().prec = 40
+    out = []
+    for k in range(count):
+        digits = str(int(rng.integers(1, 10))) + "".join(str(d) for d in rng.integers(0, 10, int(rng.integers(15, 19))))
+        e = int(rng.integers(-30, 30))
+        out.append([f"{digits[0]}.{digits[1:]}e{e}", f"-{digits}e{e}", f"{digits[:5]}.{digits[5:]}",
+                    f"0.{digits}", digits][k % 5])
+        x = float(rng.uniform(1, 2)) * 10.0 ** int(rng.integers(-5, 5))
+        mid = (Decimal(x) + Decimal(np.nextafter(x, np.inf))) / 2
+        out += [format(mid, ".18e"), format(mid, ".19e")]
+    return out
+
+
+def test_numbers_of_16_to_19_digits_agree_bit_for_bit():
+    rng = np.random.default_rng(11)
+    tokens = _wide_tokens(rng, 4000)
+    data = ("\n".join(tokens) + "\n").encode()
+    a = _run(_scan, data, np.iinfo(np.int64).max, len(tokens), (0, 0))
+    b = _run(_scan_numpy, data, np.iinfo(np.int64).max, len(tokens), (0, 0))
+    assert a[:4] == b[:4] and a[0] == _scan.OK
+    np.testing.assert_array_equal(a[4].view(np.int64), b[4].view(np.int64))
+    np.testing.assert_array_equal(b[4], [float(t) for t in tokens])
+
+
+@pytest.mark.parametrize("glued", ["1#a b", "1//a b", "-2.5e3#", "7//", "nan#x", "0.5//x y"])
+def test_a_comment_glued_to_a_token_ends_it_in_both(glued):
+    for data in (f"3 {glued}\n4 5\n".encode(), f"3 {glued}".encode()):
+        a = _run(_scan, data, np.iinfo(np.int64).max, 8, (0, 0))
+        b = _run(_scan_numpy, data, np.iinfo(np.int64).max, 8, (0, 0))
+        assert a[:4] == b[:4] and a[0] == _scan.OK
+        np.testing.assert_array_equal(a[4].view(np.int64), b[4].view(np.int64))
+        np.testing.assert_array_equal(a[5], b[5])
+        buf = np.frombuffer(data, np.uint8)
+        assert [_scan.locate_token(buf, t) for t in range(4)] == [_scan_numpy.locate_token(buf, t) for t in range(4)]
+
+
+TETRA = b"4 4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 2 1\n0 1 3\n0 3 2\n1 2 3\n"
+# the reader's edge cases (tests/test_course_reader_edges.py) where the tokenizer matters,
+# each with the chunk size it needs (None: the reader's own)
+READER_EDGES = {
+    "header_after_many_chunks": (b"# comment\n" * 200 + TETRA, 256),
+    "header_split_across_chunks": (b"4\n" + b"# comment\n" * 100 + b"4" + TETRA[3:], 256),
+    "header_after_a_megabyte_of_comments": (b"# a comment line to fill the first buffer\n" * 30_000 + TETRA, None),
+    "header_on_a_long_last_line": (b"# generated\n3 1 " + b"0 0 0 1 0 0 0 1 0 " + b" " * 300_000 + b"0 1 2", 4096),
+    "header_count_beyond_2_53": (b"99999999999999999999 1\n" + b"0 0 0\n" * 10, None),
+    "comment_glued_hash": (b"3 1#a b c d\n0 0 0\n1 0 0\n0 1 0\n0 1 x\n", None),
+    "comment_glued_slashes": (b"3 1//a b c d\n0 0 0\n1 0 0\n0 1 0\n0 1 x\n", None),
+    "comment_ends_a_fraction": (b"3 1\n0 0 0\n1 0 0\n0 1 0\n0 1 0.5//x\n", None),
+    "normal_that_underflows": (b"3 1\n0 0 0\n1 0 0\n0 1 0\n1e-161 0 0\n0 0 1\n0 0 1\n0 1 2\n", None),
+    "normal_that_overflows": (b"3 1\n0 0 0\n1 0 0\n0 1 0\n1.7e308 0.577 0.577\n0 0 1\n0 0 1\n0 1 2\n", None),
+    "subnormal_normal": (b"3 1\n0 0 0\n1 0 0\n0 1 0\n3e-320 4e-320 0\n0 0 1\n0 0 1\n0 1 2\n", None),
+    "awkward_text": (b"\xef\xbb\xbf# c\r\n3 1 // c\r0 0 0\t\n1 0 0 # x\r\n0 1 0\n\n0 1 q\n", None),
+}
+
+
+@pytest.mark.parametrize("name", sorted(READER_EDGES))
+def test_read_through_either_tokenizer_is_the_same(tmp_path, monkeypatch, name):
+    """`read` streaming through the NumPy tokenizer gives what it gives through the compiled
+    one: the same arrays bit for bit and warnings, or the same one-line error."""
+    import meshio_course as mc
+    import meshio_course.format as fmt
+    data, chunk = READER_EDGES[name]
+    path = tmp_path / "m.obj"
+    path.write_bytes(data)
+    monkeypatch.setattr(fmt, "SMALL_FILE", -1)
+    if chunk:
+        monkeypatch.setattr(fmt, "CHUNK", chunk)
+    got = []
+    for module in (_scan, _scan_numpy):
+        monkeypatch.setattr(fmt, "_tokenizer", lambda module=module: module)
+        try:
+            mesh = mc.read(path)
+            got.append((mesh.points.tobytes(), mesh.normals.tobytes(), mesh.faces.tobytes(), mesh.warnings))
+        except mc.CourseFormatError as e:
+            got.append(str(e))
+    assert got[0] == got[1]
