@@ -19,14 +19,17 @@ numbers).  How each part of the state is expressed:
 * `orbit`: the perspective camera itself (30 degrees, at c, looking at the origin, the
   same up vector), the model fitted with aspect 1: the same picture.
 * `course`: identity view and projection up to the depth flip, with the model fitted to
-  the window's aspect.  A projection is no property; the nearest camera is a parallel one at
-  c looking down -z (VTK takes v = (c - p)/|c - p| from the camera's position for parallel
-  projections too, as the course does), whose window is centred on c and keeps the
-  proportions.  The representation's ShaderReplacements (vertex-shader lines after VTK's
-  own) then map that window onto the course's: x_ndc = x, y_ndc = y, whatever the aspect
-  and c; and, the model matrix scaling unevenly off aspect 1, they make each vertex's normal
-  unit before it is interpolated (the VTK scene pre-scales its normals for the same end).
-  The picture is the course's.
+  the window's aspect.  A projection is no property; the camera is a parallel one at c
+  looking down -z with parallel scale 1 (VTK takes v = (c - p)/|c - p| from the camera's
+  position for parallel projections too, as the course does), and the UserTransform is the
+  fitted model matrix followed by the course frame (`_course_frame`), so that VTK's own
+  projection is the course's: x_ndc = x, y_ndc = y, whatever the aspect and c.  Culling,
+  depth and, under MPI, the compositing's crop of each rank's picture to its geometry's
+  footprint all see where the model is drawn.  The representation's ShaderReplacements
+  (vertex-shader lines after VTK's own) take the position and normal VTK lights with back
+  out of the frame, and, the model matrix scaling unevenly off aspect 1, make each vertex's
+  normal unit before it is interpolated (the VTK scene pre-scales its normals for the same
+  end).  The picture is the course's.
 * shininess above 128, where vtkProperty stops SpecularPower: a fragment-shader line sets
   VTK's `specularPower` to it (as the VTK scene does with a uniform).
 * normals other than the file's and crease splitting, the wireframe representation
@@ -73,28 +76,30 @@ def unexpressed(state: ShadingState) -> list[str]:
     return out
 
 
-def _course_window(state: ShadingState, size):
-    """(parallel scale, x and y factors and offsets) of the course camera: the parallel window,
-    centred on c, holds the fitted model; the factors map it onto x_ndc = x, y_ndc = y."""
-    w, h = size
-    aspect = w / h
+def _course_frame(state: ShadingState, size):
+    """(F, aspect, cx, cy): with F after the fitted model matrix, VTK's parallel camera at c
+    looking down -z with parallel scale 1 draws the model where the course's identity
+    projection does: x_ndc = (aspect x + cx - cx) / aspect = x, y_ndc = y."""
+    aspect = size[0] / size[1]
     cx, cy = (float(t) for t in state.camera_position[:2])
-    scale = max(1.0, 1.0 / aspect) + max(abs(cx), abs(cy))
-    return scale, (scale * aspect, cx), (scale, cy)
+    frame = np.array([[aspect, 0.0, 0.0, cx], [0.0, 1.0, 0.0, cy], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
+    return frame, aspect, cx, cy
 
 
 def shader_replacements(state: ShadingState, size) -> list[dict]:
-    """ShaderReplacements entries: the course camera's window and unit normals per vertex (its
-    model matrix scales unevenly), and a shininess above 128."""
+    """ShaderReplacements entries: for the course camera, the positions and normals that light
+    the model taken back out of the course frame (`_course_frame`), each vertex normal made
+    unit (the model matrix scales unevenly); and a shininess above 128."""
     out = []
     if state.camera == "course":
-        _, (fx, ox), (fy, oy) = _course_window(state, size)
+        _, aspect, cx, cy = _course_frame(state, size)
         out.append({"type": "vertex", "original": "//VTK::PositionVC::Impl", "replace_all": False,
                     "replacement": "//VTK::PositionVC::Impl\n"
-                                   f"  gl_Position.x = gl_Position.x * {fx!r} + {ox!r} * gl_Position.w;\n"
-                                   f"  gl_Position.y = gl_Position.y * {fy!r} + {oy!r} * gl_Position.w;\n"})
+                                   f"  vertexVCVSOutput.x = vertexVCVSOutput.x / {aspect!r} - {cx!r};\n"
+                                   f"  vertexVCVSOutput.y = vertexVCVSOutput.y - {cy!r};\n"})
         out.append({"type": "vertex", "original": "//VTK::Normal::Impl", "replace_all": False,
                     "replacement": "//VTK::Normal::Impl\n"
+                                   f"  normalVCVSOutput.x = normalVCVSOutput.x * {aspect!r};\n"
                                    "  normalVCVSOutput = normalize(normalVCVSOutput);\n"})
     if state.shininess > MAX_SPECULAR_POWER:
         out.append({"type": "fragment", "original": "//VTK::Normal::Impl", "replace_all": False,
@@ -120,7 +125,10 @@ def apply_state(state: ShadingState, source, view=None, size=(800, 600)) -> str 
     display.SpecularColor = list(v["specular_color"])
     display.SpecularPower = min(v["specular_power"], MAX_SPECULAR_POWER)
     lo, hi = np.asarray(source.GetDataInformation().GetBounds(), dtype=np.float64).reshape(3, 2).T
-    display.UserTransform = model_matrix_for(np.array([lo, hi]), state.camera, w / h).ravel().tolist()
+    model = model_matrix_for(np.array([lo, hi]), state.camera, w / h)
+    if state.camera == "course":
+        model = _course_frame(state, (w, h))[0] @ model
+    display.UserTransform = model.ravel().tolist()
     replacements = shader_replacements(state, (w, h))
     display.UseShaderReplacements = int(bool(replacements))
     display.ShaderReplacements = json.dumps(replacements)
@@ -160,7 +168,7 @@ def _camera(view, state: ShadingState, size) -> None:
         view.CameraPosition = c.tolist()
         view.CameraFocalPoint = (c - [0.0, 0.0, 1.0]).tolist()
         view.CameraViewUp = [0.0, 1.0, 0.0]
-        view.CameraParallelScale = _course_window(state, size)[0]
+        view.CameraParallelScale = 1.0
     else:
         if not np.any(c):
             c = np.array([0.0, 0.0, 5.0])
