@@ -20,7 +20,6 @@ import sys
 from pathlib import Path
 
 from paraview import servermanager, simple
-from vtkmodules.vtkIOImage import vtkPNGWriter
 
 HERE = Path(__file__).resolve().parent
 runpy.run_path(str(HERE.parents[1] / "meshio_course" / "paraview" / "loader.py"))
@@ -69,7 +68,8 @@ def _save_png(view, size, path):
 
     ParaView's SaveScreenshot picks the format by the name's extension, and `atomic_path`'s
     file may have none (an unnamed file, /proc/self/fd/N): the picture is taken by the same
-    screenshot proxy (the composited picture, under MPI) and written by VTK's PNG writer.
+    screenshot proxy (the composited picture, under MPI) and written by its PNG format's own
+    writer (a vtkPNGWriter), given the path.
     """
     controller = servermanager.ParaViewPipelineController()
     options = servermanager.misc.SaveScreenshot()
@@ -79,7 +79,7 @@ def _save_png(view, size, path):
     controller.PostInitializeProxy(options)
     options.ImageResolution = list(size)
     options.TransparentBackground = 0
-    writer = vtkPNGWriter()
+    writer = options.Format.GetClientSideObject()
     writer.SetInputData(options.SMProxy.CaptureImage())
     writer.SetFileName(str(path))
     writer.Write()
