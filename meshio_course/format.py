@@ -467,7 +467,9 @@ class _State:
                 what = describe(k) if k >= 0 else "header"
                 # where the bad token starts, from the start of the whole file
                 text_end = err
-                while text_end < end and not (arr[text_end] == 32 or 9 <= arr[text_end] <= 13):
+                while text_end < end and not (arr[text_end] == 32 or 9 <= arr[text_end] <= 13 or arr[text_end] == 35
+                                              or (arr[text_end] == 47 and text_end + 1 < end
+                                                  and arr[text_end + 1] == 47)):     # a token ends at '#', '//'
                     text_end += 1
                 text = bytes(arr[err:min(text_end, err + 24)]).decode("utf-8", "replace")
                 raise reader.error_at_token(k, f"{what}: expected a number, found '{text}'",

@@ -78,6 +78,14 @@ def test_a_comment_glued_to_a_token_does_not_shift_the_reported_place(tmp_path, 
     assert (err.line, err.col) == (5, 5) and err.message.endswith("found 'x'")
 
 
+@pytest.mark.parametrize("glued", [b"x#c", b"x//c"])
+def test_a_bad_token_is_quoted_up_to_a_glued_comment(tmp_path, tokenizer, glued):
+    path = tmp_path / "m.obj"
+    path.write_bytes(b"3 1\n0 0 0\n1 0 0\n0 1 0\n0 1 " + glued + b"\n")
+    err = error_of(path)
+    assert (err.line, err.col) == (5, 5) and err.message.endswith("found 'x'")
+
+
 def test_errors_name_the_token_a_comment_ends(tmp_path, tokenizer):
     path = tmp_path / "m.obj"
     path.write_bytes(b"3 1\n0 0 0\n1 0 0\n0 1 0\n0 1 0.5//x\n")
