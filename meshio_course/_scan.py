@@ -4,7 +4,8 @@ Owned here: splitting on any whitespace, skipping `#` and `//` comments to the e
 the line, parsing numbers (correctly rounded on the fast paths: Clinger's for up to 2**53 and
 10**+-22, two-double arithmetic for 16 to 19 significant digits; tokens they cannot round
 for certain are handed back to Python's float()), and locating a token's
-line and column for error messages.  Everything is compiled once and cached on disk.
+line and column for error messages.  Everything is compiled once and cached on disk; the
+kernels a large read spends its time in release the GIL, so a window reading in a thread stays live.
 """
 from __future__ import annotations
 
@@ -91,7 +92,7 @@ def _wide(w, e10, pow10):
     return value, ok
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def scan(buf, pos, end, out, count, stop, pow10, slow_idx, slow_start, slow_end, n_slow, marks):
     """Tokenize buf[pos:end], storing values in out[count...] while count < out.size.
 
@@ -277,7 +278,7 @@ def locate_offset(buf, offset):
     return line, offset - line_start + 1
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def index_stats(values):
     """(first non-integral position or -1, min, max) of float64 index values."""
     bad = -1
@@ -294,7 +295,7 @@ def index_stats(values):
     return bad, lo, hi
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def to_indices_inplace(values, base):
     """Reinterpret the float64 buffer as int64 indices minus `base`, in place."""
     ints = values.view(np.int64)

@@ -114,3 +114,26 @@ def test_course_camera_is_identity_up_to_the_depth_flip():
     assert not cam.GetUseExplicitProjectionTransformMatrix()
     assert cam.GetViewAngle() == 30.0
     sc.close()
+
+
+def test_adding_and_removing_lights_draws_what_a_fresh_scene_draws():
+    from shading_lab.render.headless import HeadlessView
+    three = [{"position": (2, 2, 4)}, {"position": (-3, 1, 2), "ld": (0.2, 0.6, 1.0)},
+             {"position": (0, -3, 1), "positional": False, "ls": (1.0, 0.3, 0.3)}]
+    mesh = uv_sphere(24, 12)
+
+    def fresh(lights):
+        view = HeadlessView(ShadingState(lights=lights), (120, 90))
+        view.scene.set_mesh(mesh)
+        image = view.grab()
+        view.close()
+        return image
+    view = HeadlessView(ShadingState(), (120, 90))
+    view.scene.set_mesh(mesh)
+    one = view.grab()
+    view.scene.state.update(lights=three)
+    assert np.array_equal(view.grab(), fresh(three))
+    view.scene.state.update(lights=three[:1])
+    assert np.array_equal(view.grab(), one)
+    view.close()
+    assert not np.array_equal(one, fresh(three))

@@ -21,7 +21,6 @@ import math
 import numpy as np
 from vtkmodules.vtkRenderingCore import vtkLight
 
-from ..core.lights import MAX_LIGHTS
 from ..core.state import ShadingState
 
 __all__ = ["SceneLights", "SHININESS_UNIFORM"]
@@ -60,12 +59,15 @@ _ONE_LIGHT = """
     }}
   }}"""
 
-# the loop, unrolled: VTK's custom uniforms are scalars and vectors (shlPosition0, ...), not arrays
-_LOOP = ("\n  vec3 shlDiffuse = vec3(0.0);\n  vec3 shlSpecular = vec3(0.0);\n"
-         "  vec3 shlV = normalize(-vertexVC.xyz);"
-         + "".join(_ONE_LIGHT.format(i=i) for i in range(MAX_LIGHTS))
-         + "\n  fragOutput0 = vec4(ambientColor + shlDiffuse * diffuseColor + shlSpecular * specularColor,"
-           " opacity);\n")
+# the loop, unrolled for the state's lights (VTK's custom uniforms are scalars and vectors,
+# shlPosition0, ..., not arrays): a loop over all MAX_LIGHTS would cost a software rasterizer
+# twice the fragment time of one light, so the shader is rebuilt when the count changes
+def _loop(count: int) -> str:
+    return ("\n  vec3 shlDiffuse = vec3(0.0);\n  vec3 shlSpecular = vec3(0.0);\n"
+            "  vec3 shlV = normalize(-vertexVC.xyz);"
+            + "".join(_ONE_LIGHT.format(i=i) for i in range(count))
+            + "\n  fragOutput0 = vec4(ambientColor + shlDiffuse * diffuseColor + shlSpecular * specularColor,"
+              " opacity);\n")
 
 
 def _vtk_light(renderer) -> vtkLight:
@@ -89,13 +91,19 @@ class SceneLights:
         sp.AddFragmentShaderReplacement(
             "//VTK::Normal::Impl", True,
             "//VTK::Normal::Impl\n  specularPower = " + SHININESS_UNIFORM + ";\n", False)
-        sp.AddFragmentShaderReplacement("//VTK::Light::Impl", True, _LOOP, False)
+        self._loop_lights = 0          # how many lights the shader's loop is unrolled for
         self._uniforms = sp.GetFragmentCustomUniforms()
 
     def apply(self, state: ShadingState) -> None:
         """Mirror the state's lights as vtkLights and remember what the loop needs."""
         lights = state.lights
         want = len(lights)
+        if want != self._loop_lights:
+            sp = self.actor.GetShaderProperty()
+            if self._loop_lights:
+                sp.ClearFragmentShaderReplacement("//VTK::Light::Impl", True)
+            sp.AddFragmentShaderReplacement("//VTK::Light::Impl", True, _loop(want), False)
+            self._loop_lights = want
         while len(self.vtk_lights) < want:
             self.vtk_lights.append(_vtk_light(self.renderer))
         while len(self.vtk_lights) > want:
@@ -150,7 +158,7 @@ class SceneLights:
         u = self._uniforms
         u.SetUniformi("shlCount", len(on))
         u.SetUniformi("shlBlinn", self._blinn)
-        for i in range(MAX_LIGHTS):
+        for i in range(self._loop_lights):
             used = i < len(on)
             for name, key in (("shlPosition", "position"), ("shlLd", "ld"), ("shlLs", "ls"),
                               ("shlAttenuation", "att"), ("shlSpotAxis", "axis")):
