@@ -227,3 +227,26 @@ def test_cluster_stops_between_its_steps_when_asked(big_teapot, after):
     with pytest.raises(Stopped):
         cluster(points, faces, normals, 20_000, stop)
     assert len(asked) == after + 1          # it left at the first question answered yes
+
+
+def test_while_interacting_the_stand_in_follows_the_budget(big_teapot):
+    """Frames that come out dearer than the budget thought while the user drags: a stand-in is
+    made and put on screen during the same drag, not only at the next one."""
+    from meshio_course.mesh import CourseMesh
+    from shading_lab.core.state import ShadingState
+    from shading_lab.render.scene import ShadingScene
+    points, faces, normals = big_teapot
+    scene = ShadingScene(ShadingState())
+    scene.lod_budget = budget = FrameBudget()
+    budget.assume(0.001, 1e-9)                  # every frame in time: no stand-in
+    scene.set_mesh(CourseMesh(points, faces, normals))
+    scene.set_interacting(True)
+    assert not scene.lod_shown
+    budget.assume(0.004, 4e-7)                  # now about 57k triangles a frame
+    scene.refresh_lod()
+    assert scene.wait_for_lod(timeout=120)
+    scene.refresh_lod()
+    assert scene.lod_shown and scene.triangles_shown < len(faces) / 2
+    scene.set_interacting(False)
+    assert not scene.lod_shown and scene.triangles_shown == len(faces)
+    scene.close()

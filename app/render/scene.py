@@ -399,11 +399,9 @@ class ShadingScene:
             return
         self._request_lod()
         lod = self._ready_lod()
-        if lod is not None:
-            shown = self._shown is self._lod
+        if lod is not None:          # interacting: the new stand-in goes on screen at once
             self._lod = lod
-            if shown or self._shown is None:
-                self._show(lod)
+            self._show(lod)
 
     def _lod_key(self):
         target = None if self.lod_budget is None else self.lod_budget.stand_in_size(len(self._full.faces))
