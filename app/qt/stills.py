@@ -4,15 +4,15 @@
 One per window (the 2x2 view's four views share it, one key each): it starts the renderer
 on the first large mesh, and turns the renderer's results, which arrive in its thread, into
 Qt signals delivered on the GUI thread.  A view asks with a token and keeps only the result
-of its latest token, so a frame that a later change made stale is never shown.  Each full
-frame's time goes into the window's `FrameBudget`: what a large mesh costs on this machine
-is learnt from the frames that draw it.
+of its latest token, so a frame that a later change made stale is never shown.  The still
+frames' times do not go into the window's `FrameBudget`: drawn offscreen and culled
+(`render/cull.py`), they cost what no count of triangles predicts, and the budget sizes the
+stand-ins the window draws, which are never culled.
 """
 from __future__ import annotations
 
 from PySide6 import QtCore
 
-from ..render.lod import FrameBudget
 from ..render.still import StillRenderer
 
 __all__ = ["StillFrames"]
@@ -21,25 +21,19 @@ __all__ = ["StillFrames"]
 class StillFrames(QtCore.QObject):
     ready = QtCore.Signal(object, int, object)     # key, token, image
     failed = QtCore.Signal(object, object, str)    # key, token, message
-    _timed = QtCore.Signal(object, int, object, float)
+    _arrived = QtCore.Signal(object, int, object)
 
-    def __init__(self, budget: FrameBudget | None = None, parent=None):
+    def __init__(self, parent=None):
         super().__init__(parent)
-        self.budget = budget
         self._renderer: StillRenderer | None = None
         self._mesh = None
-        self._timed.connect(self._arrived)         # queued: emitted in the renderer's thread
+        self._arrived.connect(self.ready)           # queued: emitted in the renderer's thread
 
     def _worker(self) -> StillRenderer:
         if self._renderer is None:
-            self._renderer = StillRenderer(lambda k, t, img, sec: self._timed.emit(k, t, img, sec),
+            self._renderer = StillRenderer(lambda k, t, img: self._arrived.emit(k, t, img),
                                            lambda k, t, msg: self.failed.emit(k, t, msg))
         return self._renderer
-
-    def _arrived(self, key, token: int, image, seconds: float) -> None:
-        if self.budget is not None and self._mesh is not None:
-            self.budget.record(self._mesh.n_faces, seconds, image.shape[0] * image.shape[1])
-        self.ready.emit(key, token, image)
 
     def set_mesh(self, mesh, token: int) -> None:
         """The full mesh the still frames show (built in the renderer's thread)."""

@@ -83,7 +83,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.central = QtWidgets.QWidget()
         self.stack = QtWidgets.QStackedLayout(self.central)
         self.budget = FrameBudget()            # frame times on this machine, shared by every view
-        self.stills = StillFrames(self.budget, self)
+        self.stills = StillFrames(self)
         self.view = SceneView(self.state, self.central, budget=self.budget, stills=self.stills)
         self.stack.addWidget(self.view)
         self.setCentralWidget(self.central)

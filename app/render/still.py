@@ -6,13 +6,12 @@ draw it, come from here: one offscreen EGL window and one ShadingScene that only
 thread ever touches (VTK releases the GIL while it renders, so the window's event loop
 keeps running).  Requests are keyed (one key per view): a new request replaces the one of
 the same key that has not started, so a burst of changes renders once, the last.  Results
-and failures reach `done(key, token, image, seconds)` (seconds: the frame's own time) and
+and failures reach `done(key, token, image)` and
 `failed(key, token, message)` in this thread; the host marshals them to its own.
 """
 from __future__ import annotations
 
 import threading
-import time
 import traceback
 
 import numpy as np
@@ -92,13 +91,11 @@ class StillRenderer:
                     if view.size != size:
                         view.resize(*size)
                     view.scene.set_orbit_eye(eye)
-                    t0 = time.perf_counter()
                     image = view.grab()
-                    seconds = time.perf_counter() - t0
                 except Exception as e:  # noqa: BLE001
                     self._failed(key, token, str(e).splitlines()[0] if str(e) else type(e).__name__)
                     continue
-                self._done(key, token, image, seconds)
+                self._done(key, token, image)
         except Exception:  # noqa: BLE001 -- a bug here must not pass silently
             self._failed(None, None, traceback.format_exc().splitlines()[-1])
         finally:

@@ -871,6 +871,15 @@ def _orient_bfs(m, adj_ptr, adj_face, adj_same):
     return flip, comp, nc, conflict
 
 
+def _runs_of(sorted_keys):
+    """(start, count) of each run of equal values in `sorted_keys`."""
+    if not sorted_keys.size:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    start = np.flatnonzero(np.r_[True, sorted_keys[1:] != sorted_keys[:-1]])
+    return start, np.diff(np.r_[start, sorted_keys.size])
+
+
+
 def orient(points, faces):
     p, f = _prepare(points, faces)
     n, m = p.shape[0], f.shape[0]
@@ -881,12 +890,7 @@ def orient(points, faces):
     corner_face = np.repeat(np.arange(m), 3)
     ok_corner = valid[corner_face]
     order = order[ok_corner[order]]
-    ks = key[order]
-    if ks.size:
-        start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
-        count = np.diff(np.r_[start, ks.size])
-    else:
-        start = count = np.zeros(0, np.int64)
+    start, count = _runs_of(key[order])
     two = start[count == 2]
     fa = corner_face[order[two]]
     fb = corner_face[order[two + 1]]
@@ -962,12 +966,7 @@ def split_creases(points, faces, feature_angle):
     degenerate = ~np.any(fn != 0, axis=1)
     key, order, fwd = edges_sorted(f, n)
     corner_face = np.repeat(np.arange(m), 3)
-    ks = key[order]
-    if ks.size:
-        start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
-        count = np.diff(np.r_[start, ks.size])
-    else:
-        start = count = np.zeros(0, np.int64)
+    start, count = _runs_of(key[order])
     two = start[count == 2]
     c1, c2 = order[two], order[two + 1]          # corner ids = 3*face + local index
     f1, f2 = corner_face[c1], corner_face[c2]

@@ -93,7 +93,7 @@ class SceneView(QtWidgets.QWidget):
         self.state = state
         self.budget = budget if budget is not None else FrameBudget()
         self._own_stills = stills is None
-        self.stills = stills if stills is not None else StillFrames(self.budget, self)
+        self.stills = stills if stills is not None else StillFrames(self)
         self.stills.ready.connect(self._still_ready)
         self.stills.failed.connect(self._still_failed)
         self.full_mesh = None         # a heavy mesh (the scene holds its stand-in), else None
@@ -476,7 +476,7 @@ class QuadView(QtWidgets.QWidget):
         self.views: list[SceneView] = []
         budget = budget if budget is not None else FrameBudget()
         self._own_stills = stills is None          # the four views share one still renderer
-        self.stills = stills if stills is not None else StillFrames(budget, self)
+        self.stills = stills if stills is not None else StillFrames(self)
         for term, title in QUAD_TERMS:
             s = state.copy()
             s.terms = term

@@ -21,39 +21,37 @@ _REFUSED_STYLE = "border: 2px solid #d33;"
 REFUSED_MS = 4000          # how long a refused field stays red
 
 
-def _wheel_needs_focus(widget: QtWidgets.QWidget) -> None:
-    widget.setFocusPolicy(QtCore.Qt.FocusPolicy.StrongFocus)
+class _WheelNeedsFocus:
+    """Mixin for a control under the docks' scroll area: it takes focus on click or Tab only, and
+    the wheel changes it only when it has focus; otherwise the wheel scrolls the dock (Qt's idiom)."""
+
+    def _take_focus_on_click(self) -> None:
+        self.setFocusPolicy(QtCore.Qt.FocusPolicy.StrongFocus)
+
+    def wheelEvent(self, ev):  # noqa: N802
+        if self.hasFocus():
+            super().wheelEvent(ev)
+        else:
+            ev.ignore()
 
 
-class Combo(QtWidgets.QComboBox):
+class Combo(_WheelNeedsFocus, QtWidgets.QComboBox):
     """A combo box that changes with the wheel only when it has focus."""
 
     def __init__(self, parent=None):
         super().__init__(parent)
-        _wheel_needs_focus(self)
-
-    def wheelEvent(self, ev):  # noqa: N802
-        if self.hasFocus():
-            super().wheelEvent(ev)
-        else:
-            ev.ignore()
+        self._take_focus_on_click()
 
 
-class Slider(QtWidgets.QSlider):
+class Slider(_WheelNeedsFocus, QtWidgets.QSlider):
     """A horizontal slider that moves with the wheel only when it has focus."""
 
     def __init__(self, parent=None):
         super().__init__(QtCore.Qt.Orientation.Horizontal, parent)
-        _wheel_needs_focus(self)
-
-    def wheelEvent(self, ev):  # noqa: N802
-        if self.hasFocus():
-            super().wheelEvent(ev)
-        else:
-            ev.ignore()
+        self._take_focus_on_click()
 
 
-class DoubleSpin(QtWidgets.QDoubleSpinBox):
+class DoubleSpin(_WheelNeedsFocus, QtWidgets.QDoubleSpinBox):
     """A spin box that changes with the wheel only when it has focus, and says so when it refuses
     what was typed: the field turns red for a while, its tooltip and `refused(text)` tell why."""
 
@@ -61,18 +59,12 @@ class DoubleSpin(QtWidgets.QDoubleSpinBox):
 
     def __init__(self, parent=None, what: str = "value"):
         super().__init__(parent)
-        _wheel_needs_focus(self)
+        self._take_focus_on_click()
         self.what = what
         self._tip = ""
         self._timer = QtCore.QTimer(self)
         self._timer.setSingleShot(True)
         self._timer.timeout.connect(self._clear_refusal)
-
-    def wheelEvent(self, ev):  # noqa: N802
-        if self.hasFocus():
-            super().wheelEvent(ev)
-        else:
-            ev.ignore()
 
     def setToolTip(self, text: str) -> None:  # noqa: N802
         self._tip = text
