@@ -28,6 +28,7 @@ from meshio_course.normals import vertex_normals
 from meshio_course.teapot import build_teapot, tessellate_teapot
 from shading_lab.core.state import ShadingState
 from shading_lab.render.headless import HeadlessView, render_image
+from shading_lab.render.lod import FrameBudget
 from shading_lab.render.tessellation import choose_level
 
 LARGE_SCRIPT = r"""
@@ -59,33 +60,45 @@ print(json.dumps({"read_s": t_read, "first_frame_s": t_frame, "base": base, "aft
 
 
 def interaction(steps: int, log=print):
+    """The orbit camera turning on the full mesh, then on the stand-in a FrameBudget sizes from
+    these frames as the window's does (three rounds: measure, let the budget follow, swap)."""
     points, faces, _ = tessellate_teapot(steps)
     mesh = CourseMesh(points, faces, vertex_normals(points, faces, "angle"))
     state = ShadingState(camera="orbit")
-    with HeadlessView(state, (800, 600)) as view:
+    size = (800, 600)
+    budget = FrameBudget()
+    with HeadlessView(state, size) as view:
         scene = view.scene
-        t = time.perf_counter()
+        scene.lod_budget = budget
         scene.set_mesh(mesh)
-        scene.wait_for_lod(timeout=300)
-        t_lod = time.perf_counter() - t
         full = frame_times(view)
+        for _ in range(3):     # what the window records: the triangles drawn, culling's time aside
+            budget.record(scene.triangles_drawn, full - scene.cull_seconds, size[0] * size[1])
         scene.set_interacting(True)
-        lod_faces = scene._poly.GetNumberOfCells()
-        moving = frame_times(view)
+        t = time.perf_counter()
+        sizes = []
+        for _ in range(3):
+            scene.refresh_lod()
+            scene.wait_for_lod(timeout=300)
+            scene.refresh_lod()
+            moving = frame_times(view)
+            sizes.append(scene.triangles_shown)
+            for _ in range(3):
+                budget.record(scene.triangles_drawn, moving - scene.cull_seconds, size[0] * size[1])
+        t_lod = time.perf_counter() - t
         scene.set_interacting(False)
-        scene.sync_camera_to_state()
+        eye = scene.eye()
         still = view.grab()
-        pose = state.copy()
-    reference = render_image(mesh, pose, (800, 600))
+    reference = render_image(mesh, state, size, orbit_eye=eye)
     diff = int(np.abs(still.astype(int) - reference.astype(int)).max())
     log(f"teapot {mesh.n_faces} triangles at 800x600 (orbit camera turning 2 degrees a frame):")
     log(f"  full mesh        {full * 1e3:7.1f} ms/frame  {1 / full:6.1f} fps")
-    log(f"  stand-in {lod_faces:>7} {moving * 1e3:7.1f} ms/frame  {1 / moving:6.1f} fps  "
-        f"(target >= 30 fps: {'met' if 1 / moving >= 30 else 'NOT met'}); computed in the "
-        f"background in {t_lod:.2f} s")
+    log(f"  stand-in {sizes[-1]:>7} {moving * 1e3:7.1f} ms/frame  {1 / moving:6.1f} fps  "
+        f"(target >= 30 fps: {'met' if 1 / moving >= 30 else 'NOT met'}); sizes the budget chose "
+        f"round by round: {', '.join(f'{s:,}' for s in sizes)} ({t_lod:.2f} s in all)")
     log(f"  still frame after interacting vs fresh full render: max difference {diff}/255 "
         f"(target 0: {'met' if diff == 0 else 'NOT met'})")
-    return {"full_fps": 1 / full, "lod_fps": 1 / moving, "lod_faces": lod_faces, "still_diff": diff}
+    return {"full_fps": 1 / full, "lod_fps": 1 / moving, "lod_faces": sizes[-1], "still_diff": diff}
 
 
 def levels(log=print):

@@ -41,6 +41,16 @@ def test_before_it_has_seen_two_sizes_the_budget_keeps_its_default_rate():
     assert b.rate == 1e-6 and b.seconds_for(50_000) == pytest.approx(0.06)
 
 
+def test_frames_too_small_to_fit_a_line_still_correct_the_overhead():
+    """The window's teapot (1k triangles) then a 40k stand-in measured at 39 ms: no line yet
+    (40k is under FIT_TRIANGLES), but the 40k frames are what they are, and call for less."""
+    b = FrameBudget()
+    for n, s in [(1_024, 0.005)] * 3 + [(40_000, 0.039)] * 3:
+        b.record(n, s)
+    assert b.rate == 4e-7 and b.seconds_for(40_000) == pytest.approx(0.039)
+    assert b.stand_in_size(40_000) is not None
+
+
 def test_cluster_hits_the_budget_and_keeps_the_shape(big_teapot):
     points, faces, normals = big_teapot
     p, f, n = cluster(points, faces, normals, 20_000)

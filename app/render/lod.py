@@ -40,7 +40,7 @@ class FrameBudget:
     of each size: a frame slowed by the rest of the machine says little about the renderer.
     Until frames of two clearly different sizes were seen, one of them FIT_TRIANGLES or more
     (smaller frames are mostly overhead, their differences noise), `default_rate` (seconds
-    per triangle) stands in for b.
+    per triangle) stands in for b and a is fitted to the largest frames measured.
     """
 
     def __init__(self, default_overhead: float = 0.004, default_rate: float = 4e-7, window: int = 64):
@@ -67,20 +67,19 @@ class FrameBudget:
         for n, s in self._samples:
             key = int(np.log2(n) * 4)                   # sizes within 20% of each other pool
             best[key] = min(best.get(key, np.inf), s)
-        if len(best) >= 2:
-            sizes = sorted(best)
-            small, large = sizes[0], sizes[-1]
-            n_small = min(n for n, _ in self._samples if int(np.log2(n) * 4) == small)
-            n_large = max(n for n, _ in self._samples if int(np.log2(n) * 4) == large)
-            if n_large > 4 * n_small and n_large >= FIT_TRIANGLES:
-                b = (best[large] - best[small]) / (n_large - n_small)
-                if b > 0:
-                    self._b = b
-                    self._a = max(best[small] - b * n_small, 0.0)
-        elif len(self._samples) >= 3:
-            # one size seen: keep the rate, fit the overhead to what was measured
-            n, s = min(self._samples, key=lambda x: x[1])
-            self._a = max(s - self._b * n, 0.0)
+        sizes = sorted(best)
+        small, large = sizes[0], sizes[-1]
+        n_small = min(n for n, _ in self._samples if int(np.log2(n) * 4) == small)
+        n_large = max(n for n, _ in self._samples if int(np.log2(n) * 4) == large)
+        if len(best) >= 2 and n_large > 4 * n_small and n_large >= FIT_TRIANGLES:
+            b = (best[large] - best[small]) / (n_large - n_small)
+            if b > 0:
+                self._b = b
+                self._a = max(best[small] - b * n_small, 0.0)
+                return
+        if len(self._samples) >= 3:
+            # no line to fit yet: keep the rate, fit the overhead to the largest frames measured
+            self._a = max(best[large] - self._b * n_large, 0.0)
 
     @property
     def rate(self) -> float:

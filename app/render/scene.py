@@ -30,6 +30,8 @@ How the formula (`core.phong`) reaches the screen:
 """
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
@@ -104,6 +106,8 @@ class ShadingScene:
         self._still = None         # a still frame shown instead of the surface (see show_still)
         self.orbit_eye = None      # the orbit camera's eye when it is not the state's camera_position
         self._visible = VisibleCells()   # the full surface cut to the faces this view can see
+        self.triangles_drawn = 0         # what the last frame rasterized (after culling)
+        self.cull_seconds = 0.0          # what culling took in the last frame
 
         r = self.renderer
         r.RemoveAllLights()
@@ -325,6 +329,8 @@ class ShadingScene:
         """Hand the mappers only the faces that can cover a pixel centre (`cull.py`) when the
         full surface of a large mesh is drawn filled without multisampling; else all of it."""
         s = self._shown
+        self.cull_seconds = 0.0
+        self.triangles_drawn = 0 if s is None or self._still is not None else len(s.faces)
         if s is None:
             return
         win = self.renderer.GetRenderWindow()
@@ -334,11 +340,14 @@ class ShadingScene:
             s.ensure_cells()
             self._inputs(s.poly, s.gpoly)
             return
+        t0 = time.perf_counter()
         P = self._camera.GetCompositeProjectionTransformMatrix(w / h, -1.0, 1.0)
         mvp = np.array([[P.GetElement(i, j) for j in range(4)] for i in range(4)]) @ self._model
         self._visible.update((s, mvp.tobytes(), w, h), s.points, s.faces, mvp, (w, h), s.poly, s.gpoly,
                              s.cell_normals)
         self._inputs(self._visible.poly, self._visible.gpoly)
+        self.cull_seconds = time.perf_counter() - t0
+        self.triangles_drawn = len(self._visible.keep)
 
     def _inputs(self, poly, gpoly) -> None:
         if self._mapper.GetInput() is not poly:

@@ -135,12 +135,12 @@ class SceneView(QtWidgets.QWidget):
     def render(self) -> None:
         if self._closed:
             return
-        triangles = self.scene.triangles_shown
         t0 = time.perf_counter()
         self.plotter.render()
         seconds = time.perf_counter() - t0
         w, h = self.viewport_size()
-        self.budget.record(triangles, seconds, w * h)
+        # what the rasterizer drew and what that took: culling is not a cost of the triangles
+        self.budget.record(self.scene.triangles_drawn, seconds - self.scene.cull_seconds, w * h)
         self.scene.refresh_lod()          # while interacting: the stand-in follows the budget
         self.last_frame_ms = 1000.0 * seconds
         self.frame_rendered.emit(self.last_frame_ms)
