@@ -213,8 +213,6 @@ class SceneView(QtWidgets.QWidget):
                 self.scene.show_still(None)
                 self.scene.set_mesh(stand_in_mesh)
                 self.full_mesh = mesh
-                self._still_token += 1
-                self.stills.set_mesh(mesh, self._still_token)
             else:
                 self.scene.set_mesh(mesh)
                 self.full_mesh = None
@@ -225,8 +223,13 @@ class SceneView(QtWidgets.QWidget):
             self.home()
         self.overlay.show_vectors(None)
         self._refresh_overlays()
-        self._ask_still()
         self.render()
+        if self.full_mesh is mesh:
+            # after the stand-in's first frame: the still-frame thread's work on the full mesh
+            # would otherwise share the cores with it
+            self._still_token += 1
+            self.stills.set_mesh(mesh, self._still_token)
+        self._ask_still()
 
     # -- still frames of a heavy mesh --------------------------------------------------
     def _ask_still(self) -> None:
