@@ -260,3 +260,10 @@ def test_while_interacting_the_stand_in_follows_the_budget(big_teapot):
     scene.set_interacting(False)
     assert not scene.lod_shown and scene.triangles_shown == len(faces)
     scene.close()
+
+
+def test_a_mesh_a_little_too_slow_for_the_frame_gets_a_stand_in():
+    b = FrameBudget()
+    b.assume(0.018, 4e-7)                 # 40k triangles: 34 ms, just over a 30 fps frame
+    target = b.stand_in_size(40_000)
+    assert target is not None and b.seconds_for(target) < INTERACTIVE_FRAME

@@ -95,9 +95,10 @@ class FrameBudget:
 
     def stand_in_size(self, n_faces: int) -> int | None:
         """Triangles for the interaction stand-in of a mesh of `n_faces`, or None when the
-        mesh itself keeps INTERACTIVE_FRAME (a stand-in of less than half of it is worth it)."""
+        mesh itself keeps INTERACTIVE_FRAME (with the margin of `triangles_for`; a stand-in of
+        more than four fifths of the mesh is not worth making)."""
         target = self.triangles_for(INTERACTIVE_FRAME)
-        return target if n_faces > 2 * target else None
+        return target if n_faces > 1.25 * target else None
 
     def heavy(self, n_faces: int) -> bool:
         """True when even still frames of `n_faces` triangles would miss STILL_FRAME."""
