@@ -36,8 +36,9 @@ class FrameBudget:
 
     `record(triangles, seconds, pixels)` after every frame; the fit uses the last `window`
     frames at about this many pixels (a resize by more than a quarter starts the samples
-    afresh, the line fitted so far their prior), a robust line through the cheapest frame
-    of each size: a frame slowed by the rest of the machine says little about the renderer.
+    afresh, the line fitted so far their prior), a robust line through the lower quartile of
+    each size's frames: a frame slowed by the rest of the machine says little about the
+    renderer, and the luckiest one promises what a drag will not see.
     Until frames of two clearly different sizes were seen, one of them FIT_TRIANGLES or more
     (smaller frames are mostly overhead, their differences noise), `default_rate` (seconds
     per triangle) stands in for b and a is fitted to the largest frames measured.
@@ -63,10 +64,12 @@ class FrameBudget:
                 self._samples.clear()
             self._pixels = pixels
         self._samples.append((int(triangles), float(seconds)))
-        best: dict[int, float] = {}
+        pools: dict[int, list] = {}
         for n, s in self._samples:
-            key = int(np.log2(n) * 4)                   # sizes within 20% of each other pool
-            best[key] = min(best.get(key, np.inf), s)
+            pools.setdefault(int(np.log2(n) * 4), []).append(s)    # sizes within 20% of each other pool
+        # each size's lower quartile (its cheapest of up to three frames): a frame slowed by the
+        # rest of the machine says little, but the very cheapest is luck the drag will not see
+        best = {key: sorted(v)[len(v) // 4] for key, v in pools.items()}
         sizes = sorted(best)
         small, large = sizes[0], sizes[-1]
         n_small = min(n for n, _ in self._samples if int(np.log2(n) * 4) == small)
