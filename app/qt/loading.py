@@ -25,6 +25,8 @@ from PySide6 import QtCore, QtWidgets
 from meshio_course.convert import load_any
 from meshio_course.format import ReadCancelled
 
+from ..core.background import lower_this_thread
+
 __all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
 
 DIALOG_THRESHOLD = 2_000_000   # bytes: above this a progress dialog shows
@@ -74,6 +76,7 @@ class _Worker(QtCore.QObject):
 
     @QtCore.Slot()
     def run(self) -> None:
+        lower_this_thread()                 # the GUI thread's frames first
         try:
             if self.cancel_flag.is_set():
                 raise ReadCancelled("cancelled")

@@ -19,6 +19,7 @@ import numpy as np
 
 from meshio_course.mesh import CourseMesh
 
+from ..core.background import lower_this_thread
 from ..core.geometry import shading_geometry
 
 __all__ = ["FrameBudget", "INTERACTIVE_FRAME", "STILL_FRAME", "STAND_IN_FRAME", "cluster", "stand_in", "LodCache",
@@ -229,7 +230,8 @@ class LodCache:
     """
 
     def __init__(self, max_entries: int = 4):
-        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="lod")
+        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="lod",
+                                        initializer=lower_this_thread)
         self._lock = threading.Lock()
         self._ready: dict = {}
         self._pending: dict[object, Future] = {}

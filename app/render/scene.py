@@ -566,8 +566,9 @@ class _Surface:
         mapped = normal_matrix(M) @ self.normals.T           # (3, n): the shape BLAS is quick at
         length = np.sqrt(np.einsum("ij,ij->j", mapped, mapped))
         length[length <= 1e-300] = 1.0
-        # float32, as VTK would convert them for the GPU anyway: the same bits, half the memory
-        scaled = numpy_to_vtk((self.normals / length[:, None]).astype(np.float32), deep=True)
+        # float32, as VTK would convert them for the GPU anyway: the same bits, half the memory;
+        # VTK reads them in place (numpy_to_vtk keeps the array alive with the VTK array)
+        scaled = numpy_to_vtk((self.normals / length[:, None]).astype(np.float32), deep=False)
         scaled.SetName("Normals")
         self.poly.GetPointData().SetNormals(scaled)
         self.poly.Modified()

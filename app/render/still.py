@@ -16,6 +16,7 @@ import traceback
 
 import numpy as np
 
+from ..core.background import lower_this_thread
 from ..core.state import ShadingState
 from .headless import HeadlessView
 
@@ -62,6 +63,7 @@ class StillRenderer:
 
     # -- the worker --------------------------------------------------------------------
     def _run(self) -> None:
+        lower_this_thread()                 # the GUI thread's frames first
         view = None
         state = ShadingState()
         try:
