@@ -23,7 +23,7 @@ from meshio_course.normals import vertex_normals
 from meshio_course.teapot import tessellate_teapot
 from shading_lab.core.state import ShadingState
 from shading_lab.render.headless import HeadlessView
-from shading_lab.render.lod import INTERACTIVE_FRAME, FrameBudget, cluster
+from shading_lab.render.lod import FrameBudget, cluster
 from shading_lab.render.tessellation import choose_level
 
 matplotlib.use("Agg")     # charts to files, whatever display there is

@@ -29,7 +29,6 @@ from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D
 
 from . import bezier
-from .mesh import weld
 from .teapot import COURSE_ROTATION, tessellate_teapot, to_course_frame
 
 __all__ = ["SurfaceError", "NoNormalError", "ImplicitSurface", "ParametricSurface",

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import meshio_course as mc
-from meshio_course.pieces import face_share, piece_of, read_piece
+from meshio_course.pieces import piece_of, read_piece
 from meshio_course.teapot import build_teapot
 from tests import corpus
 

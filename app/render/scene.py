@@ -448,7 +448,8 @@ class ShadingScene:
 
     @property
     def triangles_shown(self) -> int:
-        """Triangles the next frame draws (0 while a still frame stands in)."""
+        """Triangles of the surface on screen, the full mesh or its stand-in (0 while a still
+        frame stands in); `triangles_drawn` is what the last frame rasterized after culling."""
         if self._still is not None or self._shown is None:
             return 0
         return int(len(self._shown.faces))

@@ -16,7 +16,7 @@ import re
 import numpy as np
 
 from ..format import CourseFormatError
-from ._common import fail, finish, polygons
+from ._common import finish, polygons
 from ._text import TokenError, take
 
 __all__ = ["read"]

@@ -13,7 +13,6 @@ from shading_lab.qt.panels.widgets import ColorButton
 from shading_lab.qt.settings import AppSettings
 from shading_lab.qt.window import OPEN_FILTERS, MainWindow, recent_label
 
-from .conftest import compare_with_oracle
 
 LEFT = QtCore.Qt.MouseButton.LeftButton
 
