@@ -65,7 +65,9 @@ def test_a_python_without_ensurepip_is_named(tmp_path):
 
 
 def test_sysdeps_without_root_lists_what_is_missing():
-    r = _run([*_as_nobody(), "sh", SYSDEPS_SH, "coreutils", "shading-lab-no-such-package"])
+    # the script on stdin: a checkout in a private folder (mktemp -d) is unreadable to nobody
+    r = _run([*_as_nobody(), "sh", "-s", "--", "coreutils", "shading-lab-no-such-package"],
+             input=SYSDEPS_SH.read_text())
     assert r.returncode == 1
     assert "missing system packages: shading-lab-no-such-package" in r.stderr
     assert "sudo apt-get install shading-lab-no-such-package" in r.stderr and "coreutils" not in r.stderr
