@@ -1,6 +1,4 @@
 """`python -m shading_lab`: the `shading-lab` command."""
-import sys
+from .cli.main import console
 
-from .cli.main import main
-
-sys.exit(main())
+console()

@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 from benchmarks.bench_screenshot import F3D_SCRIPT
+from benchmarks.bytecode import compile_project
 
 PYVISTA_SCRIPT = """
 import sys
@@ -56,6 +57,7 @@ def main(argv=None) -> int:
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--size", default="800x600")
     args = ap.parse_args(argv)
+    compile_project()
     w, h = (int(v) for v in args.size.lower().split("x"))
     import meshio_course as mc
     from meshio_course.convert import save_any

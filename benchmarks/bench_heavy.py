@@ -28,6 +28,7 @@ from pathlib import Path
 
 from PySide6 import QtCore, QtWidgets
 
+from benchmarks.bytecode import compile_project
 import meshio_course as mc
 from meshio_course.resources import TEAPOT
 from meshio_course.teapot import build_teapot
@@ -212,6 +213,7 @@ def main(argv=None) -> int:
     ap.add_argument("--medium-steps", type=int, default=160, help="160: 1.6M triangles")
     ap.add_argument("--moves", type=int, default=40)
     args = ap.parse_args(argv)
+    compile_project()
     ensure_display()
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     with tempfile.TemporaryDirectory() as tmp:

@@ -22,6 +22,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from benchmarks.bytecode import compile_project
 import meshio_course
 from meshio_course.resources import TEAPOT
 
@@ -77,6 +78,7 @@ def main(argv=None) -> int:
     ap.add_argument("--runs", type=int, default=7)
     ap.add_argument("--size", default="800x600")
     args = ap.parse_args(argv)
+    compile_project()
     w, h = (int(v) for v in args.size.lower().split("x"))
     env = dict(os.environ)
     env.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")

@@ -23,6 +23,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from benchmarks.bytecode import compile_project
 import meshio_course
 from meshio_course.resources import TEAPOT
 from tools.xvfb import ensure_display
@@ -100,6 +101,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m benchmarks.bench_window", description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=7)
     args = ap.parse_args(argv)
+    compile_project()
     ensure_display()
     os.environ.pop("VTK_DEFAULT_OPENGL_WINDOW", None)
     with tempfile.TemporaryDirectory() as tmp:

@@ -166,7 +166,7 @@ def save_any(path, mesh: CourseMesh, fmt: str | None = None) -> None:
         return
     if fmt == "ply":          # vtkPLYWriter adds '.ply' to a name without it: written here
         with atomic_path(path, FORMATS[fmt]) as tmp:
-            formats.ply.write(tmp, mesh)
+            formats.reader("ply").write(tmp, mesh)
         return
     writer = _vtk_writer(fmt)
     writer.SetInputData(to_polydata(mesh))

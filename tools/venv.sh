@@ -7,7 +7,9 @@
 # made again.  When PYTHON cannot make one because ensurepip is missing (Debian's python3
 # without python3-venv), the venv package is installed like the other system packages, or
 # the script says which one to install.  Then `pip install -e '.[test]'` runs when the venv
-# is new or pyproject.toml changed since the last install (--no-install skips it).
+# is new or pyproject.toml changed since the last install (--no-install skips it), and the
+# project's modules are byte-compiled (what is stale), as pip does for an installed package: a
+# checkout run with PYTHONDONTWRITEBYTECODE set would compile them all at every start.
 set -u
 venv=$1
 py=$2
@@ -48,3 +50,5 @@ if [ ! -f "$venv/.installed" ] || [ pyproject.toml -nt "$venv/.installed" ]; the
     "$venv/bin/python" -m pip install -q -e '.[test]' &&
     touch "$venv/.installed" || { echo "venv: installing the project into $venv failed" >&2; exit 1; }
 fi
+"$venv/bin/python" -m compileall -q app meshio_course resources >/dev/null ||
+    echo "venv: byte-compiling the project failed: it still runs, compiling at every start" >&2

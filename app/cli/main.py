@@ -5,9 +5,11 @@
 window can open (no display, or a Qt platform plugin that cannot load) it says why in
 one line on stderr, writes the headless render (`-o PATH`, else `./<name>.png`, then
 `<name>-1.png` ... so as not to overwrite) and prints the HW#21 report on stdout.
+The console script is `console()`: `main()`, then the end of the process.
 """
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -23,7 +25,7 @@ from ..render.headless import render_image
 from ..render.images import save_image
 from . import paraview, render
 
-__all__ = ["main", "build_parser", "headless"]
+__all__ = ["main", "console", "build_parser", "headless"]
 
 
 def _free_name(path: Path) -> Path:
@@ -95,5 +97,21 @@ def main(argv=None) -> int:
     return run(args.file, args.settings)
 
 
+def console() -> None:
+    """`shading-lab` and `python -m shading_lab`: `main()`, then the process ends at once.
+
+    When a command returns, its picture is written and closed (atomically) and nothing is left
+    to save; the interpreter's own teardown of VTK's and NumPy's modules would take longer than
+    a small render itself, so the process ends with `os._exit` after the output is flushed, as
+    the window's does when it closes."""
+    code = main()
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except BrokenPipeError:      # the reader of stdout left (`shading-lab | head -2`): not an error
+        pass
+    os._exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    console()
