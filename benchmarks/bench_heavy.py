@@ -33,7 +33,7 @@ import meshio_course as mc
 from meshio_course.resources import TEAPOT
 from meshio_course.teapot import build_teapot
 from shading_lab.qt.settings import AppSettings
-from shading_lab.qt.window import MainWindow
+from shading_lab.qt.window import start
 from tools.snapshot import wait_first_frame
 from tools.xvfb import ensure_display
 
@@ -215,7 +215,6 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     compile_project()
     ensure_display()
-    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     with tempfile.TemporaryDirectory() as tmp:
         path = args.file
         if path is None:
@@ -223,9 +222,7 @@ def main(argv=None) -> int:
             t = time.perf_counter()
             mc.write(path, build_teapot(args.steps))
             print(f"wrote {path} ({os.path.getsize(path) / 1e6:.0f} MB) in {time.perf_counter() - t:.0f} s")
-        win = MainWindow(TEAPOT, settings=AppSettings(str(Path(tmp) / "s.ini")), restore_state=False)
-        win.resize(1200, 760)
-        win.show()
+        app, win = start(TEAPOT, AppSettings(str(Path(tmp) / "s.ini")), restore_state=False)  # 1200x760
         wait_first_frame(app, win.view)
         cancel(app, win, path)
         load(app, win, path)

@@ -29,17 +29,14 @@ from meshio_course.resources import TEAPOT
 from tools.xvfb import ensure_display
 
 OURS = r"""
-import sys, time
+import gc, sys, time
 t_spawn = float(sys.argv[1])
+gc.disable()                                    # as `shading-lab` does before it imports the window
 import shading_lab.cli.main                     # what the `shading-lab` entry point imports
-from PySide6 import QtWidgets
 from shading_lab.qt.settings import AppSettings
-from shading_lab.qt.window import MainWindow
+from shading_lab.qt.window import start
 from tools.snapshot import wait_first_frame
-app = QtWidgets.QApplication([sys.argv[0]])
-win = MainWindow(sys.argv[2], settings=AppSettings(sys.argv[3]), restore_state=False)
-win.resize(1200, 760)
-win.show()
+app, win = start(sys.argv[2], AppSettings(sys.argv[3]), restore_state=False)   # 1200x760, as below
 t = wait_first_frame(app, win.view)
 print("FIRST", time.time() - t_spawn - (time.perf_counter() - t), flush=True)
 """

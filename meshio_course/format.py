@@ -11,6 +11,7 @@ message of a `CourseFormatError` is written in this module.
 from __future__ import annotations
 
 import importlib.util
+import io
 import os
 import re
 import stat
@@ -20,7 +21,7 @@ import numpy as np
 from .files import atomic_path
 from .mesh import CourseMesh, settle_given
 
-__all__ = ["read", "write", "CourseFormatError", "ReadCancelled", "sniff_wavefront", "open_mesh"]
+__all__ = ["read", "write", "warm_up", "CourseFormatError", "ReadCancelled", "sniff_wavefront", "open_mesh"]
 
 CHUNK = 8 << 20
 # files up to this size are tokenised without the compiled kernel (numba is slow to load)
@@ -486,6 +487,17 @@ def read(path, *, index_base=None, progress=None) -> CourseMesh:
     cancels the read with ReadCancelled.  Raises CourseFormatError on bad input.
     """
     return _Reader(path, progress).read(index_base)
+
+
+def warm_up() -> None:
+    """Load the compiled tokenizer now: numba's import and its cached machine code take over a
+    second, which the first large file read would otherwise wait through before its progress
+    first moves.  For a background thread of a program that will read large files."""
+    data = b"3 1\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 1\n0 0 1\n0 1 2\n"
+    reader = _Reader("<warm-up>", None)
+    reader.compiled = True
+    n, m, out, _count, nonint = reader.scan_stream(io.BytesIO(data), len(data))
+    reader.build(out, n, m, True, nonint, None)
 
 
 def _format_rows(a: np.ndarray, fmt: str, out, rows=65536, prefix=""):

@@ -51,6 +51,16 @@ def test_frames_too_small_to_fit_a_line_still_correct_the_overhead():
     assert b.stand_in_size(40_000) is not None
 
 
+def test_the_windows_first_frame_already_sizes_the_overhead():
+    """A window shows the teapot once (21 ms) before a large file is opened: the stand-in made
+    then must fit a 30 fps frame with that overhead, not with the default one."""
+    b = FrameBudget()
+    b.record(1_024, 0.021)
+    assert b.seconds_for(1_024) == pytest.approx(0.021)
+    target = b.triangles_for(INTERACTIVE_FRAME)
+    assert b.seconds_for(target) <= INTERACTIVE_FRAME
+
+
 def test_cluster_hits_the_budget_and_keeps_the_shape(big_teapot):
     points, faces, normals = big_teapot
     p, f, n = cluster(points, faces, normals, 20_000)

@@ -9,6 +9,7 @@ The console script is `console()`: `main()`, then the end of the process.
 """
 from __future__ import annotations
 
+import gc
 import os
 import sys
 from pathlib import Path
@@ -93,6 +94,7 @@ def main(argv=None) -> int:
         ok = why is None
     if not ok:
         return headless(args.file, args.output, why)
+    gc.disable()     # until the window is up: see qt.window.start
     from ..qt.window import run     # PySide6 and PyVista are slow to load: only for the window
     return run(args.file, args.settings)
 

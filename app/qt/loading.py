@@ -9,11 +9,13 @@ through when `progress` returned False.
 the window needs before the mesh can go on screen, such as the stand-in of a large mesh:
 the GUI thread only swaps it in; `stop()` turns True once the load is cancelled, and
 `prepare` should then leave soon).  For a file larger than `threshold_bytes` it shows a
-QProgressDialog (reading the first 80%, preparing the rest) whose Cancel button stops the
-work at its next chunk or stage; smaller files load without a dialog (they take a few
-milliseconds).  It emits `loaded(mesh, extra, path)` (extra: what `prepare` returned),
+QProgressDialog (busy at first, then reading the first 80%, preparing the rest) whose Cancel
+button stops the work at its next chunk or stage; smaller files load without a dialog (they
+take a few milliseconds).  It emits `loaded(mesh, extra, path)` (extra: what `prepare` returned),
 `failed(message, path)` or `cancelled(path)`, always on the GUI thread, and exactly one of
-them per `start`.
+them per `start`.  `warm_up()` loads the reader's compiled tokenizer in a background
+thread beforehand (the window does once its first frame is on screen), so that the first large
+file's progress moves at once.
 """
 from __future__ import annotations
 
@@ -23,7 +25,7 @@ import threading
 from PySide6 import QtCore, QtWidgets
 
 from meshio_course.convert import load_any
-from meshio_course.format import ReadCancelled
+from meshio_course.format import ReadCancelled, warm_up
 
 from ..core.background import lower_this_thread
 
@@ -31,6 +33,17 @@ __all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
 
 DIALOG_THRESHOLD = 2_000_000   # bytes: above this a progress dialog shows
 READ_SHARE = 800               # of 1000 steps: the reading; `prepare` has the rest
+
+
+_warm_up_started = threading.Event()
+
+
+def _warm_up() -> None:
+    lower_this_thread()
+    try:
+        warm_up()
+    except Exception:  # noqa: BLE001 -- the same failure comes again, as one line, when a file is read
+        pass
 
 
 class LoadError(Exception):
@@ -137,7 +150,8 @@ class MeshLoader(QtCore.QObject):
         except OSError:
             size = 0
         if size > self.threshold_bytes:
-            dlg = QtWidgets.QProgressDialog(f"Loading {os.path.basename(path)}...", "Cancel", 0, 1000,
+            # busy (no range) until the reader's first measure of its progress arrives
+            dlg = QtWidgets.QProgressDialog(f"Loading {os.path.basename(path)}...", "Cancel", 0, 0,
                                             self.parent_widget)
             dlg.setWindowTitle("Shading Lab")
             dlg.setWindowModality(QtCore.Qt.WindowModality.WindowModal)
@@ -160,6 +174,13 @@ class MeshLoader(QtCore.QObject):
         thread.start()
         return True
 
+    @staticmethod
+    def warm_up() -> None:
+        """Load the reader's compiled tokenizer in a background thread, once per process."""
+        if not _warm_up_started.is_set():
+            _warm_up_started.set()
+            threading.Thread(target=_warm_up, name="reader-warm-up", daemon=True).start()
+
     def cancel(self) -> None:
         """Ask the reader to stop at its next chunk (the dialog's Cancel button does this)."""
         self._cancel.set()
@@ -173,6 +194,8 @@ class MeshLoader(QtCore.QObject):
     # -- worker results (GUI thread) ------------------------------------------------
     def _on_progress(self, steps: int, label: str) -> None:
         if self.dialog is not None:
+            if self.dialog.maximum() == 0:
+                self.dialog.setRange(0, 1000)
             self.dialog.setValue(steps)
             if self.dialog.labelText() != label:
                 self.dialog.setLabelText(label)
@@ -194,7 +217,11 @@ class MeshLoader(QtCore.QObject):
 
     def _on_done(self, mesh, extra) -> None:
         self._finish()
-        self.loaded.emit(mesh, extra, self._path)
+        # from a timer (Qt posts a zero-delay single shot at once, with the events already
+        # queued): the window's repaint where the dialog was comes in a turn of the event loop
+        # of its own, then showing the mesh, rather than both in one stall
+        path = self._path
+        QtCore.QTimer.singleShot(1, self, lambda: self.loaded.emit(mesh, extra, path))
 
     def _on_failed(self, message: str) -> None:
         self._finish()

@@ -19,6 +19,7 @@ recent files, the state and the orbit camera's view persist through `AppSettings
 """
 from __future__ import annotations
 
+import gc
 import os
 import sys
 import time
@@ -26,7 +27,7 @@ import time
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ..core.state import FIELDS, ShadingState
-from ..render.lod import STAND_IN_FRAME, FrameBudget, Stopped, stand_in
+from ..render.lod import INTERACTIVE_FRAME, FrameBudget, Stopped, stand_in
 from ..render.scene import check_drawable
 from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
@@ -41,7 +42,7 @@ from .settings import AppSettings
 from .status import StatusBar
 from .stills import StillFrames
 
-__all__ = ["MainWindow", "run", "OPEN_FILTERS", "DOCK_SHARE"]
+__all__ = ["MainWindow", "start", "run", "OPEN_FILTERS", "DOCK_SHARE"]
 
 MESH_PATTERNS = "*.obj *.txt *.mesh *.course *.ply *.stl *.vtp *.vtk"
 OPEN_FILTERS = (f"All supported meshes ({MESH_PATTERNS});;Course meshes (*.obj *.txt *.mesh *.course);;"
@@ -120,6 +121,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.loader.loaded.connect(self._loaded)
         self.loader.failed.connect(lambda msg, p: self.show_error(msg))
         self.loader.cancelled.connect(lambda p: self.statusBar().showMessage(f"loading {p} cancelled", 5000))
+        self.view.plotter.frameSwapped.connect(self._first_frame)
 
         self.setStatusBar(StatusBar(self))
         self._build_menus()
@@ -183,6 +185,11 @@ class MainWindow(QtWidgets.QMainWindow):
         h.addAction("&About Shading Lab", self.show_about)
         for a in self.findChildren(QtGui.QAction):
             a.setShortcutContext(QtCore.Qt.ShortcutContext.WindowShortcut)
+
+    def _first_frame(self) -> None:
+        """The first frame is on screen: the reader's tokenizer is loaded in the background now."""
+        self.view.plotter.frameSwapped.disconnect(self._first_frame)
+        self.loader.warm_up()
 
     def showEvent(self, ev):  # noqa: N802
         """At the first show: the docks' column as wide as its forms want, up to DOCK_SHARE of the
@@ -278,7 +285,7 @@ class MainWindow(QtWidgets.QMainWindow):
             return None
         check_drawable(mesh)
         try:
-            return stand_in(mesh, self.state, self.budget.triangles_for(STAND_IN_FRAME), stop)
+            return stand_in(mesh, self.state, self.budget.triangles_for(INTERACTIVE_FRAME), stop)
         except Stopped:
             return None
 
@@ -489,18 +496,33 @@ class MainWindow(QtWidgets.QMainWindow):
 
 
 # -- entry point ------------------------------------------------------------------------------------------
+def start(path: str, settings: AppSettings | None = None, restore_state: bool = True):
+    """The Qt application and its window on `path`, shown: (app, window).
+
+    Start-up (the imports, the window) makes hundreds of thousands of objects that live as
+    long as the program, and almost no garbage: `shading-lab` turns the cycle collector off
+    before it imports the window, and once the window is shown they are frozen
+    (`gc.freeze`), so that no later collection walks them all again.  Such a full collection
+    holds the interpreter for longer than a frame, and one came in the middle of a load,
+    stalling the event loop."""
+    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
+    app.setApplicationName("Shading Lab")
+    app.setOrganizationName("ShadingLab")
+    win = MainWindow(path, settings=settings, restore_state=restore_state)
+    win.show()
+    gc.freeze()
+    gc.enable()
+    return app, win
+
+
 def run(path: str, settings_path: str | None = None) -> int:
-    """Start the Qt application with one window on `path`; when it closes, end the process.
+    """Start the Qt application with one window on `path` (`start`); when it closes, end the process.
 
     Everything the window keeps (settings, state, views) is written when it closes; what is
     left is the interpreter's own teardown of the VTK, Qt and NumPy objects, which takes
     about a second and saves nothing, so the process ends at once instead (`os._exit`, after
     the output is flushed)."""
-    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
-    app.setApplicationName("Shading Lab")
-    app.setOrganizationName("ShadingLab")
-    win = MainWindow(path, settings=AppSettings(settings_path) if settings_path else None)
-    win.show()
+    app, _win = start(path, AppSettings(settings_path) if settings_path else None)
     code = int(app.exec())
     sys.stdout.flush()
     sys.stderr.flush()

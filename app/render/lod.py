@@ -22,12 +22,11 @@ from meshio_course.mesh import CourseMesh
 from ..core.background import lower_this_thread
 from ..core.geometry import shading_geometry
 
-__all__ = ["FrameBudget", "INTERACTIVE_FRAME", "STILL_FRAME", "STAND_IN_FRAME", "cluster", "stand_in", "LodCache",
-           "Stopped"]
+__all__ = ["FrameBudget", "INTERACTIVE_FRAME", "STILL_FRAME", "cluster", "stand_in", "LodCache", "Stopped"]
 
-INTERACTIVE_FRAME = 1.0 / 30.0   # seconds: what a frame may take while the user turns or drags
+INTERACTIVE_FRAME = 1.0 / 30.0   # seconds: what a frame may take while the user turns or drags,
+                                 # and what a heavy mesh's stand-in may (it is drawn on every change)
 STILL_FRAME = 0.1                # seconds the window may spend on one frame without a stand-in
-STAND_IN_FRAME = 0.025           # seconds a heavy mesh's stand-in may take (it is drawn on every change)
 MIN_STAND_IN = 2000              # triangles: the coarsest stand-in
 FIT_TRIANGLES = 50_000           # frames of fewer triangles say too little about the rate
 
@@ -42,7 +41,8 @@ class FrameBudget:
     renderer, and the luckiest one promises what a drag will not see.
     Until frames of two clearly different sizes were seen, one of them FIT_TRIANGLES or more
     (smaller frames are mostly overhead, their differences noise), `default_rate` (seconds
-    per triangle) stands in for b and a is fitted to the largest frames measured.
+    per triangle) stands in for b and a is fitted to the largest frames measured, from the
+    first frame on: the window may have drawn only one before a large file is opened.
     """
 
     def __init__(self, default_overhead: float = 0.004, default_rate: float = 4e-7, window: int = 64):
@@ -81,9 +81,8 @@ class FrameBudget:
                 self._b = b
                 self._a = max(best[small] - b * n_small, 0.0)
                 return
-        if len(self._samples) >= 3:
-            # no line to fit yet: keep the rate, fit the overhead to the largest frames measured
-            self._a = max(best[large] - self._b * n_large, 0.0)
+        # no line to fit yet: keep the rate, fit the overhead to the largest frames measured
+        self._a = max(best[large] - self._b * n_large, 0.0)
 
     @property
     def rate(self) -> float:

@@ -1,6 +1,8 @@
 """Settings that persist (and survive corruption); loading in the background with progress and cancel."""
 from __future__ import annotations
 
+import threading
+
 import numpy as np
 import pytest
 from PySide6 import QtWidgets
@@ -91,6 +93,26 @@ def test_background_load_with_progress_dialog(window, qtbot, tmp_path):
     assert window.loader.dialog is None
     qtbot.waitUntil(lambda: window.current_path == str(path))
     assert window.view.mesh.n_points == mesh.n_points
+
+
+def test_the_dialog_is_busy_until_the_reader_measures_its_progress(window, qtbot, tmp_path):
+    path, _ = _big_course_file(tmp_path)
+    loader = window.loader
+    loader.threshold_bytes = 1000
+    gate = threading.Event()
+    loader.prepare = lambda mesh, stop: gate.wait(60) and None      # holds the dialog open
+    with qtbot.waitSignal(loader.loaded, timeout=60000):
+        assert window.open_path(path)
+        dlg = loader.dialog
+        assert (dlg.minimum(), dlg.maximum()) == (0, 0)             # busy: it moves before any count
+        qtbot.waitUntil(lambda: dlg.value() >= 800, timeout=60000)  # read: the count has come
+        assert (dlg.minimum(), dlg.maximum()) == (0, 1000)
+        gate.set()
+
+
+def test_the_window_loads_the_readers_compiled_code_after_its_first_frame(window, qtbot):
+    from shading_lab.qt import loading
+    qtbot.waitUntil(loading._warm_up_started.is_set, timeout=30000)
 
 
 def test_cancel_keeps_the_previous_model(window, qtbot, tmp_path):

@@ -2,6 +2,8 @@
 features users of desktop mesh viewers expect (undo, help, fit view, tooltips)."""
 from __future__ import annotations
 
+import gc
+
 import numpy as np
 import pytest
 from PySide6 import QtCore, QtGui, QtWidgets
@@ -11,7 +13,7 @@ from shading_lab.core.camera import fitted_eye
 from shading_lab.core.state import FIELDS
 from shading_lab.qt.panels.widgets import ColorButton
 from shading_lab.qt.settings import AppSettings
-from shading_lab.qt.window import OPEN_FILTERS, MainWindow, recent_label
+from shading_lab.qt.window import OPEN_FILTERS, MainWindow, recent_label, start
 
 
 LEFT = QtCore.Qt.MouseButton.LeftButton
@@ -295,3 +297,16 @@ def test_every_control_in_the_docks_has_a_tooltip(window):
 def test_q_has_a_tooltip_with_units_and_range(window):
     tip = window.panel.lights.position[0].toolTip()
     assert "scene units" in tip and "[-1, 1]" in tip
+
+
+def test_start_freezes_what_start_up_made_and_collects_again(qtbot, tmp_path):
+    # a full collection of start-up's objects stalled the event loop in the middle of a load
+    gc.disable()                                   # as `shading-lab` does before the imports
+    try:
+        _app, win = start(str(TEAPOT), AppSettings(tmp_path / "s.ini"), restore_state=False)
+        qtbot.addWidget(win)
+        assert gc.isenabled() and gc.get_freeze_count() > 0
+    finally:
+        gc.unfreeze()
+        gc.enable()
+    win.close()

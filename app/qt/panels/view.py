@@ -47,7 +47,7 @@ from ...core.camera import fitted_eye, orbit_turn, orbit_zoom
 from ...core.geometry import shading_geometry
 from ...core.state import ShadingState
 from ...oracle import probe
-from ...render.lod import STAND_IN_FRAME, FrameBudget, stand_in
+from ...render.lod import INTERACTIVE_FRAME, FrameBudget, stand_in
 from ...render.overlays import Overlay
 from ...render.scene import ShadingScene, check_drawable
 from ..stills import StillFrames
@@ -209,7 +209,7 @@ class SceneView(QtWidgets.QWidget):
             if self.budget.heavy(mesh.n_faces):
                 if stand_in_mesh is None:
                     check_drawable(mesh)
-                    stand_in_mesh = stand_in(mesh, self.state, self.budget.triangles_for(STAND_IN_FRAME))
+                    stand_in_mesh = stand_in(mesh, self.state, self.budget.triangles_for(INTERACTIVE_FRAME))
                 self.scene.show_still(None)
                 self.scene.set_mesh(stand_in_mesh)
                 self.full_mesh = mesh
@@ -225,11 +225,16 @@ class SceneView(QtWidgets.QWidget):
         self._refresh_overlays()
         self.render()
         if self.full_mesh is mesh:
-            # after the stand-in's first frame: the still-frame thread's work on the full mesh
-            # would otherwise share the cores with it
+            # once the stand-in's frame is on screen (from a timer, after the repaint the event
+            # loop has queued): the still-frame thread's work on the full mesh would otherwise
+            # share the cores with it
+            QtCore.QTimer.singleShot(1, self, lambda: self._start_stills(mesh))
+
+    def _start_stills(self, mesh) -> None:
+        if self.full_mesh is mesh and not self._closed:
             self._still_token += 1
             self.stills.set_mesh(mesh, self._still_token)
-        self._ask_still()
+            self._ask_still()
 
     # -- still frames of a heavy mesh --------------------------------------------------
     def _ask_still(self) -> None:
