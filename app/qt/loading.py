@@ -19,6 +19,7 @@ file's progress moves at once.
 """
 from __future__ import annotations
 
+import gc
 import os
 import threading
 
@@ -43,7 +44,8 @@ def _warm_up() -> None:
     try:
         warm_up()
     except Exception:  # noqa: BLE001 -- the same failure comes again, as one line, when a file is read
-        pass
+        return
+    gc.freeze()          # numba's objects live as long as the program, as start-up's (window.start)
 
 
 class LoadError(Exception):
