@@ -22,8 +22,11 @@ import tempfile
 import time
 from pathlib import Path
 
+import meshio_course as mc
 from benchmarks.bench_screenshot import F3D_SCRIPT
 from benchmarks.bytecode import compile_project
+from meshio_course.convert import save_any
+from meshio_course.teapot import build_teapot
 
 PYVISTA_SCRIPT = """
 import sys
@@ -59,10 +62,6 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     compile_project()
     w, h = (int(v) for v in args.size.lower().split("x"))
-    import meshio_course as mc
-    from meshio_course.convert import save_any
-    from meshio_course.teapot import build_teapot
-
     env = dict(os.environ)
     env.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
     with tempfile.TemporaryDirectory(prefix="bench-big-") as tmp:

@@ -17,10 +17,7 @@ import time
 
 T0 = time.perf_counter()
 
-import numpy as np  # noqa: E402  (timed from the process's start)
-
-import meshio_course as mc  # noqa: E402
-from meshio_course.convert import load_any  # noqa: E402
+from meshio_course.convert import load_any  # noqa: E402  (timed from the process's start)
 from shading_lab.core.geometry import shading_geometry  # noqa: E402
 from shading_lab.core.state import ShadingState  # noqa: E402
 from shading_lab.render.cull import CULL_FACES, covering_faces  # noqa: E402
@@ -64,8 +61,7 @@ def main(argv=None) -> int:
     mark("first frame: upload, draw, read back")
     scene = view.scene
     if mesh.n_faces >= CULL_FACES:
-        P = scene.renderer.GetActiveCamera().GetCompositeProjectionTransformMatrix(w / h, -1.0, 1.0)
-        mvp = np.array([[P.GetElement(i, j) for j in range(4)] for i in range(4)]) @ scene.model_matrix
+        mvp = scene.clip_matrix(w, h)
         t = time.perf_counter()
         kept = covering_faces(scene._full.points, scene._full.faces, mvp, w, h)
         mark(f"  of which culling (kept {len(kept) / mesh.n_faces:.0%} of the faces)")

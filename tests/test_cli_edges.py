@@ -177,7 +177,7 @@ def test_the_umask_is_read_without_changing_it():
     assert r.stdout.strip() == "0o27"
 
 
-def test_warm_up_loads_the_compiled_tokenizer_and_a_read_then_needs_nothing_more(tmp_path):
+def test_warm_up_loads_the_compiled_tokenizer():
     code = ("import sys; from meshio_course.format import warm_up; warm_up(); "
             "assert 'meshio_course._scan' in sys.modules; print('ok')")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)

@@ -21,17 +21,16 @@ __all__ = ["StillFrames"]
 class StillFrames(QtCore.QObject):
     ready = QtCore.Signal(object, int, object)     # key, token, image
     failed = QtCore.Signal(object, object, str)    # key, token, message
-    _arrived = QtCore.Signal(object, int, object)
 
     def __init__(self, parent=None):
         super().__init__(parent)
         self._renderer: StillRenderer | None = None
         self._mesh = None
-        self._arrived.connect(self.ready)           # queued: emitted in the renderer's thread
 
     def _worker(self) -> StillRenderer:
         if self._renderer is None:
-            self._renderer = StillRenderer(lambda k, t, img: self._arrived.emit(k, t, img),
+            # emitted in the renderer's thread: queued to the views, which live in the GUI's
+            self._renderer = StillRenderer(lambda k, t, img: self.ready.emit(k, t, img),
                                            lambda k, t, msg: self.failed.emit(k, t, msg))
         return self._renderer
 

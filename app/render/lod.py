@@ -65,16 +65,18 @@ class FrameBudget:
                 self._samples.clear()
             self._pixels = pixels
         self._samples.append((int(triangles), float(seconds)))
-        pools: dict[int, list] = {}
+        pools: dict[int, list] = {}         # sizes within 20% of each other pool
+        counts: dict[int, list] = {}
         for n, s in self._samples:
-            pools.setdefault(int(np.log2(n) * 4), []).append(s)    # sizes within 20% of each other pool
+            key = int(np.log2(n) * 4)
+            pools.setdefault(key, []).append(s)
+            counts.setdefault(key, []).append(n)
         # each size's lower quartile (its cheapest of up to three frames): a frame slowed by the
         # rest of the machine says little, but the very cheapest is luck the drag will not see
         best = {key: sorted(v)[len(v) // 4] for key, v in pools.items()}
         sizes = sorted(best)
         small, large = sizes[0], sizes[-1]
-        n_small = min(n for n, _ in self._samples if int(np.log2(n) * 4) == small)
-        n_large = max(n for n, _ in self._samples if int(np.log2(n) * 4) == large)
+        n_small, n_large = min(counts[small]), max(counts[large])
         if len(best) >= 2 and n_large > 4 * n_small and n_large >= FIT_TRIANGLES:
             b = (best[large] - best[small]) / (n_large - n_small)
             if b > 0:

@@ -341,13 +341,18 @@ class ShadingScene:
             self._inputs(s.poly, s.gpoly)
             return
         t0 = time.perf_counter()
-        P = self._camera.GetCompositeProjectionTransformMatrix(w / h, -1.0, 1.0)
-        mvp = np.array([[P.GetElement(i, j) for j in range(4)] for i in range(4)]) @ self._model
+        mvp = self.clip_matrix(w, h)
         self._visible.update((s, mvp.tobytes(), w, h), s.points, s.faces, mvp, (w, h), s.poly, s.gpoly,
                              s.cell_normals)
         self._inputs(self._visible.poly, self._visible.gpoly)
         self.cull_seconds = time.perf_counter() - t0
         self.triangles_drawn = len(self._visible.keep)
+
+    def clip_matrix(self, width: int, height: int) -> np.ndarray:
+        """The 4x4 matrix VTK takes model points to clip coordinates with, in a view of
+        `width` x `height` (projection x view x model)."""
+        P = self._camera.GetCompositeProjectionTransformMatrix(width / height, -1.0, 1.0)
+        return np.array([[P.GetElement(i, j) for j in range(4)] for i in range(4)]) @ self._model
 
     def _inputs(self, poly, gpoly) -> None:
         if self._mapper.GetInput() is not poly:

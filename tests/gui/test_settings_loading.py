@@ -8,6 +8,7 @@ import pytest
 from PySide6 import QtWidgets
 
 import meshio_course
+from shading_lab.qt.loading import MeshLoader
 from shading_lab.qt.settings import MAX_RECENT, AppSettings
 from shading_lab.qt.window import MainWindow
 
@@ -110,9 +111,18 @@ def test_the_dialog_is_busy_until_the_reader_measures_its_progress(window, qtbot
         gate.set()
 
 
-def test_the_window_loads_the_readers_compiled_code_after_its_first_frame(window, qtbot):
-    from shading_lab.qt import loading
-    qtbot.waitUntil(loading._warm_up_started.is_set, timeout=30000)
+def test_the_window_loads_the_readers_compiled_code_after_its_first_frame(qtbot, teapot_path, tmp_path,
+                                                                         monkeypatch):
+    calls = []
+    monkeypatch.setattr(MeshLoader, "warm_up", staticmethod(lambda: calls.append("warm-up")))
+    w = MainWindow(teapot_path, settings=AppSettings(tmp_path / "w.ini"), restore_state=False)
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitUntil(lambda: calls == ["warm-up"], timeout=30000)
+    w.view.render()                                  # later frames start nothing more
+    qtbot.wait(50)
+    assert calls == ["warm-up"]
+    w.close()
 
 
 def test_cancel_keeps_the_previous_model(window, qtbot, tmp_path):

@@ -301,6 +301,7 @@ def test_q_has_a_tooltip_with_units_and_range(window):
 
 def test_start_freezes_what_start_up_made_and_collects_again(qtbot, tmp_path):
     # a full collection of start-up's objects stalled the event loop in the middle of a load
+    gc.unfreeze()                                  # what an earlier window's warm-up froze
     gc.disable()                                   # as `shading-lab` does before the imports
     try:
         _app, win = start(str(TEAPOT), AppSettings(tmp_path / "s.ini"), restore_state=False)
