@@ -1,15 +1,17 @@
 """Headless screenshot speed: `shading-lab render` against f3d's Python binding, whole processes.
 
 Each contender is a fresh Python process that reads the teapot, renders it
-offscreen at 800x600 and writes a PNG; runs are interleaved (A, B, A, B, ...) so
-that machine noise hits both alike, and the median wall time of each is compared.
-The ratio shading-lab / f3d is the figure of merit (target <= 1.0).  f3d cannot
-read the course format, so it gets the same mesh (points, normals, faces) as a
-Wavefront OBJ written once before timing.  A bare VTK script (PNG writer, no
-project code) is timed too, for orientation.  Last, the start-up budget of one render of
-ours (imports, context creation, read, render, encode: `benchmarks.render_stages`).
+offscreen at 800x600 and writes a PNG.  Runs go in rounds, one run of each contender
+per round, the order turning from round to round, so that the machine's drift (its speed
+here wanders by a third from one second to the next) hits all alike.  The figure of merit
+is the median over the rounds of shading-lab's time over f3d's in the same round (target
+<= 1.0); the ratio of the two medians is printed beside it.  f3d cannot read the course
+format, so it gets the same mesh (points, normals, faces) as a Wavefront OBJ written once
+before timing.  A bare VTK script (PNG writer, no project code) is timed too, for
+orientation.  Last, the start-up budget of one render of ours (imports, context creation,
+read, render, encode: `benchmarks.render_stages`).
 
-    python -m benchmarks.bench_screenshot [--runs 7] [--size 800x600]
+    python -m benchmarks.bench_screenshot [--runs 21] [--size 800x600]
 """
 from __future__ import annotations
 
@@ -75,7 +77,7 @@ def _time(cmd, env) -> float:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--runs", type=int, default=7)
+    ap.add_argument("--runs", type=int, default=21)
     ap.add_argument("--size", default="800x600")
     args = ap.parse_args(argv)
     compile_project()
@@ -102,16 +104,20 @@ def main(argv=None) -> int:
             except RuntimeError as e:
                 print(f"skipping {name}: {e}")
         times = {name: [] for name in available}
-        for _ in range(args.runs):
-            for name, cmd in available.items():
-                times[name].append(_time(cmd, env))
-    print(f"teapot ({TEAPOT.name}) at {w}x{h}, {args.runs} interleaved runs, whole processes, median wall time:")
+        names = list(available)
+        for i in range(args.runs):
+            for name in names[i % len(names):] + names[:i % len(names)]:
+                times[name].append(_time(available[name], env))
+    print(f"teapot ({TEAPOT.name}) at {w}x{h}, {args.runs} rounds, whole processes, median wall time:")
     med = {name: statistics.median(t) for name, t in times.items()}
     for name, t in med.items():
         print(f"  {name:20s} {t:6.3f} s   (min {min(times[name]):.3f}, max {max(times[name]):.3f})")
-    if "shading-lab render" in med and "f3d (Python)" in med:
-        ratio = med["shading-lab render"] / med["f3d (Python)"]
-        print(f"ratio shading-lab / f3d = {ratio:.2f}  (target <= 1.0: {'met' if ratio <= 1.0 else 'NOT met'})")
+    ours, f3d = times.get("shading-lab render"), times.get("f3d (Python)")
+    if ours and f3d:
+        paired = statistics.median(a / b for a, b in zip(ours, f3d))
+        print(f"ratio shading-lab / f3d, median over the rounds = {paired:.2f}  "
+              f"(target <= 1.0: {'met' if paired <= 1.0 else 'NOT met'}); "
+              f"ratio of the medians {statistics.median(ours) / statistics.median(f3d):.2f}")
     else:
         print("ratio to f3d not available (f3d not installed or failed)")
     subprocess.run([sys.executable, "-m", "benchmarks.render_stages", str(TEAPOT), "--size", f"{w}x{h}"],

@@ -2,22 +2,26 @@
 
     python -m benchmarks.render_stages FILE [--size 800x600]
 
-Imports, read, what is shaded (the normals), the offscreen context, the scene's VTK arrays,
-the first frame (for a large mesh: of which culling, and the draw alone, timed as a second
-frame of the same view), PNG encoding; each with the resident memory after it, then the
-process's peak.  The benchmarks of the headless render and of big files print it.
+Imports, read, what is shaded (the normals), the offscreen window, the scene's VTK arrays,
+the first frame with the window's context (for a large mesh: of which culling), the draw
+alone (timed as a second frame of the same view), PNG encoding; each with the resident
+memory after it, then the process's peak.  The benchmarks of the headless render and of big files print it.
 """
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import sys
 import tempfile
 import time
 
 T0 = time.perf_counter()
+gc.disable()          # as `shading-lab` loads a command (cli.main.console): frozen after the imports
 
-from meshio_course.convert import load_any  # noqa: E402  (timed from the process's start)
+from shading_lab.render import vtk_loading  # noqa: E402  (timed from the process's start)
+vtk_loading.index_modules()
+from meshio_course.convert import load_any  # noqa: E402
 from shading_lab.core.geometry import shading_geometry  # noqa: E402
 from shading_lab.core.state import ShadingState  # noqa: E402
 from shading_lab.render.cull import CULL_FACES, covering_faces  # noqa: E402
@@ -40,6 +44,8 @@ def main(argv=None) -> int:
     ap.add_argument("--size", default="800x600")
     args = ap.parse_args(argv)
     w, h = (int(v) for v in args.size.lower().split("x"))
+    gc.freeze()
+    gc.enable()
     rows = [("imports (from the process's start)", time.perf_counter() - T0, rss())]
     t = time.perf_counter()
 
@@ -54,11 +60,11 @@ def main(argv=None) -> int:
     shading_geometry(mesh, state)
     mark("what is shaded: the file's normals, checked")
     view = HeadlessView(state, (w, h))
-    mark("context (EGL window)")
+    mark("window (EGL, its context made at the first frame)")
     view.scene.set_mesh(mesh)
     mark("VTK arrays (scene.set_mesh, the above included)")
     first = view.grab()
-    mark("first frame: upload, draw, read back")
+    mark("first frame: context, upload, draw, read back")
     scene = view.scene
     if mesh.n_faces >= CULL_FACES:
         mvp = scene.clip_matrix(w, h)

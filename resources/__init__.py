@@ -6,11 +6,10 @@ Both are paths to real files: wheels install unzipped.
 """
 from __future__ import annotations
 
-from importlib.resources import files
 from pathlib import Path
 
 __all__ = ["TEAPOT", "TEAPOT_PATCHES"]
 
-_HERE = Path(str(files(__name__)))
+_HERE = Path(__file__).resolve().parent
 TEAPOT = _HERE / "teapot.obj"
 TEAPOT_PATCHES = _HERE / "newell_teapot.txt"

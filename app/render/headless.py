@@ -2,10 +2,9 @@
 
 Owned here: offscreen pictures of a mesh under a ShadingState through the same
 `ShadingScene` the window uses.  No Qt and no PyVista are imported on this path
-(start-up time).  Offscreen VTK: every HeadlessView selects EGL
-(VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow) unless the environment already names
-a window class; no multisampling and no FXAA unless asked for (exact pixels; software
-OpenGL pays several times over for multisampling).
+(start-up time).  Offscreen VTK: every HeadlessView draws through EGL (`vtkEGLRenderWindow`)
+unless VTK_DEFAULT_OPENGL_WINDOW names another window class; no multisampling and no FXAA
+unless asked for (exact pixels; software OpenGL pays several times over for multisampling).
 """
 from __future__ import annotations
 
@@ -24,12 +23,15 @@ from .scene import ShadingScene
 __all__ = ["render_image", "HeadlessView", "MAX_SIZE"]
 
 MAX_SIZE = 16384     # pixels on a side
+EGL_WINDOW = "vtkEGLRenderWindow"
 
 
 def _offscreen_window(egl: bool = False):
-    """An offscreen render window that needs no display: EGL.  Inside a running Qt program
-    (whose views draw through GLX on the same display) an offscreen X window instead, since
-    Qt making its own GLX context current between two of our frames leaves an EGL context
+    """An offscreen render window that needs no display: EGL, made directly (VTK's factory,
+    `vtkRenderWindow()`, would first make a whole test context and drop it), unless the
+    environment names another class in VTK_DEFAULT_OPENGL_WINDOW.  Inside a running Qt
+    program (whose views draw through GLX on the same display) an offscreen X window instead,
+    since Qt making its own GLX context current between two of our frames leaves an EGL context
     drawing garbage, while VTK's X window takes its context back before every frame; `egl`
     insists on EGL, for a thread of its own that no other context ever shares."""
     if egl:
@@ -38,7 +40,8 @@ def _offscreen_window(egl: bool = False):
     app = qt.QApplication.instance() if qt is not None else None
     if app is not None and os.environ.get("DISPLAY") and app.topLevelWidgets():
         return vtkXOpenGLRenderWindow()
-    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    if os.environ.get("VTK_DEFAULT_OPENGL_WINDOW", EGL_WINDOW) == EGL_WINDOW:
+        return vtkEGLRenderWindow()
     return vtkRenderWindow()
 
 

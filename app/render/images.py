@@ -81,18 +81,16 @@ def encode_png(a: np.ndarray, level: int = 1) -> bytes:
     keeps the headless command's imports lean."""
     h, w, c = a.shape
     rows = np.ascontiguousarray(a).reshape(h, w * c)
-    up = rows.copy()
-    up[1:] -= rows[:-1]                   # filter type 2 (up), modulo 256
     raw = np.empty((h, w * c + 1), dtype=np.uint8)
-    raw[:, 0] = 2
+    raw[:, 0] = 2                         # filter type 2 (up): each row minus the one above, mod 256
     raw[0, 0] = 0
     raw[0, 1:] = rows[0]
-    raw[1:, 1:] = up[1:]
+    np.subtract(rows[1:], rows[:-1], out=raw[1:, 1:])
 
     def chunk(tag: bytes, data: bytes) -> bytes:
         return (struct.pack(">I", len(data)) + tag + data
                 + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF))
     ihdr = struct.pack(">IIBBBBB", w, h, 8, 6 if c == 4 else 2, 0, 0, 0)
     return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr)
-            + chunk(b"IDAT", zlib.compress(raw.tobytes(), level)) + chunk(b"IEND", b""))
+            + chunk(b"IDAT", zlib.compress(raw, level)) + chunk(b"IEND", b""))
 

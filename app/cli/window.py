@@ -1,0 +1,92 @@
+"""`shading-lab [FILE]`: the window on a mesh, or where none can open its headless fallback.
+
+`shading-lab [FILE]` opens the window on FILE (default: the bundled teapot).  Where no
+window can open (no display, or a Qt platform plugin that cannot load) it says why in
+one line on stderr, writes the headless render (`-o PATH`, else `./<name>.png`, then
+`<name>-1.png` ... so as not to overwrite) and prints the HW#21 report on stdout.
+The window's modules (PySide6, PyVista) load only once a display is known to work.
+"""
+from __future__ import annotations
+
+import gc
+import sys
+from pathlib import Path
+
+from meshio_course.cli.args import OneLineParser, glue_negative_values, quiet_broken_pipe
+from meshio_course.convert import load_any
+from meshio_course.report import report_lines
+from meshio_course.resources import TEAPOT
+
+from .. import __version__
+from ..core.state import ShadingState
+from ..qt.display import display_available, platform_problem
+from ..render.headless import render_image
+from ..render.images import save_image
+
+__all__ = ["main", "build_parser", "headless"]
+
+
+def _free_name(path: Path) -> Path:
+    if not path.exists():
+        return path
+    for i in range(1, 1000):
+        p = path.with_name(f"{path.stem}-{i}{path.suffix}")
+        if not p.exists():
+            return p
+    return path
+
+
+def _first_line(e: BaseException) -> str:
+    return str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+
+
+def headless(path: str, output: str | None, why: str) -> int:
+    """No window: say so (stderr), write the headless render, print the HW#21 report (stdout)."""
+    print(f"shading-lab: {why}; writing the headless render instead of opening the window",
+          file=sys.stderr)
+    try:
+        mesh = load_any(path)
+    except (ValueError, OSError) as e:
+        print(f"shading-lab: error: {_first_line(e)}", file=sys.stderr)
+        return 2
+    out = Path(output) if output else _free_name(Path.cwd() / (Path(path).stem + ".png"))
+    try:
+        save_image(str(out), render_image(mesh, ShadingState(), (800, 600)))
+    except (OSError, ValueError, RuntimeError) as e:
+        text = _first_line(e)
+        print(f"shading-lab: error: {text if str(out) in text else f'{out}: {text}'}", file=sys.stderr)
+        return 2
+    print(f"shading-lab: wrote {out}", file=sys.stderr)
+    try:
+        for line in report_lines(mesh):
+            print(line)
+        sys.stdout.flush()
+    except BrokenPipeError:       # `shading-lab | head -2`: the reader left; not an error
+        return quiet_broken_pipe()
+    return 0
+
+
+def build_parser() -> OneLineParser:
+    p = OneLineParser(prog="shading-lab", description="Shading Lab: the Phong model on a mesh, live.",
+                      epilog="`shading-lab render FILE -o out.png ...` renders without a window; "
+                             "`shading-lab paraview FILE -o out.png ...` renders it with ParaView.")
+    p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    p.add_argument("file", nargs="?", default=str(TEAPOT),
+                   help="mesh to open (course format, OBJ, PLY, STL, VTP, VTK); default: the bundled teapot")
+    p.add_argument("--settings", metavar="INI", help="settings file to use instead of the per-user one")
+    p.add_argument("-o", "--output", metavar="PNG", help="where the no-window fallback writes its render")
+    return p
+
+
+def main(argv=None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = build_parser().parse_args(glue_negative_values(argv))
+    ok, why = display_available()
+    if ok:
+        why = platform_problem()
+        ok = why is None
+    if not ok:
+        return headless(args.file, args.output, why)
+    gc.disable()     # until the window is up: see qt.window.start
+    from ..qt.window import run     # PySide6 and PyVista are slow to load: only for the window
+    return run(args.file, args.settings)
