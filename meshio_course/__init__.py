@@ -16,9 +16,9 @@ import importlib
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:        # the same names, for type checkers and editors
-    from .convert import from_polydata, load_any, save_any, to_polydata
-    from .format import CourseFormatError, ReadCancelled, read, write
-    from .mesh import CourseMesh, bounding_box, fit_matrix
+    from .convert import from_polydata, load_any, save_any, to_polydata  # noqa: F401
+    from .format import CourseFormatError, ReadCancelled, read, write  # noqa: F401
+    from .mesh import CourseMesh, bounding_box, fit_matrix  # noqa: F401
 
 __version__ = "0.2.0"
 

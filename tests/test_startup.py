@@ -4,9 +4,11 @@ then frozen; the headless window is made without VTK's test context; the format 
 its names on first use."""
 from __future__ import annotations
 
+import ast
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -93,6 +95,11 @@ def test_the_format_library_loads_its_names_on_first_use():
     assert set(meshio_course.__all__) <= set(dir(meshio_course))
     with pytest.raises(AttributeError, match="no attribute 'reed'"):
         meshio_course.reed
+    # the names type checkers see are the names loaded, from the same modules
+    tree = ast.parse(Path(meshio_course.__file__).read_text(encoding="utf-8"))
+    typed = {a.name: node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.level
+             for a in node.names}
+    assert typed == meshio_course._HOMES
 
 
 def test_console_loads_the_command_with_the_collector_off_then_freezes_what_it_loaded():
