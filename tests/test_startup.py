@@ -30,15 +30,20 @@ def _python(code: str, *args: str) -> subprocess.CompletedProcess:
                           timeout=120)
 
 
+def _printed(code: str, *args: str) -> list[str]:
+    """What `code` prints, split into words, in a Python process of its own that must succeed."""
+    r = _python(code, *args)
+    assert r.returncode == 0, r.stderr[-2000:]
+    return r.stdout.split()
+
+
 def test_the_render_command_loads_none_of_the_window(tmp_path):
     out = tmp_path / "q.png"
     code = ("import sys\n"
             "from shading_lab.cli.main import main\n"
             f"assert main(['render', {str(TEAPOT)!r}, '-o', {str(out)!r}, '--size', '64x48']) == 0\n"
             "print(' '.join(sorted(sys.modules)))\n")
-    r = _python(code)
-    assert r.returncode == 0, r.stderr[-2000:]
-    loaded = set(r.stdout.split())
+    loaded = set(_printed(code))
     assert "shading_lab.cli.render" in loaded and "shading_lab.render.scene" in loaded
     unwanted = {m for m in loaded if m.split(".")[0] in ("PySide6", "pyvista", "pyvistaqt")
                 or m.startswith(("shading_lab.qt", "shading_lab.cli.window", "shading_lab.cli.paraview"))}
@@ -78,9 +83,7 @@ def test_vtks_modules_are_found_from_one_listing_with_vtks_own_answers():
             "vtk_loading.index_modules()\n"
             "import vtkmodules.vtkCommonDataModel\n"
             "print(vtkmodules.find_lib_path.__module__, 'vtkmodules.util.data_model' in sys.modules)\n")
-    r = _python(code)
-    assert r.returncode == 0, r.stderr[-2000:]
-    assert r.stdout.split() == ["shading_lab.render.vtk_loading", "True"]
+    assert _printed(code) == ["shading_lab.render.vtk_loading", "True"]
 
 
 def test_the_format_library_loads_its_names_on_first_use():
@@ -88,9 +91,7 @@ def test_the_format_library_loads_its_names_on_first_use():
             "before = 'numpy' in sys.modules\n"
             f"mesh = meshio_course.read({str(TEAPOT)!r})\n"
             "print(before, 'numpy' in sys.modules, mesh.n_faces, meshio_course.__version__)\n")
-    r = _python(code)
-    assert r.returncode == 0, r.stderr[-2000:]
-    assert r.stdout.split() == ["False", "True", str(course_format.read(TEAPOT).n_faces), meshio_course.__version__]
+    assert _printed(code) == ["False", "True", str(course_format.read(TEAPOT).n_faces), meshio_course.__version__]
     assert meshio_course.read is course_format.read
     assert set(meshio_course.__all__) <= set(dir(meshio_course))
     with pytest.raises(AttributeError, match="no attribute 'reed'"):
