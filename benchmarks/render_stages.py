@@ -2,10 +2,11 @@
 
     python -m benchmarks.render_stages FILE [--size 800x600]
 
-Imports, read, what is shaded (the normals), the offscreen window, the scene's VTK arrays,
-the first frame with the window's context (for a large mesh: of which culling), the draw
-alone (timed as a second frame of the same view), PNG encoding; each with the resident
-memory after it, then the process's peak.  The benchmarks of the headless render and of big files print it.
+Imports, read, what is shaded (the normals), the offscreen window and its context, the
+scene's VTK arrays, the first frame (for a large mesh: of which culling), the draw alone
+(timed as a second frame of the same view), PNG encoding; each with the resident memory
+after it, then the process's peak.  The benchmarks of the headless render and of big files
+print it.
 """
 from __future__ import annotations
 
@@ -60,11 +61,12 @@ def main(argv=None) -> int:
     shading_geometry(mesh, state)
     mark("what is shaded: the file's normals, checked")
     view = HeadlessView(state, (w, h))
-    mark("window (EGL, its context made at the first frame)")
+    view.window.Initialize()          # what the first frame would do first
+    mark("context (EGL window)")
     view.scene.set_mesh(mesh)
     mark("VTK arrays (scene.set_mesh, the above included)")
     first = view.grab()
-    mark("first frame: context, upload, draw, read back")
+    mark("first frame: upload, draw, read back")
     scene = view.scene
     if mesh.n_faces >= CULL_FACES:
         mvp = scene.clip_matrix(w, h)

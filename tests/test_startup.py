@@ -59,6 +59,7 @@ def test_the_offscreen_window_is_egl_made_directly_unless_the_environment_names_
         monkeypatch, named, factory_used):
     made = []
     monkeypatch.setattr(headless, "vtkRenderWindow", lambda: made.append(named) or "from the factory")
+    monkeypatch.delenv("DISPLAY", raising=False)    # not inside a Qt program on a display (the X window)
     if named is None:
         monkeypatch.delenv("VTK_DEFAULT_OPENGL_WINDOW", raising=False)
     else:
@@ -77,6 +78,7 @@ def test_vtks_modules_are_found_from_one_listing_with_vtks_own_answers():
     assert len(names) > 50 and "vtkRenderingCore" in names
     assert [vtk_loading._extension(folder, n) for n in names] == [search(folder, n) for n in names]
     assert vtk_loading._extension(folder, "vtkNoSuchModule") is None is search(folder, "vtkNoSuchModule")
+    assert vtk_loading._extension([str(Path(folder[0]) / "no such folder")], "vtkCommonCore") is None
     # in a process of its own: VTK's overrides still load with the module they belong to
     code = ("import sys\n"
             "from shading_lab.render import vtk_loading\n"

@@ -21,7 +21,10 @@ __all__ = ["index_modules"]
 
 @functools.cache
 def _listing(folder: str) -> frozenset[str]:
-    return frozenset(os.listdir(folder))
+    try:
+        return frozenset(os.listdir(folder))
+    except OSError:             # not a folder that can be listed: VTK's own search decides
+        return frozenset()
 
 
 def _extension(paths, name: str) -> str | None:
