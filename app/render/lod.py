@@ -8,12 +8,14 @@ stand-in once, off the caller's thread, and keeps it.  A mesh whose frames would
 INTERACTIVE_FRAME is drawn by its stand-in while the user interacts; one whose still frames
 would miss STILL_FRAME is drawn by its stand-in on screen always, its still frames coming
 from a thread of their own (`still.py`).  Either way a still frame is the full mesh exactly.
+`concurrent.futures` (with the `logging` it imports, some 12 ms) loads when the first
+LodCache is made: a headless render never makes one.
 """
 from __future__ import annotations
 
 import threading
 from collections import deque
-from concurrent.futures import Future, ThreadPoolExecutor
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -21,6 +23,9 @@ from meshio_course.mesh import CourseMesh
 
 from ..core.background import lower_this_thread
 from ..core.geometry import shading_geometry
+
+if TYPE_CHECKING:
+    from concurrent.futures import Future
 
 __all__ = ["FrameBudget", "INTERACTIVE_FRAME", "STILL_FRAME", "cluster", "stand_in", "LodCache", "Stopped"]
 
@@ -231,6 +236,7 @@ class LodCache:
     """
 
     def __init__(self, max_entries: int = 4):
+        from concurrent.futures import ThreadPoolExecutor     # on first use: see the docstring
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="lod",
                                         initializer=lower_this_thread)
         self._lock = threading.Lock()

@@ -22,7 +22,7 @@ LAYERS = {"docs": 0, "core": 0, "oracle": 1, "render": 1, "paraview": 1, "qt": 2
 # load and that the module's docstring says it loads on first use
 DEFERRED = ("numba", "sympy", "pyvista", "PIL", "PySide6", "vtkmodules.vtkIO", "vtkmodules.vtkCommonCore",
             "meshio_course.normals._kernels", "meshio_course._scan", "shading_lab.render._cull_kernels",
-            "shading_lab.qt.window")
+            "shading_lab.qt.window", "concurrent.futures")
 
 
 def _modules() -> dict[str, Path]:
