@@ -14,7 +14,7 @@ SYSPKGS := xvfb libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 
 # ParaView with MPI (its own Python 3 and NumPy) and the MPI launcher, for make test-paraview
 PVPKGS  := paraview openmpi-bin
 
-.PHONY: run test test-paraview sysdeps venv teapot baselines screenshot charts bench fuzz clean
+.PHONY: lint run test test-paraview sysdeps venv teapot baselines screenshot charts bench fuzz clean
 
 venv:
 	@sh tools/venv.sh $(VENV) $(PY)
@@ -29,7 +29,10 @@ run: venv
 	@mkdir -p build
 	$(BIN)/shading-lab -o build/teapot.png
 
-test: sysdeps venv
+lint: venv
+	$(BIN)/python -m ruff check .
+
+test: sysdeps venv lint
 	$(BIN)/python -m pytest -q
 
 # The ParaView plugin and the shading state in ParaView: pvpython, pvbatch under mpiexec, the GUI.

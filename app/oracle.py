@@ -88,8 +88,10 @@ def rasterize(frame: _Frame, pixels=None, max_pairs: int = 1 << 22):
     if pixels is not None:
         px, py = pixels
         ok &= (x0 <= px) & (px <= x1) & (y0 <= py) & (py <= y1)
-        x0 = np.where(ok, px, 0); x1 = x0.copy()
-        y0 = np.where(ok, py, 0); y1 = y0.copy()
+        x0 = np.where(ok, px, 0)
+        x1 = x0.copy()
+        y0 = np.where(ok, py, 0)
+        y1 = y0.copy()
     x0, x1 = np.clip(x0, 0, w - 1), np.clip(x1, 0, w - 1)
     y0, y1 = np.clip(y0, 0, h - 1), np.clip(y1, 0, h - 1)
     nx = np.where(ok, x1 - x0 + 1, 0).clip(0).astype(np.int64)

@@ -105,7 +105,8 @@ def main(argv=None) -> int:
         if ours and peers:
             best = min(peers, key=peers.get)
             ratio = ours / peers[best]
-            print(f"ratio to the fastest peer ({best}): {ratio:.2f}  (target <= 1.0: {'met' if ratio <= 1.0 else 'NOT met'})")
+            verdict = "met" if ratio <= 1.0 else "NOT met"
+            print(f"ratio to the fastest peer ({best}): {ratio:.2f}  (target <= 1.0: {verdict})")
         subprocess.run([sys.executable, "-m", "benchmarks.render_stages", str(course),
                         "--size", f"{w}x{h}"], env=env, check=True)
     return 0

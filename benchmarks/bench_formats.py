@@ -106,6 +106,7 @@ def _check_ply(path: str) -> None:
 def vtk_path(path: str):
     """The VTK path: the pre-check, vtkPLYReader, `from_polydata`, in this process."""
     from vtkmodules.vtkIOPLY import vtkPLYReader
+
     from meshio_course.convert import from_polydata
     _check_ply(path)
     reader = vtkPLYReader()
@@ -170,8 +171,9 @@ def main(argv=None) -> int:
             med = {w: statistics.median(r["seconds"] for r in rs) for w, rs in runs.items()}
             print(f"\n{label}, median of {args.repeat} (read only; imports of a fresh process apart):")
             for which, rs in runs.items():
+                peak = statistics.median(r['peak_mb'] for r in rs)
                 print(f"  {which:8s} {med[which]:6.2f} s (range {min(r['seconds'] for r in rs):.2f}-"
-                      f"{max(r['seconds'] for r in rs):.2f}), peak {statistics.median(r['peak_mb'] for r in rs):5.0f} MB"
+                      f"{max(r['seconds'] for r in rs):.2f}), peak {peak:5.0f} MB"
                       f" above imports, imports {statistics.median(r['imports'] for r in rs):.2f} s")
             print(f"  ratio vtk / formats {med['vtk'] / med['formats']:.2f}x, "
                   f"child / formats {med['child'] / med['formats']:.2f}x")

@@ -80,7 +80,8 @@ def main() -> int:
         for run in range(args.runs + 1):                 # run 0 warms the disk cache and numba's cache
             moves = args.moves if run == args.runs else 0
             t = time.time()
-            out = subprocess.run([sys.executable, "-m", "benchmarks.bench_gui", "--child", repr(t), "--child-moves", str(moves),
+            out = subprocess.run([sys.executable, "-m", "benchmarks.bench_gui", "--child", repr(t),
+                                  "--child-moves", str(moves),
                                   "--settings", os.path.join(tmp, f"s{run}.ini")],
                                  capture_output=True, text=True, env=env, cwd=ROOT, timeout=300)
             line = [ln for ln in out.stdout.splitlines() if ln.startswith("RESULT ")]

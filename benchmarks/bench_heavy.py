@@ -28,8 +28,8 @@ from pathlib import Path
 
 from PySide6 import QtCore, QtWidgets
 
-from benchmarks.bytecode import compile_project
 import meshio_course as mc
+from benchmarks.bytecode import compile_project
 from meshio_course.resources import TEAPOT
 from meshio_course.teapot import build_teapot
 from shading_lab.qt.settings import AppSettings
@@ -123,18 +123,18 @@ def cancel(app, win, path: str, log=print) -> None:
         state = {}
         prepare = win.loader.prepare
         if when == "prepare":
-            def slow_prepare(mesh, stop, prepare=prepare):
+            def slow_prepare(mesh, stop, prepare=prepare, state=state):
                 state["clicked"] = time.perf_counter()
                 win.loader.cancel()                      # the click lands as the stand-in starts
                 return prepare(mesh, stop)
             win.loader.prepare = slow_prepare
-        win.loader.cancelled.connect(lambda p: state.setdefault("back", time.perf_counter()))
+        win.loader.cancelled.connect(lambda p, state=state: state.setdefault("back", time.perf_counter()))
         win.open_path(path)
         if when == "read":
             _spin_until(app, lambda: win.loader.dialog is not None and win.loader.dialog.value() >= 300, 300)
             state["clicked"] = time.perf_counter()
             win.loader.dialog.findChild(QtWidgets.QPushButton).click()      # the dialog's Cancel
-        _spin_until(app, lambda: "back" in state, 300)
+        _spin_until(app, lambda state=state: "back" in state, 300)
         win.loader.prepare = prepare
         win.loader.cancelled.disconnect()
         same = win.view.mesh is before
@@ -167,7 +167,7 @@ def slider(app, win, mesh, label: str, moves: int, log=print) -> None:
             n0 = len(swaps)
             t0 = time.perf_counter()
             s.setValue((i * 37 + 100) % 1000)
-            _spin_until(app, lambda: len(swaps) > n0, 5)
+            _spin_until(app, lambda n0=n0: len(swaps) > n0, 5)
             times.append(1000 * (swaps[-1] - t0))
         size = view.scene.triangles_shown
         t0 = time.perf_counter()

@@ -134,7 +134,8 @@ def _run(args) -> int:
     print(f"first call in a fresh process (import + 4 weightings): {warm:.2f} s with the on-disk "
           f"cache, {cold:.2f} s with an empty cache (one-off compile)")
 
-    rate = lambda sec: m / sec / 1e6
+    def rate(sec):
+        return m / sec / 1e6
     peers = study.peer_methods(notice=lambda s: print("notice:", s))
     summary, identity = [], []
     print(f"\n{'order':7s} {'weighting':10s} {'method':36s} {'ms':>9s} {'Mtri/s':>8s}")
@@ -144,8 +145,9 @@ def _run(args) -> int:
         for oname, po, fo, perm in meshes:
             names = ["project default (measured choice)", "project (serial)",
                      f"project ({K.THREADS} threads)"]
-            fns = [lambda: N.vertex_normals(po, fo, w), lambda: forced(1, w)(po, fo),
-                   lambda: forced(K.THREADS, w)(po, fo)]
+            fns = [lambda po=po, fo=fo, w=w: N.vertex_normals(po, fo, w),
+                   lambda po=po, fo=fo, w=w: forced(1, w)(po, fo),
+                   lambda po=po, fo=fo, w=w: forced(K.THREADS, w)(po, fo)]
             for meth in (mt for mt in peers if mt.weighting == w):
                 try:
                     st = meth.prepare(po, fo)

@@ -91,6 +91,7 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=5)
     args = ap.parse_args(argv)
     import vtk
+
     from meshio_course.convert import to_polydata
 
     with tempfile.TemporaryDirectory() as tmp:

@@ -24,8 +24,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from benchmarks.bytecode import compile_project
 import meshio_course
+from benchmarks.bytecode import compile_project
 from meshio_course.resources import TEAPOT
 
 F3D_SCRIPT = """

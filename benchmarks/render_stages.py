@@ -21,6 +21,7 @@ T0 = time.perf_counter()
 gc.disable()          # as `shading-lab` loads a command (cli.main.console): frozen after the imports
 
 from shading_lab.render import vtk_loading  # noqa: E402  (timed from the process's start)
+
 vtk_loading.index_modules()
 from meshio_course.convert import load_any  # noqa: E402
 from shading_lab.core.geometry import shading_geometry  # noqa: E402

@@ -25,8 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _scan_numpy
-from .format import _Reader, _State           # the reader's own chunks and tokenizer loop
-from .format import ReadCancelled, read
+from .format import ReadCancelled, _Reader, _State, read  # the reader's own chunks and tokenizer loop
 from .mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
 from .normals import vertex_normals
 

@@ -69,6 +69,7 @@ def test_convert_round_trip_through_each_format(tmp_path, teapot_path, teapot, f
 
 def test_meshio_plugin_reads_and_writes_course(tmp_path, teapot_path, teapot):
     import meshio
+
     import meshio_course.meshio_plugin  # noqa: F401  (registers the format)
     m = meshio.read(teapot_path, file_format="course")
     np.testing.assert_array_equal(m.cells_dict["triangle"], teapot.faces)

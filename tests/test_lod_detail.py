@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from shading_lab.render.lod import INTERACTIVE_FRAME, FrameBudget, LodCache, Stopped, cluster
 from meshio_course.teapot import tessellate_teapot
+from shading_lab.render.lod import INTERACTIVE_FRAME, FrameBudget, LodCache, Stopped, cluster
 
 
 @pytest.fixture(scope="module")
@@ -84,6 +84,7 @@ def test_cluster_hits_the_budget_and_keeps_the_shape(big_teapot):
 
 def test_cache_computes_once_in_the_background(big_teapot, monkeypatch):
     import threading
+
     import shading_lab.render.lod as lod
     points, faces, normals = big_teapot
     runs, ready = [], threading.Event()
@@ -141,10 +142,10 @@ VIEWS = {
     ("ellipsoid-uv", "orbit from (2, 3, 4)"), ("sphere", "course")])
 def test_chosen_level_meets_the_bound_and_is_the_coarsest(name, view):
     """Convex surfaces (no occlusion contours): the bound is re-checked by an independent path."""
-    from shading_lab.render.tessellation import choose_level, mesher
     from shading_lab.core.camera import model_matrix_for
-    from shading_lab.render.headless import render_image
     from shading_lab.core.state import ShadingState
+    from shading_lab.render.headless import render_image
+    from shading_lab.render.tessellation import choose_level, mesher
     state = ShadingState(**VIEWS[view])
     size = (240, 180)
     choice = choose_level(name, state, size)
@@ -168,8 +169,8 @@ def test_chosen_level_meets_the_bound_and_is_the_coarsest(name, view):
 def test_teapot_level_meets_the_bound_on_three_views(view):
     """The teapot hides parts of itself (spout, handle): occlusion contours are masked as
     the chooser masks them, so its own evidence rows are checked against the literal bound."""
-    from shading_lab.render.tessellation import choose_level
     from shading_lab.core.state import ShadingState
+    from shading_lab.render.tessellation import choose_level
     choice = choose_level("teapot", ShadingState(**VIEWS[view]), (200, 150), levels=[4, 8, 16, 24, 32])
     assert "coarsest" in choice.reason
     chosen = choice.rows[-1]
@@ -179,8 +180,8 @@ def test_teapot_level_meets_the_bound_on_three_views(view):
 
 
 def test_teapot_level_needs_more_detail_when_bigger_on_screen():
-    from shading_lab.render.tessellation import choose_level
     from shading_lab.core.state import ShadingState
+    from shading_lab.render.tessellation import choose_level
     small = choose_level("teapot", ShadingState(), (80, 60), levels=[4, 6, 8, 12, 16, 24, 32])
     large = choose_level("teapot", ShadingState(), (400, 300), levels=[4, 6, 8, 12, 16, 24, 32])
     assert "coarsest" in small.reason and "coarsest" in large.reason
@@ -191,8 +192,8 @@ def test_teapot_level_needs_more_detail_when_bigger_on_screen():
 
 def test_scene_uses_the_stand_in_only_while_interacting(big_teapot):
     from meshio_course.mesh import CourseMesh
-    from shading_lab.render.headless import HeadlessView, render_image
     from shading_lab.core.state import ShadingState
+    from shading_lab.render.headless import HeadlessView, render_image
     points, faces, normals = big_teapot
     mesh = CourseMesh(points, faces, normals)
     state = ShadingState()
@@ -227,8 +228,8 @@ def test_scene_uses_the_stand_in_only_while_interacting(big_teapot):
 
 def test_small_meshes_never_get_a_stand_in(teapot_path):
     import meshio_course as mc
-    from shading_lab.render.headless import HeadlessView
     from shading_lab.core.state import ShadingState
+    from shading_lab.render.headless import HeadlessView
     with HeadlessView(ShadingState(), (200, 150)) as view:
         view.scene.set_mesh(mc.read(teapot_path))
         assert not view.scene.wait_for_lod(timeout=5)

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from meshio_course import normals as N
-from meshio_course.normals import _kernels as K
 from meshio_course.mesh import CourseMesh
+from meshio_course.normals import _kernels as K
 from meshio_course.surfaces import icosphere
 
 

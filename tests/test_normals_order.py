@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from meshio_course.normals import WEIGHTINGS, _kernels as K, _numpy, vertex_normals, vertex_normals_report
+from meshio_course.normals import WEIGHTINGS, _numpy, vertex_normals, vertex_normals_report
+from meshio_course.normals import _kernels as K
 from meshio_course.teapot import tessellate_teapot
 
 

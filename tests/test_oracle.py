@@ -6,13 +6,12 @@ import math
 import numpy as np
 import pytest
 
-from tests.helpers import uv_sphere
-
+from meshio_course.mesh import CourseMesh
 from shading_lab import oracle
 from shading_lab.core import phong
 from shading_lab.core.camera import ORBIT_VIEW_ANGLE
 from shading_lab.core.state import ShadingState
-from meshio_course.mesh import CourseMesh
+from tests.helpers import uv_sphere
 
 P0 = np.zeros((1, 3))
 N0 = np.array([[0.0, 0.0, 1.0]])

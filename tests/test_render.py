@@ -9,12 +9,11 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from tests.helpers import TEAPOT, uv_sphere
-
 from shading_lab.cli import render as render_command
+from shading_lab.core.state import ShadingState
 from shading_lab.render import headless as render
 from shading_lab.render.images import ImageSaveError, save_image
-from shading_lab.core.state import ShadingState
+from tests.helpers import TEAPOT, uv_sphere
 
 SMALL = ["--size", "64x48"]
 
@@ -115,7 +114,8 @@ def test_headless_path_imports_no_qt_and_no_pyvista(tmp_path):
     code = ("import sys, shading_lab.cli.render, shading_lab.render.scene, shading_lab.oracle\n"
             "import shading_lab.cli.render as r\n"
             f"assert r.main([{str(TEAPOT)!r}, '-o', {str(tmp_path / 'q.png')!r}, '--size', '32x24']) == 0\n"
-            "bad = [m for m in sys.modules if m.split('.')[0] in ('PySide6', 'PyQt5', 'PyQt6', 'pyvistaqt', 'pyvista')]\n"
+            "gui = ('PySide6', 'PyQt5', 'PyQt6', 'pyvistaqt', 'pyvista')\n"
+            "bad = [m for m in sys.modules if m.split('.')[0] in gui]\n"
             "assert not bad, bad\n")
     env = dict(os.environ)
     r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)

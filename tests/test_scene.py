@@ -4,12 +4,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.helpers import uv_sphere
-
+from meshio_course.mesh import CourseMesh, fit_matrix
+from shading_lab.core.state import ShadingState
 from shading_lab.core.vtk_lighting import vtk_values
 from shading_lab.render.scene import ShadingScene
-from shading_lab.core.state import ShadingState
-from meshio_course.mesh import CourseMesh, fit_matrix
+from tests.helpers import uv_sphere
 
 
 def test_mapping_sums_la_over_the_lights_that_are_on():

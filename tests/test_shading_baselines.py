@@ -11,10 +11,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.helpers import BASELINES, save_failure, teapot, uv_sphere
-
-from shading_lab.render.headless import render_image
 from shading_lab.core.state import ShadingState
+from shading_lab.render.headless import render_image
+from tests.helpers import BASELINES, save_failure, teapot, uv_sphere
 
 MEAN_TOL = 1.0 / 255
 OUTLIER_TOL = 32.0 / 255

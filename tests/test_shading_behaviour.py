@@ -10,12 +10,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.helpers import erode, save_failure, teapot, uv_sphere
-
-from shading_lab import oracle
-from shading_lab.render.headless import render_image
-from shading_lab.core.state import ShadingState
 from meshio_course.mesh import CourseMesh, fit_matrix
+from shading_lab import oracle
+from shading_lab.core.state import ShadingState
+from shading_lab.render.headless import render_image
+from tests.helpers import erode, save_failure, teapot, uv_sphere
 
 SQ = (120, 120)
 

@@ -11,11 +11,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.helpers import compare_with_oracle, erode, hemisphere_bowl, interior, uv_sphere
-
+from meshio_course.mesh import CourseMesh, fit_matrix
 from shading_lab import oracle
 from shading_lab.core.state import ShadingState
-from meshio_course.mesh import CourseMesh, fit_matrix
+from tests.helpers import compare_with_oracle, erode, hemisphere_bowl, interior, uv_sphere
 
 INTERPS = ["flat", "gouraud", "phong"]
 SQ = (120, 120)

@@ -8,9 +8,8 @@ from __future__ import annotations
 
 import pytest
 
-from tests.helpers import compare_with_oracle, teapot, uv_sphere
-
 from shading_lab.core.state import ShadingState
+from tests.helpers import compare_with_oracle, teapot, uv_sphere
 
 PARAMS = {
     "lecture": {},
@@ -60,9 +59,10 @@ def test_terms_isolated_match_oracle():
 
 def test_gouraud_follows_the_orbit_camera_and_course_stays_fixed():
     import numpy as np
+
     from shading_lab import oracle
     from shading_lab.render.headless import HeadlessView
-    from tests.helpers import interior, MAX_TOL
+    from tests.helpers import MAX_TOL, interior
     mesh = _mesh("sphere")
     st = ShadingState(interpolation="gouraud", camera="orbit", camera_position=(0.0, 0.0, 4.0),
                       ks=0.9, shininess=10.0, light_position=(2.0, 2.0, 2.0))

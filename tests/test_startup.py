@@ -97,7 +97,7 @@ def test_the_format_library_loads_its_names_on_first_use():
     assert meshio_course.read is course_format.read
     assert set(meshio_course.__all__) <= set(dir(meshio_course))
     with pytest.raises(AttributeError, match="no attribute 'reed'"):
-        meshio_course.reed
+        _ = meshio_course.reed
     # the names type checkers see are the names loaded, from the same modules
     tree = ast.parse(Path(meshio_course.__file__).read_text(encoding="utf-8"))
     typed = {a.name: node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.level

@@ -34,7 +34,8 @@ FIGURES = {
         ("spot, cutoff 10, exponent 300", ["--ka", "0.15", "--light", "0,0,3:spot=0,0,-1:cutoff=10:exponent=300"]),
         ("three lights: warm, blue, spot", ["--light", "2,1.5,3:ld=0.8,0.6,0.3:la=0.05,0.03,0",
                                             "--light=-3,0.5,1:directional:ld=0.2,0.3,0.9:la=0,0,0.1",
-                                            "--light", "0.3,2.5,1.5:spot=-0.3,-2.5,-1.5:cutoff=25:exponent=6:la=0,0,0"]),
+                                            "--light",
+                                            "0.3,2.5,1.5:spot=-0.3,-2.5,-1.5:cutoff=25:exponent=6:la=0,0,0"]),
     ],
 }
 SPHERE_LEVELS = (1, 2, 3, 4)

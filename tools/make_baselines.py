@@ -10,7 +10,6 @@ import sys
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")   # before VTK loads
 
 from shading_lab.render.images import save_image  # noqa: E402
-
 from tests.helpers import BASELINES  # noqa: E402
 from tests.test_shading_baselines import CASES, render_case  # noqa: E402
 

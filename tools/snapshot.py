@@ -15,7 +15,6 @@ import time
 
 from meshio_course.files import atomic_path
 from meshio_course.resources import TEAPOT
-
 from tools.xvfb import ensure_display
 
 __all__ = ["wait_first_frame", "main"]
@@ -46,7 +45,8 @@ def main(argv=None) -> int:
     except RuntimeError as e:
         print(f"snapshot: {e}", file=sys.stderr)
         return 2
-    from PySide6 import QtWidgets          # after the display exists: Qt reads $DISPLAY at start-up
+    from PySide6 import QtWidgets  # after the display exists: Qt reads $DISPLAY at start-up
+
     from shading_lab.qt.settings import AppSettings
     from shading_lab.qt.window import MainWindow
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])

@@ -88,5 +88,5 @@ def main(argv=None) -> int:
     if not ok:
         return headless(args.file, args.output, why)
     gc.disable()     # until the window is up: see qt.window.start
-    from ..qt.window import run     # PySide6 and PyVista are slow to load: only for the window
+    from ..qt.window import run  # PySide6 and PyVista are slow to load: only for the window
     return run(args.file, args.settings)

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-
 __all__ = ["StatusBar"]
 
 

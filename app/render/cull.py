@@ -35,7 +35,7 @@ CULL_FACES = 200_000  # below this a mesh is drawn whole (the test would cost mo
 def covering_faces(points, faces, mvp, width: int, height: int, margin: float = MARGIN) -> np.ndarray:
     """Indices (ascending) of the faces that can cover a pixel centre of a `width` x `height`
     view whose clip coordinates are `mvp` @ (x, y, z, 1)."""
-    from . import _cull_kernels     # numba: loaded on first use
+    from . import _cull_kernels  # numba: loaded on first use
 
     points = np.ascontiguousarray(points, dtype=np.float64)
     faces = np.ascontiguousarray(faces, dtype=np.int64)

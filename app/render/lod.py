@@ -236,7 +236,7 @@ class LodCache:
     """
 
     def __init__(self, max_entries: int = 4):
-        from concurrent.futures import ThreadPoolExecutor     # on first use: see the docstring
+        from concurrent.futures import ThreadPoolExecutor  # on first use: see the docstring
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="lod",
                                         initializer=lower_this_thread)
         self._lock = threading.Lock()

@@ -33,7 +33,6 @@ from __future__ import annotations
 import time
 
 import numpy as np
-
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
 from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonCore import vtkCommand

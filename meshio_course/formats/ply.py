@@ -324,8 +324,9 @@ def _ascii_uniform(path, data, pos, e, rec, layout, k):
             rows = max(1, (1 << 20) // max(c - 1, 1))          # a block of rows at a time
             for r0 in range(0, e.count, rows):
                 part = block[r0:r0 + rows].reshape(-1)
-                _check_integers(path, data, pos, e, p, part, lambda q: k + (r0 + q // (c - 1)) * rec.shape[1]
-                                + col + 1 + q % (c - 1))
+                def where(q, r0=r0, c=c, col=col):
+                    return k + (r0 + q // (c - 1)) * rec.shape[1] + col + 1 + q % (c - 1)
+                _check_integers(path, data, pos, e, p, part, where)
             out[p[0]] = (block.astype(np.int64).reshape(-1), np.arange(e.count + 1, dtype=np.int64) * (c - 1))
             col += c
         else:
@@ -378,7 +379,7 @@ def _ascii_walk(path, data, pos, values, count, e, k):
         np.cumsum(lengths[i], out=offsets[1:])
         idx = np.repeat(starts[i] - offsets[:-1], lengths[i]) + np.arange(int(offsets[-1]))
         items = values[idx]
-        _check_integers(path, data, pos, e, p, items, lambda q: int(idx[q]))
+        _check_integers(path, data, pos, e, p, items, lambda q, idx=idx: int(idx[q]))
         out[p[0]] = (items, offsets)
     return out, j, lambda r: int(record[r])
 

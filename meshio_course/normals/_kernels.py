@@ -974,7 +974,8 @@ def split_creases(points, faces, feature_angle):
     smooth = (cosang >= np.cos(np.radians(feature_angle)) - 1e-12) | degenerate[f1] | degenerate[f2]
     c1, c2 = c1[smooth], c2[smooth]
     # corner c is the edge (a=f[c], b=f[next(c)]); pair the matching vertex corners
-    nxt = lambda c: (c // 3) * 3 + (c % 3 + 1) % 3
+    def nxt(c):
+        return (c // 3) * 3 + (c % 3 + 1) % 3
     fr = f.ravel()
     same_start = fr[c1] == fr[c2]
     a1, b1 = c1, nxt(c1)

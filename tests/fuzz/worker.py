@@ -3,7 +3,8 @@ line per path on stdout: `read`, `clean` (a CourseFormatError) or `other <Except
 
 A read that succeeds is checked too: finite points, faces in range, normals of unit length (to
 UNIT_TOLERANCE, as the readers keep given ones), and normals recomputed with one of the four
-weightings (the line's second word) finite and of unit length to 1e-12.  A crash or a hang shows as no answer: the supervisor counts it.
+weightings (the line's second word) finite and of unit length to 1e-12.  A crash or a hang shows
+as no answer: the supervisor counts it.
 """
 from __future__ import annotations
 

@@ -9,7 +9,6 @@ from meshio_course.mesh import CourseMesh
 from meshio_course.normals import vertex_normals
 from meshio_course.teapot import tessellate_teapot
 
-
 # frames of 262k triangles miss an interactive frame but keep a still one, on any machine
 LARGE_NOT_HEAVY = (0.002, 3e-7)
 

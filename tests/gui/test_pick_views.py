@@ -115,8 +115,8 @@ def test_overlays_box_normals_error(window):
     assert normals.GetNumberOfLines() == window.view.mesh.n_points
     p.overlay_boxes["error"].setChecked(True)
     assert ov.error_stats["surface"] == "Bezier teapot"
-    # the file's angle-weighted normals against the patches' exact ones: within degrees on average (4x4 quads per patch),
-    # off by tens of degrees at the creases (lid rim, spout and handle joins)
+    # the file's angle-weighted normals against the patches' exact ones: within degrees on average
+    # (4x4 quads per patch), off by tens of degrees at the creases (lid rim, spout and handle joins)
     assert 0 < ov.error_stats["mean_deg"] < 15 and ov.error_stats["max_deg"] < 90, ov.error_stats
     p.overlay_boxes["box"].setChecked(False)
     assert ov.actors["box"] == []

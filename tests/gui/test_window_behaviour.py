@@ -15,7 +15,6 @@ from shading_lab.qt.panels.widgets import ColorButton
 from shading_lab.qt.settings import AppSettings
 from shading_lab.qt.window import OPEN_FILTERS, MainWindow, recent_label, start
 
-
 LEFT = QtCore.Qt.MouseButton.LeftButton
 
 

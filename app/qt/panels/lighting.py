@@ -12,8 +12,17 @@ import os
 
 from PySide6 import QtCore, QtWidgets
 
-from ...core.state import (CAMERAS, INTERPOLATIONS, NORMALS_SOURCES, PRESETS, REPRESENTATIONS,
-                           SPECULAR_MODELS, TERMS, ShadingState, ShadingStateError)
+from ...core.state import (
+    CAMERAS,
+    INTERPOLATIONS,
+    NORMALS_SOURCES,
+    PRESETS,
+    REPRESENTATIONS,
+    SPECULAR_MODELS,
+    TERMS,
+    ShadingState,
+    ShadingStateError,
+)
 from .lights import LightsBox
 from .widgets import ColorButton, Combo, SliderSpin, file_dialog, spin
 

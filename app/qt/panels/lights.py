@@ -117,10 +117,12 @@ class LightsBox(QtWidgets.QGroupBox):
         for s in self.position:
             s.valueChanged.connect(lambda _=None: self._edit_light(position=tuple(x.value() for x in self.position)))
         for s in self.attenuation:
-            s.valueChanged.connect(lambda _=None: self._edit_light(attenuation=tuple(x.value() for x in self.attenuation)))
+            s.valueChanged.connect(
+                lambda _=None: self._edit_light(attenuation=tuple(x.value() for x in self.attenuation)))
         self.spot.toggled.connect(lambda v: self._edit_light(spot=bool(v)))
         for s in self.spot_axis:
-            s.valueChanged.connect(lambda _=None: self._edit_light(spot_direction=tuple(x.value() for x in self.spot_axis)))
+            s.valueChanged.connect(
+                lambda _=None: self._edit_light(spot_direction=tuple(x.value() for x in self.spot_axis)))
         self.cutoff.valueChanged.connect(lambda v: self._edit_light(spot_cutoff=float(v)))
         self.exponent.valueChanged.connect(lambda v: self._edit_light(spot_exponent=float(v)))
         self._unsubscribe = state.subscribe(self._state_changed)

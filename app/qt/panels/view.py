@@ -405,7 +405,8 @@ class SceneView(QtWidgets.QWidget):
                 self._dragging = False
                 self.set_interacting(False)
             elif start is not None:
-                QtCore.QTimer.singleShot(0, lambda p=ev.position(): self._pick_later(p))
+                at = ev.position()
+                QtCore.QTimer.singleShot(0, lambda: self._pick_later(at))
         elif t == QtCore.QEvent.Type.Wheel:
             if self.state.camera == "orbit":
                 notches = ev.angleDelta().y() / 120.0
