@@ -14,7 +14,7 @@ SYSPKGS := xvfb libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 
 # ParaView with MPI (its own Python 3 and NumPy) and the MPI launcher, for make test-paraview
 PVPKGS  := paraview openmpi-bin
 
-.PHONY: lint run test test-paraview sysdeps venv teapot baselines screenshot charts bench fuzz clean
+.PHONY: lint typecheck run test test-paraview sysdeps venv teapot baselines screenshot charts bench fuzz clean
 
 venv:
 	@sh tools/venv.sh $(VENV) $(PY)
@@ -31,6 +31,10 @@ run: venv
 
 lint: venv
 	$(BIN)/python -m ruff check .
+
+# mypy over meshio_course and shading_lab
+typecheck: venv
+	@sh tools/typecheck.sh $(BIN)/python
 
 test: sysdeps venv lint
 	$(BIN)/python -m pytest -q
