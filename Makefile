@@ -14,7 +14,7 @@ SYSPKGS := xvfb libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 
 # ParaView with MPI (its own Python 3 and NumPy) and the MPI launcher, for make test-paraview
 PVPKGS  := paraview openmpi-bin
 
-.PHONY: lint typecheck run test test-paraview sysdeps venv teapot baselines screenshot charts bench fuzz clean
+.PHONY: lint typecheck run test test-fast test-paraview sysdeps venv teapot baselines screenshot charts bench fuzz clean
 
 venv:
 	@sh tools/venv.sh $(VENV) $(PY)
@@ -38,6 +38,10 @@ typecheck: venv
 
 test: sysdeps venv lint
 	$(BIN)/python -m pytest -q
+
+# The inner loop: the suite without the tests marked slow (windows, child processes, builds).
+test-fast: sysdeps venv lint
+	$(BIN)/python -m pytest -q -m "not slow"
 
 # The ParaView plugin and the shading state in ParaView: pvpython, pvbatch under mpiexec, the GUI.
 test-paraview: sysdeps venv

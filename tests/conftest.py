@@ -16,7 +16,10 @@ import pytest
 from meshio_course.resources import TEAPOT
 from tools.xvfb import ensure_display
 
-PARAVIEW_TESTS = Path(__file__).resolve().parent / "paraview"
+HERE = Path(__file__).resolve().parent
+PARAVIEW_TESTS = HERE / "paraview"
+# folders whose every test drives a window or a child process: all marked slow
+SLOW_FOLDERS = (HERE / "gui", HERE / "e2e", HERE / "paraview")
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 os.environ.setdefault("PYVISTA_OFF_SCREEN", "true")
@@ -32,6 +35,13 @@ def pytest_ignore_collect(collection_path, config):
     if collection_path == PARAVIEW_TESTS and not config.getoption("--paraview"):
         return True
     return None
+
+
+def pytest_collection_modifyitems(config, items):
+    slow = pytest.mark.slow
+    for item in items:
+        if any(folder in item.path.parents for folder in SLOW_FOLDERS):
+            item.add_marker(slow)
 
 
 def pytest_configure(config):
