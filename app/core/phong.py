@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .lights import Light
+from .light import Light
 from .state import ShadingState
 
 __all__ = ["shade", "light_terms"]

@@ -1,8 +1,9 @@
 """The shading state: one plain, evented object that Qt widgets edit and the scene listens to.
 
-No Qt, no VTK, no NumPy here.  Every field is validated on assignment; a change
-notifies subscribers with the set of field names that changed.  `update(**fields)`
-changes several at once with a single notification.  The state round-trips through JSON.
+No Qt, no VTK, no NumPy here.  Every field is declared (default, range, meaning) in
+`options.py` and validated on assignment; a change notifies subscribers with the set of
+field names that changed.  `update(**fields)` changes several at once with a single
+notification.  The state round-trips through JSON.
 
 The names follow the lecture's formula (written out in `phong.py`): the material's
 coefficients are the scalar strengths `ka`, `kd`, `ks` times the RGB tints `ka_color`,
@@ -18,45 +19,32 @@ from typing import Any, Callable
 
 from meshio_course.files import atomic_path
 
-from .lights import LIGHT_FIELDS, MAX_LIGHTS, Light, lights_from, make_light
-from .validation import ShadingStateError, choice, number, vector
+from .light import Light, lights_from, make_light
+from .options import (
+    CAMERAS,
+    INTERPOLATIONS,
+    LIGHT_OPTIONS,
+    MAX_LIGHTS,
+    NORMALS_SOURCES,
+    REPRESENTATIONS,
+    SPECULAR_MODELS,
+    STATE_OPTIONS,
+    TERMS,
+)
+from .validation import ShadingStateError
 
 __all__ = ["ShadingState", "ShadingStateError", "FIELDS", "LIGHT0_ALIASES", "PRESETS", "INTERPOLATIONS",
            "NORMALS_SOURCES", "CAMERAS", "REPRESENTATIONS", "TERMS", "TERM_SELECTION", "SPECULAR_MODELS",
            "Light", "MAX_LIGHTS"]
 
-INTERPOLATIONS = ("flat", "gouraud", "phong")
-NORMALS_SOURCES = ("file", "constant", "area", "angle", "max")
-CAMERAS = ("course", "orbit")
-REPRESENTATIONS = ("surface", "wireframe")
-TERMS = ("all", "ambient", "diffuse", "specular")
-SPECULAR_MODELS = ("phong", "blinn")
 # which of (ambient, diffuse, specular) each `terms` value shows
 TERM_SELECTION = {"all": (True, True, True), "ambient": (True, False, False),
                   "diffuse": (False, True, False), "specular": (False, False, True)}
 
-
-# name -> (default, validator, one-line documentation)
-FIELDS: dict[str, tuple[Any, Callable, str]] = {
-    "ka": (0.1, number(0, 1), "ambient reflection strength"),
-    "kd": (0.7, number(0, 1), "diffuse reflection strength"),
-    "ks": (0.5, number(0, 1), "specular reflection strength"),
-    "shininess": (32.0, number(0, 1e5), "specular exponent"),
-    "specular": ("phong", choice(SPECULAR_MODELS), "phong: max(r.v, 0)^shininess; blinn: max(n.h, 0)^shininess"),
-    "color": ((0.85, 0.55, 0.25), vector(0, 1), "material colour (RGB, 0-1)"),
-    "ka_color": (None, vector(0, 1, optional=True), "ambient tint; None: the material colour"),
-    "kd_color": (None, vector(0, 1, optional=True), "diffuse tint; None: the material colour"),
-    "ks_color": (None, vector(0, 1, optional=True), "specular tint; None: white"),
-    "lights": ((Light(),), lights_from, f"1 to {MAX_LIGHTS} lights (see core/lights.py)"),
-    "camera_position": ((0.0, 0.0, 5.0), vector(-1e6, 1e6), "viewer c in scene units (orbit camera)"),
-    "interpolation": ("phong", choice(INTERPOLATIONS), "flat, gouraud (per vertex) or phong (per fragment)"),
-    "normals_source": ("file", choice(NORMALS_SOURCES), "normals from the file or a weighting"),
-    "crease_angle": (0.0, number(0, 180), "split vertices along edges sharper than this (0: off)"),
-    "camera": ("course", choice(CAMERAS), "course: identity view/projection (HW#21); orbit: perspective"),
-    "representation": ("surface", choice(REPRESENTATIONS), "surface or wireframe"),
-    "terms": ("all", choice(TERMS), "which Phong terms are shown"),
-    "background": ((0.1, 0.1, 0.12), vector(0, 1), "background colour (RGB, 0-1)"),
-}
+# name -> (default, check, one-line documentation), read from the declarations in options.py
+FIELDS: dict[str, tuple[Any, Callable[[str, Any], Any], str]] = {
+    name: ((Light(),), lights_from, o.help) if o.kind == "lights" else (o.default, o.checker, o.help)
+    for name, o in STATE_OPTIONS.items()}
 
 # the fields of light 0 under their names from before there were several lights: a state file
 # written with them loads unchanged, and `state.la`, `state.update(light_position=...)` work
@@ -105,7 +93,7 @@ class ShadingState:
                 raise ShadingStateError(f"unknown field {name!r}; known: {', '.join([*FIELDS, *LIGHT0_ALIASES])}")
             if name in FIELDS:
                 clean[name] = FIELDS[name][1](name, value)
-        aliases = {LIGHT0_ALIASES[k]: LIGHT_FIELDS[LIGHT0_ALIASES[k]][0](k, v)
+        aliases = {LIGHT0_ALIASES[k]: LIGHT_OPTIONS[LIGHT0_ALIASES[k]].check(k, v)
                    for k, v in fields.items() if k in LIGHT0_ALIASES}
         if aliases:
             lights = clean.get("lights", self._values["lights"])
@@ -122,7 +110,7 @@ class ShadingState:
         return changed
 
     def set_light(self, index: int, **fields) -> set[str]:
-        """Change fields of light `index` (see core/lights.py); one notification."""
+        """Change fields of light `index` (see core/light.py); one notification."""
         lights = list(self._values["lights"])
         if not 0 <= index < len(lights):
             raise ShadingStateError(f"lights[{index}]: there are {len(lights)} light(s)")
