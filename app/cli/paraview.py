@@ -8,6 +8,7 @@ Open MPI is allowed to (OMPI_ALLOW_RUN_AS_ROOT) unless the environment says othe
 """
 from __future__ import annotations
 
+import argparse
 import os
 import shlex
 import shutil
@@ -19,7 +20,7 @@ from meshio_course.resources import TEAPOT
 
 from ..core.state import ShadingState, ShadingStateError
 from ..paraview import SCRIPT
-from .render import _parse_size, _Usage
+from .args import UsageError, parse_size
 
 __all__ = ["build_parser", "command", "main"]
 
@@ -42,7 +43,7 @@ def build_parser() -> OneLineParser:
     return p
 
 
-def command(args) -> list[str]:
+def command(args: argparse.Namespace) -> list[str]:
     """The command line that draws the picture."""
     cmd = [args.pvbatch, str(SCRIPT), os.path.abspath(args.file), "-o", os.path.abspath(args.output),
            "--size", args.size]
@@ -53,21 +54,21 @@ def command(args) -> list[str]:
     return cmd
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         args = build_parser().parse_args(argv)
     except SystemExit as e:
         return int(e.code or 0)
     try:
-        _parse_size(args.size)
+        parse_size(args.size)
         if args.ranks < 1:
-            raise _Usage(f"--ranks: expected a positive number, got {args.ranks}")
+            raise UsageError(f"--ranks: expected a positive number, got {args.ranks}")
         if not args.output.lower().endswith(".png"):
-            raise _Usage(f"{args.output}: expected a .png picture")
+            raise UsageError(f"{args.output}: expected a .png picture")
         if args.state:
             ShadingState.load(args.state)
-    except (_Usage, ShadingStateError) as e:
+    except (UsageError, ShadingStateError) as e:
         print(f"shading-lab: error: {e}", file=sys.stderr)
         return 2
     cmd = command(args)

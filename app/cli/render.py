@@ -8,7 +8,8 @@ applied over `--state FILE.json` when given.  `--light SPEC` (repeatable) sets l
 the state already has keeps what the SPEC does not name.  `--surface NAME` renders a
 built-in exact surface (`--level N`, default its automatic ladder's finest candidate)
 instead of FILE.  The picture is PNG, JPEG or TIFF by extension, written atomically.
-Bad input exits 2 with one line on stderr.
+Bad input exits 2 with one line on stderr.  The shading options, their help and their ranges
+come from the declarations in `core/options.py`.
 """
 from __future__ import annotations
 
@@ -20,44 +21,50 @@ from meshio_course.convert import load_any
 from meshio_course.resources import TEAPOT
 
 from .. import __version__
-from ..core.lights import Light, make_light
-from ..core.state import FIELDS, LIGHT0_ALIASES, MAX_LIGHTS, ShadingState, ShadingStateError
+from ..core.light import Light, make_light
+from ..core.options import LIGHT_OPTIONS, STATE_OPTIONS, Option
+from ..core.state import LIGHT0_ALIASES, MAX_LIGHTS, ShadingState, ShadingStateError
 from ..render.headless import MAX_SIZE, render_image
 from ..render.images import ImageSaveError, format_for, save_image
 from ..render.tessellation import LADDERS, mesher
+from .args import UsageError, parse_size
 
-__all__ = ["build_parser", "main", "parse_light"]
+__all__ = ["build_parser", "main", "parse_light", "shading_options"]
 
 _ALIASES = {"interpolation": ["--interp"], "normals_source": ["--normals"], "camera_position": ["--eye"]}
 # the options of light 0 under their names from before --light was repeatable
-_LIGHT0_OPTIONS = {"la": "light 0's ambient colour La", "ld": "light 0's diffuse colour Ld",
-                   "ls": "light 0's specular colour Ls",
-                   "light_positional": "light 0: true a point light, false directional"}
-_SPEC_KEYS = {"la": "la", "ld": "ld", "ls": "ls", "att": "attenuation", "spot": "spot_direction",
-              "cutoff": "spot_cutoff", "exponent": "spot_exponent"}
+_LIGHT0_OPTIONS = ("la", "ld", "ls", "light_positional")
+_SPEC_KEYS = {o.spec_key: name for name, o in LIGHT_OPTIONS.items() if o.spec_key}
 _SPEC_WORDS = {"directional": ("positional", False), "positional": ("positional", True),
                "off": ("on", False), "on": ("on", True)}
 
 
-class _Usage(Exception):
-    """A usage error found after parsing (a bad size, scale or value)."""
+def shading_options() -> dict[str, tuple[Option, str]]:
+    """Each shading option of the command: field name -> (its declaration, its help text)."""
+    out = {}
+    for name, o in STATE_OPTIONS.items():
+        if o.kind != "lights":
+            out[name] = (o, f"{o.help}; {o.range_text()} (default {o.default!r})")
+    for name in _LIGHT0_OPTIONS:
+        o = LIGHT_OPTIONS[LIGHT0_ALIASES[name]]
+        out[name] = (o, f"light 0: {o.help}; {o.range_text()}")
+    return out
 
 
-def _option_value(name, text):
-    default = FIELDS[name][0] if name in FIELDS else getattr(Light(), LIGHT0_ALIASES[name])
-    if isinstance(default, bool):
+def _option_value(name: str, option: Option, text: str):
+    if option.kind == "flag":
         t = text.strip().lower()
         if t in ("1", "true", "yes", "on"):
             return True
         if t in ("0", "false", "no", "off"):
             return False
         raise ShadingStateError(f"{name}: expected true or false, got {text!r}")
-    if isinstance(default, (int, float)):
+    if option.kind == "number":
         try:
             return float(text)
         except ValueError:
             raise ShadingStateError(f"{name}: expected a number, got {text!r}") from None
-    if name in ("ka_color", "kd_color", "ks_color") and text.strip().lower() in ("none", ""):
+    if option.optional and text.strip().lower() in ("none", ""):
         return None
     return text  # a choice or a vector "x,y,z": the state validates it
 
@@ -80,24 +87,13 @@ def parse_light(text: str, base: Light, index: int) -> Light:
         else:
             raise ShadingStateError(f"{where}: unknown item {item!r}; expected x,y,z then :key=value "
                                     f"({', '.join(_SPEC_KEYS)}) or :{', :'.join(_SPEC_WORDS)}")
-    for name in ("spot_cutoff", "spot_exponent"):
+    for name in [n for n, o in LIGHT_OPTIONS.items() if o.kind == "number"]:
         if name in fields:
             try:
                 fields[name] = float(fields[name])
             except ValueError:
                 raise ShadingStateError(f"{where}: {name}: expected a number, got {fields[name]!r}") from None
     return make_light({**dataclasses.asdict(base), **fields}, f"lights[{index}]")
-
-
-def _parse_size(text):
-    try:
-        w, h = text.lower().split("x")
-        w, h = int(w), int(h)
-    except ValueError:
-        raise _Usage(f"--size: expected WIDTHxHEIGHT such as 800x600, got {text!r}") from None
-    if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
-        raise _Usage(f"--size: width and height must be between 1 and {MAX_SIZE}, got {text!r}")
-    return w, h
 
 
 def build_parser() -> OneLineParser:
@@ -118,47 +114,41 @@ def build_parser() -> OneLineParser:
                    help=f"light 0, 1, ... (up to {MAX_LIGHTS}): x,y,z[:ld=r,g,b][:ls=..][:la=..][:att=a,b,c]"
                         "[:spot=sx,sy,sz][:cutoff=deg][:exponent=e][:directional][:off]")
     p.add_argument("--directional", action="store_true", help="light 0 is directional (from q)")
-    for name, (default, _, doc) in FIELDS.items():
-        if name == "lights":
-            continue
+    for name, (_, text) in shading_options().items():
         flags = ["--" + name.replace("_", "-")] + _ALIASES.get(name, [])
-        p.add_argument(*flags, dest="f_" + name, metavar="V", default=None,
-                       help=f"{doc} (default {default!r})".replace("%", "%%"))
-    for name, doc in _LIGHT0_OPTIONS.items():
-        p.add_argument("--" + name.replace("_", "-"), dest="f_" + name, metavar="V", default=None,
-                       help=doc.replace("%", "%%"))
+        p.add_argument(*flags, dest="f_" + name, metavar="V", default=None, help=text.replace("%", "%%"))
     return p
 
 
-def _one_line(e) -> str:
+def _one_line(e: BaseException) -> str:
     return " ".join(str(e).split("\n")[0].split()) or type(e).__name__
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         args = build_parser().parse_args(glue_negative_values(argv))
     except SystemExit as e:      # a usage error (already printed on one line), --help or --version
         return int(e.code or 0)
     try:
-        size = _parse_size(args.size)
+        size = parse_size(args.size)
         if not (args.scale > 0 and args.scale * max(size) <= MAX_SIZE):
-            raise _Usage(f"--scale: expected a positive number keeping the picture under {MAX_SIZE} px, "
+            raise UsageError(f"--scale: expected a positive number keeping the picture under {MAX_SIZE} px, "
                          f"got {args.scale:g}")
         if args.transparent and not format_for(args.output)[1]:
-            raise _Usage(f"{args.output}: JPEG cannot store transparency; use .png or .tiff")
+            raise UsageError(f"{args.output}: JPEG cannot store transparency; use .png or .tiff")
         state = ShadingState.load(args.state) if args.state else ShadingState()
         if len(args.light) > MAX_LIGHTS:
-            raise _Usage(f"--light: at most {MAX_LIGHTS} lights, got {len(args.light)}")
+            raise UsageError(f"--light: at most {MAX_LIGHTS} lights, got {len(args.light)}")
         lights = list(state.lights)
         for i, spec in enumerate(args.light):
             base = lights[i] if i < len(lights) else Light()
             lights[i:i + 1] = [parse_light(spec, base, i)]
         updates = {"lights": lights}
-        for name in [*FIELDS, *_LIGHT0_OPTIONS]:
+        for name, (option, _) in shading_options().items():
             text = getattr(args, "f_" + name, None)
             if text is not None:
-                updates[name] = _option_value(name, text)
+                updates[name] = _option_value(name, option, text)
         if args.directional:
             updates["light_positional"] = False
         state.update(**updates)
@@ -170,7 +160,7 @@ def main(argv=None) -> int:
             mesh = load_any(args.file)
         image = render_image(mesh, state, size, args.scale, args.transparent, fxaa=args.fxaa)
         save_image(args.output, image)
-    except (_Usage, ShadingStateError, ImageSaveError) as e:
+    except (UsageError, ShadingStateError, ImageSaveError) as e:
         print(f"shading-lab: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:
