@@ -10,7 +10,7 @@ from PIL import Image
 
 from meshio_course.surfaces import SubdividedSphere
 from shading_lab.cli import render as render_command
-from shading_lab.core.lights import Light
+from shading_lab.core.light import Light
 from shading_lab.core.state import MAX_LIGHTS, ShadingState, ShadingStateError
 from shading_lab.render.headless import render_image
 from shading_lab.render.tessellation import mesher
