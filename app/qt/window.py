@@ -29,18 +29,18 @@ from PySide6 import QtCore, QtGui, QtWidgets
 from ..core.state import FIELDS, ShadingState
 from ..render.lod import INTERACTIVE_FRAME, FrameBudget, Stopped, stand_in
 from ..render.scene import check_drawable
+from .export_dialog import ExportDialog
 from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
 from .loading import LoadError, MeshLoader, read_mesh
 from .panels.detail import SurfacePanel
-from .panels.export import ExportDialog
-from .panels.lighting import LightingPanel
+from .panels.lighting_dock import LightingPanel
 from .panels.readout import PointReadout
 from .panels.view import QuadView, SceneView
-from .panels.widgets import file_dialog
 from .settings import AppSettings
 from .status import StatusBar
 from .stills import StillFrames
+from .widgets import file_dialog
 
 __all__ = ["MainWindow", "start", "run", "OPEN_FILTERS", "DOCK_SHARE"]
 

@@ -11,8 +11,8 @@ from PySide6 import QtCore, QtGui, QtWidgets
 from meshio_course.resources import TEAPOT
 from shading_lab.core.camera import fitted_eye
 from shading_lab.core.state import FIELDS
-from shading_lab.qt.panels.widgets import ColorButton
 from shading_lab.qt.settings import AppSettings
+from shading_lab.qt.widgets import ColorButton
 from shading_lab.qt.window import OPEN_FILTERS, MainWindow, recent_label, start
 
 LEFT = QtCore.Qt.MouseButton.LeftButton

@@ -25,7 +25,7 @@ import time
 from PySide6 import QtCore, QtWidgets
 
 from ...render.tessellation import LADDERS, choose_level, fixed_levels, mesher
-from .widgets import Combo
+from ..widgets import Combo
 
 __all__ = ["SurfacePanel", "SURFACE_LABELS", "AUTOMATIC"]
 

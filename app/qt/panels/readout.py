@@ -11,7 +11,7 @@ import numpy as np
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...render.overlays import VECTOR_COLORS
-from .widgets import Combo
+from ..widgets import Combo
 
 __all__ = ["PointReadout", "format_probe"]
 

@@ -1,4 +1,4 @@
-"""Small editing widgets the panels are made of: combo boxes, spin boxes and sliders that leave the
+"""The widget kit the docks and dialogs are made of: combo boxes, spin boxes and sliders that leave the
 wheel to the dock unless they have focus, spin boxes that say when they refuse a value, a slider
 with a spin box, and a colour button.
 

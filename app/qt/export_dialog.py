@@ -12,8 +12,8 @@ import os
 
 from PySide6 import QtCore, QtWidgets
 
-from ...render.headless import render_image
-from ...render.images import FORMATS, dialog_filter, extension_for, save_image
+from ..render.headless import render_image
+from ..render.images import FORMATS, dialog_filter, extension_for, save_image
 from .widgets import file_dialog
 
 __all__ = ["ExportDialog", "export_screenshot", "ExportError"]

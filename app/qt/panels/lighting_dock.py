@@ -1,4 +1,4 @@
-"""The lighting panel: a dock whose widgets edit the one ShadingState, two-way.
+"""The Lighting dock (the lighting panel): a dock whose widgets edit the one ShadingState, two-way.
 
 A user's edit calls `state.update(...)`; the scene, subscribed to the state,
 re-renders.  Any change of the state (a preset, a loaded JSON file, another
@@ -23,8 +23,8 @@ from ...core.state import (
     ShadingState,
     ShadingStateError,
 )
-from .lights import LightsBox
-from .widgets import ColorButton, Combo, SliderSpin, file_dialog, spin
+from ..widgets import ColorButton, Combo, SliderSpin, file_dialog, spin
+from .lights_box import LightsBox
 
 __all__ = ["LightingPanel"]
 

@@ -1,4 +1,4 @@
-"""The lights box of the lighting dock: add, remove and select up to 8 lights, and edit the one
+"""The Lights box inside the Lighting dock: add, remove and select up to 8 lights, and edit the one
 selected (on/off, q, positional or directional, La, Ld, Ls, attenuation, spotlight).
 
 Like the rest of the dock it edits the one ShadingState (`state.set_light`, `state.update`)
@@ -8,9 +8,9 @@ from __future__ import annotations
 
 from PySide6 import QtCore, QtWidgets
 
-from ...core.lights import Light
+from ...core.light import Light
 from ...core.state import MAX_LIGHTS, ShadingState, ShadingStateError
-from .widgets import ColorButton, Combo, spin
+from ..widgets import ColorButton, Combo, spin
 
 __all__ = ["LightsBox", "light_label"]
 
