@@ -14,6 +14,7 @@ from PySide6 import QtCore, QtWidgets
 
 from ..render.headless import render_image
 from ..render.images import FORMATS, dialog_filter, extension_for, save_image
+from .signals import signals_blocked
 from .widgets import file_dialog
 
 __all__ = ["ExportDialog", "export_screenshot", "ExportError"]
@@ -116,9 +117,8 @@ class ExportDialog(QtWidgets.QDialog):
     def _format_chosen(self, name: str) -> None:
         if _format_of(self.path.text()) != name:
             root = os.path.splitext(self.path.text())[0]
-            self.path.blockSignals(True)
-            self.path.setText(root + extension_for(name))
-            self.path.blockSignals(False)
+            with signals_blocked(self.path):
+                self.path.setText(root + extension_for(name))
         self.transparent.setEnabled(_keeps_alpha(name))
         if not _keeps_alpha(name):
             self.transparent.setChecked(False)
@@ -126,9 +126,8 @@ class ExportDialog(QtWidgets.QDialog):
     def _path_edited(self, text: str) -> None:
         name = _format_of(text)
         if name and name != self.format.currentText():
-            self.format.blockSignals(True)
-            self.format.setCurrentText(name)
-            self.format.blockSignals(False)
+            with signals_blocked(self.format):
+                self.format.setCurrentText(name)
             self.transparent.setEnabled(_keeps_alpha(name))
 
     def browse(self) -> QtWidgets.QFileDialog:

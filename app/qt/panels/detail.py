@@ -25,6 +25,7 @@ import time
 from PySide6 import QtCore, QtWidgets
 
 from ...render.tessellation import LADDERS, choose_level, fixed_levels, mesher
+from ..signals import signals_blocked
 from ..widgets import Combo
 
 __all__ = ["SurfacePanel", "SURFACE_LABELS", "AUTOMATIC"]
@@ -136,18 +137,16 @@ class SurfacePanel(QtWidgets.QDockWidget):
         ladder = fixed_levels(name)
         if keep != AUTOMATIC and keep not in ladder:
             keep = min(ladder, key=lambda lv: abs(lv - int(keep)))
-        self.detail.blockSignals(True)
-        self.detail.clear()
-        self.detail.addItem("automatic", AUTOMATIC)
-        for lv in ladder:
-            self.detail.addItem(level_label(name, lv), lv)
-        self.detail.setCurrentIndex(max(self.detail.findData(keep), 0))
-        self.detail.blockSignals(False)
+        with signals_blocked(self.detail):
+            self.detail.clear()
+            self.detail.addItem("automatic", AUTOMATIC)
+            for lv in ladder:
+                self.detail.addItem(level_label(name, lv), lv)
+            self.detail.setCurrentIndex(max(self.detail.findData(keep), 0))
 
     def _set_controls(self, name: str, level) -> None:
-        self.surface.blockSignals(True)
-        self.surface.setCurrentIndex(self.surface.findData(name))
-        self.surface.blockSignals(False)
+        with signals_blocked(self.surface):
+            self.surface.setCurrentIndex(self.surface.findData(name))
         self._fill_levels(name, level)
         self._update_buttons()
 
