@@ -1,6 +1,7 @@
-"""The widget kit the docks and dialogs are made of: combo boxes, spin boxes and sliders that leave the
-wheel to the dock unless they have focus, spin boxes that say when they refuse a value, a slider
-with a spin box, and a colour button.
+"""The widget kit the docks and dialogs are made of: combo boxes, spin boxes and sliders that leave
+the wheel to the dock unless they have focus, spin boxes that say when they refuse a value, a
+slider with a spin box, a colour button, and `slider_for` / `spin_for` / `combo_for`, which make
+the control of a declared option (`core/options.py`: range, step, decimals, scale, tooltip).
 
 Two rules.  Two-way binding: `setValue`/`setColor` move the widget WITHOUT emitting (the state
 is the source of that value already); only a user's edit emits `valueChanged`/`colorChanged`.
@@ -11,10 +12,15 @@ scroll area.
 from __future__ import annotations
 
 import math
+from typing import Any, Callable
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-__all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "spin", "file_dialog"]
+from ..core.options import Option
+from .signals import signals_blocked
+
+__all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "spin", "file_dialog",
+           "slider_for", "spin_for", "combo_for", "set_combo"]
 
 _STEPS = 1000
 _REFUSED_STYLE = "border: 2px solid #d33;"
@@ -38,7 +44,7 @@ class _WheelNeedsFocus:
 class Combo(_WheelNeedsFocus, QtWidgets.QComboBox):
     """A combo box that changes with the wheel only when it has focus."""
 
-    def __init__(self, parent=None):
+    def __init__(self, parent: QtWidgets.QWidget | None = None):
         super().__init__(parent)
         self._take_focus_on_click()
 
@@ -46,7 +52,7 @@ class Combo(_WheelNeedsFocus, QtWidgets.QComboBox):
 class Slider(_WheelNeedsFocus, QtWidgets.QSlider):
     """A horizontal slider that moves with the wheel only when it has focus."""
 
-    def __init__(self, parent=None):
+    def __init__(self, parent: QtWidgets.QWidget | None = None):
         super().__init__(QtCore.Qt.Orientation.Horizontal, parent)
         self._take_focus_on_click()
 
@@ -57,7 +63,7 @@ class DoubleSpin(_WheelNeedsFocus, QtWidgets.QDoubleSpinBox):
 
     refused = QtCore.Signal(str)
 
-    def __init__(self, parent=None, what: str = "value"):
+    def __init__(self, parent: QtWidgets.QWidget | None = None, what: str = "value"):
         super().__init__(parent)
         self._take_focus_on_click()
         self.what = what
@@ -175,25 +181,28 @@ class SliderSpin(QtWidgets.QWidget):
     def setValue(self, v: float) -> None:  # noqa: N802 (Qt naming)
         """Show `v` without emitting valueChanged."""
         self._value = float(v)
-        for w, val in ((self.slider, self.to_slider(v)), (self.spin, float(v))):
-            w.blockSignals(True)
-            w.setValue(val)
-            w.blockSignals(False)
+        with signals_blocked(self.slider, self.spin):
+            self.slider.setValue(self.to_slider(v))
+            self.spin.setValue(float(v))
 
     def _slider_moved(self, i: int) -> None:
         v = round(self.from_slider(i), self.spin.decimals())
         self._value = v
-        self.spin.blockSignals(True)
-        self.spin.setValue(v)
-        self.spin.blockSignals(False)
+        with signals_blocked(self.spin):
+            self.spin.setValue(v)
         self.valueChanged.emit(v)
 
     def _spin_changed(self, v: float) -> None:
         self._value = float(v)
-        self.slider.blockSignals(True)
-        self.slider.setValue(self.to_slider(v))
-        self.slider.blockSignals(False)
+        with signals_blocked(self.slider):
+            self.slider.setValue(self.to_slider(v))
         self.valueChanged.emit(float(v))
+
+    def setToolTip(self, text: str) -> None:  # noqa: N802
+        """The same tooltip on the widget, its slider and its spin box."""
+        super().setToolTip(text)
+        self.slider.setToolTip(text)
+        self.spin.setToolTip(text)
 
 
 def spin(lo: float, hi: float, decimals: int = 2, step: float = 0.1, prefix: str = "", suffix: str = "",
@@ -207,6 +216,39 @@ def spin(lo: float, hi: float, decimals: int = 2, step: float = 0.1, prefix: str
     s.setPrefix(prefix)
     s.setSuffix(suffix)
     return s
+
+
+def slider_for(option: Option) -> SliderSpin:
+    """A SliderSpin for a declared number: its range, step, decimals, scale and tooltip."""
+    lo, hi = option.widget_range
+    w = SliderSpin(lo, hi, log_from=option.log_from if option.scale == "log" else None,
+                   decimals=option.decimals, step=option.step, what=option.name)
+    w.setToolTip(option.tip())
+    return w
+
+
+def spin_for(option: Option, prefix: str = "", what: str | None = None) -> DoubleSpin:
+    """A spin box for a declared number (or one component of a declared vector: `prefix` "x ")."""
+    lo, hi = option.widget_range
+    s = spin(lo, hi, option.decimals, option.step if option.step is not None else 0.1, prefix=prefix,
+             suffix=f" {option.unit}" if option.unit else "", what=what or option.label or option.name)
+    s.setToolTip(option.tip())
+    return s
+
+
+def combo_for(option: Option) -> Combo:
+    """A combo box offering a declared option's choices under their labels (data: the value)."""
+    c = Combo()
+    for value, label in option.labels().items():
+        c.addItem(label, value)
+    c.setToolTip(option.tip())
+    return c
+
+
+def set_combo(c: QtWidgets.QComboBox, value: Any) -> None:
+    """Select the item whose data is `value`, without emitting."""
+    with signals_blocked(c):
+        c.setCurrentIndex(c.findData(value))
 
 
 class ColorButton(QtWidgets.QPushButton):
@@ -226,7 +268,7 @@ class ColorButton(QtWidgets.QPushButton):
     def color(self) -> tuple[float, float, float]:
         return self._rgb
 
-    def setColor(self, rgb) -> None:  # noqa: N802
+    def setColor(self, rgb: Any) -> None:  # noqa: N802
         """Show `rgb` (0-1 floats; values above 1 are shown clamped) without emitting."""
         self._rgb = tuple(float(c) for c in rgb)
         self._paint()
@@ -256,7 +298,8 @@ class ColorButton(QtWidgets.QPushButton):
         self.colorChanged.emit(rgb)
 
 
-def file_dialog(parent, title: str, folder: str, filters: str, on_selected, *, save: bool = False,
+def file_dialog(parent: QtWidgets.QWidget, title: str, folder: str, filters: str,
+                on_selected: Callable[[str], Any], *, save: bool = False,
                 suffix: str | None = None) -> QtWidgets.QFileDialog:
     """Open a non-blocking Qt file dialog (tests answer it through `parent.file_dialog`);
     `on_selected(path)` runs when the user picks a file."""

@@ -1,10 +1,11 @@
-"""The Lighting dock (the lighting panel): a dock whose widgets edit the one ShadingState, two-way.
+"""The Lighting dock: its widgets edit the one ShadingState, two-way.
 
 A user's edit calls `state.update(...)`; the scene, subscribed to the state,
 re-renders.  Any change of the state (a preset, a loaded JSON file, another
 widget) moves the widgets here through the panel's own subscription, without
 echoing back.  The panel never touches VTK.  Things that are not part of the
-state (reset the camera, the 2x2 view, overlays) go out as signals for the window.
+state (reset the camera, the 2x2 view, overlays) go out as signals for the window.  Each
+control's range, step, label and tooltip come from the option's declaration (`core/options.py`).
 """
 from __future__ import annotations
 
@@ -12,37 +13,17 @@ import os
 
 from PySide6 import QtCore, QtWidgets
 
-from ...core.state import (
-    CAMERAS,
-    INTERPOLATIONS,
-    NORMALS_SOURCES,
-    PRESETS,
-    REPRESENTATIONS,
-    SPECULAR_MODELS,
-    TERMS,
-    ShadingState,
-    ShadingStateError,
-)
-from ..widgets import ColorButton, Combo, SliderSpin, file_dialog, spin
+from ...core.options import STATE_OPTIONS
+from ...core.state import PRESETS, ShadingState, ShadingStateError
+from ..signals import signals_blocked
+from ..widgets import ColorButton, Combo, SliderSpin, combo_for, file_dialog, set_combo, slider_for, spin_for
 from .lights_box import LightsBox
 
-__all__ = ["LightingPanel"]
+__all__ = ["LightingPanel", "SLIDERS", "COMBOS", "COLORS"]
 
-INTERP_LABELS = {"flat": "Flat", "gouraud": "Gouraud (per vertex)", "phong": "Phong (per pixel)"}
-NORMALS_LABELS = {"file": "from file", "constant": "constant weights", "area": "area weights",
-                  "angle": "angle weights", "max": "Max's weights"}
-CAMERA_LABELS = {"course": "course (identity view, HW#21)", "orbit": "orbit (perspective)"}
-REPR_LABELS = {"surface": "surface", "wireframe": "wireframe"}
-SPECULAR_LABELS = {"phong": "Phong: (r.v)^shininess", "blinn": "Blinn-Phong: (n.h)^shininess"}
-TERMS_LABELS = {"all": "all (ambient + diffuse + specular)", "ambient": "ambient only",
-                "diffuse": "diffuse only", "specular": "specular only"}
-
-
-def _combo(labels: dict[str, str], keys) -> QtWidgets.QComboBox:
-    c = Combo()
-    for k in keys:
-        c.addItem(labels.get(k, k), k)
-    return c
+SLIDERS = ("ka", "kd", "ks", "shininess")        # the state's fields each control edits
+COMBOS = ("specular", "interpolation", "normals_source", "representation", "terms", "camera")
+COLORS = ("color", "background")
 
 
 class LightingPanel(QtWidgets.QDockWidget):
@@ -60,40 +41,27 @@ class LightingPanel(QtWidgets.QDockWidget):
         self.setObjectName("LightingPanel")
         self.state = state
         self.file_dialog: QtWidgets.QFileDialog | None = None
-        self._syncing = False
         body = QtWidgets.QWidget()
         outer = QtWidgets.QVBoxLayout(body)
 
         # -- material ---------------------------------------------------------------
         g = QtWidgets.QGroupBox("Material (Phong)")
         f = QtWidgets.QFormLayout(g)
-        self.sliders: dict[str, SliderSpin] = {
-            "ka": SliderSpin(0, 1, step=0.01, what="ka"),
-            "kd": SliderSpin(0, 1, step=0.01, what="kd"),
-            "ks": SliderSpin(0, 1, step=0.01, what="ks"),
-            "shininess": SliderSpin(0, 100000, log_from=1, decimals=1, what="shininess"),
-        }
-        tips = {"ka": "ka: ambient reflection coefficient, 0-1", "kd": "kd: diffuse reflection coefficient, 0-1",
-                "ks": "ks: specular reflection coefficient, 0-1",
-                "shininess": "the specular exponent, 0-100000 (logarithmic slider; its left end is 0, "
-                             "where 0^0 = 1 makes the highlight fill the lit side)"}
+        self.sliders: dict[str, SliderSpin] = {name: slider_for(STATE_OPTIONS[name]) for name in SLIDERS}
         for name, w in self.sliders.items():
             w.setObjectName(f"slider_{name}")
-            w.setToolTip(tips[name])
-            w.slider.setToolTip(tips[name])
-            w.spin.setToolTip(tips[name])
             w.valueChanged.connect(lambda v, n=name: self._edit(**{n: v}))
             w.dragging.connect(self.interacting.emit)
             w.refused.connect(self.message)
             f.addRow(name, w)
-        self.specular = _combo(SPECULAR_LABELS, SPECULAR_MODELS)
-        self.specular.setToolTip("the specular term: Phong's reflection vector r or Blinn's halfway vector h")
+        self.combos: dict[str, Combo] = {name: combo_for(STATE_OPTIONS[name]) for name in COMBOS}
+        self.specular = self.combos["specular"]
         f.addRow("specular", self.specular)
         self.colors: dict[str, ColorButton] = {}
-        for name, label in (("color", "material colour"), ("background", "background")):
+        for name in COLORS:
+            label = STATE_OPTIONS[name].label
             b = ColorButton(f"Choose {label}")
-            b.setToolTip({"color": "the material's colour: the tint of the ambient and diffuse terms",
-                          "background": "the background colour behind the model"}[name])
+            b.setToolTip(STATE_OPTIONS[name].tip())
             b.setObjectName(f"color_{name}")
             b.colorChanged.connect(lambda rgb, n=name: self._edit(**{n: rgb}))
             self.colors[name] = b
@@ -109,41 +77,27 @@ class LightingPanel(QtWidgets.QDockWidget):
         # -- surface -----------------------------------------------------------------------
         gs = QtWidgets.QGroupBox("Surface")
         fs = QtWidgets.QFormLayout(gs)
-        self.interpolation = _combo(INTERP_LABELS, INTERPOLATIONS)
-        self.normals_source = _combo(NORMALS_LABELS, NORMALS_SOURCES)
-        self.representation = _combo(REPR_LABELS, REPRESENTATIONS)
-        self.terms = _combo(TERMS_LABELS, TERMS)
-        self.combos = {"interpolation": self.interpolation, "normals_source": self.normals_source,
-                       "representation": self.representation, "terms": self.terms,
-                       "specular": self.specular}
-        self.crease = spin(0, 180, 1, 1.0, suffix=" deg", what="crease angle")
+        self.interpolation = self.combos["interpolation"]
+        self.normals_source = self.combos["normals_source"]
+        self.representation = self.combos["representation"]
+        self.terms = self.combos["terms"]
+        self.crease = spin_for(STATE_OPTIONS["crease_angle"])
         self.crease.setSpecialValueText("off")
-        self.crease.setToolTip("split vertices along edges sharper than this angle, 0-180 degrees (off: 0)")
         self.crease.refused.connect(self.message)
         self.crease.valueChanged.connect(lambda v: self._edit(crease_angle=float(v)))
         self.quad = QtWidgets.QCheckBox("2x2: ambient, diffuse, specular, sum")
         self.quad.setToolTip("four views side by side: each term of the formula alone, and their sum")
         self.quad.toggled.connect(self.quad_view_toggled)
-        self.interpolation.setToolTip("flat: one normal per face; Gouraud: the formula at the vertices, colours "
-                                      "interpolated; Phong: normals interpolated, the formula per pixel")
-        self.normals_source.setToolTip("the vertex normals shaded: the file's, or computed with a weighting")
-        self.representation.setToolTip("the surface, or its edges only")
-        self.terms.setToolTip("show one term of the formula alone, or all three")
-        fs.addRow("interpolation", self.interpolation)
-        fs.addRow("normals", self.normals_source)
-        fs.addRow("crease angle", self.crease)
-        fs.addRow("representation", self.representation)
-        fs.addRow("terms", self.terms)
+        for name in ("interpolation", "normals_source", "crease_angle", "representation", "terms"):
+            o = STATE_OPTIONS[name]
+            fs.addRow(o.label or name, self.crease if name == "crease_angle" else self.combos[name])
         fs.addRow("", self.quad)
         outer.addWidget(gs)
 
         # -- camera --------------------------------------------------------------------------
         gc = QtWidgets.QGroupBox("Camera")
         hc = QtWidgets.QHBoxLayout(gc)
-        self.camera = _combo(CAMERA_LABELS, CAMERAS)
-        self.combos["camera"] = self.camera
-        self.camera.setToolTip("course: identity view and projection, the lecture's picture (HW#21); "
-                               "orbit: a perspective camera you turn with the mouse")
+        self.camera = self.combos["camera"]
         self.reset_button = QtWidgets.QPushButton("Reset")
         self.reset_button.setToolTip("orbit: back to the view where the model fits; course: the viewer c back "
                                      "at the lecture's (0, 0, 5)")
@@ -218,35 +172,21 @@ class LightingPanel(QtWidgets.QDockWidget):
     def sync_from_state(self, changed: set[str] | None = None) -> None:
         """Move every widget to the state's value (without emitting edits)."""
         s = self.state
-        self._syncing = True
-        try:
-            for name, w in self.sliders.items():
-                if changed is None or name in changed:
-                    w.setValue(getattr(s, name))
-            for name, b in self.colors.items():
-                if changed is None or name in changed:
-                    b.setColor(getattr(s, name))
-            for name, c in self.combos.items():
-                if changed is None or name in changed:
-                    self._set_combo(c, getattr(s, name))
-            if changed is None or "crease_angle" in changed:
-                self.crease.blockSignals(True)
+        for name, w in self.sliders.items():
+            if changed is None or name in changed:
+                w.setValue(getattr(s, name))          # SliderSpin and ColorButton never echo a set value
+        for name, b in self.colors.items():
+            if changed is None or name in changed:
+                b.setColor(getattr(s, name))
+        for name, c in self.combos.items():
+            if changed is None or name in changed:
+                set_combo(c, getattr(s, name))
+        if changed is None or "crease_angle" in changed:
+            with signals_blocked(self.crease):
                 self.crease.setValue(s.crease_angle)
-                self.crease.blockSignals(False)
-        finally:
-            self._syncing = False
-
-    @staticmethod
-    def _set_combo(c: QtWidgets.QComboBox, value) -> None:
-        i = c.findData(value)
-        c.blockSignals(True)
-        c.setCurrentIndex(i)
-        c.blockSignals(False)
 
     # -- widgets -> state ------------------------------------------------------------------------------
-    def _edit(self, **fields) -> None:
-        if self._syncing:
-            return
+    def _edit(self, **fields: object) -> None:
         try:
             self.state.update(**fields)
         except ShadingStateError as e:

@@ -1,29 +1,23 @@
-"""The Lights box inside the Lighting dock: add, remove and select up to 8 lights, and edit the one
-selected (on/off, q, positional or directional, La, Ld, Ls, attenuation, spotlight).
+"""The Lights box inside the Lighting dock: add, remove and select up to 8 lights, and edit the
+one selected (on/off, q, positional or directional, La, Ld, Ls, attenuation, spotlight).
 
 Like the rest of the dock it edits the one ShadingState (`state.set_light`, `state.update`)
-and follows it through its own subscription, without echoing back.
+and follows it through its own subscription, without echoing back.  Each control's range,
+step and tooltip come from the light field's declaration (`core/options.LIGHT_OPTIONS`).
 """
 from __future__ import annotations
 
 from PySide6 import QtCore, QtWidgets
 
 from ...core.light import Light
+from ...core.options import LIGHT_OPTIONS
 from ...core.state import MAX_LIGHTS, ShadingState, ShadingStateError
-from ..widgets import ColorButton, Combo, spin
+from ..signals import signals_blocked
+from ..widgets import ColorButton, combo_for, set_combo, spin_for
 
 __all__ = ["LightsBox", "light_label"]
 
-_TIPS = {
-    "la": "La: the light's ambient colour (0-10 per channel); the ambient term adds Ka La over the lights that are on",
-    "ld": "Ld: the light's diffuse colour (0-10 per channel)",
-    "ls": "Ls: the light's specular colour (0-10 per channel)",
-    "position": "q in scene units: the fitted model spans [-1, 1]; a directional light shines from q toward the origin",
-    "attenuation": "att = 1 / (a + b d + c d^2), d the distance to q in scene units; a > 0, b, c >= 0",
-    "spot_direction": "the cone's axis s, any length",
-    "spot_cutoff": "the cone's half-angle theta, 0-90 degrees: outside the cone a point gets only the ambient term",
-    "spot_exponent": "the falloff inside the cone: spot = max(-l.s, 0)^e",
-}
+_O = LIGHT_OPTIONS
 
 
 def light_label(index: int, light: Light) -> str:
@@ -50,7 +44,6 @@ class LightsBox(QtWidgets.QGroupBox):
     def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None):
         super().__init__("Lights", parent)
         self.state = state
-        self._syncing = False
         form = QtWidgets.QFormLayout(self)
         self.list = QtWidgets.QListWidget()
         self.list.setObjectName("lights_list")
@@ -63,52 +56,45 @@ class LightsBox(QtWidgets.QGroupBox):
         form.addRow(self.list)
         form.addRow(_row([self.add_button, self.remove_button]))
 
-        self.on = QtWidgets.QCheckBox("on")
+        self.on = QtWidgets.QCheckBox(_O["on"].label)
         self.on.setObjectName("light_on")
-        self.kind = Combo()
+        self.on.setToolTip(_O["on"].tip())
+        self.kind = combo_for(_O["positional"])
         self.kind.setObjectName("light_kind")
-        self.kind.addItem("positional (point at q)", True)
-        self.kind.addItem("directional (from q)", False)
         form.addRow(_row([self.on, self.kind]))
-        self.position = [spin(-100, 100, prefix=f"{a} ", what=f"q {a}") for a in "xyz"]
+        self.position = [spin_for(_O["position"], f"{a} ", what=f"q {a}") for a in "xyz"]
         for a, s in zip("xyz", self.position):
             s.setObjectName(f"light_{a}")
-            s.setToolTip(_TIPS["position"])
-        form.addRow("q (model box units)", _row(self.position))
+        form.addRow(_O["position"].label, _row(self.position))
         self.colors: dict[str, ColorButton] = {}
-        for name, label in (("la", "La (ambient)"), ("ld", "Ld (diffuse)"), ("ls", "Ls (specular)")):
+        for name in ("la", "ld", "ls"):
+            label = _O[name].label
             b = ColorButton(f"Choose {label}")
             b.setObjectName(f"color_{name}")
-            b.setToolTip(_TIPS[name])
+            b.setToolTip(_O[name].tip())
             b.colorChanged.connect(lambda rgb, n=name: self._edit_light(**{n: rgb}))
             self.colors[name] = b
             form.addRow(label, b)
-        self.attenuation = [spin(-100, 100, 3, 0.05, f"{k} ", what=f"attenuation {k}") for k in "abc"]
+        self.attenuation = [spin_for(_O["attenuation"], f"{k} ", what=f"attenuation {k}") for k in "abc"]
         for k, s in zip("abc", self.attenuation):
             s.setObjectName(f"attenuation_{k}")
-            s.setToolTip(_TIPS["attenuation"])
         form.addRow("attenuation", _row(self.attenuation))
-        self.spot = QtWidgets.QCheckBox("spotlight")
+        self.spot = QtWidgets.QCheckBox(_O["spot"].label)
         self.spot.setObjectName("light_spot")
-        self.spot.setToolTip("a cone of light around the axis s (positional lights only)")
-        self.spot_axis = [spin(-100, 100, prefix=f"{a} ", what=f"spot axis {a}") for a in "xyz"]
+        self.spot.setToolTip(_O["spot"].tip())
+        self.spot_axis = [spin_for(_O["spot_direction"], f"{a} ", what=f"spot axis {a}") for a in "xyz"]
         for a, s in zip("xyz", self.spot_axis):
             s.setObjectName(f"spot_{a}")
-            s.setToolTip(_TIPS["spot_direction"])
-        self.cutoff = spin(0, 90, 1, 1.0, suffix=" deg", what="cutoff")
+        self.cutoff = spin_for(_O["spot_cutoff"])
         self.cutoff.setObjectName("spot_cutoff")
-        self.cutoff.setToolTip(_TIPS["spot_cutoff"])
-        self.exponent = spin(0, 1000, 2, 1.0, what="spot exponent")
+        self.exponent = spin_for(_O["spot_exponent"])
         self.exponent.setObjectName("spot_exponent")
-        self.exponent.setToolTip(_TIPS["spot_exponent"])
         form.addRow(self.spot)
-        form.addRow("axis s", _row(self.spot_axis))
+        form.addRow(_O["spot_direction"].label, _row(self.spot_axis))
         form.addRow("cutoff, exponent", _row([self.cutoff, self.exponent]))
 
         for s in self.position + self.attenuation + self.spot_axis + [self.cutoff, self.exponent]:
             s.refused.connect(self.message)
-        self.on.setToolTip("whether this light shines (an off light adds nothing, not even La)")
-        self.kind.setToolTip("positional: a point at q; directional: parallel light from q toward the origin")
         self.list.currentRowChanged.connect(self._row_changed)
         self.add_button.clicked.connect(self.add_light)
         self.remove_button.clicked.connect(self.remove_light)
@@ -135,7 +121,7 @@ class LightsBox(QtWidgets.QGroupBox):
         return max(self.list.currentRow(), 0)
 
     def _row_changed(self, row: int) -> None:
-        if row >= 0 and not self._syncing:
+        if row >= 0:
             self._show_light()
             self.selected.emit(row)
 
@@ -169,9 +155,7 @@ class LightsBox(QtWidgets.QGroupBox):
             self.error.emit(str(e))
             self.sync_from_state()
 
-    def _edit_light(self, **fields) -> None:
-        if self._syncing:
-            return
+    def _edit_light(self, **fields: object) -> None:
         try:
             self.state.set_light(self.index, **fields)
         except ShadingStateError as e:
@@ -190,9 +174,8 @@ class LightsBox(QtWidgets.QGroupBox):
 
     def sync_from_state(self) -> None:
         """The list and the selected light's controls show the state (without emitting edits)."""
-        self._syncing = True
-        try:
-            lights = self.state.lights
+        lights = self.state.lights
+        with signals_blocked(self.list):
             row = min(self.list.currentRow(), len(lights) - 1)
             if self.list.count() != len(lights):
                 self.list.clear()
@@ -201,38 +184,27 @@ class LightsBox(QtWidgets.QGroupBox):
                 for i, x in enumerate(lights):
                     self.list.item(i).setText(light_label(i, x))
             self.list.setCurrentRow(max(row, 0))
-            self.add_button.setEnabled(len(lights) < MAX_LIGHTS)
-            self.remove_button.setEnabled(len(lights) > 1)
-            self._show_light()
-        finally:
-            self._syncing = False
+        self.add_button.setEnabled(len(lights) < MAX_LIGHTS)
+        self.remove_button.setEnabled(len(lights) > 1)
+        self._show_light()
 
     def _show_light(self) -> None:
         light = self.state.lights[min(self.index, len(self.state.lights) - 1)]
-        syncing, self._syncing = self._syncing, True
-        try:
-            for w, v in ((self.on, light.on), (self.spot, light.spot)):
-                w.blockSignals(True)
-                w.setChecked(v)
-                w.blockSignals(False)
-            self.kind.blockSignals(True)
-            self.kind.setCurrentIndex(self.kind.findData(light.positional))
-            self.kind.blockSignals(False)
-            for spins, values in ((self.position, light.position), (self.attenuation, light.attenuation),
-                                  (self.spot_axis, light.spot_direction),
-                                  ([self.cutoff], [light.spot_cutoff]), ([self.exponent], [light.spot_exponent])):
-                for s, v in zip(spins, values):
-                    s.blockSignals(True)
-                    s.setValue(v)
-                    s.blockSignals(False)
-            for name, b in self.colors.items():
-                b.setColor(getattr(light, name))
-            for w in (self.attenuation + self.spot_axis + [self.cutoff, self.exponent, self.spot]):
-                w.setEnabled(light.positional)
-            for w in self.spot_axis + [self.cutoff, self.exponent]:
-                w.setEnabled(light.positional and light.spot)
-        finally:
-            self._syncing = syncing
+        spins = self.position + self.attenuation + self.spot_axis + [self.cutoff, self.exponent]
+        values = [*light.position, *light.attenuation, *light.spot_direction, light.spot_cutoff,
+                  light.spot_exponent]
+        with signals_blocked(self.on, self.spot, *spins):
+            self.on.setChecked(light.on)
+            self.spot.setChecked(light.spot)
+            for s, v in zip(spins, values):
+                s.setValue(v)
+        set_combo(self.kind, light.positional)
+        for name, b in self.colors.items():
+            b.setColor(getattr(light, name))
+        for w in (self.attenuation + self.spot_axis + [self.cutoff, self.exponent, self.spot]):
+            w.setEnabled(light.positional)
+        for w in self.spot_axis + [self.cutoff, self.exponent]:
+            w.setEnabled(light.positional and light.spot)
 
     def detach(self) -> None:
         if self._unsubscribe is not None:
