@@ -76,7 +76,7 @@ class Option:
             return "true or false"
         if self.lo is None or self.hi is None:
             return ""
-        text = f"{self.lo:g}-{self.hi:g}" if self.lo >= 0 else f"{self.lo:g} to {self.hi:g}"
+        text = _span(self.lo, self.hi)
         if self.kind == "color":
             text += " per channel"
         elif self.kind in ("vector", "attenuation", "direction"):
@@ -116,6 +116,10 @@ class Option:
     def check(self, name: str, value: Any) -> Any:
         """The clean value, or ShadingStateError naming `name`."""
         return self.checker(name, value)
+
+
+def _span(lo: float, hi: float) -> str:
+    return f"{lo:g}-{hi:g}" if lo >= 0 else f"{lo:g} to {hi:g}"
 
 
 def _options(*options: Option) -> dict[str, Option]:
@@ -229,7 +233,7 @@ def markdown_table() -> str:
                 f"{o.default:g}" if isinstance(o.default, float) else str(o.default)
             accepted = o.range_text() + (" (log slider)" if o.scale == "log" else "")
             if o.panel_range is not None:
-                accepted += f" (panel {o.panel_range[0]:g}-{o.panel_range[1]:g})"
+                accepted += f" (panel {_span(*o.panel_range)})"
             step = "" if o.step is None else f"{o.step:g}"
             meaning = o.help.replace("|", "\\|")
             out.append(f"| `{prefix}{o.name}` | {default} | {accepted} | {step} | {meaning} |")
