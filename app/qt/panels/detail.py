@@ -21,10 +21,11 @@ and reports through signals: `shown(mesh)`, `message(str)`, `error(str)`.
 from __future__ import annotations
 
 import time
+from typing import Any
 
 from PySide6 import QtCore, QtWidgets
 
-from ...render.tessellation import LADDERS, choose_level, fixed_levels, mesher
+from ...render.tessellation import LADDERS, DetailChoice, choose_level, fixed_levels, mesher
 from ..signals import signals_blocked
 from ..widgets import Combo
 
@@ -66,13 +67,13 @@ class SurfacePanel(QtWidgets.QDockWidget):
     message = QtCore.Signal(str)        # one line for the status bar
     error = QtCore.Signal(str)          # one line for a message box
 
-    def __init__(self, window, parent: QtWidgets.QWidget | None = None):
+    def __init__(self, window: Any, parent: QtWidgets.QWidget | None = None):
         super().__init__("Surface", parent if parent is not None else window)
         self.setObjectName("SurfacePanel")
-        self.window = window
+        self.main: Any = window             # the MainWindow (QWidget.window() keeps its meaning)
         self.busy = False
         self.progress_dialog: QtWidgets.QProgressDialog | None = None
-        self.choice = None                  # the last DetailChoice (automatic)
+        self.choice: DetailChoice | None = None     # the last automatic choice
         self.shown_mesh = None              # the mesh this panel put on screen
         self.shown_what: tuple[str, int | str] | None = None   # (name, level or AUTOMATIC)
         self.shown_level: int | None = None
@@ -167,7 +168,7 @@ class SurfacePanel(QtWidgets.QDockWidget):
 
     def on_screen(self) -> bool:
         """True while the mesh in the main view is the one this panel put there."""
-        return self.shown_mesh is not None and self.window.view.mesh is self.shown_mesh
+        return self.shown_mesh is not None and self.main.view.mesh is self.shown_mesh
 
     # -- actions ------------------------------------------------------------------------------
     def apply(self) -> bool:
@@ -195,11 +196,11 @@ class SurfacePanel(QtWidgets.QDockWidget):
             return False
         name = self.name
         ladder = LADDERS[name][0]
-        size = self.window.view.viewport_size()
-        state = self.window.state.copy()    # the choice sees one state, whatever happens meanwhile
+        size = self.main.view.viewport_size()
+        state = self.main.state.copy()    # the choice sees one state, whatever happens meanwhile
         dlg = QtWidgets.QProgressDialog(f"Choosing the detail of {name} at {size[0]}x{size[1]}: "
                                         f"rendering the reference (level {LADDERS[name][1]})...",
-                                        "Cancel", 0, len(ladder), self.window)
+                                        "Cancel", 0, len(ladder), self.main)
         dlg.setWindowTitle("Shading Lab: detail")
         dlg.setWindowModality(QtCore.Qt.WindowModality.WindowModal)
         dlg.setMinimumDuration(0)
@@ -256,7 +257,7 @@ class SurfacePanel(QtWidgets.QDockWidget):
         """Put `mesh` in the main view (and the 2x2 view); on refusal keep the previous model."""
         shown_level = int(level if level is not None else what)
         try:
-            self.window.show_mesh(mesh, f"{name} (level {shown_level})")
+            self.main.show_mesh(mesh, f"{name} (level {shown_level})")
         except Exception as e:  # noqa: BLE001 -- the scene refused it
             return self._failed(name, e)
         self.shown_mesh = mesh
