@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import sys
+from typing import Any
 
 from meshio_course.cli.args import OneLineParser, glue_negative_values
 from meshio_course.convert import load_any
@@ -51,7 +52,7 @@ def shading_options() -> dict[str, tuple[Option, str]]:
     return out
 
 
-def _option_value(name: str, option: Option, text: str):
+def _option_value(name: str, option: Option, text: str) -> Any:
     if option.kind == "flag":
         t = text.strip().lower()
         if t in ("1", "true", "yes", "on"):
@@ -73,7 +74,7 @@ def parse_light(text: str, base: Light, index: int) -> Light:
     """Light `index` from a --light SPEC (see the module docstring), over `base`."""
     where = f"--light {index + 1} (lights[{index}])"
     head, *items = text.split(":")
-    fields = {"position": head}
+    fields: dict[str, Any] = {"position": head}
     for item in items:
         key, eq, value = item.partition("=")
         key = key.strip().lower()
@@ -144,7 +145,7 @@ def main(argv: list[str] | None = None) -> int:
         for i, spec in enumerate(args.light):
             base = lights[i] if i < len(lights) else Light()
             lights[i:i + 1] = [parse_light(spec, base, i)]
-        updates = {"lights": lights}
+        updates: dict[str, Any] = {"lights": lights}
         for name, (option, _) in shading_options().items():
             text = getattr(args, "f_" + name, None)
             if text is not None:

@@ -24,7 +24,10 @@ this per pixel and the VTK scene per vertex for true Gouraud shading; VTK's frag
 """
 from __future__ import annotations
 
+from typing import Any, Literal, overload
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .light import Light
 from .state import ShadingState
@@ -47,7 +50,8 @@ def _power(x, s) -> np.ndarray:
         return np.nan_to_num(np.power(np.maximum(x, 0.0), s), nan=0.0)
 
 
-def light_terms(light: Light, p, n, v, state: ShadingState) -> dict:
+def light_terms(light: Light, p: np.ndarray, n: np.ndarray, v: np.ndarray,
+                state: ShadingState) -> dict[str, Any]:
     """One light's l, r, h, its factors and its unweighted terms at points p with unit normals n
     and unit view vectors v: l, r, h (k, 3); ndotl, att, spot, S (k,)."""
     q = np.asarray(light.position, dtype=np.float64)
@@ -80,7 +84,14 @@ def light_terms(light: Light, p, n, v, state: ShadingState) -> dict:
             "rdotv": np.einsum("ij,ij->i", r, v), "ndoth": np.einsum("ij,ij->i", n, h)}
 
 
-def shade(p, n, state: ShadingState, eye, *, split: bool = False):
+@overload
+def shade(p: ArrayLike, n: ArrayLike, state: ShadingState, eye: ArrayLike, *,
+          split: Literal[False] = False) -> np.ndarray: ...
+@overload
+def shade(p: ArrayLike, n: ArrayLike, state: ShadingState, eye: ArrayLike, *,
+          split: Literal[True]) -> dict[str, Any]: ...
+def shade(p: ArrayLike, n: ArrayLike, state: ShadingState, eye: ArrayLike, *,
+          split: bool = False) -> np.ndarray | dict[str, Any]:
     """The formula at points `p` (k, 3) with unit normals `n` (k, 3), the viewer at `eye`.
 
     Returns the colour (k, 3), not clamped; with `split=True` a dict with v, the summed
@@ -91,6 +102,7 @@ def shade(p, n, state: ShadingState, eye, *, split: bool = False):
     """
     p = np.asarray(p, dtype=np.float64).reshape(-1, 3)
     n = np.asarray(n, dtype=np.float64).reshape(-1, 3)
+    assert isinstance(p, np.ndarray) and isinstance(n, np.ndarray)
     Ka, Kd, Ks = (np.asarray(k, dtype=np.float64) for k in state.coefficients())
     v = _towards(eye, p, n)
     ambient = np.zeros(p.shape)
@@ -111,11 +123,13 @@ def shade(p, n, state: ShadingState, eye, *, split: bool = False):
         specular = specular + t["specular"]
         per_light.append(t)
     use_a, use_d, use_s = state.selected_terms()
-    color = (ambient if use_a else 0.0) + (diffuse if use_d else 0.0) + (specular if use_s else 0.0)
-    color = color + np.zeros(p.shape)
+    color = np.zeros(p.shape)
+    for term, used in ((ambient, use_a), (diffuse, use_d), (specular, use_s)):
+        if used:
+            color = color + term
     if not split:
         return color
-    out = {"v": v, "ambient": ambient, "diffuse": diffuse, "specular": specular, "color": color,
+    out: dict[str, Any] = {"v": v, "ambient": ambient, "diffuse": diffuse, "specular": specular, "color": color,
            "lights": per_light}
     first = per_light[0] if per_light else {"l": np.zeros(p.shape), "r": np.zeros(p.shape),
                                             "h": np.zeros(p.shape), "ndotl": np.zeros(len(p)),

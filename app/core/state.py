@@ -66,7 +66,7 @@ class ShadingState:
 
     __slots__ = ("_values", "_subscribers")
 
-    def __init__(self, **fields):
+    def __init__(self, **fields: Any):
         object.__setattr__(self, "_values", {k: d for k, (d, _, _) in FIELDS.items()})
         object.__setattr__(self, "_subscribers", [])
         if fields:
@@ -84,7 +84,7 @@ class ShadingState:
     def __setattr__(self, name, value):
         self.update(**{name: value})
 
-    def update(self, **fields) -> set[str]:
+    def update(self, **fields: Any) -> set[str]:
         """Validate all of `fields` first, then apply them; notify once. Returns what changed:
         field names, with `lights` and the changed light-0 aliases when a light changed."""
         clean = {}
@@ -109,7 +109,7 @@ class ShadingState:
             self._notify(changed)
         return changed
 
-    def set_light(self, index: int, **fields) -> set[str]:
+    def set_light(self, index: int, **fields: Any) -> set[str]:
         """Change fields of light `index` (see core/light.py); one notification."""
         lights = list(self._values["lights"])
         if not 0 <= index < len(lights):

@@ -87,7 +87,7 @@ def _save_png(view, size, path):
         raise OSError(errno.EIO, f"cannot write the picture (VTK's error code {writer.GetErrorCode()})")
 
 
-def main(argv) -> int:
+def main(argv: list[str]) -> int:
     p = OneLineParser(prog="pvrender.py", error_name=NAME,
                       description="Render a mesh under a shading state with ParaView (pvbatch).")
     p.add_argument("file", metavar="FILE", help="mesh: the course format, or any format ParaView reads")

@@ -40,6 +40,7 @@ numbers).  How each part of the state is expressed:
 from __future__ import annotations
 
 import json
+from typing import Any
 
 import numpy as np
 from paraview import simple
@@ -86,7 +87,7 @@ def _course_frame(state: ShadingState, size):
     return frame, aspect, cx, cy
 
 
-def shader_replacements(state: ShadingState, size) -> list[dict]:
+def shader_replacements(state: ShadingState, size: tuple[int, int]) -> list[dict]:
     """ShaderReplacements entries: for the course camera, the positions and normals that light
     the model taken back out of the course frame (`_course_frame`), each vertex normal made
     unit (the model matrix scales unevenly); and a shininess above 128."""
@@ -107,7 +108,8 @@ def shader_replacements(state: ShadingState, size) -> list[dict]:
     return out
 
 
-def apply_state(state: ShadingState, source, view=None, size=(800, 600)) -> str | None:
+def apply_state(state: ShadingState, source: Any, view: Any = None,
+                size: tuple[int, int] = (800, 600)) -> str | None:
     """Show `source` in `view` (the active render view by default) at `size` shaded as `state`
     says; returns one warning naming what ParaView cannot express, or None."""
     view = view if view is not None else simple.GetActiveViewOrCreate("RenderView")

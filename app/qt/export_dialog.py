@@ -9,6 +9,8 @@ dialog asks as well).
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from PySide6 import QtCore, QtWidgets
 
@@ -16,6 +18,11 @@ from ..render.headless import render_image
 from ..render.images import FORMATS, dialog_filter, extension_for, save_image
 from .signals import signals_blocked
 from .widgets import file_dialog
+
+if TYPE_CHECKING:
+    from meshio_course.mesh import CourseMesh
+
+    from ..core.state import ShadingState
 
 __all__ = ["ExportDialog", "export_screenshot", "ExportError"]
 
@@ -35,8 +42,9 @@ class ExportError(Exception):
     """One-line reason an export did not happen."""
 
 
-def export_screenshot(mesh, state, path: str, size: tuple[int, int], scale: int = 1,
-                      transparent: bool = False, overwrite: bool = False, orbit_eye=None) -> str:
+def export_screenshot(mesh: CourseMesh, state: ShadingState, path: str, size: tuple[int, int], scale: int = 1,
+                      transparent: bool = False, overwrite: bool = False,
+                      orbit_eye: Sequence[float] | None = None) -> str:
     """Render `mesh` in `state` headlessly (the orbit camera at `orbit_eye`, as on screen) and
     write it to `path`; returns the path."""
     path = os.fspath(path)
@@ -67,8 +75,8 @@ class ExportDialog(QtWidgets.QDialog):
 
     exported = QtCore.Signal(str)
 
-    def __init__(self, mesh, state, size: tuple[int, int], folder: str, parent: QtWidgets.QWidget | None = None,
-                 orbit_eye=None):
+    def __init__(self, mesh: CourseMesh, state: ShadingState, size: tuple[int, int], folder: str,
+                 parent: QtWidgets.QWidget | None = None, orbit_eye: Sequence[float] | None = None):
         super().__init__(parent)
         self.setWindowTitle("Export Screenshot")
         self.mesh, self.state, self.orbit_eye = mesh, state, orbit_eye

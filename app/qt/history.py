@@ -21,7 +21,7 @@ MAX_STEPS = 200
 class StateHistory(QtCore.QObject):
     changed = QtCore.Signal()          # what can be undone or redone changed
 
-    def __init__(self, state: ShadingState, parent=None):
+    def __init__(self, state: ShadingState, parent: QtCore.QObject | None = None):
         super().__init__(parent)
         self.state = state
         self._undo: list[dict] = []    # the state before each step

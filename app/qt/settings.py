@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import math
 import os
+from collections.abc import Sequence
 
 from PySide6 import QtCore
 
@@ -106,7 +107,7 @@ class AppSettings:
         return None
 
     def set_geometry(self, data: QtCore.QByteArray) -> None:
-        self._qs.setValue("window/geometry", bytes(data).hex())
+        self._qs.setValue("window/geometry", bytes(data.data()).hex())
 
     # -- last folder --------------------------------------------------------------
     def last_folder(self) -> str:
@@ -165,7 +166,7 @@ class AppSettings:
             return None
         return eye
 
-    def set_orbit_eye(self, eye) -> None:
+    def set_orbit_eye(self, eye: Sequence[float] | None) -> None:
         self._qs.setValue("view/orbit_eye", "" if eye is None else json.dumps([float(x) for x in eye]))
 
     # -- shading state ----------------------------------------------------------------

@@ -6,13 +6,18 @@ long form (the box centre and lengths) in their tooltips.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from PySide6 import QtCore, QtGui, QtWidgets
+
+if TYPE_CHECKING:
+    from meshio_course.mesh import CourseMesh
 
 __all__ = ["StatusBar"]
 
 
 class StatusBar(QtWidgets.QStatusBar):
-    def __init__(self, parent=None):
+    def __init__(self, parent: QtWidgets.QWidget | None = None):
         super().__init__(parent)
         self.message_label = QtWidgets.QLabel("")
         self.message_label.setObjectName("status_message")
@@ -39,8 +44,8 @@ class StatusBar(QtWidgets.QStatusBar):
         else:
             self._timer.stop()
 
-    def showMessage(self, text: str, timeout: int = 0) -> None:  # noqa: N802 (Qt's name)
-        self.show_text(text, timeout)
+    def showMessage(self, text: str, timeout: int | None = 0) -> None:  # noqa: N802 (Qt's name)
+        self.show_text(text, timeout or 0)
 
     def currentMessage(self) -> str:  # noqa: N802
         return self.full_text
@@ -51,11 +56,11 @@ class StatusBar(QtWidgets.QStatusBar):
         self.message_label.setText(metrics.elidedText(self.full_text, QtCore.Qt.TextElideMode.ElideMiddle, width))
         self.message_label.setToolTip(self.full_text)
 
-    def resizeEvent(self, ev):  # noqa: N802
+    def resizeEvent(self, ev: QtGui.QResizeEvent) -> None:  # noqa: N802
         super().resizeEvent(ev)
         self._fit()
 
-    def show_mesh(self, mesh) -> None:
+    def show_mesh(self, mesh: CourseMesh | None) -> None:
         if mesh is None:
             self.counts.setText("no model")
             self.counts.setToolTip("")

@@ -12,7 +12,7 @@ scroll area.
 from __future__ import annotations
 
 import math
-from typing import Any, Callable
+from typing import Any, Callable, cast
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
@@ -32,7 +32,7 @@ class _WheelNeedsFocus:
     the wheel changes it only when it has focus; otherwise the wheel scrolls the dock (Qt's idiom)."""
 
     def _take_focus_on_click(self) -> None:
-        self.setFocusPolicy(QtCore.Qt.FocusPolicy.StrongFocus)
+        cast(QtWidgets.QWidget, self).setFocusPolicy(QtCore.Qt.FocusPolicy.StrongFocus)
 
     def wheelEvent(self, ev):  # noqa: N802
         if self.hasFocus():
@@ -99,7 +99,7 @@ class DoubleSpin(_WheelNeedsFocus, QtWidgets.QDoubleSpinBox):
         except ValueError:
             return None
 
-    def validate(self, text, pos):  # noqa: D401
+    def validate(self, text: str, pos: int) -> Any:  # noqa: D401
         result = super().validate(text, pos)
         state = result[0] if isinstance(result, tuple) else result
         if state == QtGui.QValidator.State.Invalid and text.strip():
@@ -110,7 +110,7 @@ class DoubleSpin(_WheelNeedsFocus, QtWidgets.QDoubleSpinBox):
                 self._refuse(f"{self.what}: {value:g} is outside {self._range_text()}; kept {self.value():g}")
         return result
 
-    def fixup(self, text):  # noqa: D401
+    def fixup(self, text: str) -> Any:  # noqa: D401
         """What was typed cannot stand (out of range, or half a number) when editing ends."""
         value = self._number(text)
         if value is None:
@@ -259,13 +259,13 @@ class ColorButton(QtWidgets.QPushButton):
     def __init__(self, title: str = "Choose a colour", parent: QtWidgets.QWidget | None = None):
         super().__init__(parent)
         self.title = title
-        self._rgb = (1.0, 1.0, 1.0)
+        self._rgb: tuple[float, ...] = (1.0, 1.0, 1.0)
         self.dialog: QtWidgets.QColorDialog | None = None
         self.setMinimumWidth(70)
         self.clicked.connect(self.open_dialog)
         self._paint()
 
-    def color(self) -> tuple[float, float, float]:
+    def color(self) -> tuple[float, ...]:
         return self._rgb
 
     def setColor(self, rgb: Any) -> None:  # noqa: N802
@@ -313,6 +313,6 @@ def file_dialog(parent: QtWidgets.QWidget, title: str, folder: str, filters: str
         dlg.setFileMode(QtWidgets.QFileDialog.FileMode.ExistingFile)
     dlg.fileSelected.connect(on_selected)
     dlg.finished.connect(dlg.deleteLater)
-    parent.file_dialog = dlg
+    parent.file_dialog = dlg  # type: ignore[attr-defined]  # the hook tests answer the dialog through
     dlg.open()
     return dlg

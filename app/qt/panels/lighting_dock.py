@@ -10,6 +10,7 @@ control's range, step, label and tooltip come from the option's declaration (`co
 from __future__ import annotations
 
 import os
+from typing import Callable
 
 from PySide6 import QtCore, QtWidgets
 
@@ -147,11 +148,11 @@ class LightingPanel(QtWidgets.QDockWidget):
                                  "0-10 degrees, where the surface is known",
                         "lights": "where the lights are: a ball at q (coloured Ld, grey when off), an arrow "
                                   "along a spot's axis or toward the origin for a directional light"}
-        for k, b in self.overlay_boxes.items():
-            b.setToolTip(overlay_tips[k])
-            b.setObjectName(f"overlay_{k}")
-            b.toggled.connect(lambda _=None: self.overlays_changed.emit(self.overlays()))
-            vo.addWidget(b)
+        for k, box in self.overlay_boxes.items():
+            box.setToolTip(overlay_tips[k])
+            box.setObjectName(f"overlay_{k}")
+            box.toggled.connect(lambda _=None: self.overlays_changed.emit(self.overlays()))
+            vo.addWidget(box)
         outer.addWidget(go)
         outer.addStretch(1)
 
@@ -160,7 +161,7 @@ class LightingPanel(QtWidgets.QDockWidget):
         scroll.setWidget(body)
         self.setWidget(scroll)           # the dock may shrink: its form scrolls
 
-        self._unsubscribe = state.subscribe(self._state_changed)
+        self._unsubscribe: Callable[[], None] | None = state.subscribe(self._state_changed)
         self.sync_from_state()
 
     # -- state -> widgets ---------------------------------------------------------------------------

@@ -7,6 +7,8 @@ step and tooltip come from the light field's declaration (`core/options.LIGHT_OP
 """
 from __future__ import annotations
 
+from typing import Callable
+
 from PySide6 import QtCore, QtWidgets
 
 from ...core.light import Light
@@ -111,7 +113,7 @@ class LightsBox(QtWidgets.QGroupBox):
                 lambda _=None: self._edit_light(spot_direction=tuple(x.value() for x in self.spot_axis)))
         self.cutoff.valueChanged.connect(lambda v: self._edit_light(spot_cutoff=float(v)))
         self.exponent.valueChanged.connect(lambda v: self._edit_light(spot_exponent=float(v)))
-        self._unsubscribe = state.subscribe(self._state_changed)
+        self._unsubscribe: Callable[[], None] | None = state.subscribe(self._state_changed)
         self.sync_from_state()
         self.list.setCurrentRow(0)
 
