@@ -14,7 +14,6 @@ from functools import cached_property
 from typing import Any, Callable, Literal
 
 from . import validation
-from .validation import ShadingStateError
 
 __all__ = ["Option", "STATE_OPTIONS", "LIGHT_OPTIONS", "MAX_LIGHTS", "INTERPOLATIONS", "NORMALS_SOURCES",
            "CAMERAS", "REPRESENTATIONS", "TERMS", "SPECULAR_MODELS", "markdown_table"]
@@ -61,22 +60,26 @@ class Option:
     spec_key: str = ""          # the key of `--light SPEC` items (`att=`, `cutoff=`)
 
     @property
+    def bounds(self) -> tuple[float, float]:
+        """(lo, hi), the accepted range of a number or of each component of a vector."""
+        if self.lo is None or self.hi is None:
+            raise TypeError(f"{self.name}: a {self.kind} option has no range")
+        return self.lo, self.hi
+
+    @property
     def widget_range(self) -> tuple[float, float]:
         """The range the panel's control offers."""
-        if self.panel_range is not None:
-            return self.panel_range
-        assert self.lo is not None and self.hi is not None, self.name
-        return self.lo, self.hi
+        return self.panel_range if self.panel_range is not None else self.bounds
 
     def range_text(self) -> str:
         """The accepted values in words: `0-1`, `0-90 deg`, `one of phong, blinn`."""
-        if self.kind in ("choice",):
+        if self.kind == "choice":
             return "one of " + ", ".join(map(str, self.choices))
         if self.kind == "flag":
             return "true or false"
         if self.lo is None or self.hi is None:
             return ""
-        text = _span(self.lo, self.hi)
+        text = _span(*self.bounds)
         if self.kind == "color":
             text += " per channel"
         elif self.kind in ("vector", "attenuation", "direction"):
@@ -95,23 +98,20 @@ class Option:
     @cached_property
     def checker(self) -> Callable[[str, Any], Any]:
         """The check `check(name, value)` of this option (see validation.py)."""
-        if self.kind == "number":
-            assert self.lo is not None and self.hi is not None
-            return validation.number(self.lo, self.hi)
-        if self.kind in ("vector", "color"):
-            assert self.lo is not None and self.hi is not None
-            return validation.vector(self.lo, self.hi, optional=self.optional)
         if self.kind == "choice":
             return validation.choice(self.choices)
         if self.kind == "flag":
             return validation.flag
+        if self.kind == "lights":
+            raise TypeError(f"{self.name}: the lights are checked by core/light.py (lights_from)")
+        lo, hi = self.bounds
+        if self.kind == "number":
+            return validation.number(lo, hi)
         if self.kind == "attenuation":
-            assert self.lo is not None and self.hi is not None
-            return validation.attenuation(self.lo, self.hi)
+            return validation.attenuation(lo, hi)
         if self.kind == "direction":
-            assert self.lo is not None and self.hi is not None
-            return validation.direction(self.lo, self.hi)
-        raise ShadingStateError(f"{self.name}: a {self.kind} option is checked by its owner")
+            return validation.direction(lo, hi)
+        return validation.vector(lo, hi, optional=self.optional)        # vector, color
 
     def check(self, name: str, value: Any) -> Any:
         """The clean value, or ShadingStateError naming `name`."""
