@@ -9,12 +9,20 @@ dialog asks as well).
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from PySide6 import QtCore, QtWidgets
 
-from ...render.headless import render_image
-from ...render.images import FORMATS, dialog_filter, extension_for, save_image
+from ..render.headless import render_image
+from ..render.images import FORMATS, dialog_filter, extension_for, save_image
+from .signals import signals_blocked
 from .widgets import file_dialog
+
+if TYPE_CHECKING:
+    from meshio_course.mesh import CourseMesh
+
+    from ..core.state import ShadingState
 
 __all__ = ["ExportDialog", "export_screenshot", "ExportError"]
 
@@ -34,8 +42,9 @@ class ExportError(Exception):
     """One-line reason an export did not happen."""
 
 
-def export_screenshot(mesh, state, path: str, size: tuple[int, int], scale: int = 1,
-                      transparent: bool = False, overwrite: bool = False, orbit_eye=None) -> str:
+def export_screenshot(mesh: CourseMesh, state: ShadingState, path: str, size: tuple[int, int], scale: int = 1,
+                      transparent: bool = False, overwrite: bool = False,
+                      orbit_eye: Sequence[float] | None = None) -> str:
     """Render `mesh` in `state` headlessly (the orbit camera at `orbit_eye`, as on screen) and
     write it to `path`; returns the path."""
     path = os.fspath(path)
@@ -66,8 +75,8 @@ class ExportDialog(QtWidgets.QDialog):
 
     exported = QtCore.Signal(str)
 
-    def __init__(self, mesh, state, size: tuple[int, int], folder: str, parent: QtWidgets.QWidget | None = None,
-                 orbit_eye=None):
+    def __init__(self, mesh: CourseMesh, state: ShadingState, size: tuple[int, int], folder: str,
+                 parent: QtWidgets.QWidget | None = None, orbit_eye: Sequence[float] | None = None):
         super().__init__(parent)
         self.setWindowTitle("Export Screenshot")
         self.mesh, self.state, self.orbit_eye = mesh, state, orbit_eye
@@ -116,9 +125,8 @@ class ExportDialog(QtWidgets.QDialog):
     def _format_chosen(self, name: str) -> None:
         if _format_of(self.path.text()) != name:
             root = os.path.splitext(self.path.text())[0]
-            self.path.blockSignals(True)
-            self.path.setText(root + extension_for(name))
-            self.path.blockSignals(False)
+            with signals_blocked(self.path):
+                self.path.setText(root + extension_for(name))
         self.transparent.setEnabled(_keeps_alpha(name))
         if not _keeps_alpha(name):
             self.transparent.setChecked(False)
@@ -126,9 +134,8 @@ class ExportDialog(QtWidgets.QDialog):
     def _path_edited(self, text: str) -> None:
         name = _format_of(text)
         if name and name != self.format.currentText():
-            self.format.blockSignals(True)
-            self.format.setCurrentText(name)
-            self.format.blockSignals(False)
+            with signals_blocked(self.format):
+                self.format.setCurrentText(name)
             self.transparent.setEnabled(_keeps_alpha(name))
 
     def browse(self) -> QtWidgets.QFileDialog:
