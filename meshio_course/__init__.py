@@ -17,13 +17,26 @@ from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:        # the same names, for type checkers and editors
     from .convert import from_polydata, load_any, save_any, to_polydata  # noqa: F401
-    from .format import CourseFormatError, ReadCancelled, read, write  # noqa: F401
+    from .course import open_mesh, read, warm_up, write  # noqa: F401
+    from .errors import (  # noqa: F401
+        CourseFormatError,
+        MeshFileError,
+        ObjError,
+        PlyError,
+        ReadCancelled,
+        StlError,
+        VtkError,
+        VtpError,
+    )
     from .mesh import CourseMesh, bounding_box, fit_matrix  # noqa: F401
 
 __version__ = "0.2.0"
 
 # public name -> the module that defines it
-_HOMES = {"read": "format", "write": "format", "CourseFormatError": "format", "ReadCancelled": "format",
+_HOMES = {"read": "course", "write": "course", "warm_up": "course", "open_mesh": "course",
+          "MeshFileError": "errors", "CourseFormatError": "errors", "PlyError": "errors",
+          "StlError": "errors", "VtkError": "errors", "VtpError": "errors", "ObjError": "errors",
+          "ReadCancelled": "errors",
           "CourseMesh": "mesh", "bounding_box": "mesh", "fit_matrix": "mesh",
           "load_any": "convert", "save_any": "convert", "to_polydata": "convert", "from_polydata": "convert"}
 

@@ -2,7 +2,7 @@
 
 Formats are recognised by content, not by extension (`sniff`): the course format,
 Wavefront OBJ, PLY, STL, VTP and legacy VTK.  `load_any` turns any path into a
-`CourseMesh` or raises `CourseFormatError` with one line naming the file: the other
+`CourseMesh` or raises a `MeshFileError` (of the format's class) with one line naming the file: the other
 formats are read by the project's own NumPy readers (`meshio_course.formats`), which check
 every count and index before using it, so no file can crash the process.  PLY is written by
 `formats.ply`, the others by VTK's writers, all through `atomic_path`.
@@ -18,8 +18,9 @@ import struct
 import numpy as np
 
 from . import formats
+from .course import open_mesh, read, sniff_wavefront, write
+from .errors import MeshFileError, ReadCancelled
 from .files import atomic_path
-from .format import CourseFormatError, ReadCancelled, open_mesh, read, sniff_wavefront, write
 from .mesh import UNIT_TOLERANCE, CourseMesh
 
 __all__ = ["to_polydata", "from_polydata", "sniff", "load_any", "save_any", "FORMATS",
@@ -103,15 +104,15 @@ def _sniff_head(head: bytes, size: int) -> str:
 
 
 def load_any(path, *, progress=None, index_base=None) -> CourseMesh:
-    """Read a mesh in any supported format, recognised by content; CourseFormatError (one line,
-    naming the file) for anything that is not a readable mesh."""
+    """Read a mesh in any supported format, recognised by content; a MeshFileError (one line,
+    naming the file, of the format's class) for anything that is not a readable mesh."""
     path = os.fspath(path)
     try:
         return _load(path, progress, index_base)
     except MemoryError:
-        raise CourseFormatError(path, None, None, "not enough memory to load this file") from None
+        raise MeshFileError(path, None, None, "not enough memory to load this file") from None
     except RecursionError:
-        raise CourseFormatError(path, None, None, "the file is nested too deeply to read") from None
+        raise MeshFileError(path, None, None, "the file is nested too deeply to read") from None
 
 
 def _load(path: str, progress, index_base) -> CourseMesh:

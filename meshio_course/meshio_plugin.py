@@ -11,7 +11,7 @@ from __future__ import annotations
 import meshio
 import numpy as np
 
-from .format import read, write
+from .course import read, write
 from .mesh import CourseMesh
 
 __all__ = ["read_meshio", "write_meshio"]

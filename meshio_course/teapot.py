@@ -14,7 +14,7 @@ import sys
 import numpy as np
 
 from . import bezier
-from .format import write
+from .course import write
 from .mesh import CourseMesh
 from .normals import vertex_normals
 from .resources import TEAPOT_PATCHES

@@ -178,7 +178,7 @@ def test_the_umask_is_read_without_changing_it():
 
 
 def test_warm_up_loads_the_compiled_tokenizer():
-    code = ("import sys; from meshio_course.format import warm_up; warm_up(); "
-            "assert 'meshio_course._scan' in sys.modules; print('ok')")
+    code = ("import sys; from meshio_course import warm_up; warm_up(); "
+            "assert 'meshio_course.course.compiled' in sys.modules; print('ok')")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and r.stdout.strip() == "ok", r.stderr

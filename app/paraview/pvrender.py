@@ -25,10 +25,10 @@ HERE = Path(__file__).resolve().parent
 runpy.run_path(str(HERE.parents[1] / "meshio_course" / "paraview" / "loader.py"))
 sys.modules["CourseFormat"].expose("shading_lab", HERE.parent)
 
+from meshio_course import MeshFileError  # noqa: E402
 from meshio_course.cli.args import OneLineParser  # noqa: E402
 from meshio_course.convert import sniff  # noqa: E402
 from meshio_course.files import atomic_path  # noqa: E402
-from meshio_course.format import CourseFormatError  # noqa: E402
 from shading_lab.core.state import ShadingState, ShadingStateError  # noqa: E402
 from shading_lab.paraview.state import apply_state  # noqa: E402
 
@@ -106,7 +106,7 @@ def main(argv) -> int:
         simple.Render(view)
         with atomic_path(args.output, ".png") as tmp:
             _save_png(view, size, tmp)
-    except (_Bad, ShadingStateError, CourseFormatError) as e:
+    except (_Bad, ShadingStateError, MeshFileError) as e:
         print(f"{NAME}: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:

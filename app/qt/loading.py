@@ -25,8 +25,8 @@ import threading
 
 from PySide6 import QtCore, QtWidgets
 
+from meshio_course import ReadCancelled, warm_up
 from meshio_course.convert import load_any
-from meshio_course.format import ReadCancelled, warm_up
 
 from ..core.background import lower_this_thread
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 import sys
 
 from .. import __version__
-from ..format import CourseFormatError, ReadCancelled
+from ..errors import MeshFileError, ReadCancelled
 from . import convert, info, normal
 from .args import OneLineParser, glue_negative_values, quiet_broken_pipe
 
@@ -33,7 +33,7 @@ def main(argv=None) -> int:
         return code
     except BrokenPipeError:
         return quiet_broken_pipe()
-    except (CourseFormatError, ValueError, OSError) as e:
+    except (MeshFileError, ValueError, OSError) as e:
         msg = str(e) if not isinstance(e, OSError) or not e.filename else f"{e.filename}: {e.strerror}"
         print(f"course-mesh: error: {msg}", file=sys.stderr)
         return 2

@@ -2,9 +2,11 @@
 
 No count, size, offset or index a file gives is used before it is checked against the file's
 length and the mesh it describes, so no input makes a reader read past its data, allocate
-beyond the file's size, or crash: every refusal is one `CourseFormatError` naming the file
-(and, for text, the line and column).  `read(fmt, path, data)` picks the reader; what they
-share is in `_common.py`, the text tokenizer in `_text.py`.  (`ply.write` writes PLY too.)
+beyond the file's size, or crash: every refusal is one error of the format's class
+(`meshio_course.errors`: `PlyError`, `StlError`, `VtkError`, `VtpError`, `ObjError`, each a
+`MeshFileError`) naming the file (and, for text, the line and column).  `read(fmt, path,
+data)` picks the reader; what they share is in `_common.py`, the text numbers in `_text.py`
+(through `meshio_course.course`'s engines).  (`ply.write` writes PLY too.)
 
 A reader's module is imported when a file of its format is first read, as f3d loads a reader
 plugin only for a file that needs it: a start-up on a course file pays for none of them.

@@ -1,5 +1,5 @@
-"""What the other formats' readers share: `fail` (the one-line error, at a line and column when
-the file is text), `polygons` and `strips` (cells to triangles, every corner count and index
+"""What the other formats' readers share: `fail` (the one-line error of the format's class, at a
+line and column when the file is text), `polygons` and `strips` (cells to triangles, every corner count and index
 checked first) and `finish` (the `CourseMesh`: finite points, repeated-index faces counted,
 given normals made unit).
 """
@@ -7,31 +7,33 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..format import CourseFormatError
+from ..course.tokens import line_col
+from ..errors import MeshFileError
 from ..mesh import CourseMesh, settle_given
-from ._text import line_col
 
 __all__ = ["fail", "polygons", "strips", "finish"]
 
 
-def fail(path: str, message: str, data: bytes | None = None, offset: int | None = None):
-    """The CourseFormatError for `message`; with `data` and `offset`, at that byte's line and column."""
+def fail(error: type[MeshFileError], path: str, message: str, data: bytes | None = None,
+         offset: int | None = None) -> MeshFileError:
+    """The `error` (the format's class) for `message`; with `data` and `offset`, at that byte's
+    line and column."""
     if data is None or offset is None:
-        return CourseFormatError(path, None, None, message)
+        return error(path, None, None, message)
     line, col = line_col(data, offset)
-    return CourseFormatError(path, line, col, message)
+    return error(path, line, col, message)
 
 
-def _refuse(path: str, what: str, k: int, message: str, where):
+def _refuse(error: type[MeshFileError], path: str, what: str, k: int, message: str, where):
     """`what k: message` at record k's place: `where(k)` gives (line, column) in a text file
     (column None when unknown) or words for the message, such as ' (byte 205)'."""
     spot = None if where is None else where(k)
     if isinstance(spot, tuple):
-        return CourseFormatError(path, spot[0], spot[1], f"{what} {k}: {message}")
-    return fail(path, f"{what} {k}{spot or ''}: {message}")
+        return error(path, spot[0], spot[1], f"{what} {k}: {message}")
+    return fail(error, path, f"{what} {k}{spot or ''}: {message}")
 
 
-def _checked(path, conn, offsets, n, name, noun, where):
+def _checked(error, path, conn, offsets, n, name, noun, where):
     """(conn, counts) after refusing a cell of fewer than three corners or an index outside 0..n-1."""
     conn = np.asarray(conn)
     offsets = np.asarray(offsets, dtype=np.int64)
@@ -39,22 +41,23 @@ def _checked(path, conn, offsets, n, name, noun, where):
     short = np.flatnonzero(counts < 3)
     if short.size:
         k = int(short[0])
-        raise _refuse(path, name, k, f"{int(counts[k])} {noun}(s): expected at least 3", where)
+        raise _refuse(error, path, name, k, f"{int(counts[k])} {noun}(s): expected at least 3", where)
     if conn.size:
         bad = (conn < 0) | (conn >= n)
         if bad.any():
             at = int(np.argmax(bad))
             k = int(np.searchsorted(offsets, at, side="right")) - 1
             expect = f"expected 0..{n - 1}" if n else "the file has no vertices"
-            raise _refuse(path, name, k, f"vertex index {int(conn[at])} out of range: {expect}", where)
+            raise _refuse(error, path, name, k, f"vertex index {int(conn[at])} out of range: {expect}", where)
     return conn.astype(np.int64, copy=False), counts
 
 
-def polygons(path: str, conn: np.ndarray, offsets: np.ndarray, n: int, name: str, where=None):
+def polygons(error: type[MeshFileError], path: str, conn: np.ndarray, offsets: np.ndarray, n: int,
+             name: str, where=None) -> np.ndarray:
     """Triangles (m, 3) int64 from polygons: polygon k is conn[offsets[k]:offsets[k+1]], fanned
     from its first corner.  Refuses a polygon of fewer than three corners and an index outside
     0..n-1, naming the polygon (`name` and its number) at its place (see `_refuse`)."""
-    conn, counts = _checked(path, conn, offsets, n, name, "corner", where)
+    conn, counts = _checked(error, path, conn, offsets, n, name, "corner", where)
     if counts.size and (counts == 3).all():
         return conn.reshape(-1, 3)
     tris = counts - 2
@@ -63,10 +66,10 @@ def polygons(path: str, conn: np.ndarray, offsets: np.ndarray, n: int, name: str
     return np.stack([conn[first], conn[first + j], conn[first + j + 1]], axis=1)
 
 
-def strips(path: str, conn: np.ndarray, offsets: np.ndarray, n: int, name: str, where=None):
+def strips(error: type[MeshFileError], path: str, conn: np.ndarray, offsets: np.ndarray, n: int, name: str, where=None):
     """Triangles (m, 3) int64 from triangle strips, as VTK decomposes them (every other one
     turned, so all keep the strip's orientation); checked as `polygons` checks."""
-    conn, counts = _checked(path, conn, offsets, n, name, "point", where)
+    conn, counts = _checked(error, path, conn, offsets, n, name, "point", where)
     tris = counts - 2
     first = np.repeat(np.asarray(offsets[:-1], np.int64), tris)
     i = np.arange(int(tris.sum())) - np.repeat(np.cumsum(tris) - tris, tris)
@@ -75,7 +78,7 @@ def strips(path: str, conn: np.ndarray, offsets: np.ndarray, n: int, name: str, 
     return np.stack([np.where(odd, b, a), np.where(odd, a, b), c], axis=1)
 
 
-def finish(path: str, points, faces, normals=None, warnings=(), where=None) -> CourseMesh:
+def finish(error: type[MeshFileError], path: str, points, faces, normals=None, warnings=(), where=None) -> CourseMesh:
     """The CourseMesh of checked arrays: refuses a NaN or infinite coordinate (naming the vertex
     at its place, see `_refuse`), counts faces that repeat an index, makes given normals unit."""
     points = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 3)
@@ -84,7 +87,7 @@ def finish(path: str, points, faces, normals=None, warnings=(), where=None) -> C
     if bad.any():
         k = int(np.argmax(bad.any(axis=1)))
         kind = "NaN" if np.isnan(points[k]).any() else "infinite"
-        raise _refuse(path, "vertex", k, f"{kind} coordinate: expected a finite number", where)
+        raise _refuse(error, path, "vertex", k, f"{kind} coordinate: expected a finite number", where)
     given = None if normals is None else np.asarray(normals, dtype=np.float64).reshape(-1, 3)
     normals, said = settle_given(points, faces, given)
     return CourseMesh(points, faces, normals, normals_given=normals is not None,

@@ -15,7 +15,7 @@ import re
 
 import numpy as np
 
-from ..format import CourseFormatError
+from ..errors import ObjError
 from ._common import finish, polygons
 from ._text import TokenError, take
 
@@ -143,7 +143,7 @@ def _walk_lines(path, data):
                 before.append((len(rows[b"v"]), len(rows[b"vt"]), len(rows[b"vn"])))
         elif key not in _IGNORED:
             text = key.decode("utf-8", "replace")[:20]
-            raise CourseFormatError(path, first + 1, 1, f"OBJ: unknown statement '{text}': "
+            raise ObjError(path, first + 1, 1, f"OBJ: unknown statement '{text}': "
                                     "expected v, vn, vt, f or another OBJ keyword")
     text = {k: b"".join(r + b"\n" for r in rows[k]) for k in _KINDS}
     return (text, {k: np.array(lines[k], np.int64) for k in _KINDS},
@@ -158,7 +158,7 @@ def _numbers(path, obj, key, least, most):
     bad = np.flatnonzero((counts < least) | (counts > most))
     if bad.size:
         k = int(bad[0])
-        raise CourseFormatError(path, int(obj.lines[key][k]), None,
+        raise ObjError(path, int(obj.lines[key][k]), None,
                                 f"OBJ: '{key.decode()}' with {int(counts[k])} numbers: expected "
                                 + (f"{least}" if least == most else f"{least} to {most}"))
     text = obj.text[key]
@@ -167,7 +167,7 @@ def _numbers(path, obj, key, least, most):
     except TokenError as t:
         k = text.count(b"\n", 0, t.offset)
         found = text.split(b"\n")[k].decode("utf-8", "replace").strip()[:40]
-        raise CourseFormatError(path, int(obj.lines[key][k]), None,
+        raise ObjError(path, int(obj.lines[key][k]), None,
                                 f"OBJ: '{key.decode()}': expected numbers, found '{found}'") from None
     if (counts == least).all():
         return values.reshape(-1, least)
@@ -237,7 +237,7 @@ def _bad_corner(path, obj, per_face, k):
     face = int(np.searchsorted(np.cumsum(per_face), k, side="right"))
     corner = k - int(per_face[:face].sum())
     found = obj.text[b"f"].split(b"\n")[face].split()[corner].decode("utf-8", "replace")[:30]
-    raise CourseFormatError(path, int(obj.lines[b"f"][face]), None,
+    raise ObjError(path, int(obj.lines[b"f"][face]), None,
                             f"OBJ: face {face}, corner {corner + 1}: expected 'v', 'v/vt', 'v/vt/vn' or "
                             f"'v//vn' with integer indices, found '{found}'")
 
@@ -254,7 +254,7 @@ def _resolve(path, obj, fields, per_face, column, kind, word, total):
         face = int(np.searchsorted(np.cumsum(per_face), k, side="right"))
         expect = (f"expected 1..{total}, or a negative index counting back" if total
                   else f"the file has no '{word}' lines")
-        raise CourseFormatError(path, int(obj.lines[b"f"][face]), None,
+        raise ObjError(path, int(obj.lines[b"f"][face]), None,
                                 f"OBJ: face {face}: {kind} index {int(idx[k])} out of range: {expect}")
     return out, given
 
@@ -266,7 +266,7 @@ def read(path: str, data: bytes):
     vn = _numbers(path, obj, b"vn", 3, 3)
     _numbers(path, obj, b"vt", 1, 3)
     if not obj.lines[b"f"].size:
-        return finish(path, points, np.zeros((0, 3), np.int64))
+        return finish(ObjError, path, points, np.zeros((0, 3), np.int64))
     fields, per_face = _corners(path, obj)
     v, _ = _resolve(path, obj, fields, per_face, 0, "vertex", "v", len(points))
     _resolve(path, obj, fields, per_face, 1, "texture coordinate", "vt", len(obj.lines[b"vt"]))
@@ -281,8 +281,8 @@ def read(path: str, data: bytes):
             warnings.append(f"{split} point(s) were split where their faces give them different normals")
     elif has_n.any():
         warnings.append("some corners name no normal: normals computed with angle weights")
-    faces = polygons(path, v, offsets, len(points), "OBJ face", where=where)
-    return finish(path, points, faces, normals, warnings, where=lambda k: (int(obj.lines[b"v"][k]), None))
+    faces = polygons(ObjError, path, v, offsets, len(points), "OBJ face", where=where)
+    return finish(ObjError, path, points, faces, normals, warnings, where=lambda k: (int(obj.lines[b"v"][k]), None))
 
 
 def _with_normals(v, n, points, vn):

@@ -14,9 +14,10 @@ import re
 
 import numpy as np
 
-from ..format import CourseFormatError
+from ..course.tokens import line_col
+from ..errors import PlyError
 from ._common import fail, finish, polygons
-from ._text import TokenError, integers, line_col, take, token_offset
+from ._text import TokenError, integers, take, token_offset
 
 __all__ = ["read", "write"]
 
@@ -29,8 +30,8 @@ _END = re.compile(rb"^end_header[ \t]*\r?\n", re.M)
 _COUNT = re.compile(r"[0-9]+")
 
 
-def _at(path: str, line: int, message: str) -> CourseFormatError:
-    return CourseFormatError(path, line, None, f"PLY header: {message}")
+def _at(path: str, line: int, message: str) -> PlyError:
+    return PlyError(path, line, None, f"PLY header: {message}")
 
 
 class _Element:
@@ -46,10 +47,10 @@ def _header(path: str, data: bytes):
     """(format byte order or None, [elements], body offset)."""
     found = _END.search(data, 0, min(len(data), _HEADER_LIMIT))
     if found is None:
-        raise fail(path, "PLY header without an 'end_header' line in its first 1 MiB")
+        raise fail(PlyError, path, "PLY header without an 'end_header' line in its first 1 MiB")
     lines = data[:found.start()].decode("ascii", "replace").splitlines()
     if not lines or lines[0].strip() != "ply":
-        raise fail(path, "PLY header: the first line must be 'ply'")
+        raise fail(PlyError, path, "PLY header: the first line must be 'ply'")
     order, seen_format, elements = None, False, []
     for no, line in enumerate(lines[1:], start=2):
         w = line.split()
@@ -81,7 +82,7 @@ def _header(path: str, data: bytes):
         else:
             raise _at(path, no, f"unknown PLY header line '{line.strip()[:40]}'")
     if not seen_format:
-        raise fail(path, "PLY header without a 'format' line")
+        raise fail(PlyError, path, "PLY header without a 'format' line")
     for e in elements:
         if e.count and not e.props:
             raise _at(path, e.line, f"element '{e.name}' has {e.count} records but no properties")
@@ -92,11 +93,11 @@ def _roles(path: str, elements):
     """(vertex element, face element or None, face list property name or None)."""
     vertex = next((e for e in elements if e.name == "vertex"), None)
     if vertex is None:
-        raise fail(path, "PLY header without a 'vertex' element")
+        raise fail(PlyError, path, "PLY header without a 'vertex' element")
     names = {p[0] for p in vertex.props if len(p) == 2}
     missing = [c for c in "xyz" if c not in names]
     if missing:
-        raise fail(path, f"PLY 'vertex' element without the propert{'y' if len(missing) == 1 else 'ies'} "
+        raise fail(PlyError, path, f"PLY 'vertex' element without the propert{'y' if len(missing) == 1 else 'ies'} "
                          f"{', '.join(missing)}")
     face = next((e for e in elements if e.name == "face"), None)
     if face is None:
@@ -104,7 +105,7 @@ def _roles(path: str, elements):
     lists = [p[0] for p in face.props if len(p) == 3]
     key = next((k for k in ("vertex_indices", "vertex_index") if k in lists), None)
     if key is None:
-        raise fail(path, "PLY 'face' element without a 'vertex_indices' list property")
+        raise fail(PlyError, path, "PLY 'face' element without a 'vertex_indices' list property")
     return vertex, face, key
 
 
@@ -119,7 +120,7 @@ def _binary(path: str, data: bytes, order: str, elements, pos: int):
         places.setdefault(e.name, lambda r, a=start, s=starts: f" (byte {s(r) + a})")
     rest = data[pos:]
     if rest.strip():
-        raise fail(path, f"PLY: {len(rest)} bytes after the last element ('{elements[-1].name}'): "
+        raise fail(PlyError, path, f"PLY: {len(rest)} bytes after the last element ('{elements[-1].name}'): "
                          "expected the end of the file")
     return tables, places
 
@@ -144,7 +145,7 @@ def _binary_element(path, data, order, e, pos):
 
 
 def _truncated(path, e, need, have):
-    return fail(path, f"truncated PLY: element '{e.name}' ({e.count} records) needs at least {need} "
+    return fail(PlyError, path, f"truncated PLY: element '{e.name}' ({e.count} records) needs at least {need} "
                       f"bytes, the file has {have} left")
 
 
@@ -201,7 +202,7 @@ def _walk_lists(path, data, order, e, pos):
         for i, p in enumerate(e.props):
             width = count_types[i].itemsize
             if pos + width > size:
-                raise fail(path, f"truncated PLY: record {r} of element '{e.name}' ends past the "
+                raise fail(PlyError, path, f"truncated PLY: record {r} of element '{e.name}' ends past the "
                                  f"end of the file (byte {size})")
             if len(p) == 2:
                 scalar_at[i][r] = pos
@@ -210,11 +211,11 @@ def _walk_lists(path, data, order, e, pos):
             c = int.from_bytes(data[pos:pos + width], "little" if order == "<" else "big",
                                signed=count_types[i].kind == "i")
             if c < 0:
-                raise fail(path, f"PLY: record {r} of element '{e.name}': list '{p[0]}' has a "
+                raise fail(PlyError, path, f"PLY: record {r} of element '{e.name}': list '{p[0]}' has a "
                                  f"negative length {c}")
             pos += width
             if pos + c * item_sizes[i] > size:
-                raise fail(path, f"truncated PLY: record {r} of element '{e.name}': list '{p[0]}' of "
+                raise fail(PlyError, path, f"truncated PLY: record {r} of element '{e.name}': list '{p[0]}' of "
                                  f"{c} items ends past the end of the file (byte {size})")
             starts[i][r], lengths[i][r] = pos, c
             pos += c * item_sizes[i]
@@ -250,7 +251,7 @@ def _ascii(path: str, data: bytes, elements, pos: int):
         if count > guess + 1:
             values, count, _ = take(data, pos, cap=count)
     except TokenError as t:
-        raise fail(path, "PLY: expected a number", data, t.offset) from None
+        raise fail(PlyError, path, "PLY: expected a number", data, t.offset) from None
     tables, places, k = {}, {}, 0
     for e in elements:
         table, after, first = _ascii_element(path, data, pos, values, count, e, k)
@@ -259,14 +260,14 @@ def _ascii(path: str, data: bytes, elements, pos: int):
         k = after
     if k < count:
         at = token_offset(data, pos, k)
-        raise fail(path, f"PLY: extra data after the last element ('{elements[-1].name}'): the elements "
+        raise fail(PlyError, path, f"PLY: extra data after the last element ('{elements[-1].name}'): the elements "
                          f"take {k} numbers, the file has {count}", data, at)
     return tables, places
 
 
 def _short(path, data, e, count):
     line, _ = line_col(data, len(data))
-    return CourseFormatError(path, line, None, f"truncated PLY: element '{e.name}' ({e.count} records) "
+    return PlyError(path, line, None, f"truncated PLY: element '{e.name}' ({e.count} records) "
                                                f"needs more numbers than the {count} the file has")
 
 
@@ -338,7 +339,7 @@ def _ascii_uniform(path, data, pos, e, rec, layout, k):
 def _check_integers(path, data, pos, e, p, items, token_of):
     bad = integers(items)
     if bad >= 0:
-        raise fail(path, f"PLY: element '{e.name}': list '{p[0]}' holds '{items[bad]:g}': expected "
+        raise fail(PlyError, path, f"PLY: element '{e.name}': list '{p[0]}' holds '{items[bad]:g}': expected "
                          "an integer", data, token_offset(data, pos, token_of(bad)))
 
 
@@ -362,7 +363,7 @@ def _ascii_walk(path, data, pos, values, count, e, k):
                 j += 1
                 continue
             if not (v >= 0 and v == int(v)):
-                raise fail(path, f"PLY: record {r} of element '{e.name}': list '{p[0]}' has length "
+                raise fail(PlyError, path, f"PLY: record {r} of element '{e.name}': list '{p[0]}' has length "
                                  f"'{v:g}': expected a non-negative integer", data,
                            token_offset(data, pos, j))
             c = int(v)
@@ -402,10 +403,10 @@ def read(path: str, data: bytes):
         faces = np.zeros((0, 3), np.int64)
     else:
         items, offsets = tables["face"][key]
-        faces = polygons(path, np.asarray(items, dtype=np.int64), offsets, len(points), "PLY face",
+        faces = polygons(PlyError, path, np.asarray(items, dtype=np.int64), offsets, len(points), "PLY face",
                          places["face"])
     del tables, v                    # the body's numbers: freed before the mesh is finished
-    return finish(path, points, faces, normals, where=places["vertex"])
+    return finish(PlyError, path, points, faces, normals, where=places["vertex"])
 
 
 def write(path: str, mesh) -> None:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..format import CourseFormatError
+from ..errors import StlError
 from ..mesh import weld
 from ._common import fail, finish
 from ._text import TokenError, take
@@ -55,12 +55,12 @@ def _ascii(path: str, data: bytes):
         body_start = no
         end = next((i for i in range(no, total) if lines[i].split()[:1] == [b"endsolid"]), None)
         if end is None:
-            raise fail(path, f"ASCII STL: the solid that starts on line {body_start} has no 'endsolid' line")
+            raise fail(StlError, path, f"ASCII STL: the solid that starts on line {body_start} has no 'endsolid' line")
         corners.append(_facets(path, lines, body_start, end))
         starts.append(body_start)
         no = end + 1
     if not corners:
-        raise fail(path, "ASCII STL without a 'solid'")
+        raise fail(StlError, path, "ASCII STL without a 'solid'")
     return np.concatenate(corners), [None]
 
 
@@ -104,12 +104,12 @@ def _find_bad(path, lines, first, end):
                 raise _line_error(path, no, f"expected {shown[want]}"
                                   + (" or 'endsolid'" if k == 0 else ""), words)
             k = (k + 1) % len(expect)
-    raise CourseFormatError(path, end + 1, None, "ASCII STL: 'endsolid' in the middle of a facet")
+    raise StlError(path, end + 1, None, "ASCII STL: 'endsolid' in the middle of a facet")
 
 
 def _line_error(path, no, message, words):
     found = b" ".join(words).decode("utf-8", "replace")[:40]
-    return CourseFormatError(path, no + 1, None, f"ASCII STL: {message}, found '{found}'")
+    return StlError(path, no + 1, None, f"ASCII STL: {message}, found '{found}'")
 
 
 def read(path: str, data: bytes):
@@ -120,13 +120,13 @@ def read(path: str, data: bytes):
         corners, (where,) = _ascii(path, data)
     else:
         size = 84 + 50 * int.from_bytes(data[80:84], "little") if len(data) >= 84 else 84
-        raise fail(path, f"binary STL of the wrong size: its count announces {size} bytes, the file "
+        raise fail(StlError, path, f"binary STL of the wrong size: its count announces {size} bytes, the file "
                          f"has {len(data)}")
     flat = corners.reshape(-1, 3)
     bad = ~np.isfinite(flat).all(axis=1)
     if bad.any():
         k = int(np.argmax(bad)) // 3
-        raise fail(path, f"STL triangle {k}{'' if where is None else where(k)}: a NaN or infinite "
+        raise fail(StlError, path, f"STL triangle {k}{'' if where is None else where(k)}: a NaN or infinite "
                          "coordinate: expected finite numbers")
     first, ids = weld(flat, rel_tol=0)
-    return finish(path, flat[first], ids.reshape(-1, 3))
+    return finish(StlError, path, flat[first], ids.reshape(-1, 3))

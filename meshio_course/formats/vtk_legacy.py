@@ -13,9 +13,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..format import CourseFormatError
+from ..course.tokens import line_col
+from ..errors import VtkError
 from ._common import fail, finish, polygons, strips
-from ._text import TokenError, integers, line_col, take
+from ._text import TokenError, integers, take
 
 __all__ = ["read"]
 
@@ -32,9 +33,9 @@ class _Cursor:
     def __init__(self, path: str, data: bytes, binary: bool, pos: int):
         self.path, self.data, self.binary, self.pos = path, data, binary, pos
 
-    def error(self, message: str, offset: int | None = None) -> CourseFormatError:
+    def error(self, message: str, offset: int | None = None) -> VtkError:
         line, col = line_col(self.data, self.pos if offset is None else offset)
-        return CourseFormatError(self.path, line, col, f"legacy VTK: {message}")
+        return VtkError(self.path, line, col, f"legacy VTK: {message}")
 
     def words(self):
         """The next non-blank line's words (as text), or None at the end of the file."""
@@ -91,16 +92,16 @@ def _header(path: str, data: bytes):
             lines.append(line)
         pos = end + 1
     if len(lines) < 4 or not lines[0].startswith(b"# vtk DataFile Version"):
-        raise fail(path, "legacy VTK: expected the header '# vtk DataFile Version', a title, "
+        raise fail(VtkError, path, "legacy VTK: expected the header '# vtk DataFile Version', a title, "
                          "ASCII or BINARY, and 'DATASET POLYDATA'")
     kind = lines[2].upper()
     if kind not in (b"ASCII", b"BINARY"):
-        raise fail(path, f"legacy VTK: line 3 must be ASCII or BINARY, found "
+        raise fail(VtkError, path, f"legacy VTK: line 3 must be ASCII or BINARY, found "
                          f"'{lines[2].decode('ascii', 'replace')[:20]}'")
     dataset = lines[3].split()
     if dataset[:1] != [b"DATASET"] or dataset[1:] != [b"POLYDATA"]:
         found = lines[3].decode("ascii", "replace")[:40]
-        raise fail(path, f"legacy VTK: expected 'DATASET POLYDATA' (only polygonal data is read), "
+        raise fail(VtkError, path, f"legacy VTK: expected 'DATASET POLYDATA' (only polygonal data is read), "
                          f"found '{found}'")
     return kind == b"BINARY", pos
 
@@ -274,16 +275,16 @@ def read(path: str, data: bytes):
             if context == "POINT_DATA" and "NORMALS" in attrs and normals is None:
                 normals = attrs["NORMALS"]
     if points is None:
-        raise fail(path, "legacy VTK: no POINTS section")
+        raise fail(VtkError, path, "legacy VTK: no POINTS section")
     if normals is not None and len(normals) != 3 * len(points):
-        raise fail(path, f"legacy VTK: POINT_DATA {len(normals) // 3} does not match the "
+        raise fail(VtkError, path, f"legacy VTK: POINT_DATA {len(normals) // 3} does not match the "
                          f"{len(points)} points")
     tris = [np.zeros((0, 3), np.int64)]
     if "POLYGONS" in cells:
-        tris.append(polygons(path, cells["POLYGONS"][1], cells["POLYGONS"][0], len(points),
+        tris.append(polygons(VtkError, path, cells["POLYGONS"][1], cells["POLYGONS"][0], len(points),
                              "legacy VTK polygon"))
     if "TRIANGLE_STRIPS" in cells:
-        tris.append(strips(path, cells["TRIANGLE_STRIPS"][1], cells["TRIANGLE_STRIPS"][0], len(points),
+        tris.append(strips(VtkError, path, cells["TRIANGLE_STRIPS"][1], cells["TRIANGLE_STRIPS"][0], len(points),
                            "legacy VTK triangle strip"))
-    return finish(path, points, np.concatenate(tris),
+    return finish(VtkError, path, points, np.concatenate(tris),
                   None if normals is None else np.asarray(normals, np.float64).reshape(-1, 3))

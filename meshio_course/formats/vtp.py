@@ -19,7 +19,7 @@ from xml.parsers import expat
 
 import numpy as np
 
-from ..format import CourseFormatError
+from ..errors import VtpError
 from ._common import fail, finish, polygons, strips
 from ._text import TokenError, integers, take
 
@@ -109,7 +109,7 @@ def _parse(path: str, data: bytes):
     if at >= 0:
         close = data.find(b">", at)
         if close < 0:
-            raise fail(path, "VTP: the <AppendedData> tag is not closed")
+            raise fail(VtpError, path, "VTP: the <AppendedData> tag is not closed")
         xml = data[:close + 1] + b"</AppendedData></VTKFile>"
         tail = data[close + 1:]
     doc = _Document()
@@ -123,13 +123,13 @@ def _parse(path: str, data: bytes):
     try:
         parser.Parse(xml, True)
     except _Refused as e:
-        raise fail(path, f"VTP: {e}") from None
+        raise fail(VtpError, path, f"VTP: {e}") from None
     except expat.ExpatError as e:
         raise _xml_error(path, e) from None
     if tail is not None:
         under = tail.find(b"_")
         if under < 0 or tail[:under].strip():
-            raise fail(path, "VTP: appended data must start with '_'")
+            raise fail(VtpError, path, "VTP: appended data must start with '_'")
         tail = tail[under + 1:]
         if doc.appended.get("encoding", "raw") == "base64":
             tail = tail[:tail.find(b"</AppendedData")] if b"</AppendedData" in tail else tail
@@ -137,7 +137,7 @@ def _parse(path: str, data: bytes):
 
 
 def _xml_error(path, e):
-    return CourseFormatError(path, e.lineno, e.offset + 1, f"VTP: not well-formed XML: "
+    return VtpError(path, e.lineno, e.offset + 1, f"VTP: not well-formed XML: "
                              f"{expat.ErrorString(e.code)}")
 
 
@@ -148,18 +148,18 @@ class _Decoder:
         self.path = path
         order = root.get("byte_order", "LittleEndian")
         if order not in ("LittleEndian", "BigEndian"):
-            raise fail(path, f"VTP: byte_order '{order[:20]}': expected LittleEndian or BigEndian")
+            raise fail(VtpError, path, f"VTP: byte_order '{order[:20]}': expected LittleEndian or BigEndian")
         self.order = "<" if order == "LittleEndian" else ">"
         header = root.get("header_type", "UInt32")
         if header not in ("UInt32", "UInt64"):
-            raise fail(path, f"VTP: header_type '{header[:20]}': expected UInt32 or UInt64")
+            raise fail(VtpError, path, f"VTP: header_type '{header[:20]}': expected UInt32 or UInt64")
         self.header = np.dtype(self.order + _TYPES[header])
         compressor = root.get("compressor")
         self.inflate = {None: None, "vtkZLibDataCompressor": zlib.decompressobj,
                         "vtkLZMADataCompressor": lzma.LZMADecompressor}.get(compressor, False)
         if self.inflate is False:
             hint = " (LZ4: re-save the file with zlib compression)" if "LZ4" in str(compressor) else ""
-            raise fail(path, f"VTP: compressor '{str(compressor)[:40]}' is not supported{hint}")
+            raise fail(VtpError, path, f"VTP: compressor '{str(compressor)[:40]}' is not supported{hint}")
         self.appended, self.encoding = appended, encoding
 
     def values(self, array: _Array, count: int, what: str) -> np.ndarray:
@@ -167,7 +167,7 @@ class _Decoder:
         a = array.attrs
         kind = a.get("type")
         if kind not in _TYPES:
-            raise fail(self.path, f"VTP {what}: type '{str(kind)[:20]}': expected one of {', '.join(_TYPES)}")
+            raise fail(VtpError, self.path, f"VTP {what}: type '{str(kind)[:20]}': expected one of {', '.join(_TYPES)}")
         dtype = np.dtype(self.order + _TYPES[kind])
         form = a.get("format", "ascii")
         if form == "ascii":
@@ -175,35 +175,35 @@ class _Decoder:
             try:
                 values, found, _ = take(text, 0, cap=count + 1)
             except TokenError:
-                raise fail(self.path, f"VTP {what}: expected numbers") from None
+                raise fail(VtpError, self.path, f"VTP {what}: expected numbers") from None
             if found != count:
-                raise fail(self.path, f"VTP {what}: expected {count} values, found {found}")
+                raise fail(VtpError, self.path, f"VTP {what}: expected {count} values, found {found}")
             return values
         if form == "binary":
             raw = self._base64("".join(array.text).encode("ascii", "replace"), count, dtype, what)
         elif form == "appended":
             if self.appended is None:
-                raise fail(self.path, f"VTP {what}: format 'appended' without <AppendedData>")
+                raise fail(VtpError, self.path, f"VTP {what}: format 'appended' without <AppendedData>")
             offset = a.get("offset", "")
             if not offset.isdigit():
-                raise fail(self.path, f"VTP {what}: offset '{offset[:20]}': expected a non-negative integer")
+                raise fail(VtpError, self.path, f"VTP {what}: offset '{offset[:20]}': expected a non-negative integer")
             if self.encoding == "base64":
                 raw = self._base64(self.appended[int(offset):], count, dtype, what)
             else:
                 raw = self._raw(self.appended, int(offset), count, dtype, what)
         else:
-            raise fail(self.path, f"VTP {what}: format '{form[:20]}': expected ascii, binary or appended")
+            raise fail(VtpError, self.path, f"VTP {what}: format '{form[:20]}': expected ascii, binary or appended")
         return np.frombuffer(raw, dtype, count=count)
 
     def _raw(self, blob: bytes, at: int, count: int, dtype, what: str) -> bytes:
         h = self.header.itemsize
         if self.inflate is None:
             if at + h > len(blob):
-                raise fail(self.path, f"VTP {what}: its appended offset {at} lies past the data")
+                raise fail(VtpError, self.path, f"VTP {what}: its appended offset {at} lies past the data")
             size = int(np.frombuffer(blob, self.header, 1, at)[0])
             self._check_size(size, count, dtype, what)
             if at + h + size > len(blob):
-                raise fail(self.path, f"VTP {what}: {size} bytes announced, {len(blob) - at - h} there")
+                raise fail(VtpError, self.path, f"VTP {what}: {size} bytes announced, {len(blob) - at - h} there")
             return blob[at + h:at + h + size]
         head = self._block_header(blob[at:], what)
         start = at + h * (3 + len(head[3]))
@@ -221,32 +221,32 @@ class _Decoder:
                     whole = base64.b64decode(text)
                     head, body = whole[:h], whole[h:]
                 if len(head) < h:
-                    raise fail(self.path, f"VTP {what}: the binary block is too short for its header")
+                    raise fail(VtpError, self.path, f"VTP {what}: the binary block is too short for its header")
                 size = int(np.frombuffer(head, self.header, 1)[0])
                 self._check_size(size, count, dtype, what)
                 if size > len(body):
-                    raise fail(self.path, f"VTP {what}: {size} bytes announced, {len(body)} there")
+                    raise fail(VtpError, self.path, f"VTP {what}: {size} bytes announced, {len(body)} there")
                 return body[:size]
             first = base64.b64decode(text[:_chars(h)])[:h]
             n_blocks = np.frombuffer(first, self.header, 1) if len(first) == h else np.zeros(0)
             if n_blocks.size == 0 or int(n_blocks[0]) > len(text):
-                raise fail(self.path, f"VTP {what}: a compressed block header that does not fit the data")
+                raise fail(VtpError, self.path, f"VTP {what}: a compressed block header that does not fit the data")
             chars = _chars(h * (3 + int(n_blocks[0])))
             header_bytes = base64.b64decode(text[:chars])
             head = self._block_header(header_bytes, what)
             blob = base64.b64decode(text[chars:])
         except binascii.Error as e:
-            raise fail(self.path, f"VTP {what}: bad base64 data ({e})") from None
+            raise fail(VtpError, self.path, f"VTP {what}: bad base64 data ({e})") from None
         return self._blocks(blob, 0, head, count, dtype, what)
 
     def _block_header(self, blob: bytes, what: str):
         """(blocks, block size, last block size, [compressed sizes]) from a compressed header."""
         h = self.header.itemsize
         if len(blob) < 3 * h:
-            raise fail(self.path, f"VTP {what}: the compressed block header is cut short")
+            raise fail(VtpError, self.path, f"VTP {what}: the compressed block header is cut short")
         n, size, last = (int(x) for x in np.frombuffer(blob, self.header, 3))
         if (3 + n) * h > len(blob):
-            raise fail(self.path, f"VTP {what}: {n} compressed blocks announced, the data cannot hold "
+            raise fail(VtpError, self.path, f"VTP {what}: {n} compressed blocks announced, the data cannot hold "
                                   "their sizes")
         sizes = [int(x) for x in np.frombuffer(blob, self.header, n, 3 * h)]
         return n, size, last, sizes
@@ -256,10 +256,10 @@ class _Decoder:
         total = (n - 1) * size + (last or size) if n else 0
         self._check_size(total, count, dtype, what)
         if at + sum(sizes) > len(blob):
-            raise fail(self.path, f"VTP {what}: compressed blocks of {sum(sizes)} bytes announced, "
+            raise fail(VtpError, self.path, f"VTP {what}: compressed blocks of {sum(sizes)} bytes announced, "
                                   f"{len(blob) - at} there")
         if total > _RATIO * max(sum(sizes), 1):
-            raise fail(self.path, f"VTP {what}: {total} bytes announced from {sum(sizes)} compressed: "
+            raise fail(VtpError, self.path, f"VTP {what}: {total} bytes announced from {sum(sizes)} compressed: "
                                   "more than compression can give")
         out = []
         for k, c in enumerate(sizes):
@@ -267,9 +267,9 @@ class _Decoder:
             try:
                 piece = self.inflate().decompress(blob[at:at + c], want + 1)
             except (zlib.error, lzma.LZMAError) as e:
-                raise fail(self.path, f"VTP {what}: compressed block {k} cannot be inflated ({e})") from None
+                raise fail(VtpError, self.path, f"VTP {what}: compressed block {k} cannot be inflated ({e})") from None
             if len(piece) != want:
-                raise fail(self.path, f"VTP {what}: compressed block {k} gives {len(piece)} bytes, "
+                raise fail(VtpError, self.path, f"VTP {what}: compressed block {k} gives {len(piece)} bytes, "
                                       f"{want} announced")
             out.append(piece)
             at += c
@@ -277,7 +277,7 @@ class _Decoder:
 
     def _check_size(self, size: int, count: int, dtype, what: str):
         if size != count * dtype.itemsize:
-            raise fail(self.path, f"VTP {what}: {size} bytes announced, {count} values of "
+            raise fail(VtpError, self.path, f"VTP {what}: {size} bytes announced, {count} values of "
                                   f"{dtype.itemsize} bytes expected")
 
 
@@ -289,7 +289,7 @@ def _chars(nbytes: int) -> int:
 def _count(path, attrs, key, what):
     text = attrs.get(key, "0")
     if not text.isdigit():
-        raise fail(path, f"VTP {what}: {key}='{text[:20]}': expected a non-negative integer")
+        raise fail(VtpError, path, f"VTP {what}: {key}='{text[:20]}': expected a non-negative integer")
     return int(text)
 
 
@@ -300,22 +300,22 @@ def _cells(path, dec, piece, k, name, points):
     if cells == 0:
         return np.zeros((0, 3), np.int64)
     if conn_a is None or off_a is None:
-        raise fail(path, f"VTP piece {k}: {cells} {name} without 'connectivity' and 'offsets' arrays")
+        raise fail(VtpError, path, f"VTP piece {k}: {cells} {name} without 'connectivity' and 'offsets' arrays")
     ends = _as_int(path, dec.values(off_a, cells, f"piece {k} {name} offsets"), f"piece {k} {name} offsets")
     if (ends < 0).any() or (np.diff(ends) < 0).any():
-        raise fail(path, f"VTP piece {k}: {name} offsets must not fall (nor be negative)")
+        raise fail(VtpError, path, f"VTP piece {k}: {name} offsets must not fall (nor be negative)")
     conn = _as_int(path, dec.values(conn_a, int(ends[-1]), f"piece {k} {name} connectivity"),
                    f"piece {k} {name} connectivity")
     offsets = np.r_[0, ends]
     cut = polygons if name == "Polys" else strips
-    return cut(path, conn, offsets, points, f"VTP piece {k} {name[:-1].lower()}")
+    return cut(VtpError, path, conn, offsets, points, f"VTP piece {k} {name[:-1].lower()}")
 
 
 def _as_int(path, values, what):
     if values.dtype.kind == "f":
         bad = integers(values)
         if bad >= 0:
-            raise fail(path, f"VTP {what}: value {bad} is not an integer")
+            raise fail(VtpError, path, f"VTP {what}: value {bad} is not an integer")
     return values.astype(np.int64)
 
 
@@ -323,21 +323,21 @@ def read(path: str, data: bytes):
     """The CourseMesh in the VTP bytes `data` of `path`."""
     doc, tail = _parse(path, data)
     if doc.root.get("type") != "PolyData":
-        raise fail(path, f"VTP: VTKFile type '{str(doc.root.get('type'))[:30]}': expected PolyData")
+        raise fail(VtpError, path, f"VTP: VTKFile type '{str(doc.root.get('type'))[:30]}': expected PolyData")
     if not doc.pieces:
-        raise fail(path, "VTP: no <Piece> in <PolyData>")
+        raise fail(VtpError, path, "VTP: no <Piece> in <PolyData>")
     encoding = (doc.appended or {}).get("encoding", "raw")
     if encoding not in ("raw", "base64"):
-        raise fail(path, f"VTP: AppendedData encoding '{encoding[:20]}': expected raw or base64")
+        raise fail(VtpError, path, f"VTP: AppendedData encoding '{encoding[:20]}': expected raw or base64")
     dec = _Decoder(path, doc.root, tail, encoding)
     points, normals, faces, base = [], [], [], 0
     for k, piece in enumerate(doc.pieces):
         n = _count(path, piece["attrs"], "NumberOfPoints", f"piece {k}")
         if n and piece.get("Points") is None:
-            raise fail(path, f"VTP piece {k}: {n} points without a <Points> array")
+            raise fail(VtpError, path, f"VTP piece {k}: {n} points without a <Points> array")
         comps = piece["Points"].attrs.get("NumberOfComponents", "1") if n else "3"
         if comps != "3":
-            raise fail(path, f"VTP piece {k}: Points with {comps[:10]} components: expected 3")
+            raise fail(VtpError, path, f"VTP piece {k}: Points with {comps[:10]} components: expected 3")
         p = dec.values(piece["Points"], 3 * n, f"piece {k} points") if n else np.zeros(0)
         points.append(np.asarray(p, np.float64).reshape(-1, 3))
         if piece.get("Normals") is not None and piece["Normals"].attrs.get("NumberOfComponents") == "3":
@@ -349,4 +349,4 @@ def read(path: str, data: bytes):
             faces.append(_cells(path, dec, piece, k, name, n) + base)
         base += n
     given = None if any(x is None for x in normals) else np.concatenate(normals)
-    return finish(path, np.concatenate(points), np.concatenate(faces), given)
+    return finish(VtpError, path, np.concatenate(points), np.concatenate(faces), given)

@@ -7,7 +7,7 @@ faces as triangles, float64 point normals ("Normals", the active normals), plus 
 index of each point and face (the global ids "GlobalPointIds" and "GlobalCellIds").
 
 Pieces: the reader sets CAN_HANDLE_PIECE_REQUEST; asked for piece k of N it returns the
-faces of its share and only the points they use (`meshio_course.pieces.read_piece`), so
+faces of its share and only the points they use (`meshio_course.course.pieces.read_piece`), so
 memory per process falls with N and the union of the pieces is the mesh.
 
 Messages: an error is one line, the `CourseFormatError` (path:line:col: what was expected
@@ -26,8 +26,8 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkStreamingDemandDrivenPipeline
 
 from ..convert import sniff
-from ..format import CourseFormatError, ReadCancelled
-from ..pieces import read_piece
+from ..course.pieces import read_piece
+from ..errors import CourseFormatError, MeshFileError, ReadCancelled
 
 __all__ = ["CourseReader", "EXTENSIONS", "INDEX_BASES", "polydata"]
 
@@ -38,7 +38,7 @@ INDEX_BASES = {-1: None, 0: 0, 1: 1}
 
 
 def polydata(piece) -> vtkPolyData:
-    """A vtkPolyData of a `meshio_course.pieces.Piece`: its points, triangles, normals and ids.
+    """A vtkPolyData of a `meshio_course.course.pieces.Piece`: its points, triangles, normals and ids.
 
     VTK reads the piece's arrays in place (no copy: a 10M-triangle mesh would otherwise be
     in memory twice); each VTK array keeps its NumPy array alive for as long as it lives.
@@ -111,7 +111,7 @@ class CourseReader(VTKPythonAlgorithmBase):
         """1 when `name` holds the course format by its content (not PLY, STL, VTK, Wavefront OBJ)."""
         try:
             return int(sniff(name) == "course")
-        except CourseFormatError:
+        except MeshFileError:
             return 0
 
     def RequestInformation(self, request, inInfo, outInfo):

@@ -1,5 +1,5 @@
 """The fuzz target, run in a child process: reads paths on stdin, one per line, and answers one
-line per path on stdout: `read`, `clean` (a CourseFormatError) or `other <Exception>: text`.
+line per path on stdout: `read`, `clean` (a MeshFileError) or `other <Exception>: text`.
 
 A read that succeeds is checked too: finite points, faces in range, normals of unit length (to
 UNIT_TOLERANCE, as the readers keep given ones), and normals recomputed with one of the four
@@ -12,7 +12,7 @@ import sys
 
 import numpy as np
 
-from meshio_course import CourseFormatError, load_any
+from meshio_course import MeshFileError, load_any
 from meshio_course.mesh import UNIT_TOLERANCE
 from meshio_course.normals import WEIGHTINGS, vertex_normals
 from meshio_course.normals import warm_up as warm_normals
@@ -34,7 +34,7 @@ def answer(path: str, weighting: str) -> str:
     try:
         mesh = load_any(path)
         check(mesh, weighting)
-    except CourseFormatError:
+    except MeshFileError:
         return "clean"
     except Exception as e:  # noqa: BLE001 -- every other exception is what the soak counts
         text = " ".join(str(e).split())[:160]

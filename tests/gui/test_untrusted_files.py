@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.test_untrusted_formats import REFUSED
+from tests.meshio_course.formats.test_untrusted_formats import REFUSED
 
 
 def _assert_still_shows(window, before, frame_before, name):

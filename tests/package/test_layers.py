@@ -21,7 +21,7 @@ LAYERS = {"docs": 0, "core": 0, "oracle": 1, "render": 1, "paraview": 1, "qt": 2
 # what a module may import inside a function: dependencies that take a noticeable time to
 # load and that the module's docstring says it loads on first use
 DEFERRED = ("numba", "sympy", "pyvista", "PIL", "PySide6", "vtkmodules.vtkIO", "vtkmodules.vtkCommonCore",
-            "meshio_course.normals._kernels", "meshio_course._scan", "shading_lab.render._cull_kernels",
+            "meshio_course.normals._kernels", "meshio_course.course.compiled", "shading_lab.render._cull_kernels",
             "shading_lab.qt.window", "concurrent.futures")
 
 

@@ -46,7 +46,8 @@ def good(tmp_path_factory):
 
 def test_pvpython_reads_what_read_reads(paraview, tmp_path, good):
     data, messages, env = _read_in_paraview(paraview, tmp_path, good)
-    assert "meshio_course._scan_numpy" in env["modules"] and "meshio_course._scan" not in env["modules"]
+    assert "meshio_course.course.numpy_engine" in env["modules"]
+    assert "meshio_course.course.compiled" not in env["modules"]
     for i, path in enumerate(good):
         mesh = mc.read(path)
         assert data[f"{i}_n"].tolist() == [mesh.n_points, mesh.n_faces], path

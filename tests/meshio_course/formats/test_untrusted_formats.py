@@ -95,7 +95,7 @@ def test_an_obj_with_more_normals_than_points_reads_without_a_word(tmp_path):
 
 _MUTATE = r"""
 import sys, numpy as np
-from meshio_course import load_any, CourseFormatError
+from meshio_course import load_any, MeshFileError
 data = open(sys.argv[1], "rb").read()
 rng = np.random.default_rng(0)
 counts = {"read": 0, "clean": 0}
@@ -106,7 +106,7 @@ for k in range(int(sys.argv[3])):
     open(sys.argv[2], "wb").write(bytes(b))
     try:
         load_any(sys.argv[2]); counts["read"] += 1
-    except CourseFormatError:
+    except MeshFileError:
         counts["clean"] += 1
 print(counts["read"], counts["clean"])
 """

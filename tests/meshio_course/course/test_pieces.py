@@ -9,19 +9,18 @@ import numpy as np
 import pytest
 
 import meshio_course as mc
-from meshio_course.pieces import piece_of, read_piece
+from meshio_course.course.pieces import piece_of, read_piece
 from meshio_course.teapot import build_teapot
 from tests import corpus
 
 
 @pytest.fixture(autouse=True, params=["compiled", "numpy"])
 def tokenizer(request, monkeypatch):
-    """Files of every size streamed (a zero size threshold), by either tokenizer."""
-    import meshio_course._scan_numpy as numpy_scan
-    import meshio_course.format as fmt
-    monkeypatch.setattr(fmt, "SMALL_FILE", -1)
-    if request.param == "numpy":
-        monkeypatch.setattr(fmt, "_tokenizer", lambda: numpy_scan)
+    """Every test runs through both engines: the NumPy one (small files, and Python without
+    numba; forced here for every size) and the compiled one (large files; forced here by a
+    negative size threshold)."""
+    from meshio_course.course import stream
+    monkeypatch.setattr(stream, "SMALL_FILE", -1 if request.param == "compiled" else 1 << 62)
     return request.param
 
 
@@ -137,7 +136,7 @@ LATE_BAD = {
 
 @pytest.fixture
 def small_chunks(monkeypatch):
-    import meshio_course.format as fmt
+    from meshio_course.course import stream as fmt
     monkeypatch.setattr(fmt, "CHUNK", 256)
 
 
@@ -146,7 +145,7 @@ def test_pieces_stream_files_whose_parts_cross_chunks(tmp_path, small_chunks, mo
     path = corpus.write_all(tmp_path, {name: EDGES[name]})[name]
     whole = mc.read(path)
     expected = [piece_of(whole, k, 2) for k in range(2)]
-    import meshio_course.pieces as pieces
+    import meshio_course.course.pieces as pieces
     monkeypatch.setattr(pieces, "piece_of", lambda *a: pytest.fail("fell back to read"))
     for k in range(2):
         _same(read_piece(path, k, 2), expected[k])

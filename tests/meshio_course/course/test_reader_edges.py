@@ -12,13 +12,14 @@ import numpy as np
 import pytest
 
 import meshio_course as mc
-import meshio_course.format as fmt
+import meshio_course.course.reader as reader_module
 from meshio_course import CourseFormatError
+from meshio_course.course import stream as fmt
 
 TETRA = b"4 4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 2 1\n0 1 3\n0 3 2\n1 2 3\n"
 
 
-@pytest.fixture(params=["python", "compiled"])
+@pytest.fixture(params=["numpy", "compiled"])
 def tokenizer(request, monkeypatch):
     if request.param == "compiled":
         monkeypatch.setattr(fmt, "SMALL_FILE", -1)
@@ -132,7 +133,7 @@ def test_streams_and_devices_are_refused_by_read_and_load_any_at_once(tmp_path, 
 def test_a_binary_data_error_reads_only_a_bounded_prefix(tmp_path, monkeypatch):
     path = tmp_path / "m.obj"
     path.write_bytes(b"3 1\n0 0 0\n" + b"\x00\x01" * 400_000)
-    monkeypatch.setattr(fmt._Reader, "_whole", lambda self: pytest.fail("read the whole file"))
+    monkeypatch.setattr(reader_module._Reader, "_whole", lambda self: pytest.fail("read the whole file"))
     err = error_of(path)
     assert (err.line, err.col) == (3, 1) and err.message.startswith("binary data")
 

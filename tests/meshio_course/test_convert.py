@@ -145,7 +145,7 @@ def test_meshio_course_imports_without_qt_or_vtk():
             "bad = [k for k in sys.modules if k.split('.')[0] in ('PySide6', 'vtk', 'vtkmodules', 'pyvista')]; "
             "print(bad)")
     from pathlib import Path
-    teapot = Path(__file__).resolve().parent.parent / "resources" / "teapot.obj"
+    teapot = Path(__file__).resolve().parents[2] / "resources" / "teapot.obj"
     r = subprocess.run([sys.executable, "-c", code, str(teapot)], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "[]"

@@ -1,11 +1,12 @@
-"""The course format's tokenizer: numba kernels that turn text bytes into float64 values.
+"""The compiled engine: numba kernels that apply the token rules (`tokens`) to text bytes.
 
-Owned here: splitting on any whitespace, skipping `#` and `//` comments to the end of
-the line, parsing numbers (correctly rounded on the fast paths: Clinger's for up to 2**53 and
-10**+-22, two-double arithmetic for 16 to 19 significant digits; tokens they cannot round
-for certain are handed back to Python's float()), and locating a token's
-line and column for error messages.  Everything is compiled once and cached on disk; the
-kernels a large read spends its time in release the GIL, so a window reading in a thread stays live.
+`scan` turns tokens into float64 values (correctly rounded on the fast paths: Clinger's for
+up to 2**53 and 10**+-22, two-double arithmetic for 16 to 19 significant digits; tokens they
+cannot round for certain are handed back to Python's float()), `locate_token` finds a token
+for an error message, `index_stats` and `to_indices_inplace` turn face values into indices.
+Imported on the first large read (numba is slow to load); compiled once and cached on disk.
+The kernels a large read spends its time in release the GIL, so a window reading in a
+thread stays live.  `numpy_engine` has the same interface without numba.
 """
 from __future__ import annotations
 
@@ -14,15 +15,11 @@ import math
 import numpy as np
 from numba import njit
 
-# status codes returned by scan()
-OK = 0          # reached the end of the buffer
-STOPPED = 1     # stored `stop` tokens
-BAD_TOKEN = 2   # a token that is not a number: err_pos is its first byte
-SLOW_FULL = 3   # the slow-token list is full: fix those and call again from pos
+from .tokens import BAD_TOKEN, OK, SLOW_FULL, STOPPED
+
+__all__ = ["scan", "locate_token", "index_stats", "to_indices_inplace"]
 
 KIND_INT, KIND_FLOAT, KIND_SPECIAL = 0, 1, 2
-
-_POW10 = np.array([10.0 ** k for k in range(23)])
 
 
 @njit(cache=True, inline="always")
@@ -234,19 +231,13 @@ def scan(buf, pos, end, out, count, stop, pow10, slow_idx, slow_start, slow_end,
 
 @njit(cache=True)
 def locate_token(buf, target):
-    """(line, col, start, end) of token number `target` (0-based, header included) in buf."""
-    line = 1
-    line_start = 0
+    """(start, end) of token number `target` (0-based, header included) in buf, or
+    (buf.size, buf.size) when there are fewer tokens."""
     count = 0
     i = 0
     n = buf.shape[0]
     while i < n:
         c = buf[i]
-        if c == 10 or (c == 13 and (i + 1 >= n or buf[i + 1] != 10)):
-            i += 1
-            line += 1
-            line_start = i
-            continue
         if _is_space(c):
             i += 1
             continue
@@ -260,22 +251,9 @@ def locate_token(buf, target):
                 buf[i] == 47 and i + 1 < n and buf[i + 1] == 47):
             i += 1
         if count == target:
-            return line, start - line_start + 1, start, i
+            return start, i
         count += 1
-    return line, i - line_start + 1, i, i
-
-
-@njit(cache=True)
-def locate_offset(buf, offset):
-    """(line, col) of byte `offset` in buf, 1-based."""
-    line = 1
-    line_start = 0
-    for i in range(min(offset, buf.shape[0])):
-        c = buf[i]
-        if c == 10 or (c == 13 and (i + 1 >= buf.shape[0] or buf[i + 1] != 10)):
-            line += 1
-            line_start = i + 1
-    return line, offset - line_start + 1
+    return n, n
 
 
 @njit(cache=True, nogil=True)

@@ -1,5 +1,5 @@
 """Memory per piece: reading piece 1 of 2 or of 8 of a course file raises the resident set's
-high-water mark less than reading the whole file, through the NumPy tokenizer that ParaView's
+high-water mark less than reading the whole file, through the NumPy engine that ParaView's
 Python runs (a subprocess each, small chunks so that the arrays dominate)."""
 from __future__ import annotations
 
@@ -11,10 +11,11 @@ from tests import corpus
 
 _PEAK = """
 import sys
-import meshio_course as mc, meshio_course.format as fmt, meshio_course._scan_numpy as numpy_scan
-from meshio_course.pieces import read_piece
-fmt.CHUNK = 1 << 16                                  # small chunks: the arrays dominate
-fmt._tokenizer = lambda: numpy_scan                  # the tokenizer ParaView's Python runs
+import meshio_course as mc
+from meshio_course.course import stream
+from meshio_course.course.pieces import read_piece
+stream.CHUNK = 1 << 16                               # small chunks: the arrays dominate
+stream.SMALL_FILE = 1 << 62                          # the NumPy engine, as ParaView's Python runs
 mc.read(sys.argv[1])                                 # warm: imports and caches
 def rss(key):
     with open("/proc/self/status") as f:

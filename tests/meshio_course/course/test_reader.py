@@ -13,17 +13,13 @@ from meshio_course import CourseFormatError
 from tests.corpus import TETRA_FACES, TETRA_POINTS, tetra_text
 
 
-@pytest.fixture(autouse=True, params=["python", "compiled", "numpy"])
+@pytest.fixture(autouse=True, params=["numpy", "compiled"])
 def tokenizer(request, monkeypatch):
-    """Every test runs through the three tokenizers: Python's split/float for small files,
-    the compiled streaming kernel for large ones (forced here by a zero size threshold), and
-    the NumPy streaming one that replaces it where numba cannot be imported."""
-    import meshio_course._scan_numpy as numpy_scan
-    import meshio_course.format as fmt
-    if request.param != "python":
-        monkeypatch.setattr(fmt, "SMALL_FILE", -1)
-    if request.param == "numpy":
-        monkeypatch.setattr(fmt, "_tokenizer", lambda: numpy_scan)
+    """Every test runs through both engines: the NumPy one (small files, and Python without
+    numba; forced here for every size) and the compiled one (large files; forced here by a
+    negative size threshold)."""
+    from meshio_course.course import stream
+    monkeypatch.setattr(stream, "SMALL_FILE", -1 if request.param == "compiled" else 1 << 62)
     return request.param
 
 
@@ -335,7 +331,7 @@ def test_teapot_faces_wound_outward(teapot_path):
 
 
 def test_chunk_boundaries_do_not_change_the_result(tmp_path, teapot_path, monkeypatch):
-    import meshio_course.format as fmt
+    from meshio_course.course import stream as fmt
     whole = mc.read(teapot_path)
     text = "# comment that spans // the buffer\n" + teapot_path.read_text().replace("\n", "  \r\n")
     path = write_text(tmp_path, text)
@@ -348,13 +344,13 @@ def test_chunk_boundaries_do_not_change_the_result(tmp_path, teapot_path, monkey
 
 
 def test_a_large_read_reports_rising_progress_and_stops_when_told(tmp_path, monkeypatch):
-    import meshio_course.format as fmt
+    from meshio_course.course import stream as fmt
     from meshio_course.teapot import build_teapot
     monkeypatch.setattr(fmt, "CHUNK", 1 << 16)               # many chunks from a 1.6 MB file
     path = tmp_path / "big.obj"
     mc.write(path, build_teapot(24))
     total = os.path.getsize(path)
-    assert total > fmt.SMALL_FILE or fmt.SMALL_FILE < 0      # streamed, chunk by chunk
+    assert total > 4 * fmt.CHUNK                             # streamed, chunk by chunk
     seen = []
     mc.read(path, progress=lambda done, size: seen.append(done))
     assert len(seen) > 10 and seen == sorted(seen) and seen[-1] == total

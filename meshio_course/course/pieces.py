@@ -24,10 +24,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _scan_numpy
-from .format import ReadCancelled, _Reader, _State, read  # the reader's own chunks and tokenizer loop
-from .mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
-from .normals import vertex_normals
+from ..errors import ReadCancelled
+from ..mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
+from ..normals import vertex_normals
+from . import numpy_engine
+from .reader import read
+from .stream import TokenError, Tokens, chunks, engine_for
 
 __all__ = ["Piece", "read_piece", "piece_of", "face_share"]
 
@@ -70,17 +72,10 @@ class _Refused(Exception):
     """Something in the file is wrong: `read` says what."""
 
 
-class _Chunks(_Reader):
-    """The reader's chunks and tokenizer loop; a token that is not a number is refused at once
-    (`read` then locates it and says what it is), so no pass reads the whole file."""
-
-    def error_at_token(self, body_index, message, show=True):
-        return _Refused()
-
-
 class _Stream:
-    """The file read chunk by chunk as often as asked, through the reader's own chunks and
-    tokenizer; progress counts every pass."""
+    """The file read chunk by chunk as often as asked, through the reader's chunks and engine;
+    a token that is not a number is refused at once (`read` then locates it and says what it
+    is), so no pass reads the whole file; progress counts every pass."""
 
     def __init__(self, path, progress, passes):
         self.path = path
@@ -88,7 +83,7 @@ class _Stream:
         self.progress = progress
         self.total = max(1, self.size) * passes
         self.done = 0
-        self.reader = _Chunks(path, None)
+        self.engine = engine_for(self.size)
         self.first: list[int] = []       # the index (header included) of each chunk's first token
         self.count: list[int] = []       # how many tokens each chunk holds
         self.buffer = np.empty(0)
@@ -97,7 +92,7 @@ class _Stream:
         """(chunk index, bytes, index of its first token), up to the chunk holding token `upto`."""
         start = self.done
         with open(self.path, "rb") as f:
-            for c, (arr, done) in enumerate(self.reader.chunks(f, self.size)):
+            for c, (arr, done) in enumerate(chunks(f, self.size)):
                 if c < len(self.first) and self.first[c] >= upto:
                     break
                 yield c, arr, (self.first[c] if c < len(self.first) else None)
@@ -115,18 +110,24 @@ class _Stream:
     def count_tokens(self):
         total = 0
         for _, arr, _ in self.chunks():
-            k = _scan_numpy.count_tokens(arr)
+            k = numpy_engine.count_tokens(arr)
             self.first.append(total)
             self.count.append(k)
             total += k
         self.buffer = np.empty(max(self.count, default=0))
         return total
 
+    def run(self, state, arr):
+        try:
+            state.run(arr)
+        except TokenError:
+            raise _Refused from None
+
     def values(self, c, arr, integers_from=_ALL):
         """The values of chunk c's tokens, and whether one at or after local index
         `integers_from` is not written as an integer."""
-        state = _State(self.buffer, stop=_ALL, marks=(max(0, integers_from), _ALL))
-        state.run(self.reader, arr, 0, base_index=0, describe=lambda k: "")
+        state = Tokens(self.engine, self.buffer, stop=_ALL, marks=(max(0, integers_from), _ALL))
+        self.run(state, arr)
         if state.count != self.count[c]:
             raise _Refused
         return self.buffer[:state.count], bool(state.marks[2] >= 0)
@@ -270,7 +271,7 @@ def _read_piece(path, piece, pieces, index_base, progress):
     if m and (faces.lo - base < 0 or faces.hi - base >= n):
         raise _Refused
     mine = faces.mine.reshape(-1)
-    _scan_numpy.to_indices_inplace(mine, base)          # in the same memory, block by block
+    numpy_engine.to_indices_inplace(mine, base)          # in the same memory, block by block
     mine = mine.view(np.int64).reshape(-1, 3)
     ids = np.unique(mine)
     if with_normals:
@@ -305,10 +306,10 @@ def _header(stream):
     """(n, m): the first two tokens, however many chunks comments push them across, checked as
     `read` checks them."""
     head = np.zeros(2)
-    state = _State(head, stop=2)
+    state = Tokens(stream.engine, head, stop=2)
     for _, arr, _ in stream.chunks(upto=2, report=False):
-        state.run(stream.reader, arr, 0, base_index=-2, describe=lambda k: "header")
-    if state.count < 2 or state.kinds_bad(1) or not all(
+        stream.run(state, arr)
+    if state.count < 2 or state.not_integer(1) or not all(
             np.isfinite(v) and 0 <= v <= 2.0 ** 53 and v == int(v) for v in head):
         raise _Refused
     return int(head[0]), int(head[1])

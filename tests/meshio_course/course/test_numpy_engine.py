@@ -1,11 +1,12 @@
-"""The NumPy tokenizer against the compiled one: the same statuses, counts, error offsets,
+"""The NumPy engine against the compiled one: the same statuses, counts, error offsets,
 values (bit for bit), marks and token locations on random text, good and bad."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from meshio_course import _scan, _scan_numpy
+from meshio_course.course import compiled, numpy_engine
+from meshio_course.course.tokens import POW10, SLOW_FULL
 
 GOOD = ["0", "1", "-2.5", "+.5", "5.", "1e3", "1E-3", "-1.25e+02", "0.1", "-0", "007", "-0.0",
         "3.141592653589793238462643", "1e-310", "123456789012345678901234", "9007199254740993",
@@ -36,27 +37,27 @@ def _run(module, data, stop, cap, marks):
     count, pos = 0, 0
     while True:
         status, pos, count, n_slow, err = module.scan(buf, pos, buf.shape[0], out, count, stop,
-                                                      module._POW10, *slow, 0, m)
+                                                      POW10, *slow, 0, m)
         for j in range(n_slow):
             k = slow[0][j]
             if k < cap:
                 out[k] = float(bytes(buf[slow[1][j]:slow[2][j]]))
-        if status != module.SLOW_FULL:
+        if status != SLOW_FULL:
             return status, pos, count, err, out, m
 
 
 @pytest.mark.parametrize("seed", range(40))
 def test_scan_agrees_with_the_compiled_kernel(seed, monkeypatch):
     if seed % 3 == 0:
-        monkeypatch.setattr(_scan_numpy, "_SCAN_BLOCK", 61)     # many blocks of lines
+        monkeypatch.setattr(numpy_engine, "_SCAN_BLOCK", 61)     # many blocks of lines
     rng = np.random.default_rng(seed)
     data = _text(rng, int(rng.integers(1, 400)), bad_rate=0.0 if seed % 2 else 0.01)
     stop = int(rng.integers(1, 500)) if seed % 5 == 0 else np.iinfo(np.int64).max
     cap = int(rng.integers(0, 500))
     marks = (int(rng.integers(0, 50)), int(rng.integers(0, 300)))
-    a = _run(_scan, data, stop, cap, marks)
-    b = _run(_scan_numpy, data, stop, cap, marks)
-    if a[0] == _scan.BAD_TOKEN:           # the caller raises: status, count and offset matter
+    a = _run(compiled, data, stop, cap, marks)
+    b = _run(numpy_engine, data, stop, cap, marks)
+    if a[0] == compiled.BAD_TOKEN:           # the caller raises: status, count and offset matter
         assert (a[0], a[2], a[3]) == (b[0], b[2], b[3])
     else:
         assert a[:4] == b[:4]
@@ -70,31 +71,29 @@ def test_locations_agree_with_the_compiled_kernel(seed):
     data = _text(rng, int(rng.integers(1, 300)), bad_rate=0.05)
     buf = np.frombuffer(data, dtype=np.uint8)
     for target in list(rng.integers(0, 400, 12)) + [0, 10 ** 6]:
-        assert _scan.locate_token(buf, int(target)) == _scan_numpy.locate_token(buf, int(target))
-    for offset in list(rng.integers(0, buf.shape[0] + 5, 12)) + [0, buf.shape[0]]:
-        assert _scan.locate_offset(buf, int(offset)) == _scan_numpy.locate_offset(buf, int(offset))
+        assert compiled.locate_token(buf, int(target)) == numpy_engine.locate_token(buf, int(target))
 
 
 def test_blocks_of_a_large_buffer_locate_like_one(monkeypatch):
     rng = np.random.default_rng(7)
     data = _text(rng, 3000, bad_rate=0.0)
     buf = np.frombuffer(data, dtype=np.uint8)
-    whole = [_scan_numpy.locate_token(buf, t) for t in (0, 1234, 2999, 5000)]
-    monkeypatch.setattr(_scan_numpy, "_BLOCK", 97)       # many blocks, lines across them
-    assert [_scan_numpy.locate_token(buf, t) for t in (0, 1234, 2999, 5000)] == whole
-    assert whole == [_scan.locate_token(buf, t) for t in (0, 1234, 2999, 5000)]
+    whole = [numpy_engine.locate_token(buf, t) for t in (0, 1234, 2999, 5000)]
+    monkeypatch.setattr(numpy_engine, "_BLOCK", 97)       # many blocks, lines across them
+    assert [numpy_engine.locate_token(buf, t) for t in (0, 1234, 2999, 5000)] == whole
+    assert whole == [compiled.locate_token(buf, t) for t in (0, 1234, 2999, 5000)]
 
 
 def test_index_helpers_agree_with_the_compiled_kernel(monkeypatch):
-    monkeypatch.setattr(_scan_numpy, "_BLOCK", 5)
+    monkeypatch.setattr(numpy_engine, "_BLOCK", 5)
     for values in ([3.0, 1.0, 7.0, 2.0, 9.0, 0.0, 4.0], [1.0, 2.5, 3.0], [np.nan, 1.0, 5.0],
                    [2.0, 1e16, 1.0], []):
         v = np.array(values, dtype=np.float64)
-        assert _scan.index_stats(v) == _scan_numpy.index_stats(v)
+        assert compiled.index_stats(v) == numpy_engine.index_stats(v)
     a = np.array([3.0, 1.0, 7.0, 2.0, 9.0, 0.0, 4.0, 1.0])
     b = a.copy()
-    _scan.to_indices_inplace(a, 1)
-    _scan_numpy.to_indices_inplace(b, 1)
+    compiled.to_indices_inplace(a, 1)
+    numpy_engine.to_indices_inplace(b, 1)
     np.testing.assert_array_equal(a.view(np.int64), b.view(np.int64))
 
 
@@ -119,9 +118,9 @@ def test_numbers_of_16_to_19_digits_agree_bit_for_bit():
     rng = np.random.default_rng(11)
     tokens = _wide_tokens(rng, 4000)
     data = ("\n".join(tokens) + "\n").encode()
-    a = _run(_scan, data, np.iinfo(np.int64).max, len(tokens), (0, 0))
-    b = _run(_scan_numpy, data, np.iinfo(np.int64).max, len(tokens), (0, 0))
-    assert a[:4] == b[:4] and a[0] == _scan.OK
+    a = _run(compiled, data, np.iinfo(np.int64).max, len(tokens), (0, 0))
+    b = _run(numpy_engine, data, np.iinfo(np.int64).max, len(tokens), (0, 0))
+    assert a[:4] == b[:4] and a[0] == compiled.OK
     np.testing.assert_array_equal(a[4].view(np.int64), b[4].view(np.int64))
     np.testing.assert_array_equal(b[4], [float(t) for t in tokens])
 
@@ -129,13 +128,14 @@ def test_numbers_of_16_to_19_digits_agree_bit_for_bit():
 @pytest.mark.parametrize("glued", ["1#a b", "1//a b", "-2.5e3#", "7//", "nan#x", "0.5//x y"])
 def test_a_comment_glued_to_a_token_ends_it_in_both(glued):
     for data in (f"3 {glued}\n4 5\n".encode(), f"3 {glued}".encode()):
-        a = _run(_scan, data, np.iinfo(np.int64).max, 8, (0, 0))
-        b = _run(_scan_numpy, data, np.iinfo(np.int64).max, 8, (0, 0))
-        assert a[:4] == b[:4] and a[0] == _scan.OK
+        a = _run(compiled, data, np.iinfo(np.int64).max, 8, (0, 0))
+        b = _run(numpy_engine, data, np.iinfo(np.int64).max, 8, (0, 0))
+        assert a[:4] == b[:4] and a[0] == compiled.OK
         np.testing.assert_array_equal(a[4].view(np.int64), b[4].view(np.int64))
         np.testing.assert_array_equal(a[5], b[5])
         buf = np.frombuffer(data, np.uint8)
-        assert [_scan.locate_token(buf, t) for t in range(4)] == [_scan_numpy.locate_token(buf, t) for t in range(4)]
+        assert [compiled.locate_token(buf, t) for t in range(4)] == \
+            [numpy_engine.locate_token(buf, t) for t in range(4)]
 
 
 TETRA = b"4 4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 2 1\n0 1 3\n0 3 2\n1 2 3\n"
@@ -162,16 +162,15 @@ def test_read_through_either_tokenizer_is_the_same(tmp_path, monkeypatch, name):
     """`read` streaming through the NumPy tokenizer gives what it gives through the compiled
     one: the same arrays bit for bit and warnings, or the same one-line error."""
     import meshio_course as mc
-    import meshio_course.format as fmt
+    from meshio_course.course import stream
     data, chunk = READER_EDGES[name]
     path = tmp_path / "m.obj"
     path.write_bytes(data)
-    monkeypatch.setattr(fmt, "SMALL_FILE", -1)
     if chunk:
-        monkeypatch.setattr(fmt, "CHUNK", chunk)
+        monkeypatch.setattr(stream, "CHUNK", chunk)
     got = []
-    for module in (_scan, _scan_numpy):
-        monkeypatch.setattr(fmt, "_tokenizer", lambda module=module: module)
+    for small in (-1, 1 << 62):           # the compiled engine, then the NumPy engine
+        monkeypatch.setattr(stream, "SMALL_FILE", small)
         try:
             mesh = mc.read(path)
             got.append((mesh.points.tobytes(), mesh.normals.tobytes(), mesh.faces.tobytes(), mesh.warnings))
