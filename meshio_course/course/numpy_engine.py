@@ -12,6 +12,8 @@ a vectorised split of the block's bytes.
 """
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 
 from .tokens import (
@@ -23,6 +25,7 @@ from .tokens import (
     OK,
     ONLY_NUMBER_CHARS,
     STOPPED,
+    TOKEN_OR_COMMENT,
 )
 
 __all__ = ["scan", "locate_token", "index_stats", "to_indices_inplace", "count_tokens"]
@@ -30,6 +33,7 @@ __all__ = ["scan", "locate_token", "index_stats", "to_indices_inplace", "count_t
 _BLOCK = 1 << 22          # bytes (or values) per step where a whole file is walked
 _SCAN_BLOCK = 1 << 20     # bytes per block that scan() tokenizes at once
 _BYTES_PER_TOKEN = 64     # a first block's size per token wanted, when scan() stops early
+_LOOK = 8                 # tokens looked at one by one before a search (a non-integer, a position)
 
 
 def _space(b: np.ndarray) -> np.ndarray:
@@ -88,10 +92,25 @@ def _first_bad(tokens, start: int = 0) -> int:
 
 
 def _first_nonint(tokens, start: int) -> int:
-    """Index of the first of tokens[start:] (numbers) not written as an integer, or -1."""
-    if start >= len(tokens) or NOT_INTEGER_CHARS.search(b" ".join(tokens[start:])) is None:
+    """Index of the first of tokens[start:] (numbers) not written as an integer, or -1: the
+    first few looked at one by one (a section of coordinates shows one at once), the rest
+    searched as one text."""
+    for k in range(start, min(start + _LOOK, len(tokens))):
+        if INTEGER.fullmatch(tokens[k]) is None:
+            return k
+    rest = start + _LOOK
+    if rest >= len(tokens) or NOT_INTEGER_CHARS.search(b" ".join(tokens[rest:])) is None:
         return -1
-    return next(k for k in range(start, len(tokens)) if INTEGER.fullmatch(tokens[k]) is None)
+    return next(k for k in range(rest, len(tokens)) if INTEGER.fullmatch(tokens[k]) is None)
+
+
+def _token_start(b: np.ndarray, raw: bytes, k: int) -> int:
+    """Offset of token k (0-based; there are more than k) of the block `b`, whose bytes are
+    `raw`: the first few tokens walked by a regular expression, later ones found by columns."""
+    if k >= _LOOK:
+        return int(_tokens(b)[0][k])
+    words = (m for m in TOKEN_OR_COMMENT.finditer(raw) if not m.group().startswith((b"#", b"//")))
+    return next(itertools.islice(words, k, None)).start()
 
 
 def _values(text: bytes, tokens) -> tuple[np.ndarray, int]:
@@ -128,18 +147,18 @@ def scan(buf, pos, end, out, count, stop, pow10, slow_idx, slow_start, slow_end,
 
 def _scan_block(b, base, out, count, stop, marks):
     """`scan` on one block of whole lines starting at offset `base`: (status, pos, count, err)."""
-    text = b.tobytes()
+    raw = text = b.tobytes()
     if b"#" in text or b"//" in text:
         text = COMMENT.sub(b" ", text)
     tokens = text.split()
     status, next_pos = OK, base + b.size
     room = stop - count
     if len(tokens) > room:
-        status, next_pos = STOPPED, base + int(_tokens(b)[0][room])
+        status, next_pos = STOPPED, base + _token_start(b, raw, room)
         del tokens[room:]
     values, bad = _values(text, tokens)
     if bad >= 0:
-        at = base + int(_tokens(b)[0][bad])
+        at = base + _token_start(b, raw, bad)
         return BAD_TOKEN, at, count + bad, at
     k = len(tokens)
     cap = out.shape[0]

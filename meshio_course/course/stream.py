@@ -98,9 +98,10 @@ class Tokens:
         self.stop = stop
         self.count = 0
         self.marks = np.array([marks[0], marks[1], -1, -1], dtype=np.int64)
-        self.slow_idx = np.empty(_SLOW_CAP, dtype=np.int64)
-        self.slow_start = np.empty(_SLOW_CAP, dtype=np.int64)
-        self.slow_end = np.empty(_SLOW_CAP, dtype=np.int64)
+        slow = 0 if engine is numpy_engine else _SLOW_CAP     # the NumPy engine rounds every token
+        self.slow_idx = np.empty(slow, dtype=np.int64)
+        self.slow_start = np.empty(slow, dtype=np.int64)
+        self.slow_end = np.empty(slow, dtype=np.int64)
 
     def not_integer(self, k: int) -> bool:
         """Whether a token up to index `k`, from the first threshold on, is not an integer."""
