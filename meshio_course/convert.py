@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import os
 import struct
+from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -22,6 +24,9 @@ from .course import open_mesh, read, sniff_wavefront, write
 from .errors import MeshFileError, ReadCancelled
 from .files import atomic_path
 from .mesh import UNIT_TOLERANCE, CourseMesh
+
+if TYPE_CHECKING:
+    import pyvista as pv
 
 __all__ = ["to_polydata", "from_polydata", "sniff", "load_any", "save_any", "FORMATS",
            "format_for_path"]
@@ -38,7 +43,7 @@ def _pyvista():
     return pyvista
 
 
-def to_polydata(mesh: CourseMesh):
+def to_polydata(mesh: CourseMesh) -> pv.PolyData:
     """A pyvista.PolyData of the mesh whose active point normals are `mesh.normals`."""
     pv = _pyvista()
     poly = pv.PolyData.from_regular_faces(np.asarray(mesh.points), np.asarray(mesh.faces))
@@ -47,7 +52,7 @@ def to_polydata(mesh: CourseMesh):
     return poly
 
 
-def from_polydata(poly, path=None) -> CourseMesh:
+def from_polydata(poly: pv.DataSet, path: str | os.PathLike[str] | None = None) -> CourseMesh:
     """A CourseMesh from any vtkPolyData/pyvista mesh (triangulated; active normals kept)."""
     pv = _pyvista()
     poly = pv.wrap(poly)
@@ -73,7 +78,7 @@ def from_polydata(poly, path=None) -> CourseMesh:
                       path=os.fspath(path) if path else None)
 
 
-def sniff(path) -> str:
+def sniff(path: str | os.PathLike[str]) -> str:
     """The format of `path` by its content: course, obj, ply, stl, vtp or vtk."""
     path = os.fspath(path)
     with open_mesh(path) as f:
@@ -103,7 +108,8 @@ def _sniff_head(head: bytes, size: int) -> str:
     return "course"
 
 
-def load_any(path, *, progress=None, index_base=None) -> CourseMesh:
+def load_any(path: str | os.PathLike[str], *, progress: Callable[[int, int], object] | None = None,
+             index_base: int | None = None) -> CourseMesh:
     """Read a mesh in any supported format, recognised by content; a MeshFileError (one line,
     naming the file, of the format's class) for anything that is not a readable mesh."""
     path = os.fspath(path)
@@ -127,7 +133,7 @@ def _load(path: str, progress, index_base) -> CourseMesh:
     return mesh
 
 
-def format_for_path(path, explicit: str | None = None) -> str:
+def format_for_path(path: str | os.PathLike[str], explicit: str | None = None) -> str:
     """Output format: `explicit`, or from the extension (.obj means Wavefront OBJ)."""
     if explicit:
         if explicit not in FORMATS:
@@ -143,22 +149,26 @@ def format_for_path(path, explicit: str | None = None) -> str:
 def _vtk_writer(fmt: str):
     """VTK's writer for `fmt` (stl, obj, vtp or vtk), set to write binary where the format has
     it (imported on first use, see the module's docstring)."""
-    if fmt in ("stl", "obj"):
-        from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
-        writer = vtkSTLWriter if fmt == "stl" else vtkOBJWriter
-    elif fmt == "vtp":
-        from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter as writer
-    else:
-        from vtkmodules.vtkIOLegacy import vtkPolyDataWriter as writer
-    w = writer()
+    if fmt == "stl":
+        from vtkmodules.vtkIOGeometry import vtkSTLWriter
+        stl = vtkSTLWriter()
+        stl.SetFileTypeToBinary()
+        return stl
+    if fmt == "obj":
+        from vtkmodules.vtkIOGeometry import vtkOBJWriter
+        return vtkOBJWriter()
     if fmt == "vtp":
-        w.SetDataModeToBinary()
-    elif fmt != "obj":
-        w.SetFileTypeToBinary()
-    return w
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+        vtp = vtkXMLPolyDataWriter()
+        vtp.SetDataModeToBinary()
+        return vtp
+    from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
+    legacy = vtkPolyDataWriter()
+    legacy.SetFileTypeToBinary()
+    return legacy
 
 
-def save_any(path, mesh: CourseMesh, fmt: str | None = None) -> None:
+def save_any(path: str | os.PathLike[str], mesh: CourseMesh, fmt: str | None = None) -> None:
     """Write `mesh` as `fmt` (default: by extension), atomically."""
     path = os.fspath(path)
     fmt = format_for_path(path, fmt)

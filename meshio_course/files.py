@@ -19,6 +19,7 @@ import ctypes
 import errno
 import os
 import tempfile
+from collections.abc import Iterator
 
 __all__ = ["atomic_path"]
 
@@ -83,7 +84,7 @@ def _link(fd: int, name: str) -> bool:
                 os.link(source, name, follow_symlinks=True)
                 return True
             except OSError as e:
-                code = e.errno
+                code = e.errno or 0
         elif _LINKAT(dirfd, source, _AT_FDCWD, os.fsencode(name), flags) == 0:
             return True
         else:
@@ -141,7 +142,7 @@ def _into_place(fd: int, target: str) -> None:
 
 
 @contextlib.contextmanager
-def atomic_path(path, suffix: str = ""):
+def atomic_path(path: str | os.PathLike[str], suffix: str = "") -> Iterator[str]:
     """Yield a temporary path for a file beside `path` (beside the file it links to, for a link);
     on success fsync it and put it in that file's place."""
     path = os.fspath(path)

@@ -8,6 +8,8 @@ Needs the `meshio` extra (`pip install 'shading-lab[meshio]'`).
 """
 from __future__ import annotations
 
+import os
+
 import meshio
 import numpy as np
 
@@ -17,13 +19,13 @@ from .mesh import CourseMesh
 __all__ = ["read_meshio", "write_meshio"]
 
 
-def read_meshio(filename) -> meshio.Mesh:
+def read_meshio(filename: str | os.PathLike[str]) -> meshio.Mesh:
     mesh = read(filename)
     return meshio.Mesh(np.asarray(mesh.points), [("triangle", np.asarray(mesh.faces))],
                        point_data={"Normals": np.asarray(mesh.normals)})
 
 
-def write_meshio(filename, mesh: meshio.Mesh) -> None:
+def write_meshio(filename: str | os.PathLike[str], mesh: meshio.Mesh) -> None:
     faces = [c.data for c in mesh.cells if c.type == "triangle"]
     if not faces:
         raise ValueError("the course format stores triangles only; this mesh has none")

@@ -44,7 +44,8 @@ def check_mesh(mesh: CourseMesh) -> dict:
     good = f[~repeated]
     edges = np.sort(np.concatenate([good[:, [0, 1]], good[:, [1, 2]], good[:, [2, 0]]]), axis=1)
     _, counts = np.unique(edges, axis=0, return_counts=True) if len(edges) else (None, np.zeros(0))
-    report = {"n_points": mesh.n_points, "n_faces": mesh.n_faces, "index_base": mesh.index_base,
+    report: dict[str, int | float | bool | None] = {
+              "n_points": mesh.n_points, "n_faces": mesh.n_faces, "index_base": mesh.index_base,
               "normals_given": mesh.normals_given,
               "faces_repeating_an_index": int(repeated.sum()), "zero_area_faces": int(zero_area.sum()),
               "unused_vertices": int((~used).sum()), "boundary_edges": int((counts == 1).sum()),

@@ -9,6 +9,7 @@ weights, as the course's own file was made.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 import numpy as np
@@ -33,7 +34,8 @@ def to_course_frame(p: np.ndarray) -> np.ndarray:
     return COURSE_SCALE * (np.asarray(p) @ COURSE_ROTATION.T) + COURSE_OFFSET
 
 
-def tessellate_teapot(steps: int = 4, path=TEAPOT_PATCHES):
+def tessellate_teapot(steps: int = 4, path: str | os.PathLike[str] = TEAPOT_PATCHES,
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(points, faces, exact) of the welded tessellation in course coordinates.
 
     `exact` holds dS/dv x dS/du at each point (course frame, not normalised; zero at
@@ -44,7 +46,7 @@ def tessellate_teapot(steps: int = 4, path=TEAPOT_PATCHES):
     return to_course_frame(points), faces, exact @ COURSE_ROTATION.T
 
 
-def build_teapot(steps: int = 4, path=TEAPOT_PATCHES) -> CourseMesh:
+def build_teapot(steps: int = 4, path: str | os.PathLike[str] = TEAPOT_PATCHES) -> CourseMesh:
     """The course teapot as a CourseMesh with angle-weighted vertex normals."""
     points, faces, _ = tessellate_teapot(steps, path)
     normals = vertex_normals(points, faces, "angle")
@@ -53,7 +55,7 @@ def build_teapot(steps: int = 4, path=TEAPOT_PATCHES) -> CourseMesh:
     return CourseMesh(points, faces, normals)
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m meshio_course.teapot", description=__doc__.split("\n")[0])
     ap.add_argument("patches", nargs="?", default=str(TEAPOT_PATCHES))
     ap.add_argument("output")

@@ -8,6 +8,7 @@ import math
 import os
 import re
 import sys
+from typing import Any, NoReturn
 
 __all__ = ["OneLineParser", "glue_negative_values", "parse_numbers", "quiet_broken_pipe"]
 
@@ -25,20 +26,20 @@ class OneLineParser(argparse.ArgumentParser):
     """argparse that reports a usage error in one line (`NAME: error: ...`, NAME the program
     or `error_name`), exit 2."""
 
-    def __init__(self, *args, error_name: str | None = None, **kwargs):
+    def __init__(self, *args: Any, error_name: str | None = None, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.error_name = error_name or self.prog
 
-    def error(self, message):
+    def error(self, message: str) -> NoReturn:
         self.exit(2, f"{self.error_name}: error: {message} (see --help)\n")
 
 
 _NEGATIVE = re.compile(r"^-\.?\d")
 
 
-def glue_negative_values(argv):
+def glue_negative_values(argv: list[str]) -> list[str]:
     """`--at -1,0,0` -> `--at=-1,0,0`: argparse takes a value that starts with '-' for an option."""
-    out = []
+    out: list[str] = []
     for a in argv:
         if out and out[-1].startswith("--") and "=" not in out[-1] and _NEGATIVE.match(a):
             out[-1] = f"{out[-1]}={a}"

@@ -2,13 +2,16 @@
 Wavefront OBJ (the input recognised by content, the output by `--to` or the extension)."""
 from __future__ import annotations
 
+import argparse
+from typing import Any
+
 from ..convert import FORMATS, format_for_path, load_any, save_any
 from .info import index_base
 
 __all__ = ["add_parser"]
 
 
-def convert_command(args) -> int:
+def convert_command(args: argparse.Namespace) -> int:
     fmt = format_for_path(args.output, args.to)     # fail before reading a big file
     mesh = load_any(args.input, index_base=args.index_base)
     save_any(args.output, mesh, fmt)
@@ -16,7 +19,7 @@ def convert_command(args) -> int:
     return 0
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: Any) -> None:
     """Add `convert` to the `course-mesh` subcommands."""
     p = subparsers.add_parser("convert", help="convert between the course format and PLY/STL/VTP/VTK/OBJ")
     p.add_argument("input", help="any supported mesh file (recognised by content)")

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from typing import Any
 
 from ..convert import load_any
 from ..report import check_mesh, report_dict, report_lines
@@ -10,14 +11,14 @@ from ..report import check_mesh, report_dict, report_lines
 __all__ = ["add_parser", "index_base"]
 
 
-def index_base(text):
+def index_base(text: str) -> int:
     """The `--index-base` option: 0 or 1."""
     if text not in ("0", "1"):
         raise argparse.ArgumentTypeError("expected 0 or 1")
     return int(text)
 
 
-def info_command(args) -> int:
+def info_command(args: argparse.Namespace) -> int:
     mesh = load_any(args.file, index_base=args.index_base)
     if args.json:
         data = report_dict(mesh)
@@ -40,7 +41,7 @@ def info_command(args) -> int:
     return 0
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: Any) -> None:
     """Add `info` to the `course-mesh` subcommands."""
     p = subparsers.add_parser("info", help="the HW#21 report: bounding-box centre and lengths")
     p.add_argument("file")

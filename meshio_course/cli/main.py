@@ -24,7 +24,7 @@ def build_parser() -> OneLineParser:
     return ap
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     ap = build_parser()
     args = ap.parse_args(glue_negative_values(sys.argv[1:] if argv is None else list(argv)))
     try:

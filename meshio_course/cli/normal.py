@@ -6,7 +6,9 @@ ValueError with a one-line message.
 """
 from __future__ import annotations
 
+import argparse
 import sys
+from typing import Any, TextIO
 
 import numpy as np
 
@@ -24,7 +26,7 @@ def _v(x, unit: bool = False) -> str:
     return "(" + ", ".join(f"{c + 0.0:.6g}" for c in vals) + ")"
 
 
-def normal_command(args, out=None) -> int:
+def normal_command(args: argparse.Namespace, out: TextIO | None = None) -> int:
     """Print the exact normal of an implicit or parametric surface at a point."""
     out = out or sys.stdout
     if (args.implicit is None) == (args.parametric is None):
@@ -43,29 +45,29 @@ def normal_command(args, out=None) -> int:
         print(f"gradient: {_v(g)}", file=out)
         print(f"unit normal: {_v(n, unit=True)}", file=out)
         return 0
-    ranges = {}
+    ranges: dict[str, Any] = {}
     for key in ("u_range", "v_range"):
         text = getattr(args, key, None)
         if text is not None:
             ranges[key] = parse_numbers(text, 2, f"--{key.replace('_', '-')}")
-    surf = ParametricSurface(args.parametric, **ranges)
+    param = ParametricSurface(args.parametric, **ranges)
     u, v = parse_numbers(args.at, 2, "--at for --parametric (u,v)")
-    S, su, sv = surf.evaluate(u, v)
+    S, su, sv = param.evaluate(u, v)
     c = np.cross(su, sv)
-    n = surf.normal(u, v)
-    print(f"surface: S(u, v) = ({', '.join(str(e) for e in surf.exprs)})", file=out)
+    n = param.normal(u, v)
+    print(f"surface: S(u, v) = ({', '.join(str(e) for e in param.exprs)})", file=out)
     print(f"parameters (u, v): {_v((u, v))}", file=out)
     print(f"S: {_v(S)}", file=out)
     print(f"dS/du: {_v(su)}", file=out)
     print(f"dS/dv: {_v(sv)}", file=out)
     print(f"dS/du x dS/dv: {_v(c)}", file=out)
-    ref = max(float(np.linalg.norm(su) * np.linalg.norm(sv)), surf.scale ** 2)
+    ref = max(float(np.linalg.norm(su) * np.linalg.norm(sv)), param.scale ** 2)
     note = "" if np.linalg.norm(c) > 1e-10 * ref else "  (limit: dS/du x dS/dv vanishes here)"
     print(f"unit normal: {_v(n, unit=True)}{note}", file=out)
     return 0
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: Any) -> None:
     """Add `normal` to the `course-mesh` subcommands."""
     p = subparsers.add_parser("normal", help="exact normal of an implicit or parametric surface",
                               description="Exact normal from symbolic derivatives: the gradient "

@@ -90,7 +90,9 @@ def _wide(w, e10, pow10):
 
 
 @njit(cache=True, nogil=True)
-def scan(buf, pos, end, out, count, stop, pow10, slow_idx, slow_start, slow_end, n_slow, marks):
+def scan(buf: np.ndarray, pos: int, end: int, out: np.ndarray, count: int, stop: int,
+         pow10: np.ndarray, slow_idx: np.ndarray, slow_start: np.ndarray, slow_end: np.ndarray,
+         n_slow: int, marks: np.ndarray) -> tuple[int, int, int, int, int]:
     """Tokenize buf[pos:end], storing values in out[count...] while count < out.size.
 
     Returns (status, pos, count, n_slow, err_pos).  `marks` is int64[4]:
@@ -230,7 +232,7 @@ def scan(buf, pos, end, out, count, stop, pow10, slow_idx, slow_start, slow_end,
 
 
 @njit(cache=True)
-def locate_token(buf, target):
+def locate_token(buf: np.ndarray, target: int) -> tuple[int, int]:
     """(start, end) of token number `target` (0-based, header included) in buf, or
     (buf.size, buf.size) when there are fewer tokens."""
     count = 0
@@ -257,7 +259,7 @@ def locate_token(buf, target):
 
 
 @njit(cache=True, nogil=True)
-def index_stats(values):
+def index_stats(values: np.ndarray) -> tuple[int, float, float]:
     """(first non-integral position or -1, min, max) of float64 index values."""
     bad = -1
     lo = np.inf
@@ -274,7 +276,7 @@ def index_stats(values):
 
 
 @njit(cache=True, nogil=True)
-def to_indices_inplace(values, base):
+def to_indices_inplace(values: np.ndarray, base: int) -> None:
     """Reinterpret the float64 buffer as int64 indices minus `base`, in place."""
     ints = values.view(np.int64)
     for k in range(values.shape[0]):

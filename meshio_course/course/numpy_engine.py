@@ -80,7 +80,7 @@ def _tokens(b: np.ndarray):
     return starts, ends, sep
 
 
-def count_tokens(buf) -> int:
+def count_tokens(buf: np.ndarray) -> int:
     """How many tokens a whole chunk holds, as `scan` splits them (numbers or not)."""
     b = np.asarray(buf)
     return int(_tokens(b)[0].size) if b.size else 0
@@ -127,7 +127,9 @@ def _values(text: bytes, tokens) -> tuple[np.ndarray, int]:
         return np.fromiter(map(float, tokens[:bad]), np.float64, bad), bad
 
 
-def scan(buf, pos, end, out, count, stop, pow10, slow_idx, slow_start, slow_end, n_slow, marks):
+def scan(buf: np.ndarray, pos: int, end: int, out: np.ndarray, count: int, stop: int,
+         pow10: np.ndarray, slow_idx: np.ndarray, slow_start: np.ndarray, slow_end: np.ndarray,
+         n_slow: int, marks: np.ndarray) -> tuple[int, int, int, int, int]:
     """Tokenize buf[pos:end] (a whole chunk: it ends on a line break or at the end of the
     file), storing values in out[count...] while count < out.size; as `compiled.scan`.
 
@@ -196,7 +198,7 @@ def _blocks(buf: np.ndarray, size: int = 0):
         start = end
 
 
-def locate_token(buf, target):
+def locate_token(buf: np.ndarray, target: int) -> tuple[int, int]:
     """(start, end) of token number `target` (0-based, header included) in buf, or
     (buf.size, buf.size) when there are fewer tokens; as `compiled.locate_token`."""
     n = buf.shape[0]
@@ -209,7 +211,7 @@ def locate_token(buf, target):
     return n, n
 
 
-def index_stats(values):
+def index_stats(values: np.ndarray) -> tuple[int, float, float]:
     """(first non-integral position or -1, min, max) of float64 index values (NaN ignored in
     the min and max, as the compiled kernel does)."""
     bad, lo, hi = -1, np.inf, -np.inf
@@ -224,7 +226,7 @@ def index_stats(values):
     return bad, lo, hi
 
 
-def to_indices_inplace(values, base):
+def to_indices_inplace(values: np.ndarray, base: int) -> None:
     """Reinterpret the float64 buffer as int64 indices minus `base`, in place, block by block."""
     ints = values.view(np.int64)
     for a in range(0, values.shape[0], _BLOCK):

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import operator
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -231,7 +232,8 @@ def _warnings(n, m, lo, hi, index_base, repeated, off, broken):
     return out
 
 
-def read_piece(path, piece: int, pieces: int, *, index_base=None, progress=None) -> Piece:
+def read_piece(path: str | os.PathLike[str], piece: int, pieces: int, *, index_base: int | None = None,
+               progress: Callable[[int, int], object] | None = None) -> Piece:
     """Piece `piece` (0-based) of `pieces` of the course file at `path`, as a `Piece`.
 
     index_base and progress as for `read` (progress counts the bytes of every pass).  Raises

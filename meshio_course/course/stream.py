@@ -11,9 +11,10 @@ time.  The other formats' text numbers (`meshio_course.formats`) go through the 
 from __future__ import annotations
 
 import importlib.util
+import io
 from collections.abc import Iterator
 from types import ModuleType
-from typing import BinaryIO
+from typing import BinaryIO, cast
 
 import numpy as np
 
@@ -63,7 +64,7 @@ def chunks(f: BinaryIO, total: int) -> Iterator[tuple[np.ndarray, int]]:
             bigger = bytearray(2 * len(buf))
             bigger[:keep] = buf
             buf = bigger
-        got = f.readinto(memoryview(buf)[keep:])
+        got = cast(io.BufferedIOBase, f).readinto(memoryview(buf)[keep:])
         size = keep + got
         arr = np.frombuffer(buf, dtype=np.uint8, count=size)
         if first and size >= 3 and bytes(arr[:3]) == b"\xef\xbb\xbf":

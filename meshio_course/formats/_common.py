@@ -5,6 +5,8 @@ given normals made unit).
 """
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable
+
 import numpy as np
 
 from ..course.tokens import line_col
@@ -12,6 +14,9 @@ from ..errors import MeshFileError
 from ..mesh import CourseMesh, settle_given
 
 __all__ = ["fail", "polygons", "strips", "finish"]
+
+# where record k is, for a message: (line, column or None) in a text file, or words
+Where = Callable[[int], tuple[int, int | None] | str] | None
 
 
 def fail(error: type[MeshFileError], path: str, message: str, data: bytes | None = None,
@@ -53,7 +58,7 @@ def _checked(error, path, conn, offsets, n, name, noun, where):
 
 
 def polygons(error: type[MeshFileError], path: str, conn: np.ndarray, offsets: np.ndarray, n: int,
-             name: str, where=None) -> np.ndarray:
+             name: str, where: Where = None) -> np.ndarray:
     """Triangles (m, 3) int64 from polygons: polygon k is conn[offsets[k]:offsets[k+1]], fanned
     from its first corner.  Refuses a polygon of fewer than three corners and an index outside
     0..n-1, naming the polygon (`name` and its number) at its place (see `_refuse`)."""
@@ -66,7 +71,8 @@ def polygons(error: type[MeshFileError], path: str, conn: np.ndarray, offsets: n
     return np.stack([conn[first], conn[first + j], conn[first + j + 1]], axis=1)
 
 
-def strips(error: type[MeshFileError], path: str, conn: np.ndarray, offsets: np.ndarray, n: int, name: str, where=None):
+def strips(error: type[MeshFileError], path: str, conn: np.ndarray, offsets: np.ndarray, n: int,
+           name: str, where: Where = None) -> np.ndarray:
     """Triangles (m, 3) int64 from triangle strips, as VTK decomposes them (every other one
     turned, so all keep the strip's orientation); checked as `polygons` checks."""
     conn, counts = _checked(error, path, conn, offsets, n, name, "point", where)
@@ -78,7 +84,8 @@ def strips(error: type[MeshFileError], path: str, conn: np.ndarray, offsets: np.
     return np.stack([np.where(odd, b, a), np.where(odd, a, b), c], axis=1)
 
 
-def finish(error: type[MeshFileError], path: str, points, faces, normals=None, warnings=(), where=None) -> CourseMesh:
+def finish(error: type[MeshFileError], path: str, points: np.ndarray, faces: np.ndarray,
+           normals: np.ndarray | None = None, warnings: Iterable[str] = (), where: Where = None) -> CourseMesh:
     """The CourseMesh of checked arrays: refuses a NaN or infinite coordinate (naming the vertex
     at its place, see `_refuse`), counts faces that repeat an index, makes given normals unit."""
     points = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 3)

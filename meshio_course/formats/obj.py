@@ -16,6 +16,7 @@ import re
 import numpy as np
 
 from ..errors import ObjError
+from ..mesh import CourseMesh
 from ._common import finish, polygons
 from ._text import TokenError, take
 
@@ -215,7 +216,8 @@ def _uniform_corners(text: bytes, count: int):
         if not (per == per[0]).all():
             return None
     if slashes == 0:
-        layout, spaced = (0,), text
+        layout: tuple[int, ...] = (0,)
+        spaced = text
     elif doubled == count and slashes == 2 * count:
         layout, spaced = (0, 2), text.replace(b"//", b" ")
     elif doubled == 0 and slashes in (count, 2 * count):
@@ -259,7 +261,7 @@ def _resolve(path, obj, fields, per_face, column, kind, word, total):
     return out, given
 
 
-def read(path: str, data: bytes):
+def read(path: str, data: bytes) -> CourseMesh:
     """The CourseMesh in the Wavefront OBJ bytes `data` of `path`."""
     obj = _Lines(path, data)
     points = _numbers(path, obj, b"v", 3, 7)

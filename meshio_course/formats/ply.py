@@ -16,6 +16,7 @@ import numpy as np
 
 from ..course.tokens import line_col
 from ..errors import PlyError
+from ..mesh import CourseMesh
 from ._common import fail, finish, polygons
 from ._text import TokenError, integers, take, token_offset
 
@@ -112,7 +113,8 @@ def _roles(path: str, elements):
 # --------------------------------------------------------------------------- binary
 def _binary(path: str, data: bytes, order: str, elements, pos: int):
     """{element name: {property: array}} and the offset after the last element."""
-    tables, places = {}, {}
+    tables: dict = {}
+    places: dict = {}
     for e in elements:
         start = pos
         table, pos, starts = _binary_element(path, data, order, e, pos)
@@ -252,7 +254,9 @@ def _ascii(path: str, data: bytes, elements, pos: int):
             values, count, _ = take(data, pos, cap=count)
     except TokenError as t:
         raise fail(PlyError, path, "PLY: expected a number", data, t.offset) from None
-    tables, places, k = {}, {}, 0
+    tables: dict = {}
+    places: dict = {}
+    k = 0
     for e in elements:
         table, after, first = _ascii_element(path, data, pos, values, count, e, k)
         tables.setdefault(e.name, table)
@@ -386,7 +390,7 @@ def _ascii_walk(path, data, pos, values, count, e, k):
 
 
 # --------------------------------------------------------------------------- the mesh
-def read(path: str, data: bytes):
+def read(path: str, data: bytes) -> CourseMesh:
     """The CourseMesh in the PLY bytes `data` of `path`."""
     order, elements, pos = _header(path, data)
     vertex, face, key = _roles(path, elements)
@@ -409,7 +413,7 @@ def read(path: str, data: bytes):
     return finish(PlyError, path, points, faces, normals, where=places["vertex"])
 
 
-def write(path: str, mesh) -> None:
+def write(path: str, mesh: CourseMesh) -> None:
     """Write `mesh` to `path` as binary little-endian PLY, the layout vtkPLYWriter writes:
     float32 x y z nx ny nz per vertex, a uchar count and int32 indices per face."""
     vertex = np.empty(mesh.n_points, np.dtype([("p", "<f4", 3), ("n", "<f4", 3)]))

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import StlError
-from ..mesh import weld
+from ..mesh import CourseMesh, weld
 from ._common import fail, finish
 from ._text import TokenError, take
 
@@ -32,7 +32,7 @@ def _is_binary(data: bytes) -> bool:
     return len(data) == 84 + 50 * count
 
 
-def _binary(path: str, data: bytes) -> np.ndarray:
+def _binary(path: str, data: bytes) -> tuple[np.ndarray, list]:
     count = int.from_bytes(data[80:84], "little")
     rec = np.frombuffer(data, np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]),
                         count=count, offset=84)
@@ -112,7 +112,7 @@ def _line_error(path, no, message, words):
     return StlError(path, no + 1, None, f"ASCII STL: {message}, found '{found}'")
 
 
-def read(path: str, data: bytes):
+def read(path: str, data: bytes) -> CourseMesh:
     """The CourseMesh in the STL bytes `data` of `path`."""
     if _is_binary(data):
         corners, (where,) = _binary(path, data)

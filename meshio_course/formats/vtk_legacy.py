@@ -15,6 +15,7 @@ import numpy as np
 
 from ..course.tokens import line_col
 from ..errors import VtkError
+from ..mesh import CourseMesh
 from ._common import fail, finish, polygons, strips
 from ._text import TokenError, integers, take
 
@@ -83,7 +84,8 @@ class _Cursor:
 
 def _header(path: str, data: bytes):
     """(binary, offset after the DATASET line)."""
-    lines, pos = [], 0
+    lines: list[bytes] = []
+    pos = 0
     while len(lines) < 4 and pos < len(data):
         end = data.find(b"\n", pos)
         end = len(data) if end < 0 else end
@@ -243,7 +245,7 @@ def _field(cur, words):
         cur.numbers(comps * tuples, _type(cur, w, 3, "FIELD"), "FIELD array")
 
 
-def read(path: str, data: bytes):
+def read(path: str, data: bytes) -> CourseMesh:
     """The CourseMesh in the legacy VTK bytes `data` of `path`."""
     binary, pos = _header(path, data)
     cur = _Cursor(path, data, binary, pos)
@@ -269,7 +271,7 @@ def read(path: str, data: bytes):
         elif key == "FIELD" and context is None:
             _field(cur, words)
         else:
-            attrs = {}
+            attrs: dict = {}
             if context is None or not _attribute(cur, words, n_context, attrs):
                 raise cur.error(f"unknown section '{key[:30]}'", cur.start)
             if context == "POINT_DATA" and "NORMALS" in attrs and normals is None:

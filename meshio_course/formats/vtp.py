@@ -15,11 +15,13 @@ import base64
 import binascii
 import lzma
 import zlib
+from typing import Any
 from xml.parsers import expat
 
 import numpy as np
 
 from ..errors import VtpError
+from ..mesh import CourseMesh
 from ._common import fail, finish, polygons, strips
 from ._text import TokenError, integers, take
 
@@ -131,7 +133,7 @@ def _parse(path: str, data: bytes):
         if under < 0 or tail[:under].strip():
             raise fail(VtpError, path, "VTP: appended data must start with '_'")
         tail = tail[under + 1:]
-        if doc.appended.get("encoding", "raw") == "base64":
+        if (doc.appended or {}).get("encoding", "raw") == "base64":
             tail = tail[:tail.find(b"</AppendedData")] if b"</AppendedData" in tail else tail
     return doc, tail
 
@@ -155,7 +157,7 @@ class _Decoder:
             raise fail(VtpError, path, f"VTP: header_type '{header[:20]}': expected UInt32 or UInt64")
         self.header = np.dtype(self.order + _TYPES[header])
         compressor = root.get("compressor")
-        self.inflate = {None: None, "vtkZLibDataCompressor": zlib.decompressobj,
+        self.inflate: Any = {None: None, "vtkZLibDataCompressor": zlib.decompressobj,
                         "vtkLZMADataCompressor": lzma.LZMADecompressor}.get(compressor, False)
         if self.inflate is False:
             hint = " (LZ4: re-save the file with zlib compression)" if "LZ4" in str(compressor) else ""
@@ -227,8 +229,8 @@ class _Decoder:
                 if size > len(body):
                     raise fail(VtpError, self.path, f"VTP {what}: {size} bytes announced, {len(body)} there")
                 return body[:size]
-            first = base64.b64decode(text[:_chars(h)])[:h]
-            n_blocks = np.frombuffer(first, self.header, 1) if len(first) == h else np.zeros(0)
+            lead = base64.b64decode(text[:_chars(h)])[:h]
+            n_blocks = np.frombuffer(lead, self.header, 1) if len(lead) == h else np.zeros(0)
             if n_blocks.size == 0 or int(n_blocks[0]) > len(text):
                 raise fail(VtpError, self.path, f"VTP {what}: a compressed block header that does not fit the data")
             chars = _chars(h * (3 + int(n_blocks[0])))
@@ -319,7 +321,7 @@ def _as_int(path, values, what):
     return values.astype(np.int64)
 
 
-def read(path: str, data: bytes):
+def read(path: str, data: bytes) -> CourseMesh:
     """The CourseMesh in the VTP bytes `data` of `path`."""
     doc, tail = _parse(path, data)
     if doc.root.get("type") != "PolyData":
@@ -344,7 +346,7 @@ def read(path: str, data: bytes):
             normals.append(np.asarray(dec.values(piece["Normals"], 3 * n, f"piece {k} normals"),
                                       np.float64).reshape(-1, 3))
         else:
-            normals.append(None)
+            normals.append(None)  # type: ignore[arg-type]
         for name in _CELLS:
             faces.append(_cells(path, dec, piece, k, name, n) + base)
         base += n

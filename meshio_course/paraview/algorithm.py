@@ -18,6 +18,8 @@ from piece 0 only, since every piece checks the whole file.
 """
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
@@ -26,7 +28,7 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkStreamingDemandDrivenPipeline
 
 from ..convert import sniff
-from ..course.pieces import read_piece
+from ..course.pieces import Piece, read_piece
 from ..errors import CourseFormatError, MeshFileError, ReadCancelled
 
 __all__ = ["CourseReader", "EXTENSIONS", "INDEX_BASES", "polydata"]
@@ -37,7 +39,7 @@ EXTENSIONS = ("obj", "course")
 INDEX_BASES = {-1: None, 0: 0, 1: 1}
 
 
-def polydata(piece) -> vtkPolyData:
+def polydata(piece: Piece) -> vtkPolyData:
     """A vtkPolyData of a `meshio_course.course.pieces.Piece`: its points, triangles, normals and ids.
 
     VTK reads the piece's arrays in place (no copy: a 10M-triangle mesh would otherwise be
@@ -85,16 +87,16 @@ class CourseReader(VTKPythonAlgorithmBase):
         self._file_name = ""
         self._index_base = -1
 
-    def SetFileName(self, name):
+    def SetFileName(self, name: str | None) -> None:
         name = "" if name is None else str(name)
         if name != self._file_name:
             self._file_name = name
             self.Modified()
 
-    def GetFileName(self):
+    def GetFileName(self) -> str:
         return self._file_name
 
-    def SetIndexBase(self, base):
+    def SetIndexBase(self, base: int) -> None:
         """-1: detect (1-based when the indices run from 1 to n), 0 or 1: force."""
         base = int(base)
         if base not in INDEX_BASES:
@@ -103,22 +105,22 @@ class CourseReader(VTKPythonAlgorithmBase):
             self._index_base = base
             self.Modified()
 
-    def GetIndexBase(self):
+    def GetIndexBase(self) -> int:
         return self._index_base
 
     @staticmethod
-    def CanReadFile(name) -> int:
+    def CanReadFile(name: str) -> int:
         """1 when `name` holds the course format by its content (not PLY, STL, VTK, Wavefront OBJ)."""
         try:
             return int(sniff(name) == "course")
         except MeshFileError:
             return 0
 
-    def RequestInformation(self, request, inInfo, outInfo):
+    def RequestInformation(self, request: Any, inInfo: Any, outInfo: Any) -> int:
         outInfo.GetInformationObject(0).Set(vtkAlgorithm.CAN_HANDLE_PIECE_REQUEST(), 1)
         return 1
 
-    def RequestData(self, request, inInfo, outInfo):
+    def RequestData(self, request: Any, inInfo: Any, outInfo: Any) -> int:
         info = outInfo.GetInformationObject(0)
         sddp = vtkStreamingDemandDrivenPipeline
         piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0

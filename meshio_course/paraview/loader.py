@@ -24,7 +24,7 @@ SHIM = ("import inspect\n"
 PLUGIN = Path(__file__).resolve().parent / "plugin" / "CourseFormat.py"
 
 if not hasattr(inspect, "getargspec"):
-    inspect.getargspec = inspect.getfullargspec
+    inspect.getargspec = inspect.getfullargspec  # type: ignore[assignment]
 _shim = servermanager.sources.ProgrammableSource()
 _shim.Script = SHIM
 _shim.UpdatePipeline()
