@@ -33,6 +33,7 @@ __all__ = ["scan", "locate_token", "index_stats", "to_indices_inplace", "count_t
 _BLOCK = 1 << 22          # bytes (or values) per step where a whole file is walked
 _SCAN_BLOCK = 1 << 20     # bytes per block that scan() tokenizes at once
 _BYTES_PER_TOKEN = 64     # a first block's size per token wanted, when scan() stops early
+_FIRST_BLOCK = 256        # the smallest first block (blocks then double, up to _SCAN_BLOCK)
 _LOOK = 8                 # tokens looked at one by one before a search (a non-integer, a position)
 
 
@@ -137,9 +138,8 @@ def scan(buf: np.ndarray, pos: int, end: int, out: np.ndarray, count: int, stop:
     On BAD_TOKEN, pos is the bad token's first byte, like err_pos.  The slow-token arrays
     are not used (SLOW_FULL never happens): every value is final when this returns.
     """
-    room = stop - count
-    size = min(_SCAN_BLOCK, max(4096, _BYTES_PER_TOKEN * room))
-    for a, z in _blocks(np.asarray(buf[pos:end]), size):
+    size = min(_SCAN_BLOCK, max(_FIRST_BLOCK, _BYTES_PER_TOKEN * (stop - count)))
+    for a, z in _blocks(np.asarray(buf[pos:end]), size, _SCAN_BLOCK):
         status, next_pos, count, err = _scan_block(np.asarray(buf[pos + a:pos + z]), pos + a,
                                                    out, count, stop, marks)
         if status != OK:
@@ -175,9 +175,10 @@ def _scan_block(b, base, out, count, stop, marks):
     return status, next_pos, count + k, -1
 
 
-def _blocks(buf: np.ndarray, size: int = 0):
+def _blocks(buf: np.ndarray, size: int = 0, most: int = 0):
     """(start, end) of blocks of about `size` (default _BLOCK) bytes of `buf`, each ending after
-    a line break (the last at the end of the buffer)."""
+    a line break (the last at the end of the buffer); with `most`, each block twice the size
+    of the one before, up to `most`."""
     n = buf.shape[0]
     size = size or _BLOCK
     start = 0
@@ -196,6 +197,7 @@ def _blocks(buf: np.ndarray, size: int = 0):
                 end = end + int(more[0]) + 1 if more.size else n
         yield start, end
         start = end
+        size = min(most, 2 * size) if most else size
 
 
 def locate_token(buf: np.ndarray, target: int) -> tuple[int, int]:
