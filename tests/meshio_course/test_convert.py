@@ -169,6 +169,7 @@ def _bad_vtk_files(folder):
     return files
 
 
+@pytest.mark.slow
 def test_broken_files_of_other_formats_get_one_line_and_no_vtk_log(tmp_path):
     for label, (content, fragment) in _bad_vtk_files(tmp_path).items():
         path = tmp_path / "broken.dat"          # the format is recognised by content

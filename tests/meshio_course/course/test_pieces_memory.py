@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import subprocess
 
+import pytest
+
 import meshio_course as mc
 from meshio_course.teapot import build_teapot
 from tests import corpus
@@ -28,6 +30,7 @@ print(rss("VmHWM:") - before)
 """
 
 
+@pytest.mark.slow
 def test_memory_falls_with_the_number_of_pieces(tmp_path, python_exe):
     path = tmp_path / "teapot.obj"
     mc.write(path, build_teapot(64))                 # 262k faces, 12 MB
