@@ -8,7 +8,7 @@ from __future__ import annotations
 import sys
 
 from .. import __version__
-from ..format import CourseFormatError, ReadCancelled
+from ..errors import MeshFileError, ReadCancelled
 from . import convert, info, normal
 from .args import OneLineParser, glue_negative_values, quiet_broken_pipe
 
@@ -24,7 +24,7 @@ def build_parser() -> OneLineParser:
     return ap
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     ap = build_parser()
     args = ap.parse_args(glue_negative_values(sys.argv[1:] if argv is None else list(argv)))
     try:
@@ -33,7 +33,7 @@ def main(argv=None) -> int:
         return code
     except BrokenPipeError:
         return quiet_broken_pipe()
-    except (CourseFormatError, ValueError, OSError) as e:
+    except (MeshFileError, ValueError, OSError) as e:
         msg = str(e) if not isinstance(e, OSError) or not e.filename else f"{e.filename}: {e.strerror}"
         print(f"course-mesh: error: {msg}", file=sys.stderr)
         return 2

@@ -6,7 +6,8 @@ the bytes, then nothing but whitespace; ASCII: the numbers, none left over).  Th
 element gives the points (`x y z`) and, when it has all three of `nx ny nz`, the normals; the
 `face` element's `vertex_indices` (or `vertex_index`) list gives polygons, fanned into
 triangles.  Other elements and properties are read past.  Lists of one length are read in
-one NumPy view; lists of mixed lengths are walked one by one, each count checked first.
+one NumPy view; lists of mixed lengths are walked one by one, each count checked first.  The
+header and the binary body are read here, the ASCII body in `ply_ascii.py`.
 """
 from __future__ import annotations
 
@@ -14,9 +15,10 @@ import re
 
 import numpy as np
 
-from ..format import CourseFormatError
+from ..errors import PlyError
+from ..mesh import CourseMesh
 from ._common import fail, finish, polygons
-from ._text import TokenError, integers, line_col, take, token_offset
+from .ply_ascii import read_body
 
 __all__ = ["read", "write"]
 
@@ -29,8 +31,8 @@ _END = re.compile(rb"^end_header[ \t]*\r?\n", re.M)
 _COUNT = re.compile(r"[0-9]+")
 
 
-def _at(path: str, line: int, message: str) -> CourseFormatError:
-    return CourseFormatError(path, line, None, f"PLY header: {message}")
+def _at(path: str, line: int, message: str) -> PlyError:
+    return PlyError(path, line, None, f"PLY header: {message}")
 
 
 class _Element:
@@ -46,10 +48,10 @@ def _header(path: str, data: bytes):
     """(format byte order or None, [elements], body offset)."""
     found = _END.search(data, 0, min(len(data), _HEADER_LIMIT))
     if found is None:
-        raise fail(path, "PLY header without an 'end_header' line in its first 1 MiB")
+        raise fail(PlyError, path, "PLY header without an 'end_header' line in its first 1 MiB")
     lines = data[:found.start()].decode("ascii", "replace").splitlines()
     if not lines or lines[0].strip() != "ply":
-        raise fail(path, "PLY header: the first line must be 'ply'")
+        raise fail(PlyError, path, "PLY header: the first line must be 'ply'")
     order, seen_format, elements = None, False, []
     for no, line in enumerate(lines[1:], start=2):
         w = line.split()
@@ -81,7 +83,7 @@ def _header(path: str, data: bytes):
         else:
             raise _at(path, no, f"unknown PLY header line '{line.strip()[:40]}'")
     if not seen_format:
-        raise fail(path, "PLY header without a 'format' line")
+        raise fail(PlyError, path, "PLY header without a 'format' line")
     for e in elements:
         if e.count and not e.props:
             raise _at(path, e.line, f"element '{e.name}' has {e.count} records but no properties")
@@ -92,11 +94,11 @@ def _roles(path: str, elements):
     """(vertex element, face element or None, face list property name or None)."""
     vertex = next((e for e in elements if e.name == "vertex"), None)
     if vertex is None:
-        raise fail(path, "PLY header without a 'vertex' element")
+        raise fail(PlyError, path, "PLY header without a 'vertex' element")
     names = {p[0] for p in vertex.props if len(p) == 2}
     missing = [c for c in "xyz" if c not in names]
     if missing:
-        raise fail(path, f"PLY 'vertex' element without the propert{'y' if len(missing) == 1 else 'ies'} "
+        raise fail(PlyError, path, f"PLY 'vertex' element without the propert{'y' if len(missing) == 1 else 'ies'} "
                          f"{', '.join(missing)}")
     face = next((e for e in elements if e.name == "face"), None)
     if face is None:
@@ -104,14 +106,15 @@ def _roles(path: str, elements):
     lists = [p[0] for p in face.props if len(p) == 3]
     key = next((k for k in ("vertex_indices", "vertex_index") if k in lists), None)
     if key is None:
-        raise fail(path, "PLY 'face' element without a 'vertex_indices' list property")
+        raise fail(PlyError, path, "PLY 'face' element without a 'vertex_indices' list property")
     return vertex, face, key
 
 
 # --------------------------------------------------------------------------- binary
 def _binary(path: str, data: bytes, order: str, elements, pos: int):
     """{element name: {property: array}} and the offset after the last element."""
-    tables, places = {}, {}
+    tables: dict = {}
+    places: dict = {}
     for e in elements:
         start = pos
         table, pos, starts = _binary_element(path, data, order, e, pos)
@@ -119,7 +122,7 @@ def _binary(path: str, data: bytes, order: str, elements, pos: int):
         places.setdefault(e.name, lambda r, a=start, s=starts: f" (byte {s(r) + a})")
     rest = data[pos:]
     if rest.strip():
-        raise fail(path, f"PLY: {len(rest)} bytes after the last element ('{elements[-1].name}'): "
+        raise fail(PlyError, path, f"PLY: {len(rest)} bytes after the last element ('{elements[-1].name}'): "
                          "expected the end of the file")
     return tables, places
 
@@ -144,7 +147,7 @@ def _binary_element(path, data, order, e, pos):
 
 
 def _truncated(path, e, need, have):
-    return fail(path, f"truncated PLY: element '{e.name}' ({e.count} records) needs at least {need} "
+    return fail(PlyError, path, f"truncated PLY: element '{e.name}' ({e.count} records) needs at least {need} "
                       f"bytes, the file has {have} left")
 
 
@@ -201,7 +204,7 @@ def _walk_lists(path, data, order, e, pos):
         for i, p in enumerate(e.props):
             width = count_types[i].itemsize
             if pos + width > size:
-                raise fail(path, f"truncated PLY: record {r} of element '{e.name}' ends past the "
+                raise fail(PlyError, path, f"truncated PLY: record {r} of element '{e.name}' ends past the "
                                  f"end of the file (byte {size})")
             if len(p) == 2:
                 scalar_at[i][r] = pos
@@ -210,11 +213,11 @@ def _walk_lists(path, data, order, e, pos):
             c = int.from_bytes(data[pos:pos + width], "little" if order == "<" else "big",
                                signed=count_types[i].kind == "i")
             if c < 0:
-                raise fail(path, f"PLY: record {r} of element '{e.name}': list '{p[0]}' has a "
+                raise fail(PlyError, path, f"PLY: record {r} of element '{e.name}': list '{p[0]}' has a "
                                  f"negative length {c}")
             pos += width
             if pos + c * item_sizes[i] > size:
-                raise fail(path, f"truncated PLY: record {r} of element '{e.name}': list '{p[0]}' of "
+                raise fail(PlyError, path, f"truncated PLY: record {r} of element '{e.name}': list '{p[0]}' of "
                                  f"{c} items ends past the end of the file (byte {size})")
             starts[i][r], lengths[i][r] = pos, c
             pos += c * item_sizes[i]
@@ -241,156 +244,13 @@ def _gather(buf, starts, counts, dtype) -> np.ndarray:
     return buf[mask].view(dt)
 
 
-# --------------------------------------------------------------------------- ASCII
-def _ascii(path: str, data: bytes, elements, pos: int):
-    """{element name: {property: array}} from the body's numbers, checked against the header."""
-    guess = sum(e.count * sum(1 if len(p) == 2 else 4 for p in e.props) for e in elements)
-    try:
-        values, count, _ = take(data, pos, cap=guess + 1)
-        if count > guess + 1:
-            values, count, _ = take(data, pos, cap=count)
-    except TokenError as t:
-        raise fail(path, "PLY: expected a number", data, t.offset) from None
-    tables, places, k = {}, {}, 0
-    for e in elements:
-        table, after, first = _ascii_element(path, data, pos, values, count, e, k)
-        tables.setdefault(e.name, table)
-        places.setdefault(e.name, lambda r, a=k, f=first: line_col(data, token_offset(data, pos, a + f(r))))
-        k = after
-    if k < count:
-        at = token_offset(data, pos, k)
-        raise fail(path, f"PLY: extra data after the last element ('{elements[-1].name}'): the elements "
-                         f"take {k} numbers, the file has {count}", data, at)
-    return tables, places
-
-
-def _short(path, data, e, count):
-    line, _ = line_col(data, len(data))
-    return CourseFormatError(path, line, None, f"truncated PLY: element '{e.name}' ({e.count} records) "
-                                               f"needs more numbers than the {count} the file has")
-
-
-def _ascii_element(path, data, pos, values, count, e, k):
-    if e.scalar_only():
-        width = len(e.props)
-        need = e.count * width
-        if k + need > count:
-            raise _short(path, data, e, count)
-        rec = values[k:k + need].reshape(e.count, width)
-        return ({name: rec[:, i] for i, (name, _) in enumerate(e.props)}, k + need,
-                lambda r: r * width)
-    layout = _first_layout(values, count, e, k)
-    if layout is not None:
-        stride = sum(c or 1 for c in layout)
-        rec = values[k:k + stride * e.count].reshape(e.count, stride)
-        col, same = 0, True
-        for c in layout:
-            if c:
-                same = same and bool((rec[:, col] == c - 1).all())
-            col += c or 1
-        if same:
-            return (_ascii_uniform(path, data, pos, e, rec, layout, k), k + stride * e.count,
-                    lambda r: r * stride)
-    return _ascii_walk(path, data, pos, values, count, e, k)
-
-
-def _first_layout(values, count, e, k):
-    """Per property of the first record: 0 for a scalar, 1 + length for a list; None when the
-    element cannot be one view (no records, a bad length, too few numbers)."""
-    layout, at = [], k
-    for p in e.props:
-        if at >= count:
-            return None
-        if len(p) == 2:
-            layout.append(0)
-            at += 1
-            continue
-        c = values[at]
-        if not (c >= 0 and c == np.floor(c)) or at + 1 + c > count:
-            return None
-        layout.append(1 + int(c))
-        at += 1 + int(c)
-    stride = at - k
-    if not e.count or k + stride * e.count > count:
-        return None
-    return layout
-
-
-def _ascii_uniform(path, data, pos, e, rec, layout, k):
-    out, col = {}, 0
-    for p, c in zip(e.props, layout):
-        if c:
-            block = rec[:, col + 1:col + c]
-            rows = max(1, (1 << 20) // max(c - 1, 1))          # a block of rows at a time
-            for r0 in range(0, e.count, rows):
-                part = block[r0:r0 + rows].reshape(-1)
-                def where(q, r0=r0, c=c, col=col):
-                    return k + (r0 + q // (c - 1)) * rec.shape[1] + col + 1 + q % (c - 1)
-                _check_integers(path, data, pos, e, p, part, where)
-            out[p[0]] = (block.astype(np.int64).reshape(-1), np.arange(e.count + 1, dtype=np.int64) * (c - 1))
-            col += c
-        else:
-            out[p[0]] = rec[:, col]
-            col += 1
-    return out
-
-
-def _check_integers(path, data, pos, e, p, items, token_of):
-    bad = integers(items)
-    if bad >= 0:
-        raise fail(path, f"PLY: element '{e.name}': list '{p[0]}' holds '{items[bad]:g}': expected "
-                         "an integer", data, token_offset(data, pos, token_of(bad)))
-
-
-def _ascii_walk(path, data, pos, values, count, e, k):
-    """Records of mixed list lengths, one at a time, each length checked before it is used."""
-    if k + e.count * len(e.props) > count:
-        raise _short(path, data, e, count)
-    starts = [np.empty(e.count, np.int64) if len(p) == 3 else None for p in e.props]
-    lengths = [np.empty(e.count, np.int64) if len(p) == 3 else None for p in e.props]
-    scalars = [np.empty(e.count) if len(p) == 2 else None for p in e.props]
-    record = np.empty(e.count, np.int64)
-    j = k
-    for r in range(e.count):
-        record[r] = j - k
-        for i, p in enumerate(e.props):
-            if j >= count:
-                raise _short(path, data, e, count)
-            v = values.item(j)
-            if len(p) == 2:
-                scalars[i][r] = v
-                j += 1
-                continue
-            if not (v >= 0 and v == int(v)):
-                raise fail(path, f"PLY: record {r} of element '{e.name}': list '{p[0]}' has length "
-                                 f"'{v:g}': expected a non-negative integer", data,
-                           token_offset(data, pos, j))
-            c = int(v)
-            if j + 1 + c > count:
-                raise _short(path, data, e, count)
-            starts[i][r], lengths[i][r] = j + 1, c
-            j += 1 + c
-    out = {}
-    for i, p in enumerate(e.props):
-        if len(p) == 2:
-            out[p[0]] = scalars[i]
-            continue
-        offsets = np.zeros(e.count + 1, np.int64)
-        np.cumsum(lengths[i], out=offsets[1:])
-        idx = np.repeat(starts[i] - offsets[:-1], lengths[i]) + np.arange(int(offsets[-1]))
-        items = values[idx]
-        _check_integers(path, data, pos, e, p, items, lambda q, idx=idx: int(idx[q]))
-        out[p[0]] = (items, offsets)
-    return out, j, lambda r: int(record[r])
-
-
 # --------------------------------------------------------------------------- the mesh
-def read(path: str, data: bytes):
+def read(path: str, data: bytes) -> CourseMesh:
     """The CourseMesh in the PLY bytes `data` of `path`."""
     order, elements, pos = _header(path, data)
     vertex, face, key = _roles(path, elements)
     if order is None:
-        tables, places = _ascii(path, data, elements, pos)
+        tables, places = read_body(path, data, elements, pos)
     else:
         tables, places = _binary(path, data, order, elements, pos)
     v = tables["vertex"]
@@ -402,13 +262,13 @@ def read(path: str, data: bytes):
         faces = np.zeros((0, 3), np.int64)
     else:
         items, offsets = tables["face"][key]
-        faces = polygons(path, np.asarray(items, dtype=np.int64), offsets, len(points), "PLY face",
+        faces = polygons(PlyError, path, np.asarray(items, dtype=np.int64), offsets, len(points), "PLY face",
                          places["face"])
     del tables, v                    # the body's numbers: freed before the mesh is finished
-    return finish(path, points, faces, normals, where=places["vertex"])
+    return finish(PlyError, path, points, faces, normals, where=places["vertex"])
 
 
-def write(path: str, mesh) -> None:
+def write(path: str, mesh: CourseMesh) -> None:
     """Write `mesh` to `path` as binary little-endian PLY, the layout vtkPLYWriter writes:
     float32 x y z nx ny nz per vertex, a uchar count and int32 indices per face."""
     vertex = np.empty(mesh.n_points, np.dtype([("p", "<f4", 3), ("n", "<f4", 3)]))

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..format import CourseFormatError
-from ..mesh import weld
+from ..errors import StlError
+from ..mesh import CourseMesh, weld
 from ._common import fail, finish
 from ._text import TokenError, take
 
@@ -32,7 +32,7 @@ def _is_binary(data: bytes) -> bool:
     return len(data) == 84 + 50 * count
 
 
-def _binary(path: str, data: bytes) -> np.ndarray:
+def _binary(path: str, data: bytes) -> tuple[np.ndarray, list]:
     count = int.from_bytes(data[80:84], "little")
     rec = np.frombuffer(data, np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]),
                         count=count, offset=84)
@@ -55,12 +55,12 @@ def _ascii(path: str, data: bytes):
         body_start = no
         end = next((i for i in range(no, total) if lines[i].split()[:1] == [b"endsolid"]), None)
         if end is None:
-            raise fail(path, f"ASCII STL: the solid that starts on line {body_start} has no 'endsolid' line")
+            raise fail(StlError, path, f"ASCII STL: the solid that starts on line {body_start} has no 'endsolid' line")
         corners.append(_facets(path, lines, body_start, end))
         starts.append(body_start)
         no = end + 1
     if not corners:
-        raise fail(path, "ASCII STL without a 'solid'")
+        raise fail(StlError, path, "ASCII STL without a 'solid'")
     return np.concatenate(corners), [None]
 
 
@@ -104,15 +104,15 @@ def _find_bad(path, lines, first, end):
                 raise _line_error(path, no, f"expected {shown[want]}"
                                   + (" or 'endsolid'" if k == 0 else ""), words)
             k = (k + 1) % len(expect)
-    raise CourseFormatError(path, end + 1, None, "ASCII STL: 'endsolid' in the middle of a facet")
+    raise StlError(path, end + 1, None, "ASCII STL: 'endsolid' in the middle of a facet")
 
 
 def _line_error(path, no, message, words):
     found = b" ".join(words).decode("utf-8", "replace")[:40]
-    return CourseFormatError(path, no + 1, None, f"ASCII STL: {message}, found '{found}'")
+    return StlError(path, no + 1, None, f"ASCII STL: {message}, found '{found}'")
 
 
-def read(path: str, data: bytes):
+def read(path: str, data: bytes) -> CourseMesh:
     """The CourseMesh in the STL bytes `data` of `path`."""
     if _is_binary(data):
         corners, (where,) = _binary(path, data)
@@ -120,13 +120,13 @@ def read(path: str, data: bytes):
         corners, (where,) = _ascii(path, data)
     else:
         size = 84 + 50 * int.from_bytes(data[80:84], "little") if len(data) >= 84 else 84
-        raise fail(path, f"binary STL of the wrong size: its count announces {size} bytes, the file "
+        raise fail(StlError, path, f"binary STL of the wrong size: its count announces {size} bytes, the file "
                          f"has {len(data)}")
     flat = corners.reshape(-1, 3)
     bad = ~np.isfinite(flat).all(axis=1)
     if bad.any():
         k = int(np.argmax(bad)) // 3
-        raise fail(path, f"STL triangle {k}{'' if where is None else where(k)}: a NaN or infinite "
+        raise fail(StlError, path, f"STL triangle {k}{'' if where is None else where(k)}: a NaN or infinite "
                          "coordinate: expected finite numbers")
     first, ids = weld(flat, rel_tol=0)
-    return finish(path, flat[first], ids.reshape(-1, 3))
+    return finish(StlError, path, flat[first], ids.reshape(-1, 3))

@@ -145,7 +145,7 @@ def test_meshio_course_imports_without_qt_or_vtk():
             "bad = [k for k in sys.modules if k.split('.')[0] in ('PySide6', 'vtk', 'vtkmodules', 'pyvista')]; "
             "print(bad)")
     from pathlib import Path
-    teapot = Path(__file__).resolve().parent.parent / "resources" / "teapot.obj"
+    teapot = Path(__file__).resolve().parents[2] / "resources" / "teapot.obj"
     r = subprocess.run([sys.executable, "-c", code, str(teapot)], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "[]"
@@ -169,6 +169,7 @@ def _bad_vtk_files(folder):
     return files
 
 
+@pytest.mark.slow
 def test_broken_files_of_other_formats_get_one_line_and_no_vtk_log(tmp_path):
     for label, (content, fragment) in _bad_vtk_files(tmp_path).items():
         path = tmp_path / "broken.dat"          # the format is recognised by content
