@@ -168,7 +168,7 @@ def main(argv: list[str] | None = None) -> int:
         where = f"{e.filename}: " if e.filename else ""
         print(f"shading-lab: error: {where}{e.strerror or e}", file=sys.stderr)
         return 2
-    except ValueError as e:  # CourseFormatError is a ValueError; so are empty meshes
+    except ValueError as e:  # MeshFileError is a ValueError; so are empty meshes
         print(f"shading-lab: error: {_one_line(e)}", file=sys.stderr)
         return 2
     return 0
