@@ -7,7 +7,7 @@ import threading
 
 import pytest
 
-from shading_lab.core.background import NICE, lower_this_thread
+from shading_lab.render.threads import NICE, lower_this_thread
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="per-thread nice values are Linux's")

@@ -6,7 +6,7 @@ import pytest
 
 from meshio_course.mesh import CourseMesh, fit_matrix
 from shading_lab.core.state import ShadingState
-from shading_lab.core.vtk_lighting import vtk_values
+from shading_lab.render.vtk_lighting import vtk_values
 from shading_lab.render.scene import ShadingScene
 from tests.helpers import uv_sphere
 

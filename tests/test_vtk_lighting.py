@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from shading_lab.core.state import ShadingState
-from shading_lab.core.vtk_lighting import vtk_one_light
+from shading_lab.render.vtk_lighting import vtk_one_light
 
 
 def test_one_light_folds_la_and_carries_ls_over_ld():

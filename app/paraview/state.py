@@ -6,7 +6,7 @@ Runs in ParaView's Python (pvpython, pvbatch, the GUI's Python shell): it import
 `paraview.simple` and, of Shading Lab, the core alone (state, cameras, VTK's lighting
 numbers).  How each part of the state is expressed:
 
-* material and light 0: the numbers of `core.vtk_lighting.vtk_one_light` (La folded into
+* material and light 0: the numbers of `render.vtk_lighting.vtk_one_light` (La folded into
   AmbientColor, Ld the light's colour times its intensity, Ls/Ld in SpecularColor) as
   Ambient, Diffuse, Specular, AmbientColor, DiffuseColor, SpecularColor, SpecularPower; the
   light kit off and one scene light (Positional with cone angle 180 at q, or Directional
@@ -46,7 +46,7 @@ from paraview import simple
 
 from ..core.camera import ORBIT_VIEW_ANGLE, model_matrix_for, orbit_up
 from ..core.state import ShadingState
-from ..core.vtk_lighting import vtk_one_light
+from ..render.vtk_lighting import vtk_one_light
 
 __all__ = ["apply_state", "unexpressed", "shader_replacements"]
 

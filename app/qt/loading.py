@@ -28,7 +28,7 @@ from PySide6 import QtCore, QtWidgets
 from meshio_course.convert import load_any
 from meshio_course.format import ReadCancelled, warm_up
 
-from ..core.background import lower_this_thread
+from ..render.threads import lower_this_thread
 
 __all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
 

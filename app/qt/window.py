@@ -40,7 +40,7 @@ from .panels.view import QuadView, SceneView
 from .panels.widgets import file_dialog
 from .settings import AppSettings
 from .status import StatusBar
-from .stills import StillFrames
+from .still_frames import StillFrames
 
 __all__ = ["MainWindow", "start", "run", "OPEN_FILTERS", "DOCK_SHARE"]
 

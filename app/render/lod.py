@@ -7,7 +7,7 @@ runs in a background thread while the GUI stays live); and `LodCache`, which com
 stand-in once, off the caller's thread, and keeps it.  A mesh whose frames would miss
 INTERACTIVE_FRAME is drawn by its stand-in while the user interacts; one whose still frames
 would miss STILL_FRAME is drawn by its stand-in on screen always, its still frames coming
-from a thread of their own (`still.py`).  Either way a still frame is the full mesh exactly.
+from a thread of their own (`still_renderer.py`).  Either way a still frame is the full mesh exactly.
 `concurrent.futures` (with the `logging` it imports, some 12 ms) loads when the first
 LodCache is made: a headless render never makes one.
 """
@@ -21,7 +21,7 @@ import numpy as np
 
 from meshio_course.mesh import CourseMesh
 
-from ..core.background import lower_this_thread
+from .threads import lower_this_thread
 from ..core.geometry import shading_geometry
 
 if TYPE_CHECKING:

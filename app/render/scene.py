@@ -2,13 +2,13 @@
 
 Owned here: `ShadingScene` (the surface actors, the lights and the camera of one
 vtkRenderer, kept in step with the state).  It builds on the core (the formula, the
-cameras, what is shaded, the material's VTK numbers `core.vtk_lighting.vtk_values`) and
+cameras, what is shaded, the material's VTK numbers `vtk_lighting.vtk_values`) and
 never on the oracle it is tested against.  No Qt here.
 
 How the formula (`core.phong`) reaches the screen:
 
 * flat and phong: VTK rasterises and interpolates; the fragment shader's light loop is
-  the scene's own (`render/lights.py`, which says why), fed with AmbientColor =
+  the scene's own (`light_loop.py`, which says why), fed with AmbientColor =
   tint * sum of La over the lights that are on (VTK ignores a light's ambient colour),
   DiffuseColor = the diffuse tint and SpecularColor = the specular tint, each with its
   strength, and the lights' Ld, Ls, positions, attenuation and cones as uniforms.
@@ -43,10 +43,10 @@ from ..core.camera import ORBIT_VIEW_ANGLE, course_projection, model_matrix_for,
 from ..core.geometry import normal_matrix, normals_to_world, points_to_world, shading_geometry
 from ..core.phong import shade
 from ..core.state import ShadingState
-from ..core.vtk_lighting import vtk_values
+from .vtk_lighting import vtk_values
 from ._vtk import vtk_cells, vtk_matrix, vtk_points
 from .cull import CULL_FACES, VisibleCells
-from .lights import SceneLights
+from .light_loop import SceneLights
 from .lod import LodCache
 
 __all__ = ["ShadingScene", "check_drawable"]

@@ -50,7 +50,7 @@ from ...oracle import probe
 from ...render.lod import INTERACTIVE_FRAME, FrameBudget, stand_in
 from ...render.overlays import Overlay
 from ...render.scene import ShadingScene, check_drawable
-from ..stills import StillFrames
+from ..still_frames import StillFrames
 
 __all__ = ["SceneView", "QuadView", "LIVE_INTERACTORS", "live_interactors", "make_interactor"]
 

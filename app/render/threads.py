@@ -1,4 +1,5 @@
-"""Background threads at low priority: `lower_this_thread()`.
+"""Background threads at low priority: `lower_this_thread()`, for the threads the render and
+Qt layers start.
 
 The window's work off the GUI thread (reading a file, making a stand-in, drawing a large
 mesh's still frames) competes with the GUI thread for a machine's few cores; run at a nice

@@ -1,5 +1,5 @@
 """Still frames of large meshes for the window's views: `StillFrames`, the Qt side of
-`render.still.StillRenderer`.
+`render.still_renderer.StillRenderer`.
 
 One per window (the 2x2 view's four views share it, one key each): it starts the renderer
 on the first large mesh, and turns the renderer's results, which arrive in its thread, into
@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from PySide6 import QtCore
 
-from ..render.still import StillRenderer
+from ..render.still_renderer import StillRenderer
 
 __all__ = ["StillFrames"]
 

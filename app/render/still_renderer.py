@@ -16,7 +16,7 @@ import traceback
 
 import numpy as np
 
-from ..core.background import lower_this_thread
+from .threads import lower_this_thread
 from ..core.state import ShadingState
 from .headless import HeadlessView
 

@@ -1,11 +1,14 @@
-"""The lecture's formula in VTK's lighting terms: numbers only (no VTK here).
+"""The lecture's formula in VTK's lighting terms: numbers only (no VTK import here).
+
+It lives in the render layer, beside the scene it feeds; ParaView's module (`paraview/`) imports
+it too, the one render module it may, so it must stay free of VTK imports (the layer test says so).
 
 VTK's shader computes  Ambient*AmbientColor + sum over lights of
 Diffuse*DiffuseColor*lightColor*df + Specular*SpecularColor*lightColor*sf,  with
 lightColor = the light's colour * intensity, and it ignores a light's ambient colour.
 
 * `vtk_values(state)`: the vtkProperty numbers of the VTK scene, whose fragment shader
-  runs its own light loop (`render/lights.py`) with each light's Ld and Ls as uniforms:
+  runs its own light loop (`light_loop.py`) with each light's Ld and Ls as uniforms:
   strengths with term isolation applied, AmbientColor = tint * sum of La over the lights
   that are on, DiffuseColor and SpecularColor = the tints.
 * `vtk_one_light(state)`: the property and light numbers under which VTK's own shader
@@ -20,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .state import ShadingState
+from ..core.state import ShadingState
 
 __all__ = ["vtk_values", "vtk_one_light"]
 
