@@ -6,8 +6,8 @@ import pytest
 
 from meshio_course.mesh import CourseMesh, fit_matrix
 from shading_lab.core.state import ShadingState
-from shading_lab.render.vtk_lighting import vtk_values
 from shading_lab.render.scene import ShadingScene
+from shading_lab.render.vtk_lighting import vtk_values
 from tests.helpers import uv_sphere
 
 

@@ -21,8 +21,8 @@ import numpy as np
 
 from meshio_course.mesh import CourseMesh
 
-from .threads import lower_this_thread
 from ..core.geometry import shading_geometry
+from .threads import lower_this_thread
 
 if TYPE_CHECKING:
     from concurrent.futures import Future

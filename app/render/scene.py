@@ -43,11 +43,11 @@ from ..core.camera import ORBIT_VIEW_ANGLE, course_projection, model_matrix_for,
 from ..core.geometry import normal_matrix, normals_to_world, points_to_world, shading_geometry
 from ..core.phong import shade
 from ..core.state import ShadingState
-from .vtk_lighting import vtk_values
 from ._vtk import vtk_cells, vtk_matrix, vtk_points
 from .cull import CULL_FACES, VisibleCells
 from .light_loop import SceneLights
 from .lod import LodCache
+from .vtk_lighting import vtk_values
 
 __all__ = ["ShadingScene", "check_drawable"]
 

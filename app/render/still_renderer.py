@@ -16,9 +16,9 @@ import traceback
 
 import numpy as np
 
-from .threads import lower_this_thread
 from ..core.state import ShadingState
 from .headless import HeadlessView
+from .threads import lower_this_thread
 
 __all__ = ["StillRenderer"]
 
