@@ -15,9 +15,9 @@ import numpy as np
 import meshio_course
 from meshio_course.mesh import CourseMesh
 from meshio_course.resources import TEAPOT
-from shading_lab import oracle
 from shading_lab.render.headless import render_image
 from shading_lab.render.images import save_image
+from tests import oracle
 
 ROOT = Path(__file__).resolve().parent.parent
 FAILURES = ROOT / "tests" / "failures"

@@ -1,9 +1,11 @@
 """The independent oracle: a NumPy z-buffer rasteriser that evaluates the lecture's Phong formula.
 
-Owned here: the reference picture every VTK rendering is tested against and the
-per-pixel explanation the window shows (`probe`).  It uses only the core: the formula
-(`core.phong`), the cameras (`core.camera`) and what is shaded (`core.geometry`); no
-VTK, no Qt, and nothing of the VTK scene.
+Owned here: the reference picture every VTK rendering is tested against, and the per-pixel
+explanation (`probe`) the window's own picking (`shading_lab.core.picking`) is checked
+against.  It is test-only (the layer test keeps it out of the packages), so it stays
+independent of what it checks: it uses only the formula (`core.phong`), the cameras
+(`core.camera`) and what is shaded (`core.geometry`); no VTK, no Qt, nothing of the VTK
+scene, and its own rasteriser, face normals and unit rows.
 
 Interpolation.  `phong`: n = normalize(sum b_i n_i) per pixel with
 perspective-correct barycentrics b_i; `flat`: the face's geometric normal (from
@@ -19,11 +21,23 @@ from __future__ import annotations
 
 import numpy as np
 
-from .core.camera import DEPTH_FLIP, model_matrix_for, orbit_clipping, orbit_projection, orbit_view
-from .core.geometry import normals_to_world, points_to_world, shading_geometry, unit
-from .core.phong import shade
+from shading_lab.core.camera import DEPTH_FLIP, model_matrix_for, orbit_clipping, orbit_projection, orbit_view
+from shading_lab.core.geometry import normals_to_world, points_to_world, shading_geometry
+from shading_lab.core.phong import shade
 
 __all__ = ["render", "render_details", "probe", "rasterize"]
+
+
+def unit(a, fallback=(0.0, 0.0, 1.0)) -> np.ndarray:
+    """Rows of `a` scaled to unit length; `fallback` where a row is zero or not finite (the
+    oracle's own, on purpose: it shares no helper with what it checks)."""
+    a = np.asarray(a, dtype=np.float64)
+    with np.errstate(over="ignore", invalid="ignore"):
+        n = np.sqrt(np.einsum("...i,...i->...", a, a))[..., None]
+    ok = np.isfinite(n) & (n > 1e-12)
+    if ok.all():
+        return a / n
+    return np.where(ok, a / np.where(ok, n, 1.0), np.asarray(fallback, dtype=np.float64))
 
 
 # --------------------------------------------------------------------------- rasteriser

@@ -165,7 +165,7 @@ def test_vtks_own_attenuation_and_spot_falloff_follow_the_formula():
         {"position": (0.2, 0.3, 2.5), "attenuation": (0.3, 0.2, 0.1), "spot": True,
          "spot_direction": (-0.2, -0.3, -2.5), "spot_cutoff": 35.0, "spot_exponent": 5.0, "ld": (2.0, 2.0, 2.0)}])
     s = uv_sphere(64, 32)
-    from shading_lab import oracle
+    from tests import oracle
     with HeadlessView(st, (160, 120)) as view:
         view.scene.actor.GetShaderProperty().ClearFragmentShaderReplacement("//VTK::Light::Impl", True)
         view.scene.set_mesh(s)

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from meshio_course.mesh import CourseMesh
-from shading_lab import oracle
 from shading_lab.core import phong
 from shading_lab.core.camera import ORBIT_VIEW_ANGLE
 from shading_lab.core.state import ShadingState
+from tests import oracle
 from tests.helpers import uv_sphere
 
 P0 = np.zeros((1, 3))

@@ -111,7 +111,7 @@ def test_png_encoder_round_trips(tmp_path):
 
 
 def test_headless_path_imports_no_qt_and_no_pyvista(tmp_path):
-    code = ("import sys, shading_lab.cli.render, shading_lab.render.scene, shading_lab.oracle\n"
+    code = ("import sys, shading_lab.cli.render, shading_lab.render.scene, shading_lab.core.picking\n"
             "import shading_lab.cli.render as r\n"
             f"assert r.main([{str(TEAPOT)!r}, '-o', {str(tmp_path / 'q.png')!r}, '--size', '32x24']) == 0\n"
             "gui = ('PySide6', 'PyQt5', 'PyQt6', 'pyvistaqt', 'pyvista')\n"

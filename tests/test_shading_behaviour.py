@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 
 from meshio_course.mesh import CourseMesh, fit_matrix
-from shading_lab import oracle
 from shading_lab.core.state import ShadingState
 from shading_lab.render.headless import render_image
+from tests import oracle
 from tests.helpers import erode, save_failure, teapot, uv_sphere
 
 SQ = (120, 120)

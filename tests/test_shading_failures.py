@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 from meshio_course.mesh import CourseMesh, fit_matrix
-from shading_lab import oracle
 from shading_lab.core.state import ShadingState
+from tests import oracle
 from tests.helpers import compare_with_oracle, erode, hemisphere_bowl, interior, uv_sphere
 
 INTERPS = ["flat", "gouraud", "phong"]

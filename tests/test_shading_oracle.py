@@ -60,8 +60,8 @@ def test_terms_isolated_match_oracle():
 def test_gouraud_follows_the_orbit_camera_and_course_stays_fixed():
     import numpy as np
 
-    from shading_lab import oracle
     from shading_lab.render.headless import HeadlessView
+    from tests import oracle
     from tests.helpers import MAX_TOL, interior
     mesh = _mesh("sphere")
     st = ShadingState(interpolation="gouraud", camera="orbit", camera_position=(0.0, 0.0, 4.0),

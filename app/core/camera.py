@@ -1,4 +1,5 @@
-"""The two cameras' conventions and the model matrix, shared by the VTK scene and the oracle.
+"""The two cameras' conventions and the model matrix, shared by the VTK scene, picking and the
+tests' oracle.
 
 `course` (the HW#21 picture): identity view and projection, up to the depth flip
 DEPTH_FLIP = diag(1, 1, -1, 1): NDC = DEPTH_FLIP M p, so larger z is nearer the viewer

@@ -84,7 +84,7 @@ class Overlay:
     def show_vectors(self, probe: dict | None, length: float = 0.35, light: int | None = None,
                      halfway: bool = False) -> None:
         """Arrows l, v, n and r (h instead with `halfway`, for Blinn-Phong) at p, in scene
-        coordinates, from a probe of `oracle.probe`: the vectors of light number `light`
+        coordinates, from a pick of `core.picking.pick`: the vectors of light number `light`
         (default: the first light that is on)."""
         self._clear("vectors")
         self.probe = probe

@@ -160,7 +160,7 @@ def erode(mask: np.ndarray, k: int = 2) -> np.ndarray:
 
 def oracle_picture(view):
     """The NumPy oracle's picture of what `view` shows: (float image 0-255, interior mask)."""
-    from shading_lab import oracle
+    from tests import oracle
     w, h = view.viewport_size()
     img, mask = oracle.render(view.scene.mesh, view.state, (w, h), model_matrix=view.scene.model_matrix,
                               eye=view.scene.eye())

@@ -123,3 +123,22 @@ def test_preparing_a_heavy_mesh_leaves_when_the_load_is_cancelled(window):
     mesh = _teapot()
     assert window._prepare(mesh, lambda: False) is not None
     assert window._prepare(mesh, lambda: True) is None
+
+
+def test_picking_a_heavy_mesh_reports_the_full_meshs_point_and_normal(window, qtbot):
+    from tests import oracle
+    window.budget.assume(*HEAVY)
+    _quiet(window)
+    mesh = _teapot()
+    with qtbot.waitSignal(window.view.still_shown, timeout=120000):
+        window.show_mesh(mesh, "teapot")
+    view = window.view
+    w, h = view.viewport_size()
+    full = oracle.probe(mesh, window.state, (w, h), w // 2, h // 2)
+    stand_in = oracle.probe(view.stand_in_mesh, window.state, (w, h), w // 2, h // 2)
+    assert full is not None and stand_in is not None
+    assert not np.allclose(full["n"], stand_in["n"], atol=1e-4)       # the two surfaces differ there
+    got = view.pick(w // 2, h // 2)
+    assert got is not None
+    for k in ("p", "n", "l", "v", "ambient", "diffuse", "specular"):
+        assert np.allclose(got[k], full[k], atol=1e-9), k

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from PySide6 import QtCore, QtGui
 
-from shading_lab import oracle
 from shading_lab.core.state import MAX_LIGHTS
+from tests import oracle
 
 from .conftest import compare_with_oracle
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from PySide6 import QtCore
 
-from shading_lab import oracle
+from tests import oracle
 
 from .conftest import compare_with_oracle, oracle_picture
 

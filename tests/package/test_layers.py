@@ -17,7 +17,7 @@ ROOT = Path(__file__).resolve().parents[2]
 PACKAGES = {"meshio_course": ROOT / "meshio_course", "meshio_course.resources": ROOT / "resources",
             "shading_lab": ROOT / "app", "shading_lab.docs": ROOT / "docs"}
 # shading_lab's layers, lowest first; a module may import its own layer and those below
-LAYERS = {"docs": 0, "core": 0, "oracle": 1, "render": 1, "paraview": 1, "qt": 2, "cli": 3}
+LAYERS = {"docs": 0, "core": 0, "render": 1, "paraview": 1, "qt": 2, "cli": 3}
 # what a module may import inside a function: dependencies that take a noticeable time to
 # load and that the module's docstring says it loads on first use
 DEFERRED = ("numba", "sympy", "pyvista", "PIL", "PySide6", "vtkmodules.vtkIO", "vtkmodules.vtkCommonCore",
@@ -132,7 +132,6 @@ def test_layers_import_only_downwards(name):
 
 @pytest.mark.parametrize("layer, forbidden", [
     ("core", ("vtkmodules", "vtk", "pyvista", "PySide6", "pyvistaqt", "numba")),
-    ("oracle", ("vtkmodules", "vtk", "pyvista", "PySide6", "pyvistaqt")),
     ("render", ("PySide6", "pyvistaqt", "pyvista")),
     ("paraview", ("PySide6", "pyvistaqt", "pyvista", "numba", "vtkmodules")),
 ])

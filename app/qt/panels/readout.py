@@ -1,7 +1,7 @@
 """The picked-point readout: p, n, v, and for the chosen light l, r or h, its attenuation and spot
 factors and its three terms; then the terms summed over the lights and the colour.
 
-Shows what `oracle.probe` returned for the clicked pixel (or a hint when the click missed
+Shows what `core.picking.pick` returned for the clicked pixel (or a hint when the click missed
 the surface).  It edits nothing; choosing a light emits `light_chosen(index)` so the view
 draws that light's vectors.
 """

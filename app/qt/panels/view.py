@@ -4,7 +4,7 @@
 the scene's `render_callback` to its own `render`, so every state change ends in
 one new frame; it times each frame (`last_frame_ms`).  It never edits the
 scene's actors.  A click on the surface (press and release within a few pixels)
-asks `oracle.probe` for p, n, l, v, r and the three terms there, shows the
+asks `core.picking.pick` for p, n, l, v, r and the three terms there, shows the
 arrows through its `Overlay`, and emits `picked(probe)`.
 
 A mesh this machine cannot draw within a still frame's budget (`render.lod.FrameBudget`,
@@ -45,8 +45,8 @@ from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 from ...core.camera import fitted_eye, orbit_turn, orbit_zoom
 from ...core.geometry import shading_geometry
+from ...core.picking import pick as pick_surface
 from ...core.state import ShadingState
-from ...oracle import probe
 from ...render.lod import INTERACTIVE_FRAME, FrameBudget, stand_in
 from ...render.overlays import Overlay
 from ...render.scene import ShadingScene, check_drawable
@@ -81,7 +81,7 @@ def make_interactor(parent: QtWidgets.QWidget):
 class SceneView(QtWidgets.QWidget):
     """A QtInteractor showing one ShadingScene of `state`."""
 
-    picked = QtCore.Signal(object)          # the oracle's probe dict, or None for a miss
+    picked = QtCore.Signal(object)          # core.picking's dict, or None for a miss
     frame_rendered = QtCore.Signal(float)   # milliseconds the frame took
     orbit_moved = QtCore.Signal(object)     # the orbit eye (3,) after a turn, a zoom or home()
     hint = QtCore.Signal(str)               # one line for the status bar (a gesture that does nothing)
@@ -118,6 +118,7 @@ class SceneView(QtWidgets.QWidget):
         self.overlay = Overlay(self.plotter.renderer)
         self.overlay_flags = {"normals": False, "box": False, "error": False, "lights": True}
         self.vector_light: int | None = None      # whose l, r, h the picked point's arrows show
+        self._pick_cache = None       # ((mesh, normals source, crease angle), shading geometry)
         self.last_frame_ms = float("nan")
         self._closed = False
         self._press = None            # where the left button went down
@@ -360,22 +361,33 @@ class SceneView(QtWidgets.QWidget):
 
     # -- picking --------------------------------------------------------------------------------
     def pick(self, x: float, y: float) -> dict | None:
-        """Probe the surface at widget pixel (x, y) (top-left origin); show and emit the result."""
-        mesh = self.scene.mesh
+        """Explain the surface at widget pixel (x, y) (top-left origin): the mesh on screen
+        (a heavy mesh's full mesh, never its stand-in) as it is shaded; show and emit it."""
+        mesh = self.mesh
         if mesh is None:
             return None
         dpr = self.plotter.devicePixelRatioF()
         w, h = self.viewport_size()
         px, py = int(x * dpr), int(y * dpr)
-        result = probe(mesh, self.state, (w, h), px, py,
-                              model_matrix=self.scene.model_matrix, eye=self.scene.eye())
+        points, faces, normals = self._picked_geometry(mesh)
+        # a heavy mesh's model matrix is its own fit (its still frame's), not the stand-in's
+        model = None if self.heavy else self.scene.model_matrix
+        result = pick_surface(points, faces, normals, self.state, (w, h), px, py, model_matrix=model,
+                              eye=self.scene.eye())
         if result is not None:
-            result = dict(result)
-            result.setdefault("pixel", (px, py))
+            result["pixel"] = (px, py)
         self.overlay.show_vectors(result, light=self.vector_light, halfway=self.state.specular == "blinn")
         self.render()
         self.picked.emit(result)
         return result
+
+    def _picked_geometry(self, mesh):
+        """`shading_geometry` of the mesh on screen, kept while the mesh and its normals stay."""
+        key = (self.state.normals_source, self.state.crease_angle)
+        cached = self._pick_cache
+        if cached is None or cached[0] is not mesh or cached[1] != key:
+            cached = self._pick_cache = (mesh, key, shading_geometry(mesh, self.state))
+        return cached[2]
 
     def show_light_vectors(self, index: int | None) -> None:
         """Draw the picked point's l, r (or h) of light `index` (None: the first that is on)."""
