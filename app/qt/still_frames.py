@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from PySide6 import QtCore
 
+from ..render.mesh_plan import MeshPlan
 from ..render.still_renderer import StillRenderer
 
 __all__ = ["StillFrames"]
@@ -34,11 +35,11 @@ class StillFrames(QtCore.QObject):
                                            lambda k, t, msg: self.failed.emit(k, t, msg))
         return self._renderer
 
-    def set_mesh(self, mesh, token: int) -> None:
+    def set_mesh(self, plan: MeshPlan, token: int) -> None:
         """The full mesh the still frames show (built in the renderer's thread)."""
-        if mesh is not self._mesh:
-            self._mesh = mesh
-            self._worker().set_mesh(mesh, token)
+        if plan.mesh is not self._mesh:
+            self._mesh = plan.mesh
+            self._worker().set_mesh(plan.full(), token)
 
     def request(self, key, token: int, state, size, orbit_eye) -> None:
         self._worker().request(key, token, state, size, orbit_eye)

@@ -9,8 +9,8 @@ drag is one step).  Files: File > Open (Ctrl+O), Open Recent (last 10), Reload (
 Export Screenshot (Ctrl+Shift+S), Quit (Ctrl+Q), or drop a file on the window.  Small files
 are read at once; a file above `loader.threshold_bytes` is read in a background thread behind
 a progress dialog that can cancel; a mesh too large for this machine's frames also gets its
-stand-in made there, and is then drawn by it, its still frames the full mesh (see
-`panels/view.py`).  A bad file shows its one-line error in a (non-blocking)
+stand-in made there (`render.mesh_plan`, which decides), and is then drawn by it, its still
+frames the full mesh.  A bad file shows its one-line error in a (non-blocking)
 message box, kept in `last_message`, and the model on screen stays.  Geometry, last folder,
 recent files, the state and the orbit camera's view persist through `AppSettings`.
 
@@ -27,8 +27,8 @@ import time
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ..core.state import FIELDS, ShadingState
-from ..render.lod import INTERACTIVE_FRAME, FrameBudget, Stopped, stand_in
-from ..render.scene import check_drawable
+from ..render.lod import FrameBudget, Stopped
+from ..render.mesh_plan import MeshPlan, plan_mesh
 from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
 from .loading import LoadError, MeshLoader, read_mesh
@@ -39,6 +39,7 @@ from .panels.readout import PointReadout
 from .panels.view import QuadView, SceneView
 from .panels.widgets import file_dialog
 from .settings import AppSettings
+from .signals import signals_blocked
 from .status import StatusBar
 from .still_frames import StillFrames
 
@@ -277,40 +278,39 @@ class MainWindow(QtWidgets.QMainWindow):
             return False
         return self._loaded(mesh, None, path)
 
-    def _prepare(self, mesh, stop):
-        """In the loader's thread: the stand-in of a mesh too large for this machine's frames
-        (None for one drawn whole, or when `stop()` says the load was cancelled), so that the
-        GUI thread only swaps it in."""
-        if not self.budget.heavy(mesh.n_faces):
-            return None
-        check_drawable(mesh)
+    def _prepare(self, mesh, stop) -> MeshPlan | None:
+        """In the loader's thread: how `mesh` goes on screen (`render.mesh_plan`: checked, and a
+        heavy mesh's stand-in made there, so that the GUI thread only swaps it in); None when
+        `stop()` says the load was cancelled."""
         try:
-            return stand_in(mesh, self.state, self.budget.triangles_for(INTERACTIVE_FRAME), stop)
+            return plan_mesh(mesh, self.state, self.budget, stop)
         except Stopped:
             return None
 
-    def show_mesh(self, mesh, title: str, stand_in_mesh=None) -> None:
-        """Put `mesh` on screen (the view and the 2x2 view), drawn by `stand_in_mesh` when it
-        is heavy. If the scene refuses it, the previous model stays and the error propagates."""
-        previous = (self.view.mesh, self.view.stand_in_mesh)
+    def show_mesh(self, mesh, title: str, plan: MeshPlan | None = None) -> None:
+        """Put `mesh` on screen (the view and the 2x2 view), as `plan` says (planned here when
+        not given). If it cannot be drawn, the previous model stays and the error propagates."""
+        if plan is None or plan.mesh is not mesh:
+            plan = plan_mesh(mesh, self.state, self.budget)
+        previous = self.view.plan
         try:
-            self.view.set_mesh(mesh, stand_in_mesh)
+            self.view.set_mesh(plan)
             if self.quad is not None:
-                self.quad.set_mesh(mesh, self.view.stand_in_mesh)
+                self.quad.set_mesh(plan)
         except Exception:
-            if self.quad is not None and previous[0] is not None:
-                self.quad.set_mesh(*previous)
+            if self.quad is not None and previous is not None:
+                self.quad.set_mesh(previous)
             raise
         self.setWindowTitle(f"Shading Lab - {title}")
         self.readout.show_probe(None)
         self._update_status()
         self.mesh_changed.emit(mesh)
 
-    def _loaded(self, mesh, stand_in_mesh, path: str) -> bool:
+    def _loaded(self, mesh, plan: MeshPlan | None, path: str) -> bool:
         t0 = time.perf_counter()
         try:
-            self.show_mesh(mesh, os.path.basename(path), stand_in_mesh)
-        except Exception as e:  # noqa: BLE001 -- the scene refused it: keep the previous model
+            self.show_mesh(mesh, os.path.basename(path), plan)
+        except Exception as e:  # noqa: BLE001 -- the mesh was refused: keep the previous model
             text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
             self.show_error(text if path in text else f"{path}: {text}")
             return False
@@ -450,17 +450,16 @@ class MainWindow(QtWidgets.QMainWindow):
 
     def set_quad_view(self, on: bool) -> None:
         """Show the 2x2 view of ambient, diffuse, specular and sum (or the single view)."""
-        self.act_quad.blockSignals(True)
-        self.act_quad.setChecked(on)
-        self.act_quad.blockSignals(False)
+        with signals_blocked(self.act_quad):
+            self.act_quad.setChecked(on)
         if on and self.quad is None:
             self.quad = QuadView(self.state, self.central, budget=self.budget, stills=self.stills)
             self.quad.hint.connect(lambda t: self.statusBar().showMessage(t, 4000))
             self.stack.addWidget(self.quad)
             self.stack.setCurrentWidget(self.quad)
             QtWidgets.QApplication.processEvents()
-            if self.view.mesh is not None:
-                self.quad.set_mesh(self.view.mesh, self.view.stand_in_mesh)
+            if self.view.plan is not None:
+                self.quad.set_mesh(self.view.plan)
             self.quad.set_overlays(self.panel.overlays())
             self.quad.set_orbit_eye(self.view.orbit_eye)
         elif not on and self.quad is not None:

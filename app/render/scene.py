@@ -39,6 +39,8 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTexture
 
+from meshio_course.mesh import CourseMesh
+
 from ..core.camera import ORBIT_VIEW_ANGLE, course_projection, model_matrix_for, orbit_clipping, orbit_up
 from ..core.geometry import normal_matrix, normals_to_world, points_to_world, shading_geometry
 from ..core.phong import shade
@@ -47,26 +49,14 @@ from ._vtk import vtk_cells, vtk_matrix, vtk_points
 from .cull import CULL_FACES, VisibleCells
 from .light_loop import SceneLights
 from .lod import LodCache
+from .mesh_plan import MeshPlan, interaction_size, plan_mesh
 from .vtk_lighting import vtk_values
 
-__all__ = ["ShadingScene", "check_drawable"]
+__all__ = ["ShadingScene"]
 
 _MATERIAL_FIELDS = {"ka", "kd", "ks", "shininess", "specular", "color", "ka_color", "kd_color",
                     "ks_color", "terms", "lights"}
 _GEOMETRY_FIELDS = {"normals_source", "crease_angle"}
-
-
-def check_drawable(mesh) -> None:
-    """ValueError (one line) unless `mesh` has (n, 3) finite points and (m, 3) faces in range."""
-    p0, f0 = np.asarray(mesh.points), np.asarray(mesh.faces)
-    if p0.ndim != 2 or p0.shape[1] != 3 or f0.ndim != 2 or f0.shape[1] != 3:
-        raise ValueError("the mesh needs (n, 3) points and (m, 3) faces")
-    if p0.shape[0] == 0 or f0.shape[0] == 0:
-        raise ValueError("the mesh has no faces to draw")
-    if f0.min() < 0 or f0.max() >= p0.shape[0]:
-        raise ValueError("a face refers to a vertex that does not exist")
-    if not np.all(np.isfinite(p0)):
-        raise ValueError("the mesh has coordinates that are not finite numbers")
 
 
 def _face_normals(points, faces) -> np.ndarray:
@@ -154,9 +144,11 @@ class ShadingScene:
     def viewport_size(self) -> tuple[int, int]:
         return self._size
 
-    def set_mesh(self, mesh) -> None:
-        """Show `mesh`; if it cannot be built, raise and keep the previous one."""
-        check_drawable(mesh)
+    def set_mesh(self, mesh: CourseMesh | MeshPlan) -> None:
+        """Show `mesh`, or what a `MeshPlan` draws (checked already: a heavy mesh's stand-in);
+        if a mesh cannot be drawn, raise and keep the previous one."""
+        plan = mesh if isinstance(mesh, MeshPlan) else plan_mesh(mesh, self.state)
+        mesh = plan.drawn
         points, faces, normals = shading_geometry(mesh, self.state)
         self.mesh = mesh
         self._set_geometry(points, faces, normals)
@@ -417,11 +409,8 @@ class ShadingScene:
             self._show(lod)
 
     def _lod_key(self):
-        target = None if self.lod_budget is None else self.lod_budget.stand_in_size(len(self._full.faces))
-        if target is None:
-            return None
-        target = int(2 ** (round(2 * np.log2(target)) / 2))     # sizes a factor sqrt(2) apart
-        return id(self._full), target
+        target = interaction_size(self.lod_budget, len(self._full.faces))
+        return None if target is None else (id(self._full), target)
 
     def _request_lod(self) -> None:
         """Start computing the stand-in in the background when the mesh is large enough."""

@@ -16,8 +16,11 @@ import traceback
 
 import numpy as np
 
+from meshio_course.mesh import CourseMesh
+
 from ..core.state import ShadingState
 from .headless import HeadlessView
+from .mesh_plan import MeshPlan
 from .threads import lower_this_thread
 
 __all__ = ["StillRenderer"]
@@ -34,8 +37,9 @@ class StillRenderer:
         self._thread.start()
 
     # -- from the host's thread --------------------------------------------------------
-    def set_mesh(self, mesh, token) -> None:
-        """Build the scene of `mesh` (in the worker); earlier requests are dropped."""
+    def set_mesh(self, mesh: CourseMesh | MeshPlan, token) -> None:
+        """Build the scene of `mesh` (in the worker; a `MeshPlan` of the full mesh is not checked
+        again); earlier requests are dropped."""
         with self._lock:
             self._mesh = (mesh, token)
             self._requests.clear()

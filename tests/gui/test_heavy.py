@@ -101,7 +101,8 @@ def test_loading_a_heavy_file_makes_the_stand_in_in_the_loader(window, qtbot, tm
     window.loader.threshold_bytes = 1                  # in the background, with the dialog
     with qtbot.waitSignal(window.loader.loaded, timeout=120000) as sig:
         assert window.open_path(path)
-    mesh, stand_in, _ = sig.args
+    mesh, plan, _ = sig.args
+    stand_in = plan.stand_in
     assert stand_in is not None and stand_in.n_faces < mesh.n_faces / 4
     assert window.view.full_mesh is mesh and window.view.scene.mesh is stand_in
 
@@ -142,3 +143,21 @@ def test_picking_a_heavy_mesh_reports_the_full_meshs_point_and_normal(window, qt
     assert got is not None
     for k in ("p", "n", "l", "v", "ambient", "diffuse", "specular"):
         assert np.allclose(got[k], full[k], atol=1e-9), k
+
+
+def test_a_heavy_load_checks_the_mesh_once(window, qtbot, tmp_path, monkeypatch):
+    from shading_lab.render import mesh_plan
+    calls = []
+    check = mesh_plan.check_drawable
+    monkeypatch.setattr(mesh_plan, "check_drawable", lambda mesh: (calls.append(mesh), check(mesh)))
+    window.budget.assume(*HEAVY)
+    window.set_quad_view(True)
+    path = tmp_path / "teapot32.obj"
+    mc.write(path, _teapot())
+    window.loader.threshold_bytes = 1                  # in the background: planned in the loader
+    with qtbot.waitSignal(window.loader.loaded, timeout=120000):
+        assert window.open_path(path)
+    views = window.quad.views                          # the main view is hidden behind them
+    qtbot.waitUntil(lambda: all(v.scene.still_shown for v in views), timeout=240000)
+    assert len(calls) == 1 and calls[0] is window.view.mesh
+    window.set_quad_view(False)

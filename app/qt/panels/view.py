@@ -47,9 +47,11 @@ from ...core.camera import fitted_eye, orbit_turn, orbit_zoom
 from ...core.geometry import shading_geometry
 from ...core.picking import pick as pick_surface
 from ...core.state import ShadingState
-from ...render.lod import INTERACTIVE_FRAME, FrameBudget, stand_in
+from ...render.lod import FrameBudget
+from ...render.mesh_plan import MeshPlan, plan_mesh
 from ...render.overlays import Overlay
-from ...render.scene import ShadingScene, check_drawable
+from ...render.scene import ShadingScene
+from ..signals import signals_blocked
 from ..still_frames import StillFrames
 
 __all__ = ["SceneView", "QuadView", "LIVE_INTERACTORS", "live_interactors", "make_interactor"]
@@ -96,7 +98,7 @@ class SceneView(QtWidgets.QWidget):
         self.stills = stills if stills is not None else StillFrames(self)
         self.stills.ready.connect(self._still_ready)
         self.stills.failed.connect(self._still_failed)
-        self.full_mesh = None         # a heavy mesh (the scene holds its stand-in), else None
+        self.plan: MeshPlan | None = None     # the mesh on screen and how it is drawn
         self._still_token = 0
         self._key = object()          # this view's requests to the still frames
         lay = QtWidgets.QVBoxLayout(self)
@@ -183,41 +185,39 @@ class SceneView(QtWidgets.QWidget):
     @property
     def mesh(self):
         """The mesh on screen (the full one, also while its stand-in is drawn)."""
-        return self.full_mesh if self.full_mesh is not None else self.scene.mesh
+        return self.plan.mesh if self.plan is not None else None
+
+    @property
+    def full_mesh(self):
+        """A heavy mesh (the scene holds its stand-in), else None."""
+        return self.plan.mesh if self.plan is not None and self.plan.heavy else None
 
     @property
     def heavy(self) -> bool:
-        return self.full_mesh is not None
+        return self.plan is not None and self.plan.heavy
 
     @property
     def stand_in_shown(self) -> bool:
         """True while a stand-in is on screen instead of the full mesh (the interaction
         stand-in, or a heavy mesh's before its still frame arrives)."""
-        return self.scene.lod_shown or (self.full_mesh is not None and not self.scene.still_shown)
+        return self.scene.lod_shown or (self.heavy and not self.scene.still_shown)
 
     @property
     def stand_in_mesh(self):
         """The stand-in the scene draws for a heavy mesh (None for a mesh drawn whole)."""
-        return self.scene.mesh if self.full_mesh is not None else None
+        return self.plan.stand_in if self.plan is not None else None
 
-    def set_mesh(self, mesh, stand_in_mesh=None) -> None:
-        """Show `mesh`; raises (keeping the previous one) if the scene refuses it.  A heavy mesh
-        is drawn by its stand-in until its still frame is ready: `stand_in_mesh`, made here
-        when not given (a caller that gives one has checked `mesh` with `check_drawable`)."""
+    def set_mesh(self, mesh) -> None:
+        """Show `mesh` (a CourseMesh, planned here by `render.mesh_plan.plan_mesh`, or a
+        `MeshPlan`); raises (keeping the previous one) if the scene refuses it.  A heavy mesh
+        is drawn by its stand-in until its still frame is ready."""
         self._sync_size()
+        plan = mesh if isinstance(mesh, MeshPlan) else plan_mesh(mesh, self.state, self.budget)
         self.scene.render_callback = None          # one frame at the end, not one per step
         try:
-            if self.budget.heavy(mesh.n_faces):
-                if stand_in_mesh is None:
-                    check_drawable(mesh)
-                    stand_in_mesh = stand_in(mesh, self.state, self.budget.triangles_for(INTERACTIVE_FRAME))
-                self.scene.show_still(None)
-                self.scene.set_mesh(stand_in_mesh)
-                self.full_mesh = mesh
-            else:
-                self.scene.set_mesh(mesh)
-                self.full_mesh = None
-                self.scene.show_still(None)
+            self.scene.show_still(None)
+            self.scene.set_mesh(plan)
+            self.plan = plan
         finally:
             self.scene.render_callback = self.render
         if self._at_home:
@@ -225,16 +225,16 @@ class SceneView(QtWidgets.QWidget):
         self.overlay.show_vectors(None)
         self._refresh_overlays()
         self.render()
-        if self.full_mesh is mesh:
+        if plan.heavy:
             # once the stand-in's frame is on screen (from a timer, after the repaint the event
             # loop has queued): the still-frame thread's work on the full mesh would otherwise
             # share the cores with it
-            QtCore.QTimer.singleShot(1, self, lambda: self._start_stills(mesh))
+            QtCore.QTimer.singleShot(1, self, lambda: self._start_stills(plan))
 
-    def _start_stills(self, mesh) -> None:
-        if self.full_mesh is mesh and not self._closed:
+    def _start_stills(self, plan: MeshPlan) -> None:
+        if self.plan is plan and not self._closed:
             self._still_token += 1
-            self.stills.set_mesh(mesh, self._still_token)
+            self.stills.set_mesh(plan, self._still_token)
             self._ask_still()
 
     # -- still frames of a heavy mesh --------------------------------------------------
@@ -513,9 +513,8 @@ class QuadView(QtWidgets.QWidget):
         """One view turned or zoomed: the other three follow (their own echo blocked)."""
         for v in self.views:
             if v is not source:
-                blocker = QtCore.QSignalBlocker(v)
-                v.set_orbit_eye(eye)
-                blocker.unblock()
+                with signals_blocked(v):
+                    v.set_orbit_eye(eye)
 
     def set_orbit_eye(self, eye) -> None:
         self._share_eye(None, eye)
@@ -534,10 +533,12 @@ class QuadView(QtWidgets.QWidget):
             for s in self.states:
                 s.update(**values)
 
-    def set_mesh(self, mesh, stand_in_mesh=None) -> None:
+    def set_mesh(self, mesh) -> None:
+        """Show `mesh` (or a `MeshPlan`) in the four views: planned once, so one stand-in
+        serves the four (the same geometry)."""
         for v in self.views:
-            v.set_mesh(mesh, stand_in_mesh)
-            stand_in_mesh = v.stand_in_mesh       # one stand-in for the four (same geometry)
+            v.set_mesh(mesh)
+            mesh = v.plan
 
     def reset_camera(self) -> None:
         for v in self.views:
