@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from meshio_course.mesh import fit_matrix
+from meshio_course.mesh import fit_matrix, unit_rows
 
 __all__ = ["DEPTH_FLIP", "ORBIT_VIEW_ANGLE", "model_matrix_for", "course_view", "course_projection",
            "orbit_up", "orbit_view", "orbit_projection", "orbit_clipping", "fitted_eye", "orbit_turn",
@@ -58,23 +58,17 @@ def course_projection(c) -> np.ndarray:
     return DEPTH_FLIP @ _translate(np.asarray(c, dtype=np.float64))
 
 
-def _unit(v) -> np.ndarray:
-    v = np.asarray(v, dtype=np.float64)
-    n = float(np.linalg.norm(v))
-    return v / n if n > 0 else np.array([0.0, 0.0, 1.0])
-
-
 def orbit_up(eye) -> np.ndarray:
     """The orbit camera's up vector: +y, or +z when looking along the y axis."""
-    e = _unit(eye)
+    e = unit_rows(np.asarray(eye, dtype=np.float64).reshape(1, 3))[0]      # NaN for 0: +y
     return np.array([0.0, 0.0, 1.0]) if abs(e[1]) > 0.999 else np.array([0.0, 1.0, 0.0])
 
 
 def orbit_view(eye) -> np.ndarray:
     """4x4 look-at matrix from `eye` to the origin (OpenGL: the camera looks down -z)."""
     eye = np.asarray(eye, dtype=np.float64)
-    back = _unit(eye)                      # +z of the camera frame
-    right = _unit(np.cross(orbit_up(eye), back))
+    back = unit_rows(eye.reshape(1, 3))[0] if np.any(eye) else np.array([0.0, 0.0, 1.0])  # camera +z
+    right = unit_rows(np.cross(orbit_up(eye), back).reshape(1, 3))[0]
     up = np.cross(back, right)
     v = np.eye(4)
     v[0, :3], v[1, :3], v[2, :3] = right, up, back
@@ -104,7 +98,8 @@ def fitted_eye(direction, aspect: float, corners, angle: float = ORBIT_VIEW_ANGL
     """The eye along `direction` from which every point of `corners` (k, 3; the model's box in
     world coordinates) lies inside the view of `aspect` (width / height), the view cone opened
     by `margin`: the nearest such eye, so the model fills the view along its tighter side."""
-    d = _unit(direction)
+    d = np.asarray(direction, dtype=np.float64).reshape(1, 3)
+    d = unit_rows(d)[0] if np.any(d) else np.array([0.0, 0.0, 1.0])
     frame = orbit_view(d)[:3, :3]              # rows: right, up, back (toward the eye)
     local = np.asarray(corners, dtype=np.float64) @ frame.T
     tan_v = math.tan(math.radians(angle) / 2.0) / margin

@@ -40,6 +40,7 @@ from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTexture
 
 from meshio_course.mesh import CourseMesh
+from meshio_course.normals import face_normals
 
 from ..core.camera import ORBIT_VIEW_ANGLE, course_projection, model_matrix_for, orbit_clipping, orbit_up
 from ..core.geometry import normal_matrix, normals_to_world, points_to_world, shading_geometry
@@ -57,13 +58,6 @@ __all__ = ["ShadingScene"]
 _MATERIAL_FIELDS = {"ka", "kd", "ks", "shininess", "specular", "color", "ka_color", "kd_color",
                     "ks_color", "terms", "lights"}
 _GEOMETRY_FIELDS = {"normals_source", "crease_angle"}
-
-
-def _face_normals(points, faces) -> np.ndarray:
-    """Each face's unit geometric normal (right-hand rule); +z for a face of zero area."""
-    fn = np.cross(points[faces[:, 1]] - points[faces[:, 0]], points[faces[:, 2]] - points[faces[:, 0]])
-    n = np.linalg.norm(fn, axis=1, keepdims=True)
-    return np.divide(fn, n, out=np.tile([0.0, 0.0, 1.0], (len(fn), 1)), where=n > 0)
 
 
 class ShadingScene:
@@ -548,7 +542,7 @@ class _Surface:
         """Each face's geometric normal as cell data (what `flat` shades with)."""
         if self.cell_normals is not None:
             return
-        self.cell_normals = _face_normals(self.points, self.faces)
+        self.cell_normals = face_normals(self.points, self.faces)
         cn = numpy_to_vtk(self.cell_normals, deep=False)
         cn.SetName("Normals")
         self.poly.GetCellData().SetNormals(cn)
