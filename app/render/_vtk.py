@@ -1,14 +1,15 @@
-"""Small bridges from NumPy to VTK that the rendering modules share: 4x4 matrices and triangle
-or line polydata that read the NumPy arrays in place."""
+"""Small bridges from NumPy to VTK that the rendering modules share: 4x4 matrices, triangle
+or line polydata that read the NumPy arrays in place, and an image as a texture."""
 from __future__ import annotations
 
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkPolyData
 from vtkmodules.vtkCommonMath import vtkMatrix4x4
+from vtkmodules.vtkRenderingCore import vtkTexture
 
-__all__ = ["vtk_matrix", "vtk_points", "vtk_cells", "polydata"]
+__all__ = ["vtk_matrix", "vtk_points", "vtk_cells", "polydata", "still_texture"]
 
 
 def vtk_matrix(m) -> vtkMatrix4x4:
@@ -50,3 +51,15 @@ def polydata(points, cells, kind: str = "polys") -> vtkPolyData:
     pd.SetPoints(pts)
     {"polys": pd.SetPolys, "lines": pd.SetLines, "verts": pd.SetVerts}[kind](cell_array)
     return pd
+
+
+def still_texture(image: np.ndarray) -> vtkTexture:
+    """A texture of `image` ((h, w, 3) uint8, row 0 on top), pixel for pixel (no interpolation)."""
+    h, w, _ = image.shape
+    data = vtkImageData()
+    data.SetDimensions(w, h, 1)
+    data.GetPointData().SetScalars(numpy_to_vtk(np.ascontiguousarray(image[::-1]).reshape(-1, 3), deep=True))
+    texture = vtkTexture()
+    texture.SetInputData(data)
+    texture.InterpolateOff()
+    return texture

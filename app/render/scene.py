@@ -2,8 +2,10 @@
 
 Owned here: `ShadingScene` (the surface actors, the lights and the camera of one
 vtkRenderer, kept in step with the state).  It builds on the core (the formula, the
-cameras, what is shaded, the material's VTK numbers `vtk_lighting.vtk_values`) and
-never on the oracle it is tested against.  No Qt here.
+cameras, what is shaded) and on its render neighbours: the material's VTK numbers
+(`vtk_lighting`), the camera placement (`vtk_camera`), the light loop (`light_loop`), the
+drawable meshes (`drawable.DrawableMesh`: the full mesh and its interaction stand-in,
+`stand_ins`) and culling (`cull`); never on the oracle it is tested against.  No Qt here.
 
 How the formula (`core.phong`) reaches the screen:
 
@@ -34,23 +36,23 @@ import time
 
 import numpy as np
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
-from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTexture
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 
 from meshio_course.mesh import CourseMesh
-from meshio_course.normals import face_normals
 
-from ..core.camera import ORBIT_VIEW_ANGLE, course_projection, model_matrix_for, orbit_clipping, orbit_up
-from ..core.geometry import normal_matrix, normals_to_world, points_to_world, shading_geometry
-from ..core.phong import shade
+from ..core.camera import model_matrix_for, orbit_clipping
+from ..core.geometry import points_to_world, shading_geometry
 from ..core.state import ShadingState
-from ._vtk import vtk_cells, vtk_matrix, vtk_points
+from ._vtk import still_texture, vtk_matrix
 from .cull import CULL_FACES, VisibleCells
+from .drawable import DrawableMesh
 from .light_loop import SceneLights
-from .lod import LodCache
-from .mesh_plan import MeshPlan, interaction_size, plan_mesh
+from .lod import FrameBudget
+from .mesh_plan import MeshPlan, plan_mesh
+from .stand_ins import InteractionStandIns
+from .vtk_camera import camera_pose, place_camera
 from .vtk_lighting import vtk_values
 
 __all__ = ["ShadingScene"]
@@ -80,12 +82,11 @@ class ShadingScene:
         self.model_override = None
         self._size = (800, 600)
         self._model = np.eye(4)
-        self._full = None          # _Surface: the mesh as it is shaded
-        self._lod = None           # _Surface: its stand-in while interacting (large meshes)
+        self._full = None          # DrawableMesh: the mesh as it is shaded
+        self._lod = None           # DrawableMesh: its stand-in while interacting (large meshes)
         self._shown = None         # which of the two is on screen
         self.interacting = False
-        self.lod_budget = None     # a FrameBudget: stand-ins while interacting (None: never)
-        self._lod_cache = None
+        self._stand_ins = InteractionStandIns()   # its budget: stand-ins while interacting
         self._still = None         # a still frame shown instead of the surface (see show_still)
         self.orbit_eye = None      # the orbit camera's eye when it is not the state's camera_position
         self._visible = VisibleCells()   # the full surface cut to the faces this view can see
@@ -126,6 +127,15 @@ class ShadingScene:
         self._apply_view()
 
     # -- public API -------------------------------------------------------------
+    @property
+    def lod_budget(self) -> FrameBudget | None:
+        """The FrameBudget that sizes the stand-ins while interacting (None: never any)."""
+        return self._stand_ins.budget
+
+    @lod_budget.setter
+    def lod_budget(self, budget: FrameBudget | None) -> None:
+        self._stand_ins.budget = budget
+
     @property
     def _camera(self):
         return self.renderer.GetActiveCamera()   # looked up each time: a host may replace it
@@ -207,9 +217,7 @@ class ShadingScene:
             self.renderer.RemoveActor(a)
         self.lights.close()
         self.render_callback = None
-        if self._lod_cache is not None:
-            self._lod_cache.close()
-            self._lod_cache = None
+        self._stand_ins.close()
 
     # -- state -> VTK -----------------------------------------------------------
     def _on_state(self, changed: set[str]) -> None:
@@ -267,38 +275,15 @@ class ShadingScene:
         self.renderer.SetBackground(*st.background)
 
     def _apply_camera(self, force: bool = False) -> None:
-        cam = self._camera
-        c = np.asarray(self.state.camera_position, dtype=np.float64)
-        if self.state.camera == "orbit" and self.orbit_eye is not None:
-            c = self.orbit_eye
-        if self.state.camera == "course":
-            cam.SetParallelProjection(False)
-            cam.SetPosition(*c)
-            cam.SetFocalPoint(c[0], c[1], c[2] - 1.0)
-            cam.SetViewUp(0.0, 1.0, 0.0)
-            cam.SetExplicitProjectionTransformMatrix(vtk_matrix(course_projection(c)))
-            cam.UseExplicitProjectionTransformMatrixOn()
-        else:
-            cam.UseExplicitProjectionTransformMatrixOff()
-            cam.SetParallelProjection(False)
-            if not np.any(c):
-                c = np.array([0.0, 0.0, 5.0])
-            cam.SetPosition(*c)
-            cam.SetFocalPoint(0.0, 0.0, 0.0)
-            cam.SetViewUp(*orbit_up(c))
-            cam.SetViewAngle(ORBIT_VIEW_ANGLE)
-            cam.SetClippingRange(*orbit_clipping(c))
-        self._course_pose = self._pose()
-
-    def _pose(self):
-        cam = self._camera
-        return (cam.GetPosition(), cam.GetFocalPoint(), cam.GetViewUp())
+        place_camera(self._camera, self.state, self.orbit_eye)
+        self._course_pose = camera_pose(self._camera)
 
     def _before_render(self, obj=None, event=None) -> None:
         """Keep the course camera fixed; follow the orbit camera (clipping, Gouraud colours);
         give the light loop the lights in this frame's view coordinates."""
         if self.state.camera == "course":
-            if self._pose() != self._course_pose or not self._camera.GetUseExplicitProjectionTransformMatrix():
+            cam = self._camera
+            if camera_pose(cam) != self._course_pose or not cam.GetUseExplicitProjectionTransformMatrix():
                 self._apply_camera()
         else:
             self._camera.SetClippingRange(*orbit_clipping(self._camera.GetPosition()))
@@ -347,7 +332,7 @@ class ShadingScene:
 
     # -- geometry ---------------------------------------------------------------
     def _set_geometry(self, points, faces, normals) -> None:
-        self._full = _Surface(points, faces, normals)
+        self._full = DrawableMesh(points, faces, normals)
         self._lod = None
         self._show(self._full)
         self._update_model()
@@ -403,30 +388,15 @@ class ShadingScene:
             self._show(lod)
 
     def _lod_key(self):
-        target = interaction_size(self.lod_budget, len(self._full.faces))
-        return None if target is None else (id(self._full), target)
+        return self._stand_ins.key(self._full)
 
     def _request_lod(self) -> None:
         """Start computing the stand-in in the background when the mesh is large enough."""
-        key = self._full is not None and self._lod_key()
-        if not key:
-            return
-        if self._lod_cache is None:
-            self._lod_cache = LodCache()
-        s = self._full
-        self._lod_cache.request(key, s.points, s.faces, s.normals, key[1])
+        if self._full is not None:
+            self._stand_ins.request(self._full)
 
     def _ready_lod(self):
-        key = self._lod_key()
-        if not key or self._lod_cache is None:
-            return None
-        got = self._lod_cache.get(key)
-        if got is None:
-            return None
-        lod = _Surface(*got)
-        lod.key = key
-        lod.place(self._model)
-        return lod
+        return self._stand_ins.ready(self._full, self._model)
 
     @property
     def still_shown(self) -> bool:
@@ -454,25 +424,16 @@ class ShadingScene:
                 r.SetBackgroundTexture(None)
                 self._apply_view()
             return
-        h, w, _ = image.shape
-        data = vtkImageData()
-        data.SetDimensions(w, h, 1)
-        data.GetPointData().SetScalars(numpy_to_vtk(np.ascontiguousarray(image[::-1]).reshape(-1, 3), deep=True))
-        texture = vtkTexture()
-        texture.SetInputData(data)
-        texture.InterpolateOff()
+        texture = still_texture(image)
         self._still = texture
         r.SetBackgroundTexture(texture)
         r.TexturedBackgroundOn()
         self.actor.VisibilityOff()
         self.gouraud_actor.VisibilityOff()
 
-    def wait_for_lod(self, timeout=None) -> bool:
+    def wait_for_lod(self, timeout: float | None = None) -> bool:
         """Block until the stand-in is computed (tests, benchmarks); True when there is one."""
-        key = self._lod_key()
-        if not key or self._lod_cache is None:
-            return False
-        return self._lod_cache.wait(key, timeout) is not None
+        return self._full is not None and self._stand_ins.wait(self._full, timeout)
 
     def _update_model(self) -> None:
         if self._full is None:
@@ -492,81 +453,5 @@ class ShadingScene:
 
     def _update_gouraud(self) -> None:
         s = self._shown
-        if s is None or s.model is None:
-            return
-        eye = self.eye()
-        col = np.clip(shade(*s.world(), self.state, eye), 0.0, 1.0)
-        rgb = np.rint(col * 255.0).astype(np.uint8)
-        arr = numpy_to_vtk(rgb, deep=True)
-        arr.SetName("GouraudColors")
-        s.gpoly.GetPointData().SetScalars(arr)
-        s.gpoly.Modified()
-        s.eye_used = eye
-
-
-class _Surface:
-    """One drawable version of the surface: its arrays, the lit and the Gouraud vtkPolyData
-    (sharing points and cells, which VTK reads in place from the NumPy arrays), and what
-    only some modes need, made on first use: the cells (when drawn whole, not culled), face
-    normals (flat) and world-space copies of points and normals (the per-vertex formula of
-    gouraud).  A 10M-triangle mesh drawn culled thus costs its arrays and one float32 array
-    of pre-scaled normals."""
-
-    def __init__(self, points, faces, normals):
-        self.points = np.ascontiguousarray(points, dtype=np.float64)
-        self.faces = np.ascontiguousarray(faces, dtype=np.int64)
-        self.normals = normals
-        pts = vtk_points(self.points)
-        self._keep = ()
-        self.poly, self.gpoly = vtkPolyData(), vtkPolyData()
-        for poly in (self.poly, self.gpoly):
-            poly.SetPoints(pts)
-        self.model = None
-        self._world = None
-        self.cell_normals = None       # (m, 3) face normals once flat has asked for them
-        self.eye_used = None
-        self.key = None
-
-    def ensure_cells(self) -> None:
-        """The faces as the polydata's cells, made when the surface is first drawn whole (a
-        culled surface draws the cells of `cull.VisibleCells` instead)."""
-        if self._keep:
-            return
-        cells, offsets = vtk_cells(self.faces)
-        self._keep = (offsets,)
-        for poly in (self.poly, self.gpoly):
-            poly.SetPolys(cells)
-            poly.Modified()
-
-    def ensure_cell_normals(self) -> None:
-        """Each face's geometric normal as cell data (what `flat` shades with)."""
-        if self.cell_normals is not None:
-            return
-        self.cell_normals = face_normals(self.points, self.faces)
-        cn = numpy_to_vtk(self.cell_normals, deep=False)
-        cn.SetName("Normals")
-        self.poly.GetCellData().SetNormals(cn)
-        self.poly.Modified()
-
-    def place(self, M: np.ndarray) -> None:
-        """Follow the model matrix: normals pre-scaled so that VTK's normal matrix (the
-        inverse transpose of M) maps them to unit vectors."""
-        mapped = normal_matrix(M) @ self.normals.T           # (3, n): the shape BLAS is quick at
-        length = np.sqrt(np.einsum("ij,ij->j", mapped, mapped))
-        length[length <= 1e-300] = 1.0
-        # float32, as VTK would convert them for the GPU anyway: the same bits, half the memory;
-        # VTK reads them in place (numpy_to_vtk keeps the array alive with the VTK array)
-        scaled = numpy_to_vtk((self.normals / length[:, None]).astype(np.float32), deep=False)
-        scaled.SetName("Normals")
-        self.poly.GetPointData().SetNormals(scaled)
-        self.poly.Modified()
-        self.model = M
-        self._world = None
-        self.eye_used = None
-
-    def world(self):
-        """(points, unit normals) in world space, for the per-vertex formula."""
-        if self._world is None:
-            self._world = (points_to_world(self.model, self.points),
-                           normals_to_world(self.model, self.normals))
-        return self._world
+        if s is not None and s.model is not None:
+            s.paint_gouraud(self.state, self.eye())
