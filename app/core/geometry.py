@@ -40,8 +40,8 @@ def shading_geometry(mesh: CourseMesh, state: ShadingState) -> tuple[np.ndarray,
     compute them with `meshio_course.normals.vertex_normals`.  crease_angle > 0
     splits vertices along sharper edges (`split_creases`) and recomputes the
     normals with the chosen weighting (the mesh's own weighting for the file
-    source).  Normals that are zero or not finite are repaired, and any not of unit length
-    normalised (`meshio_course.mesh.settle_given`, on a copy: the mesh keeps its own).
+    source).  Normals that are zero or not finite are repaired (`meshio_course.mesh.settle_given`),
+    and every one scaled to unit length.
     """
     points = np.asarray(mesh.points, dtype=np.float64)
     faces = np.asarray(mesh.faces, dtype=np.int64)
@@ -54,5 +54,5 @@ def shading_geometry(mesh: CourseMesh, state: ShadingState) -> tuple[np.ndarray,
         normals = mesh.normals
     else:
         normals = vertex_normals(points, faces, source)
-    normals, _ = settle_given(points, faces, np.array(normals, dtype=np.float64))
-    return points, faces, normals
+    normals, _ = settle_given(points, faces, normals)     # copies a mesh's (read-only) normals
+    return points, faces, unit_rows(normals)
