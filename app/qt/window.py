@@ -6,12 +6,10 @@ the docks shrink (their forms scroll), hide (View menu, Ctrl+D for all) and leav
 most of the window.  The window owns the one `ShadingState`; the panels edit it, the scene
 follows it, and `StateHistory` makes every change undoable (Edit > Undo, Ctrl+Z; a slider
 drag is one step).  Files: File > Open (Ctrl+O), Open Recent (last 10), Reload (F5),
-Export Screenshot (Ctrl+Shift+S), Quit (Ctrl+Q), or drop a file on the window.  Small files
-are read at once; a file above `loader.threshold_bytes` is read in a background thread behind
-a progress dialog that can cancel; a mesh too large for this machine's frames also gets its
-stand-in made there (`render.mesh_plan`, which decides), and is then drawn by it, its still
-frames the full mesh.  A bad file shows its one-line error in a (non-blocking)
-message box, kept in `last_message`, and the model on screen stays.  Geometry, last folder,
+Export Screenshot (Ctrl+Shift+S), Quit (Ctrl+Q), or drop a file on the window: the files part
+is `window_files.WindowFiles`, the window's base; the menus are `menus.py`.  A bad file shows
+its one-line error in a (non-blocking) message box, kept in `last_message`, and the model on
+screen stays.  Geometry, last folder,
 recent files, the state and the orbit camera's view persist through `AppSettings`.
 
 `run(path, settings_path)` starts the Qt application with one window (what
@@ -22,45 +20,32 @@ from __future__ import annotations
 import gc
 import os
 import sys
-import time
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ..core.state import FIELDS, ShadingState
-from ..render.lod import FrameBudget, Stopped
-from ..render.mesh_plan import MeshPlan, plan_mesh
+from ..render.lod import FrameBudget
 from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
-from .loading import LoadError, MeshLoader, read_mesh
+from .loading import MeshLoader
+from .menus import build_menus
 from .panels.detail import SurfacePanel
-from .panels.export import ExportDialog
 from .panels.lighting import LightingPanel
 from .panels.readout import PointReadout
-from .panels.view import QuadView, SceneView
-from .panels.widgets import file_dialog
 from .settings import AppSettings
 from .signals import signals_blocked
 from .status import StatusBar
 from .still_frames import StillFrames
+from .view import QuadView, SceneView
+from .window_files import WindowFiles
 
-__all__ = ["MainWindow", "start", "run", "OPEN_FILTERS", "DOCK_SHARE"]
+__all__ = ["MainWindow", "start", "run", "DOCK_SHARE"]
 
-MESH_PATTERNS = "*.obj *.txt *.mesh *.course *.ply *.stl *.vtp *.vtk"
-OPEN_FILTERS = (f"All supported meshes ({MESH_PATTERNS});;Course meshes (*.obj *.txt *.mesh *.course);;"
-                "Wavefront OBJ (*.obj);;PLY (*.ply);;STL (*.stl);;VTK PolyData (*.vtp);;Legacy VTK (*.vtk);;"
-                "All files (*)")
 DOCK_SHARE = 0.36         # the docks' column takes at most this share of the window at first
 
 
-def recent_label(index: int, path: str) -> str:
-    """`&1 teapot.obj  (/home/me/meshes)`: the name, then the folder, so two files of one name differ."""
-    return f"&{(index + 1) % 10} {os.path.basename(path)}  ({os.path.dirname(path)})"
-
-
-class MainWindow(QtWidgets.QMainWindow):
+class MainWindow(WindowFiles):
     """Shading Lab's main window; see the module docstring."""
-
-    mesh_changed = QtCore.Signal(object)
 
     def __init__(self, path: str | os.PathLike | None = None, state: ShadingState | None = None,
                  settings: AppSettings | None = None, restore_state: bool = True):
@@ -125,7 +110,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.view.plotter.frameSwapped.connect(self._first_frame)
 
         self.setStatusBar(StatusBar(self))
-        self._build_menus()
+        build_menus(self)
         self._unsubscribe = self.state.subscribe(self._state_changed)
         self._update_status()
 
@@ -141,51 +126,6 @@ class MainWindow(QtWidgets.QMainWindow):
             self.notice(n)
         if path is not None:
             self.open_path(path)
-
-    # -- menus -------------------------------------------------------------------------------------
-    def _build_menus(self) -> None:
-        K = QtGui.QKeySequence
-        m = self.menuBar().addMenu("&File")
-        self.act_open = m.addAction("&Open...", self.open_dialog)
-        self.act_open.setShortcut(K(K.StandardKey.Open))
-        self.recent_menu = m.addMenu("Open &Recent")
-        self.act_reload = m.addAction("&Reload", self.reload)
-        self.act_reload.setShortcut(K("F5"))
-        self.act_export = m.addAction("&Export Screenshot...", self.export_dialog_open)
-        self.act_export.setShortcut(K("Ctrl+Shift+S"))
-        m.addSeparator()
-        self.act_quit = m.addAction("&Quit", self.close)
-        self.act_quit.setShortcut(K("Ctrl+Q"))
-        self._rebuild_recent()
-        e = self.menuBar().addMenu("&Edit")
-        self.act_undo = e.addAction("&Undo", self.history.undo)
-        self.act_undo.setShortcuts([K(K.StandardKey.Undo)])
-        self.act_redo = e.addAction("&Redo", self.history.redo)
-        self.act_redo.setShortcuts([K("Ctrl+Shift+Z"), K("Ctrl+Y")])
-        e.addSeparator()
-        self.act_defaults = e.addAction("Reset to the &lecture's defaults", self.reset_to_defaults)
-        self.history.changed.connect(self._history_changed)
-        self._history_changed()
-        v = self.menuBar().addMenu("&View")
-        self.act_quad = v.addAction("2x2 terms view")
-        self.act_quad.setCheckable(True)
-        self.act_quad.toggled.connect(self.panel.quad.setChecked)
-        self.act_reset = v.addAction("Reset camera", self.reset_camera)
-        self.act_reset.setShortcut(K("R"))
-        self.act_home = v.addAction("Fit the view (orbit)", self.fit_view)
-        self.act_home.setShortcut(K("F"))
-        v.addSeparator()
-        for dock in self.docks:
-            v.addAction(dock.toggleViewAction())
-        self.act_docks = v.addAction("Hide all docks", self.toggle_docks)
-        self.act_docks.setShortcut(K("Ctrl+D"))
-        h = self.menuBar().addMenu("&Help")
-        self.act_docs = h.addAction("&Documentation", self.show_docs)
-        self.act_docs.setShortcut(K(K.StandardKey.HelpContents))
-        self.act_shortcuts = h.addAction("&Keyboard and mouse", self.show_shortcuts)
-        h.addAction("&About Shading Lab", self.show_about)
-        for a in self.findChildren(QtGui.QAction):
-            a.setShortcutContext(QtCore.Qt.ShortcutContext.WindowShortcut)
 
     def _first_frame(self) -> None:
         """The first frame is on screen: the reader's tokenizer is loaded in the background now."""
@@ -215,154 +155,12 @@ class MainWindow(QtWidgets.QMainWindow):
         if self._docks_fitted and ev.size().width() < ev.oldSize().width() and self.panel.width() > limit:
             self._fit_docks(limit)
 
-    def _history_changed(self) -> None:
-        self.act_undo.setEnabled(self.history.can_undo())
-        self.act_redo.setEnabled(self.history.can_redo())
-
-    def _rebuild_recent(self) -> None:
-        self.recent_menu.clear()
-        files = self.settings.recent_files()
-        for i, p in enumerate(files):
-            a = self.recent_menu.addAction(recent_label(i, p))
-            a.setToolTip(p)
-            a.setData(p)
-            a.triggered.connect(lambda _=False, p=p: self.open_path(p))
-        self.recent_menu.setEnabled(bool(files))
-
     def _update_status(self) -> None:
         self.statusBar().show_mesh(self.view.mesh)
         self.statusBar().show_normals(self.state.normals_source)
 
     def _frame(self, ms: float) -> None:
         self.statusBar().show_frame(ms, self.view.stand_in_shown)
-
-    def notice(self, text: str) -> None:
-        """A non-fatal one-line notice: status bar and stderr."""
-        self.notices.append(text)
-        self.statusBar().showMessage(text, 10000)
-        print(f"shading-lab: {text}", file=sys.stderr)
-
-    def show_error(self, text: str) -> QtWidgets.QMessageBox:
-        """A one-line error in a window-modal, non-blocking message box (kept in `last_message`)."""
-        box = QtWidgets.QMessageBox(QtWidgets.QMessageBox.Icon.Critical, "Shading Lab", text,
-                                    QtWidgets.QMessageBox.StandardButton.Ok, self)
-        box.setAttribute(QtCore.Qt.WidgetAttribute.WA_DeleteOnClose, False)
-        box.open()
-        if self.last_message is not None:
-            self.last_message.close()
-        self.last_message = box
-        self.statusBar().showMessage(text, 10000)
-        return box
-
-    # -- files -----------------------------------------------------------------------------------------
-    def open_dialog(self) -> QtWidgets.QFileDialog:
-        return file_dialog(self, "Open mesh", self.settings.last_folder(), OPEN_FILTERS, self.open_path)
-
-    def open_path(self, path) -> bool:
-        """Open `path`: at once when small, else in the background. False if it failed at once."""
-        path = os.path.abspath(os.fspath(path))
-        if self.loader.busy:
-            self.notice("a file is loading already; wait or cancel it first")
-            return False
-        try:
-            big = os.path.getsize(path) > self.loader.threshold_bytes
-        except OSError:
-            big = False
-        if big:
-            self.statusBar().showMessage(f"loading {path}...")
-            return self.loader.start(path)
-        try:
-            mesh = read_mesh(path)
-        except LoadError as e:
-            self.show_error(str(e))
-            return False
-        return self._loaded(mesh, None, path)
-
-    def _prepare(self, mesh, stop) -> MeshPlan | None:
-        """In the loader's thread: how `mesh` goes on screen (`render.mesh_plan`: checked, and a
-        heavy mesh's stand-in made there, so that the GUI thread only swaps it in); None when
-        `stop()` says the load was cancelled."""
-        try:
-            return plan_mesh(mesh, self.state, self.budget, stop)
-        except Stopped:
-            return None
-
-    def show_mesh(self, mesh, title: str, plan: MeshPlan | None = None) -> None:
-        """Put `mesh` on screen (the view and the 2x2 view), as `plan` says (planned here when
-        not given). If it cannot be drawn, the previous model stays and the error propagates."""
-        if plan is None or plan.mesh is not mesh:
-            plan = plan_mesh(mesh, self.state, self.budget)
-        previous = self.view.plan
-        try:
-            self.view.set_mesh(plan)
-            if self.quad is not None:
-                self.quad.set_mesh(plan)
-        except Exception:
-            if self.quad is not None and previous is not None:
-                self.quad.set_mesh(previous)
-            raise
-        self.setWindowTitle(f"Shading Lab - {title}")
-        self.readout.show_probe(None)
-        self._update_status()
-        self.mesh_changed.emit(mesh)
-
-    def _loaded(self, mesh, plan: MeshPlan | None, path: str) -> bool:
-        t0 = time.perf_counter()
-        try:
-            self.show_mesh(mesh, os.path.basename(path), plan)
-        except Exception as e:  # noqa: BLE001 -- the mesh was refused: keep the previous model
-            text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
-            self.show_error(text if path in text else f"{path}: {text}")
-            return False
-        self.current_path = path
-        self.settings.set_last_folder(os.path.dirname(path))
-        self.settings.add_recent_file(path)
-        self._rebuild_recent()
-        warnings = [f"{os.path.basename(path)}: {w}" for w in mesh.warnings]
-        self.statusBar().showMessage("; ".join(warnings) if warnings else
-                                     f"opened {path} ({1000 * (time.perf_counter() - t0):.0f} ms to show)", 8000)
-        return True
-
-    def reload(self) -> bool:
-        if self.current_path is None:
-            self.notice("nothing to reload")
-            return False
-        return self.open_path(self.current_path)
-
-    def export_dialog_open(self):
-        if self.view.mesh is None:
-            self.show_error("no model is loaded: open one before exporting")
-            return None
-        eye = self.view.orbit_eye if self.state.camera == "orbit" else None
-        dlg = ExportDialog(self.view.mesh, self.state, self.view.viewport_size(), self.settings.last_folder(), self,
-                           orbit_eye=eye)
-        dlg.exported.connect(lambda p: self.statusBar().showMessage(f"wrote {p}", 5000))
-        dlg.finished.connect(dlg.deleteLater)
-        self.export_dialog = dlg
-        dlg.open()
-        return dlg
-
-    # drag and drop ------------------------------------------------------------------------------------
-    @staticmethod
-    def _dropped_files(mime) -> list[str]:
-        return [u.toLocalFile() for u in mime.urls() if u.isLocalFile() and os.path.isfile(u.toLocalFile())]
-
-    def dragEnterEvent(self, ev):  # noqa: N802
-        if self._dropped_files(ev.mimeData()):
-            ev.acceptProposedAction()
-        else:
-            ev.ignore()
-
-    def dragMoveEvent(self, ev):  # noqa: N802
-        self.dragEnterEvent(ev)
-
-    def dropEvent(self, ev):  # noqa: N802
-        files = self._dropped_files(ev.mimeData())
-        if not files:
-            ev.ignore()
-            return
-        ev.acceptProposedAction()
-        QtCore.QTimer.singleShot(0, lambda: self.open_path(files[0]))
 
     # -- view ---------------------------------------------------------------------------------------------
     def _state_changed(self, changed: set[str]) -> None:

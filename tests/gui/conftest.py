@@ -49,7 +49,7 @@ def _render_windows() -> list:
 
 def find_leaks(before_windows: set[int] | None = None) -> list[str]:
     """Open QtInteractors and live VTK render windows (not in `before_windows`), described."""
-    from shading_lab.qt.panels.view import live_interactors
+    from shading_lab.qt.view import live_interactors
     leaks = [f"QtInteractor {p!r} still open" for p in live_interactors()]
     try:
         import pyvista
@@ -77,7 +77,7 @@ def no_leaked_views(request):
     gc.collect()
     leaks = find_leaks(before)
     if leaks:
-        from shading_lab.qt.panels.view import live_interactors
+        from shading_lab.qt.view import live_interactors
         for p in live_interactors():
             p.close()
         pytest.fail("leaked VTK views: " + "; ".join(leaks), pytrace=False)

@@ -92,7 +92,7 @@ def test_quad_view_shows_the_terms_that_add_up(window, qtbot):
     assert np.abs(dif - bg)[inner].mean() > 20 and np.abs(spec[inner]).max() > 100
     window.panel.quad.setChecked(False)
     assert window.quad is None
-    from shading_lab.qt.panels.view import live_interactors
+    from shading_lab.qt.view import live_interactors
     assert len(live_interactors()) == 1
 
 
@@ -155,7 +155,7 @@ def test_leak_check_sees_an_open_interactor(qtbot):
     """The autouse leak fixture's detector reports an interactor left open, and not a closed one."""
     from PySide6 import QtWidgets
 
-    from shading_lab.qt.panels.view import make_interactor
+    from shading_lab.qt.view import make_interactor
 
     from .conftest import find_leaks
     parent = QtWidgets.QWidget()

@@ -11,9 +11,11 @@ from PySide6 import QtCore, QtGui, QtWidgets
 from meshio_course.resources import TEAPOT
 from shading_lab.core.camera import fitted_eye
 from shading_lab.core.state import FIELDS
+from shading_lab.qt.menus import recent_label
 from shading_lab.qt.panels.widgets import ColorButton
 from shading_lab.qt.settings import AppSettings
-from shading_lab.qt.window import OPEN_FILTERS, MainWindow, recent_label, start
+from shading_lab.qt.window import MainWindow, start
+from shading_lab.qt.window_files import OPEN_FILTERS
 
 LEFT = QtCore.Qt.MouseButton.LeftButton
 

@@ -11,6 +11,7 @@ import numpy as np
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...render.overlays import VECTOR_COLORS
+from ..signals import signals_blocked
 from .widgets import Combo
 
 __all__ = ["PointReadout", "format_probe"]
@@ -119,12 +120,11 @@ class PointReadout(QtWidgets.QDockWidget):
     def show_probe(self, probe: dict | None) -> None:
         self.probe = probe
         keep = self.chosen_light
-        self.light.blockSignals(True)
-        self.light.clear()
-        for entry in (probe or {}).get("lights", []):
-            self.light.addItem(f"light {entry['index']}", entry["index"])
-        self.light.setCurrentIndex(max(self.light.findData(keep), 0))
-        self.light.blockSignals(False)
+        with signals_blocked(self.light):
+            self.light.clear()
+            for entry in (probe or {}).get("lights", []):
+                self.light.addItem(f"light {entry['index']}", entry["index"])
+            self.light.setCurrentIndex(max(self.light.findData(keep), 0))
         self._fill()
 
     def _fill(self) -> None:

@@ -1,44 +1,29 @@
-"""The 3-D views: one pyvistaqt QtInteractor hosting a ShadingScene, and the 2x2 term view.
+"""The window's 3-D view: `SceneView`, one pyvistaqt QtInteractor hosting a ShadingScene.
 
-`SceneView` gives its interactor's renderer to `render.scene.ShadingScene` and sets
-the scene's `render_callback` to its own `render`, so every state change ends in
-one new frame; it times each frame (`last_frame_ms`).  It never edits the
-scene's actors.  A click on the surface (press and release within a few pixels)
-asks `core.picking.pick` for p, n, l, v, r and the three terms there, shows the
-arrows through its `Overlay`, and emits `picked(probe)`.
+It gives its interactor's renderer to `render.scene.ShadingScene` and sets the scene's
+`render_callback` to its own `render`, so every state change ends in one new frame; it
+times each frame (`last_frame_ms`).  It never edits the scene's actors.  A click on the
+surface asks `core.picking.pick` for p, n, l, v, r and the three terms there (on the mesh on
+screen: a heavy mesh's full mesh), shows the arrows through its `Overlay`, and emits
+`picked(probe)`.  Its mouse and keys are `view_input.ViewInput`'s.
 
-A mesh this machine cannot draw within a still frame's budget (`render.lod.FrameBudget`,
-learnt from the view's own frames) is "heavy": the view's scene holds its stand-in, drawn
+How a mesh is drawn is `render.mesh_plan`'s decision: a heavy mesh's stand-in is drawn
 whenever the picture changes, and the full mesh's still frame comes from `StillFrames` (a
 thread of its own) and is shown pixel for pixel as soon as it is ready; the window never
 waits for a full frame.  Lighter meshes are drawn whole, with a stand-in only while the
 user interacts.
 
-The view owns its mouse and keys: VTK's interactor (and PyVista's key bindings) get
-none of them, so nothing can change the picture behind the state's back.  In the orbit
-camera a left drag turns the eye about the model (`core.camera.orbit_turn`) and the wheel
-moves it nearer or farther; `home()` puts it where the model fits the view
-(`core.camera.fitted_eye`, along the state's camera_position).  The eye lives in the view
-(`orbit_eye`, emitted by `orbit_moved`), never in the state: the course camera's picture
-depends only on the file and the state.  In the course camera a drag or the wheel only
-emits `hint(text)`.
-
-`QuadView` shows four SceneViews side by side, each with its own copy of the
-state that follows the main one but pins `terms` to ambient, diffuse, specular
-and all: the lecture's pictures of the Phong sum.
-
-Every QtInteractor made here is registered in `LIVE_INTERACTORS` (a weak set) so
-that the test suite can fail a test that leaks one.
+The orbit camera: `home()` puts the eye where the model fits the view (`core.camera.fitted_eye`,
+along the state's camera_position), `turn` and `zoom` move it (`core.camera.orbit_turn`,
+`orbit_zoom`).  The eye lives in the view (`orbit_eye`, emitted by `orbit_moved`), never in
+the state: the course camera's picture depends only on the file and the state.
 """
 from __future__ import annotations
 
 import time
-import weakref
 
 import numpy as np
-import pyvista
 from PySide6 import QtCore, QtWidgets
-from pyvistaqt import QtInteractor
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkInteractionStyle import vtkInteractorStyleUser
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
@@ -51,33 +36,11 @@ from ...render.lod import FrameBudget
 from ...render.mesh_plan import MeshPlan, plan_mesh
 from ...render.overlays import Overlay
 from ...render.scene import ShadingScene
-from ..signals import signals_blocked
 from ..still_frames import StillFrames
+from .interactor import LIVE_INTERACTORS, make_interactor
+from .view_input import ViewInput
 
-__all__ = ["SceneView", "QuadView", "LIVE_INTERACTORS", "live_interactors", "make_interactor"]
-
-LIVE_INTERACTORS: "weakref.WeakSet" = weakref.WeakSet()
-CLICK_SLOP = 4  # pixels a click may move and still count as a click
-TURN_DEGREES_PER_PIXEL = 0.4
-ZOOM_PER_NOTCH = 1.1
-COURSE_HINT = "the course camera is fixed: switch to orbit to turn the model"
-_INPUT_EVENTS = {QtCore.QEvent.Type.KeyPress, QtCore.QEvent.Type.KeyRelease, QtCore.QEvent.Type.MouseButtonPress,
-                 QtCore.QEvent.Type.MouseButtonRelease, QtCore.QEvent.Type.MouseButtonDblClick,
-                 QtCore.QEvent.Type.MouseMove, QtCore.QEvent.Type.Wheel}
-
-
-def live_interactors() -> list:
-    """The QtInteractors made here that have not been closed."""
-    return [p for p in list(LIVE_INTERACTORS) if not getattr(p, "_closed", True)]
-
-
-def make_interactor(parent: QtWidgets.QWidget):
-    pyvista.global_theme.multi_samples = 0  # multisampling costs several times over on software OpenGL
-    plotter = QtInteractor(parent, off_screen=False, auto_update=False, multi_samples=0)
-    plotter.render_window.SetMultiSamples(0)
-    plotter.setAcceptDrops(False)  # drops go to the window, which opens files its own way
-    LIVE_INTERACTORS.add(plotter)
-    return plotter
+__all__ = ["SceneView"]
 
 
 class SceneView(QtWidgets.QWidget):
@@ -123,12 +86,10 @@ class SceneView(QtWidgets.QWidget):
         self._pick_cache = None       # ((mesh, normals source, crease angle), shading geometry)
         self.last_frame_ms = float("nan")
         self._closed = False
-        self._press = None            # where the left button went down
-        self._last = None             # the pointer at the last drag step
-        self._dragging = False
         self._at_home = True          # the orbit eye is the fitted one (refitted on resize)
         self._size = (0, 0)
-        self.plotter.installEventFilter(self)
+        self.input = ViewInput(self)
+        self.plotter.installEventFilter(self.input)
         if self.plotter.iren is not None:
             self.plotter.iren.interactor.SetInteractorStyle(vtkInteractorStyleUser())
         self._unsubscribe = state.subscribe(self._state_changed)
@@ -151,7 +112,7 @@ class SceneView(QtWidgets.QWidget):
     def image(self) -> np.ndarray:
         """The current frame as an (h, w, 3) uint8 array, top row first (renders first)."""
         self.plotter._check_has_ren_win()  # realise the GL context if needed (pyvistaqt's own hook)
-        self._sync_size()                  # a resize whose event is still queued
+        self.sync_size()                  # a resize whose event is still queued
         self.render()
         f = vtkWindowToImageFilter()
         f.SetInput(self.plotter.render_window)
@@ -171,7 +132,14 @@ class SceneView(QtWidgets.QWidget):
             w, h = round(self.plotter.width() * dpr), round(self.plotter.height() * dpr)
         return int(w), int(h)
 
-    def _sync_size(self) -> None:
+    @property
+    def closed(self) -> bool:
+        return self._closed
+
+    def sync_size(self) -> None:
+        """Follow the plotter's size: the scene, a fitted eye, the overlays, a still frame."""
+        if self._closed:
+            return
         size = self.viewport_size()
         if size != self._size and size[0] > 0 and size[1] > 0:
             self._size = size
@@ -211,7 +179,7 @@ class SceneView(QtWidgets.QWidget):
         """Show `mesh` (a CourseMesh, planned here by `render.mesh_plan.plan_mesh`, or a
         `MeshPlan`); raises (keeping the previous one) if the scene refuses it.  A heavy mesh
         is drawn by its stand-in until its still frame is ready."""
-        self._sync_size()
+        self.sync_size()
         plan = mesh if isinstance(mesh, MeshPlan) else plan_mesh(mesh, self.state, self.budget)
         self.scene.render_callback = None          # one frame at the end, not one per step
         try:
@@ -396,61 +364,6 @@ class SceneView(QtWidgets.QWidget):
             self.overlay.show_vectors(self.overlay.probe, light=index, halfway=self.state.specular == "blinn")
             self.render()
 
-    def eventFilter(self, obj, ev):  # noqa: N802
-        """The plotter's keys and mouse are the view's: handled here, never passed to VTK."""
-        t = ev.type()
-        if obj is not self.plotter:
-            return False
-        if t == QtCore.QEvent.Type.Resize:
-            QtCore.QTimer.singleShot(0, self._sync_size_later)
-            return False
-        if t not in _INPUT_EVENTS or self._closed:
-            return False
-        if t == QtCore.QEvent.Type.MouseButtonPress and ev.button() == QtCore.Qt.MouseButton.LeftButton:
-            self._press = self._last = ev.position()
-            self._dragging = False
-        elif t == QtCore.QEvent.Type.MouseMove and self._press is not None:
-            self._drag(ev.position())
-        elif t == QtCore.QEvent.Type.MouseButtonRelease and ev.button() == QtCore.Qt.MouseButton.LeftButton:
-            start, self._press = self._press, None
-            if self._dragging:
-                self._dragging = False
-                self.set_interacting(False)
-            elif start is not None:
-                at = ev.position()
-                QtCore.QTimer.singleShot(0, lambda: self._pick_later(at))
-        elif t == QtCore.QEvent.Type.Wheel:
-            if self.state.camera == "orbit":
-                notches = ev.angleDelta().y() / 120.0
-                self.zoom(ZOOM_PER_NOTCH ** -notches)
-            else:
-                self.hint.emit(COURSE_HINT)
-        return True
-
-    def _drag(self, pos) -> None:
-        d = pos - self._press
-        if not self._dragging and abs(d.x()) <= CLICK_SLOP and abs(d.y()) <= CLICK_SLOP:
-            return
-        if self.state.camera != "orbit":
-            if not self._dragging:
-                self.hint.emit(COURSE_HINT)
-            self._dragging = True
-            return
-        if not self._dragging:
-            self._dragging = True
-            self.set_interacting(True)
-        step = pos - self._last
-        self._last = pos
-        self.turn(-TURN_DEGREES_PER_PIXEL * step.x(), TURN_DEGREES_PER_PIXEL * step.y())
-
-    def _pick_later(self, pos) -> None:
-        if not self._closed:
-            self.pick(pos.x(), pos.y())
-
-    def _sync_size_later(self) -> None:
-        if not self._closed:
-            self._sync_size()
-
     def showEvent(self, ev):  # noqa: N802
         """Shown again (the 2x2 view closed): a heavy mesh's still frame, if it is missing."""
         super().showEvent(ev)
@@ -470,7 +383,7 @@ class SceneView(QtWidgets.QWidget):
         if self._own_stills:
             self.stills.close()
         self.overlay.clear()
-        self.plotter.removeEventFilter(self)
+        self.plotter.removeEventFilter(self.input)
         self.scene.close()
         self.plotter.close()
         LIVE_INTERACTORS.discard(self.plotter)
@@ -480,84 +393,3 @@ class SceneView(QtWidgets.QWidget):
         super().closeEvent(ev)
 
 
-QUAD_TERMS = (("ambient", "ambient: ka La"), ("diffuse", "diffuse: kd Ld max(l.n, 0)"),
-              ("specular", "specular: ks Ls max(r.v, 0)^shininess"), ("all", "sum"))
-
-
-class QuadView(QtWidgets.QWidget):
-    """Four SceneViews: ambient, diffuse, specular, and their sum, turned together."""
-
-    hint = QtCore.Signal(str)
-
-    def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None,
-                 budget: FrameBudget | None = None, stills: StillFrames | None = None):
-        super().__init__(parent)
-        self.state = state
-        self.states: list[ShadingState] = []
-        self.views: list[SceneView] = []
-        budget = budget if budget is not None else FrameBudget()
-        self._own_stills = stills is None          # the four views share one still renderer
-        self.stills = stills if stills is not None else StillFrames(self)
-        for term, title in QUAD_TERMS:
-            s = state.copy()
-            s.terms = term
-            v = SceneView(s, self, title=title, budget=budget, stills=self.stills)
-            v.orbit_moved.connect(lambda eye, v=v: self._share_eye(v, eye))
-            v.hint.connect(self.hint)
-            self.states.append(s)
-            self.views.append(v)
-        self._unsubscribe = state.subscribe(self._follow)
-        self._closed = False
-
-    def _share_eye(self, source: SceneView, eye) -> None:
-        """One view turned or zoomed: the other three follow (their own echo blocked)."""
-        for v in self.views:
-            if v is not source:
-                with signals_blocked(v):
-                    v.set_orbit_eye(eye)
-
-    def set_orbit_eye(self, eye) -> None:
-        self._share_eye(None, eye)
-
-    def resizeEvent(self, ev):  # noqa: N802
-        """Four cells of exactly equal size, so the four pictures match pixel for pixel."""
-        super().resizeEvent(ev)
-        gap = 2
-        w, h = (self.width() - gap) // 2, (self.height() - gap) // 2
-        for i, v in enumerate(self.views):
-            v.setGeometry((i % 2) * (w + gap), (i // 2) * (h + gap), w, h)
-
-    def _follow(self, changed: set[str]) -> None:
-        values = {k: getattr(self.state, k) for k in changed if k != "terms"}
-        if values:
-            for s in self.states:
-                s.update(**values)
-
-    def set_mesh(self, mesh) -> None:
-        """Show `mesh` (or a `MeshPlan`) in the four views: planned once, so one stand-in
-        serves the four (the same geometry)."""
-        for v in self.views:
-            v.set_mesh(mesh)
-            mesh = v.plan
-
-    def reset_camera(self) -> None:
-        for v in self.views:
-            v.reset_camera()
-
-    def set_overlays(self, flags: dict) -> None:
-        for v in self.views:
-            v.set_overlays(flags)
-
-    def close_view(self) -> None:
-        if self._closed:
-            return
-        self._closed = True
-        self._unsubscribe()
-        for v in self.views:
-            v.close_view()
-        if self._own_stills:
-            self.stills.close()
-
-    def closeEvent(self, ev):  # noqa: N802
-        self.close_view()
-        super().closeEvent(ev)

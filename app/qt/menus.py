@@ -1,0 +1,84 @@
+"""The main window's menu bar: `build_menus` (File, Edit, View, Help, their shortcuts) and the
+Open Recent list (`rebuild_recent`, `recent_label`).
+
+Every action's shortcut works anywhere in the window (WindowShortcut), and each action is
+kept on the window as `act_...` (the tests and the Help's shortcut list read them).
+"""
+from __future__ import annotations
+
+import os
+from typing import TYPE_CHECKING
+
+from PySide6 import QtCore, QtGui
+
+if TYPE_CHECKING:
+    from .window import MainWindow
+
+__all__ = ["build_menus", "rebuild_recent", "recent_label"]
+
+
+def recent_label(index: int, path: str) -> str:
+    """`&1 teapot.obj  (/home/me/meshes)`: the name, then the folder, so two files of one name differ."""
+    return f"&{(index + 1) % 10} {os.path.basename(path)}  ({os.path.dirname(path)})"
+
+
+def build_menus(win: MainWindow) -> None:
+    """The window's menus, wired to its methods."""
+    K = QtGui.QKeySequence
+    m = win.menuBar().addMenu("&File")
+    win.act_open = m.addAction("&Open...", win.open_dialog)
+    win.act_open.setShortcut(K(K.StandardKey.Open))
+    win.recent_menu = m.addMenu("Open &Recent")
+    win.act_reload = m.addAction("&Reload", win.reload)
+    win.act_reload.setShortcut(K("F5"))
+    win.act_export = m.addAction("&Export Screenshot...", win.export_dialog_open)
+    win.act_export.setShortcut(K("Ctrl+Shift+S"))
+    m.addSeparator()
+    win.act_quit = m.addAction("&Quit", win.close)
+    win.act_quit.setShortcut(K("Ctrl+Q"))
+    rebuild_recent(win)
+    e = win.menuBar().addMenu("&Edit")
+    win.act_undo = e.addAction("&Undo", win.history.undo)
+    win.act_undo.setShortcuts([K(K.StandardKey.Undo)])
+    win.act_redo = e.addAction("&Redo", win.history.redo)
+    win.act_redo.setShortcuts([K("Ctrl+Shift+Z"), K("Ctrl+Y")])
+    e.addSeparator()
+    win.act_defaults = e.addAction("Reset to the &lecture's defaults", win.reset_to_defaults)
+
+    def history_changed() -> None:
+        win.act_undo.setEnabled(win.history.can_undo())
+        win.act_redo.setEnabled(win.history.can_redo())
+    win.history.changed.connect(history_changed)
+    history_changed()
+    v = win.menuBar().addMenu("&View")
+    win.act_quad = v.addAction("2x2 terms view")
+    win.act_quad.setCheckable(True)
+    win.act_quad.toggled.connect(win.panel.quad.setChecked)
+    win.act_reset = v.addAction("Reset camera", win.reset_camera)
+    win.act_reset.setShortcut(K("R"))
+    win.act_home = v.addAction("Fit the view (orbit)", win.fit_view)
+    win.act_home.setShortcut(K("F"))
+    v.addSeparator()
+    for dock in win.docks:
+        v.addAction(dock.toggleViewAction())
+    win.act_docks = v.addAction("Hide all docks", win.toggle_docks)
+    win.act_docks.setShortcut(K("Ctrl+D"))
+    h = win.menuBar().addMenu("&Help")
+    win.act_docs = h.addAction("&Documentation", win.show_docs)
+    win.act_docs.setShortcut(K(K.StandardKey.HelpContents))
+    win.act_shortcuts = h.addAction("&Keyboard and mouse", win.show_shortcuts)
+    h.addAction("&About Shading Lab", win.show_about)
+    for a in win.findChildren(QtGui.QAction):
+        a.setShortcutContext(QtCore.Qt.ShortcutContext.WindowShortcut)
+
+
+def rebuild_recent(win: MainWindow) -> None:
+    """The Open Recent menu from the settings' recent files (disabled when there are none)."""
+    win.recent_menu.clear()
+    files = win.settings.recent_files()
+    for i, p in enumerate(files):
+        a = win.recent_menu.addAction(recent_label(i, p))
+        a.setToolTip(p)
+        a.setData(p)
+        a.triggered.connect(lambda _=False, p=p: win.open_path(p))
+    win.recent_menu.setEnabled(bool(files))

@@ -1,0 +1,92 @@
+"""The 3-D view's mouse and keys: `ViewInput`, an event filter on the view's interactor.
+
+The view owns its mouse and keys: VTK's interactor (and PyVista's key bindings) get none of
+them, so nothing can change the picture behind the state's back.  In the orbit camera a left
+drag turns the eye about the model (`SceneView.turn`, TURN_DEGREES_PER_PIXEL) and the wheel
+moves it nearer or farther (`SceneView.zoom`, ZOOM_PER_NOTCH a notch); in the course camera
+a drag or the wheel only emits the view's `hint(COURSE_HINT)`.  A click (press and release
+within CLICK_SLOP pixels) picks the surface (`SceneView.pick`).  A drag is an interaction:
+the view draws a large mesh's stand-in until the button is let go.
+"""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from PySide6 import QtCore
+
+if TYPE_CHECKING:
+    from .scene_view import SceneView
+
+__all__ = ["ViewInput", "CLICK_SLOP", "TURN_DEGREES_PER_PIXEL", "ZOOM_PER_NOTCH", "COURSE_HINT"]
+
+CLICK_SLOP = 4  # pixels a click may move and still count as a click
+TURN_DEGREES_PER_PIXEL = 0.4
+ZOOM_PER_NOTCH = 1.1
+COURSE_HINT = "the course camera is fixed: switch to orbit to turn the model"
+_INPUT_EVENTS = {QtCore.QEvent.Type.KeyPress, QtCore.QEvent.Type.KeyRelease, QtCore.QEvent.Type.MouseButtonPress,
+                 QtCore.QEvent.Type.MouseButtonRelease, QtCore.QEvent.Type.MouseButtonDblClick,
+                 QtCore.QEvent.Type.MouseMove, QtCore.QEvent.Type.Wheel}
+
+
+class ViewInput(QtCore.QObject):
+    """Turns the plotter's mouse and key events into the view's camera moves and picks."""
+
+    def __init__(self, view: SceneView):
+        super().__init__(view)
+        self.view = view
+        self._press = None            # where the left button went down
+        self._last = None             # the pointer at the last drag step
+        self._dragging = False
+
+    def eventFilter(self, obj, ev) -> bool:  # noqa: N802
+        """The plotter's keys and mouse are the view's: handled here, never passed to VTK."""
+        view = self.view
+        t = ev.type()
+        if obj is not view.plotter:
+            return False
+        if t == QtCore.QEvent.Type.Resize:
+            QtCore.QTimer.singleShot(0, view.sync_size)
+            return False
+        if t not in _INPUT_EVENTS or view.closed:
+            return False
+        if t == QtCore.QEvent.Type.MouseButtonPress and ev.button() == QtCore.Qt.MouseButton.LeftButton:
+            self._press = self._last = ev.position()
+            self._dragging = False
+        elif t == QtCore.QEvent.Type.MouseMove and self._press is not None:
+            self._drag(ev.position())
+        elif t == QtCore.QEvent.Type.MouseButtonRelease and ev.button() == QtCore.Qt.MouseButton.LeftButton:
+            start, self._press = self._press, None
+            if self._dragging:
+                self._dragging = False
+                view.set_interacting(False)
+            elif start is not None:
+                at = ev.position()
+                QtCore.QTimer.singleShot(0, lambda: self._pick_later(at))
+        elif t == QtCore.QEvent.Type.Wheel:
+            if view.state.camera == "orbit":
+                notches = ev.angleDelta().y() / 120.0
+                view.zoom(ZOOM_PER_NOTCH ** -notches)
+            else:
+                view.hint.emit(COURSE_HINT)
+        return True
+
+    def _drag(self, pos) -> None:
+        view = self.view
+        d = pos - self._press
+        if not self._dragging and abs(d.x()) <= CLICK_SLOP and abs(d.y()) <= CLICK_SLOP:
+            return
+        if view.state.camera != "orbit":
+            if not self._dragging:
+                view.hint.emit(COURSE_HINT)
+            self._dragging = True
+            return
+        if not self._dragging:
+            self._dragging = True
+            view.set_interacting(True)
+        step = pos - self._last
+        self._last = pos
+        view.turn(-TURN_DEGREES_PER_PIXEL * step.x(), TURN_DEGREES_PER_PIXEL * step.y())
+
+    def _pick_later(self, pos) -> None:
+        if not self.view.closed:
+            self.view.pick(pos.x(), pos.y())

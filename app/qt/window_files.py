@@ -1,0 +1,183 @@
+"""The main window's files: `WindowFiles`, the part of `MainWindow` that opens meshes.
+
+File > Open (a non-blocking dialog), Open Recent, Reload, a file dropped on the window, and
+Export Screenshot.  Small files are read at once; a file above `loader.threshold_bytes` is
+read in a background thread behind a progress dialog that can cancel (`loading.MeshLoader`),
+which also plans it there (`render.mesh_plan.plan_mesh`: checked, and a heavy mesh's
+stand-in made).  A bad file shows its one-line error and the model on screen stays.
+"""
+from __future__ import annotations
+
+import os
+import sys
+import time
+
+from PySide6 import QtCore, QtWidgets
+
+from ..core.state import ShadingState
+from ..render.lod import FrameBudget, Stopped
+from ..render.mesh_plan import MeshPlan, plan_mesh
+from .loading import LoadError, MeshLoader, read_mesh
+from .menus import rebuild_recent
+from .panels.export import ExportDialog
+from .panels.readout import PointReadout
+from .panels.widgets import file_dialog
+from .settings import AppSettings
+from .view import QuadView, SceneView
+
+__all__ = ["WindowFiles", "OPEN_FILTERS", "MESH_PATTERNS"]
+
+MESH_PATTERNS = "*.obj *.txt *.mesh *.course *.ply *.stl *.vtp *.vtk"
+OPEN_FILTERS = (f"All supported meshes ({MESH_PATTERNS});;Course meshes (*.obj *.txt *.mesh *.course);;"
+                "Wavefront OBJ (*.obj);;PLY (*.ply);;STL (*.stl);;VTK PolyData (*.vtp);;Legacy VTK (*.vtk);;"
+                "All files (*)")
+
+
+class WindowFiles(QtWidgets.QMainWindow):
+    """Opening, reloading, dropping and exporting, and the messages they show: the base of
+    `MainWindow`, which makes the attributes declared here."""
+
+    mesh_changed = QtCore.Signal(object)
+
+    state: ShadingState
+    settings: AppSettings
+    budget: FrameBudget
+    loader: MeshLoader
+    view: SceneView
+    quad: QuadView | None
+    readout: PointReadout
+    current_path: str | None
+    export_dialog: ExportDialog | None
+    last_message: QtWidgets.QMessageBox | None
+    notices: list[str]
+
+    def notice(self, text: str) -> None:
+        """A non-fatal one-line notice: status bar and stderr."""
+        self.notices.append(text)
+        self.statusBar().showMessage(text, 10000)
+        print(f"shading-lab: {text}", file=sys.stderr)
+
+    def show_error(self, text: str) -> QtWidgets.QMessageBox:
+        """A one-line error in a window-modal, non-blocking message box (kept in `last_message`)."""
+        box = QtWidgets.QMessageBox(QtWidgets.QMessageBox.Icon.Critical, "Shading Lab", text,
+                                    QtWidgets.QMessageBox.StandardButton.Ok, self)
+        box.setAttribute(QtCore.Qt.WidgetAttribute.WA_DeleteOnClose, False)
+        box.open()
+        if self.last_message is not None:
+            self.last_message.close()
+        self.last_message = box
+        self.statusBar().showMessage(text, 10000)
+        return box
+
+    def _update_status(self) -> None:
+        """The status bar's mesh and normals fields (MainWindow's)."""
+
+    def open_dialog(self) -> QtWidgets.QFileDialog:
+        return file_dialog(self, "Open mesh", self.settings.last_folder(), OPEN_FILTERS, self.open_path)
+
+    def open_path(self, path) -> bool:
+        """Open `path`: at once when small, else in the background. False if it failed at once."""
+        path = os.path.abspath(os.fspath(path))
+        if self.loader.busy:
+            self.notice("a file is loading already; wait or cancel it first")
+            return False
+        try:
+            big = os.path.getsize(path) > self.loader.threshold_bytes
+        except OSError:
+            big = False
+        if big:
+            self.statusBar().showMessage(f"loading {path}...")
+            return self.loader.start(path)
+        try:
+            mesh = read_mesh(path)
+        except LoadError as e:
+            self.show_error(str(e))
+            return False
+        return self._loaded(mesh, None, path)
+
+    def _prepare(self, mesh, stop) -> MeshPlan | None:
+        """In the loader's thread: how `mesh` goes on screen (`render.mesh_plan`: checked, and a
+        heavy mesh's stand-in made there, so that the GUI thread only swaps it in); None when
+        `stop()` says the load was cancelled."""
+        try:
+            return plan_mesh(mesh, self.state, self.budget, stop)
+        except Stopped:
+            return None
+
+    def show_mesh(self, mesh, title: str, plan: MeshPlan | None = None) -> None:
+        """Put `mesh` on screen (the view and the 2x2 view), as `plan` says (planned here when
+        not given). If it cannot be drawn, the previous model stays and the error propagates."""
+        if plan is None or plan.mesh is not mesh:
+            plan = plan_mesh(mesh, self.state, self.budget)
+        previous = self.view.plan
+        try:
+            self.view.set_mesh(plan)
+            if self.quad is not None:
+                self.quad.set_mesh(plan)
+        except Exception:
+            if self.quad is not None and previous is not None:
+                self.quad.set_mesh(previous)
+            raise
+        self.setWindowTitle(f"Shading Lab - {title}")
+        self.readout.show_probe(None)
+        self._update_status()
+        self.mesh_changed.emit(mesh)
+
+    def _loaded(self, mesh, plan: MeshPlan | None, path: str) -> bool:
+        t0 = time.perf_counter()
+        try:
+            self.show_mesh(mesh, os.path.basename(path), plan)
+        except Exception as e:  # noqa: BLE001 -- the mesh was refused: keep the previous model
+            text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+            self.show_error(text if path in text else f"{path}: {text}")
+            return False
+        self.current_path = path
+        self.settings.set_last_folder(os.path.dirname(path))
+        self.settings.add_recent_file(path)
+        rebuild_recent(self)
+        warnings = [f"{os.path.basename(path)}: {w}" for w in mesh.warnings]
+        self.statusBar().showMessage("; ".join(warnings) if warnings else
+                                     f"opened {path} ({1000 * (time.perf_counter() - t0):.0f} ms to show)", 8000)
+        return True
+
+    def reload(self) -> bool:
+        if self.current_path is None:
+            self.notice("nothing to reload")
+            return False
+        return self.open_path(self.current_path)
+
+    def export_dialog_open(self):
+        if self.view.mesh is None:
+            self.show_error("no model is loaded: open one before exporting")
+            return None
+        eye = self.view.orbit_eye if self.state.camera == "orbit" else None
+        dlg = ExportDialog(self.view.mesh, self.state, self.view.viewport_size(), self.settings.last_folder(), self,
+                           orbit_eye=eye)
+        dlg.exported.connect(lambda p: self.statusBar().showMessage(f"wrote {p}", 5000))
+        dlg.finished.connect(dlg.deleteLater)
+        self.export_dialog = dlg
+        dlg.open()
+        return dlg
+
+    # drag and drop ------------------------------------------------------------------------------------
+    @staticmethod
+    def _dropped_files(mime) -> list[str]:
+        return [u.toLocalFile() for u in mime.urls() if u.isLocalFile() and os.path.isfile(u.toLocalFile())]
+
+    def dragEnterEvent(self, ev):  # noqa: N802
+        if self._dropped_files(ev.mimeData()):
+            ev.acceptProposedAction()
+        else:
+            ev.ignore()
+
+    def dragMoveEvent(self, ev):  # noqa: N802
+        self.dragEnterEvent(ev)
+
+    def dropEvent(self, ev):  # noqa: N802
+        files = self._dropped_files(ev.mimeData())
+        if not files:
+            ev.ignore()
+            return
+        ev.acceptProposedAction()
+        QtCore.QTimer.singleShot(0, lambda: self.open_path(files[0]))
+
