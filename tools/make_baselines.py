@@ -1,4 +1,4 @@
-"""Regenerate tests/baselines/*.png from the cases in tests/test_shading_baselines.py.
+"""Regenerate tests/baselines/*.png from the cases in tests/shading_lab/render/test_scene_baselines.py.
 
     python -m tools.make_baselines [NAME ...]      (all cases when none is named)
 """
@@ -11,7 +11,7 @@ os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")   # bef
 
 from shading_lab.render.images import save_image  # noqa: E402
 from tests.helpers import BASELINES  # noqa: E402
-from tests.test_shading_baselines import CASES, render_case  # noqa: E402
+from tests.shading_lab.render.test_scene_baselines import CASES, render_case  # noqa: E402
 
 
 def main(argv=None) -> int:

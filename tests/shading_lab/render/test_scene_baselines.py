@@ -4,7 +4,7 @@ Threshold: mean |rendered - baseline| <= 1/255 over all channels, and at most
 0.5 % of the pixels differing by more than 32/255 in some channel (thin lines may
 move by a pixel between OpenGL drivers).  A failure writes the rendered picture,
 the baseline and an amplified difference under tests/failures/.
-Regenerate with `make baselines` (python -m tests.make_baselines).
+Regenerate with `make baselines` (python -m tools.make_baselines).
 """
 from __future__ import annotations
 
