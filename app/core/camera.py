@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from meshio_course.mesh import fit_matrix, unit_rows
 
@@ -37,7 +38,7 @@ ORBIT_VIEW_ANGLE = 30.0
 DEPTH_FLIP = np.diag([1.0, 1.0, -1.0, 1.0])
 
 
-def model_matrix_for(points, camera: str, aspect: float) -> np.ndarray:
+def model_matrix_for(points: ArrayLike, camera: str, aspect: float) -> np.ndarray:
     """The model matrix of the camera mode `camera` for a window of `aspect` (width / height)."""
     return fit_matrix(points, aspect if camera == "course" else 1.0)
 
@@ -48,23 +49,23 @@ def _translate(t) -> np.ndarray:
     return m
 
 
-def course_view(c) -> np.ndarray:
+def course_view(c: ArrayLike) -> np.ndarray:
     """The course camera's view matrix for a renderer with the viewer at the view origin."""
     return _translate(-np.asarray(c, dtype=np.float64))
 
 
-def course_projection(c) -> np.ndarray:
+def course_projection(c: ArrayLike) -> np.ndarray:
     """The course camera's projection to go with `course_view(c)`: their product is DEPTH_FLIP."""
     return DEPTH_FLIP @ _translate(np.asarray(c, dtype=np.float64))
 
 
-def orbit_up(eye) -> np.ndarray:
+def orbit_up(eye: ArrayLike) -> np.ndarray:
     """The orbit camera's up vector: +y, or +z when looking along the y axis."""
     e = unit_rows(np.asarray(eye, dtype=np.float64).reshape(1, 3))[0]      # NaN for 0: +y
     return np.array([0.0, 0.0, 1.0]) if abs(e[1]) > 0.999 else np.array([0.0, 1.0, 0.0])
 
 
-def orbit_view(eye) -> np.ndarray:
+def orbit_view(eye: ArrayLike) -> np.ndarray:
     """4x4 look-at matrix from `eye` to the origin (OpenGL: the camera looks down -z)."""
     eye = np.asarray(eye, dtype=np.float64)
     back = unit_rows(eye.reshape(1, 3))[0] if np.any(eye) else np.array([0.0, 0.0, 1.0])  # camera +z
@@ -76,7 +77,7 @@ def orbit_view(eye) -> np.ndarray:
     return v
 
 
-def orbit_projection(aspect: float, near: float, far: float, angle: float = ORBIT_VIEW_ANGLE):
+def orbit_projection(aspect: float, near: float, far: float, angle: float = ORBIT_VIEW_ANGLE) -> np.ndarray:
     """OpenGL's perspective matrix for a vertical field of view `angle` (degrees)."""
     f = 1.0 / math.tan(math.radians(angle) / 2.0)
     p = np.zeros((4, 4))
@@ -86,14 +87,14 @@ def orbit_projection(aspect: float, near: float, far: float, angle: float = ORBI
     return p
 
 
-def orbit_clipping(eye) -> tuple[float, float]:
+def orbit_clipping(eye: ArrayLike) -> tuple[float, float]:
     """Near and far planes that hold the fitted model (inside the sphere of radius sqrt(3))."""
     d = float(np.linalg.norm(eye))
     r = math.sqrt(3.0) * 1.01
     return max(d - r, d * 1e-3, 1e-4), d + r
 
 
-def fitted_eye(direction, aspect: float, corners, angle: float = ORBIT_VIEW_ANGLE,
+def fitted_eye(direction: ArrayLike, aspect: float, corners: ArrayLike, angle: float = ORBIT_VIEW_ANGLE,
                margin: float = 1.05) -> np.ndarray:
     """The eye along `direction` from which every point of `corners` (k, 3; the model's box in
     world coordinates) lies inside the view of `aspect` (width / height), the view cone opened
@@ -114,7 +115,7 @@ def _angles(eye):
     return r, math.degrees(math.atan2(x, z)), math.degrees(math.asin(max(-1.0, min(1.0, y / r))))
 
 
-def orbit_turn(eye, d_azimuth: float, d_elevation: float) -> np.ndarray:
+def orbit_turn(eye: ArrayLike, d_azimuth: float, d_elevation: float) -> np.ndarray:
     """`eye` turned about the origin by `d_azimuth` degrees about +y and `d_elevation` degrees up,
     the elevation kept within +-MAX_ELEVATION."""
     r, az, el = _angles(eye)
@@ -123,7 +124,7 @@ def orbit_turn(eye, d_azimuth: float, d_elevation: float) -> np.ndarray:
     return r * np.array([math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az)])
 
 
-def orbit_zoom(eye, factor: float, nearest: float, farthest: float) -> np.ndarray:
+def orbit_zoom(eye: ArrayLike, factor: float, nearest: float, farthest: float) -> np.ndarray:
     """`eye` moved along its line of sight to `factor` times its distance, kept in [nearest, farthest]."""
     e = np.asarray(eye, dtype=np.float64)
     r = float(np.linalg.norm(e))

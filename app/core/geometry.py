@@ -54,5 +54,6 @@ def shading_geometry(mesh: CourseMesh, state: ShadingState) -> tuple[np.ndarray,
         normals = mesh.normals
     else:
         normals = vertex_normals(points, faces, source)
-    normals, _ = settle_given(points, faces, normals)     # copies a mesh's (read-only) normals
-    return points, faces, unit_rows(normals)
+    settled, _ = settle_given(points, faces, normals)     # copies a mesh's (read-only) normals
+    assert settled is not None
+    return points, faces, unit_rows(settled)

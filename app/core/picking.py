@@ -17,6 +17,7 @@ clamps its colours), the vectors at the point itself.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from meshio_course.mesh import unit_rows
 from meshio_course.normals import face_normals
@@ -32,7 +33,8 @@ CHUNK = 1 << 20           # faces tested at once (bounds the memory a large mesh
 _EDGE = 1e-9              # barycentric slack: a ray through an edge hits (edges inclusive)
 
 
-def clip_matrix(state: ShadingState, size, model_matrix, eye) -> np.ndarray:
+def clip_matrix(state: ShadingState, size: tuple[int, int], model_matrix: ArrayLike,
+                eye: ArrayLike) -> np.ndarray:
     """The 4x4 matrix taking model points to clip coordinates in the state's camera."""
     w, h = size
     if state.camera == "course":
@@ -126,8 +128,8 @@ def _first(d: dict) -> dict:
             for k, v in d.items() if k != "lights"}
 
 
-def pick(points, faces, normals, state: ShadingState, size, x: int, y: int, model_matrix=None, *,
-         eye=None) -> dict | None:
+def pick(points: ArrayLike, faces: ArrayLike, normals: ArrayLike, state: ShadingState, size: tuple[int, int],
+         x: int, y: int, model_matrix: ArrayLike | None = None, *, eye: ArrayLike | None = None) -> dict | None:
     """What pixel (x, y) shows of the surface (`points`, `faces`, unit `normals`, model space).
 
     `model_matrix`: the picture's (default: the camera mode's fit of `points` to `size`);

@@ -22,11 +22,13 @@ from __future__ import annotations
 import gc
 import os
 import threading
+from collections.abc import Callable
 
 from PySide6 import QtCore, QtWidgets
 
 from meshio_course.convert import load_any
 from meshio_course.format import ReadCancelled, warm_up
+from meshio_course.mesh import CourseMesh
 
 from ..render.threads import lower_this_thread
 
@@ -60,7 +62,7 @@ def _one_line(path: str, exc: BaseException) -> str:
     return text
 
 
-def read_mesh(path, progress=None):
+def read_mesh(path: str | os.PathLike, progress: Callable[[int, int], bool] | None = None) -> CourseMesh:
     """Read any supported mesh file into a CourseMesh; LoadError on failure."""
     path = os.fspath(path)
     try:
@@ -141,7 +143,7 @@ class MeshLoader(QtCore.QObject):
     def busy(self) -> bool:
         return self._thread is not None
 
-    def start(self, path) -> bool:
+    def start(self, path: str | os.PathLike) -> bool:
         """Begin loading `path`; False (and nothing emitted) if a load is already running."""
         if self.busy:
             return False

@@ -13,6 +13,7 @@ from PySide6 import QtCore, QtGui
 
 if TYPE_CHECKING:
     from .window import MainWindow
+    from .window_files import WindowFiles
 
 __all__ = ["build_menus", "rebuild_recent", "recent_label"]
 
@@ -72,7 +73,7 @@ def build_menus(win: MainWindow) -> None:
         a.setShortcutContext(QtCore.Qt.ShortcutContext.WindowShortcut)
 
 
-def rebuild_recent(win: MainWindow) -> None:
+def rebuild_recent(win: WindowFiles) -> None:
     """The Open Recent menu from the settings' recent files (disabled when there are none)."""
     win.recent_menu.clear()
     files = win.settings.recent_files()

@@ -11,8 +11,10 @@ stand-ins the window draws, which are never culled.
 """
 from __future__ import annotations
 
+import numpy as np
 from PySide6 import QtCore
 
+from ..core.state import ShadingState
 from ..render.mesh_plan import MeshPlan
 from ..render.still_renderer import StillRenderer
 
@@ -41,10 +43,11 @@ class StillFrames(QtCore.QObject):
             self._mesh = plan.mesh
             self._worker().set_mesh(plan.full(), token)
 
-    def request(self, key, token: int, state, size, orbit_eye) -> None:
+    def request(self, key: object, token: int, state: ShadingState, size: tuple[int, int],
+                orbit_eye: np.ndarray | None) -> None:
         self._worker().request(key, token, state, size, orbit_eye)
 
-    def cancel(self, key) -> None:
+    def cancel(self, key: object) -> None:
         if self._renderer is not None:
             self._renderer.cancel(key)
 

@@ -20,6 +20,7 @@ from __future__ import annotations
 import gc
 import os
 import sys
+from typing import cast
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
@@ -46,6 +47,21 @@ DOCK_SHARE = 0.36         # the docks' column takes at most this share of the wi
 
 class MainWindow(WindowFiles):
     """Shading Lab's main window; see the module docstring."""
+
+    # made by menus.build_menus
+    act_open: QtGui.QAction
+    act_reload: QtGui.QAction
+    act_export: QtGui.QAction
+    act_quit: QtGui.QAction
+    act_undo: QtGui.QAction
+    act_redo: QtGui.QAction
+    act_defaults: QtGui.QAction
+    act_quad: QtGui.QAction
+    act_reset: QtGui.QAction
+    act_home: QtGui.QAction
+    act_docks: QtGui.QAction
+    act_docs: QtGui.QAction
+    act_shortcuts: QtGui.QAction
 
     def __init__(self, path: str | os.PathLike | None = None, state: ShadingState | None = None,
                  settings: AppSettings | None = None, restore_state: bool = True):
@@ -132,7 +148,7 @@ class MainWindow(WindowFiles):
         self.view.plotter.frameSwapped.disconnect(self._first_frame)
         self.loader.warm_up()
 
-    def showEvent(self, ev):  # noqa: N802
+    def showEvent(self, ev: QtGui.QShowEvent) -> None:  # noqa: N802
         """At the first show: the docks' column as wide as its forms want, up to DOCK_SHARE of the
         window, so the view gets most of it at every size (again once the first layout has
         run: Qt may lay the docks out anew after the first show)."""
@@ -143,11 +159,13 @@ class MainWindow(WindowFiles):
             QtCore.QTimer.singleShot(0, self._fit_docks)
 
     def _fit_docks(self, limit: int | None = None) -> None:
-        want = self.panel.widget().widget().sizeHint().width() + 30
+        form = cast(QtWidgets.QScrollArea, self.panel.widget()).widget()
+        assert form is not None
+        want = form.sizeHint().width() + 30
         width = min(want, int(DOCK_SHARE * self.width())) if limit is None else limit
         self.resizeDocks([self.panel], [width], QtCore.Qt.Orientation.Horizontal)
 
-    def resizeEvent(self, ev):  # noqa: N802
+    def resizeEvent(self, ev: QtGui.QResizeEvent) -> None:  # noqa: N802
         """A narrower window narrows the docks' column too, to DOCK_SHARE of it at most (Qt
         alone would take it all from the view)."""
         super().resizeEvent(ev)
@@ -155,12 +173,15 @@ class MainWindow(WindowFiles):
         if self._docks_fitted and ev.size().width() < ev.oldSize().width() and self.panel.width() > limit:
             self._fit_docks(limit)
 
+    def _status(self) -> StatusBar:
+        return cast(StatusBar, self.statusBar())
+
     def _update_status(self) -> None:
-        self.statusBar().show_mesh(self.view.mesh)
-        self.statusBar().show_normals(self.state.normals_source)
+        self._status().show_mesh(self.view.mesh)
+        self._status().show_normals(self.state.normals_source)
 
     def _frame(self, ms: float) -> None:
-        self.statusBar().show_frame(ms, self.view.stand_in_shown)
+        self._status().show_frame(ms, self.view.stand_in_shown)
 
     # -- view ---------------------------------------------------------------------------------------------
     def _state_changed(self, changed: set[str]) -> None:
@@ -276,7 +297,7 @@ class MainWindow(WindowFiles):
         self.settings.set_orbit_eye(None if self.view.at_home else self.view.orbit_eye)
         self.settings.sync()
 
-    def closeEvent(self, ev):  # noqa: N802
+    def closeEvent(self, ev: QtGui.QCloseEvent) -> None:  # noqa: N802
         if not self._closing:
             self._closing = True
             self.loader.cancel()
@@ -293,7 +314,8 @@ class MainWindow(WindowFiles):
 
 
 # -- entry point ------------------------------------------------------------------------------------------
-def start(path: str, settings: AppSettings | None = None, restore_state: bool = True):
+def start(path: str, settings: AppSettings | None = None,
+          restore_state: bool = True) -> tuple[QtWidgets.QApplication, MainWindow]:
     """The Qt application and its window on `path`, shown: (app, window).
 
     Start-up (the imports, the window) makes hundreds of thousands of objects that live as
@@ -302,7 +324,7 @@ def start(path: str, settings: AppSettings | None = None, restore_state: bool = 
     (`gc.freeze`), so that no later collection walks them all again.  Such a full collection
     holds the interpreter for longer than a frame, and one came in the middle of a load,
     stalling the event loop."""
-    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
+    app = cast(QtWidgets.QApplication, QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]]))
     app.setApplicationName("Shading Lab")
     app.setOrganizationName("ShadingLab")
     win = MainWindow(path, settings=settings, restore_state=restore_state)

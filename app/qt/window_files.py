@@ -12,7 +12,9 @@ import os
 import sys
 import time
 
-from PySide6 import QtCore, QtWidgets
+from PySide6 import QtCore, QtGui, QtWidgets
+
+from meshio_course.mesh import CourseMesh
 
 from ..core.state import ShadingState
 from ..render.lod import FrameBudget, Stopped
@@ -46,6 +48,7 @@ class WindowFiles(QtWidgets.QMainWindow):
     view: SceneView
     quad: QuadView | None
     readout: PointReadout
+    recent_menu: QtWidgets.QMenu
     current_path: str | None
     export_dialog: ExportDialog | None
     last_message: QtWidgets.QMessageBox | None
@@ -75,7 +78,7 @@ class WindowFiles(QtWidgets.QMainWindow):
     def open_dialog(self) -> QtWidgets.QFileDialog:
         return file_dialog(self, "Open mesh", self.settings.last_folder(), OPEN_FILTERS, self.open_path)
 
-    def open_path(self, path) -> bool:
+    def open_path(self, path: str | os.PathLike) -> bool:
         """Open `path`: at once when small, else in the background. False if it failed at once."""
         path = os.path.abspath(os.fspath(path))
         if self.loader.busy:
@@ -104,7 +107,7 @@ class WindowFiles(QtWidgets.QMainWindow):
         except Stopped:
             return None
 
-    def show_mesh(self, mesh, title: str, plan: MeshPlan | None = None) -> None:
+    def show_mesh(self, mesh: CourseMesh, title: str, plan: MeshPlan | None = None) -> None:
         """Put `mesh` on screen (the view and the 2x2 view), as `plan` says (planned here when
         not given). If it cannot be drawn, the previous model stays and the error propagates."""
         if plan is None or plan.mesh is not mesh:
@@ -146,7 +149,7 @@ class WindowFiles(QtWidgets.QMainWindow):
             return False
         return self.open_path(self.current_path)
 
-    def export_dialog_open(self):
+    def export_dialog_open(self) -> ExportDialog | None:
         if self.view.mesh is None:
             self.show_error("no model is loaded: open one before exporting")
             return None
@@ -164,16 +167,16 @@ class WindowFiles(QtWidgets.QMainWindow):
     def _dropped_files(mime) -> list[str]:
         return [u.toLocalFile() for u in mime.urls() if u.isLocalFile() and os.path.isfile(u.toLocalFile())]
 
-    def dragEnterEvent(self, ev):  # noqa: N802
+    def dragEnterEvent(self, ev: QtGui.QDragMoveEvent) -> None:  # noqa: N802
         if self._dropped_files(ev.mimeData()):
             ev.acceptProposedAction()
         else:
             ev.ignore()
 
-    def dragMoveEvent(self, ev):  # noqa: N802
+    def dragMoveEvent(self, ev: QtGui.QDragMoveEvent) -> None:  # noqa: N802
         self.dragEnterEvent(ev)
 
-    def dropEvent(self, ev):  # noqa: N802
+    def dropEvent(self, ev: QtGui.QDropEvent) -> None:  # noqa: N802
         files = self._dropped_files(ev.mimeData())
         if not files:
             ev.ignore()

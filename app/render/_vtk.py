@@ -3,6 +3,7 @@ or line polydata that read the NumPy arrays in place, and an image as a texture.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkPolyData
@@ -12,7 +13,7 @@ from vtkmodules.vtkRenderingCore import vtkTexture
 __all__ = ["vtk_matrix", "vtk_points", "vtk_cells", "polydata", "still_texture"]
 
 
-def vtk_matrix(m) -> vtkMatrix4x4:
+def vtk_matrix(m: ArrayLike) -> vtkMatrix4x4:
     out = vtkMatrix4x4()
     out.DeepCopy(np.asarray(m, dtype=np.float64).ravel().tolist())
     return out
@@ -36,7 +37,7 @@ def vtk_cells(cells: np.ndarray) -> tuple[vtkCellArray, np.ndarray]:
     return out, offsets
 
 
-def polydata(points, cells, kind: str = "polys") -> vtkPolyData:
+def polydata(points: ArrayLike, cells: ArrayLike, kind: str = "polys") -> vtkPolyData:
     """A vtkPolyData holding copies of `points` (n, 3) and `cells` (k, c): triangles
     (`kind="polys"`), lines (`"lines"`) or vertices (`"verts"`)."""
     p = np.asarray(points, dtype=np.float64).reshape(-1, 3)

@@ -21,6 +21,7 @@ a small mesh never pays numba's import.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
@@ -32,7 +33,8 @@ MARGIN = 1.0 / 64     # pixels: an edge may move this far between here and the r
 CULL_FACES = 200_000  # below this a mesh is drawn whole (the test would cost more than it saves)
 
 
-def covering_faces(points, faces, mvp, width: int, height: int, margin: float = MARGIN) -> np.ndarray:
+def covering_faces(points: ArrayLike, faces: ArrayLike, mvp: ArrayLike, width: int, height: int,
+                   margin: float = MARGIN) -> np.ndarray:
     """Indices (ascending) of the faces that can cover a pixel centre of a `width` x `height`
     view whose clip coordinates are `mvp` @ (x, y, z, 1)."""
     from . import _cull_kernels  # numba: loaded on first use
@@ -62,7 +64,8 @@ class VisibleCells:
         self._keep_alive = ()
         self._cell_normals = None       # (the full array it was cut from, the cut)
 
-    def update(self, key, points, faces, mvp, size, poly, gpoly, cell_normals=None) -> None:
+    def update(self, key: object, points: np.ndarray, faces: np.ndarray, mvp: np.ndarray, size: tuple[int, int],
+               poly: vtkPolyData, gpoly: vtkPolyData, cell_normals: np.ndarray | None = None) -> None:
         """`points`, `faces` and `cell_normals` (NumPy, or None) are those of `poly` and
         `gpoly`, the surface's full polydata; `mvp` the view's clip matrix at `size`."""
         if key != self.key:

@@ -35,15 +35,15 @@ class DrawableMesh:
         self.faces = np.ascontiguousarray(faces, dtype=np.int64)
         self.normals = normals
         pts = vtk_points(self.points)
-        self._keep = ()
+        self._keep: tuple = ()
         self.poly, self.gpoly = vtkPolyData(), vtkPolyData()
         for poly in (self.poly, self.gpoly):
             poly.SetPoints(pts)
-        self.model = None
-        self._world = None
-        self.cell_normals = None       # (m, 3) face normals once flat has asked for them
-        self.eye_used = None
-        self.key = None
+        self.model: np.ndarray | None = None
+        self._world: tuple[np.ndarray, np.ndarray] | None = None
+        self.cell_normals: np.ndarray | None = None       # (m, 3) face normals once flat has asked for them
+        self.eye_used: np.ndarray | None = None
+        self.key: tuple[int, int] | None = None
 
     def ensure_cells(self) -> None:
         """The faces as the polydata's cells, made when the surface is first drawn whole (a
@@ -85,6 +85,7 @@ class DrawableMesh:
     def world(self) -> tuple[np.ndarray, np.ndarray]:
         """(points, unit normals) in world space, for the per-vertex formula."""
         if self._world is None:
+            assert self.model is not None, "place() the mesh first"
             self._world = (points_to_world(self.model, self.points),
                            normals_to_world(self.model, self.normals))
         return self._world

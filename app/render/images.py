@@ -29,7 +29,7 @@ class ImageSaveError(OSError):
     """A picture could not be written (bad extension, bad image, unwritable place)."""
 
 
-def format_for(path) -> tuple[str, bool]:
+def format_for(path: str | os.PathLike) -> tuple[str, bool]:
     ext = os.path.splitext(os.fspath(path))[1].lower()
     if ext not in FORMATS:
         raise ImageSaveError(f"{os.fspath(path)}: unknown image type {ext or '(no extension)'!r}; "
@@ -49,7 +49,7 @@ def dialog_filter() -> str:
                      for n in names)
 
 
-def save_image(path, image: np.ndarray, *, quality: int = 95) -> None:
+def save_image(path: str | os.PathLike, image: np.ndarray, *, quality: int = 95) -> None:
     """Write `image` ((h, w, 3) or (h, w, 4) uint8; row 0 at the top) to `path` atomically."""
     path = os.fspath(path)
     fmt, keeps_alpha = format_for(path)
@@ -92,5 +92,5 @@ def encode_png(a: np.ndarray, level: int = 1) -> bytes:
                 + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF))
     ihdr = struct.pack(">IIBBBBB", w, h, 8, 6 if c == 4 else 2, 0, 0, 0)
     return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr)
-            + chunk(b"IDAT", zlib.compress(raw, level)) + chunk(b"IEND", b""))
+            + chunk(b"IDAT", zlib.compress(raw.data, level)) + chunk(b"IEND", b""))
 

@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from vtkmodules.vtkRenderingCore import vtkLight
+from vtkmodules.vtkRenderingCore import vtkCamera, vtkLight
 
 from ..core.state import ShadingState
 
@@ -131,13 +131,13 @@ class SceneLights:
         self._blinn = int(state.specular == "blinn")
         self._uniforms.SetUniformf(SHININESS_UNIFORM, float(state.shininess))
 
-    def before_render(self, camera) -> None:
+    def before_render(self, camera: vtkCamera) -> None:
         """Set the loop's uniforms in the view coordinates of `camera` (before every frame)."""
         view = np.array([[camera.GetViewTransformMatrix().GetElement(i, j) for j in range(4)]
                          for i in range(4)])
         rot = view[:3, :3]
         on = [light for light in self._state_lights if light.on]
-        rows = {"position": [], "positional": [], "ld": [], "ls": [], "att": [], "spot": [],
+        rows: dict[str, list] = {"position": [], "positional": [], "ld": [], "ls": [], "att": [], "spot": [],
                 "axis": [], "cos": [], "exp": []}
         for light in on:
             q = np.asarray(light.position, dtype=np.float64)

@@ -15,13 +15,16 @@ from __future__ import annotations
 
 import threading
 from collections import deque
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from meshio_course.mesh import CourseMesh
 
 from ..core.geometry import shading_geometry
+from ..core.state import ShadingState
 from .threads import lower_this_thread
 
 if TYPE_CHECKING:
@@ -53,7 +56,7 @@ class FrameBudget:
     def __init__(self, default_overhead: float = 0.004, default_rate: float = 4e-7, window: int = 64):
         self._samples: deque = deque(maxlen=window)
         self._a, self._b = default_overhead, default_rate
-        self._pixels = None
+        self._pixels: int | None = None
         self.learning = True
 
     def assume(self, overhead: float, rate: float) -> None:
@@ -176,7 +179,8 @@ def _cluster_once(points, faces, normals, lo, cell, stop=None):
 SAMPLE = 200_000    # faces and points that size the grid (the sums use every one)
 
 
-def cluster(points, faces, normals, target_faces: int, stop=None):
+def cluster(points: ArrayLike, faces: ArrayLike, normals: ArrayLike, target_faces: int,
+            stop: Callable[[], bool] | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Simplify by vertex clustering to about `target_faces` triangles.
 
     `stop` (a callable, optional) is asked between the steps; when it returns True the work
@@ -217,7 +221,8 @@ def cluster(points, faces, normals, target_faces: int, stop=None):
     return result
 
 
-def stand_in(mesh, state, target_faces: int, stop=None) -> CourseMesh:
+def stand_in(mesh: CourseMesh, state: ShadingState, target_faces: int,
+             stop: Callable[[], bool] | None = None) -> CourseMesh:
     """The stand-in of `mesh` as the state shades it (normals source, creases): about
     `target_faces` triangles, its normals the clustered shading normals.  `stop`: as for
     `cluster`."""
@@ -244,11 +249,12 @@ class LodCache:
         self._pending: dict[object, Future] = {}
         self._max = max_entries
 
-    def get(self, key):
+    def get(self, key: object) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         with self._lock:
             return self._ready.get(key)
 
-    def request(self, key, points, faces, normals, target, done=None):
+    def request(self, key: object, points: np.ndarray, faces: np.ndarray, normals: np.ndarray, target: int,
+                done: Callable[[object], None] | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         with self._lock:
             if key in self._ready:
                 return self._ready[key]
@@ -257,7 +263,7 @@ class LodCache:
             fut = self._pool.submit(cluster, points, faces, normals, target)
             self._pending[key] = fut
 
-        def finish(f: Future):
+        def finish(f: Future) -> None:
             with self._lock:
                 self._pending.pop(key, None)
                 if f.cancelled() or f.exception() is not None:
@@ -270,7 +276,7 @@ class LodCache:
         fut.add_done_callback(finish)
         return None
 
-    def wait(self, key, timeout=None):
+    def wait(self, key: object, timeout: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """Block until the stand-in for `key` is ready (tests, benchmarks); returns it."""
         with self._lock:
             fut = self._pending.get(key)
@@ -278,5 +284,5 @@ class LodCache:
             return fut.result(timeout)     # the done-callback may not have stored it yet
         return self.get(key)
 
-    def close(self):
+    def close(self) -> None:
         self._pool.shutdown(wait=False, cancel_futures=True)

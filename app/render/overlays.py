@@ -9,6 +9,8 @@ unlit so their colours read the same whatever the lighting.  No Qt here.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonCore import vtkLookupTable
@@ -20,6 +22,7 @@ from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 from meshio_course.surfaces import known_normals
 
 from ..core.geometry import normals_to_world, points_to_world
+from ..core.lights import Light
 from ._vtk import polydata, vtk_matrix
 
 __all__ = ["Overlay", "VECTOR_COLORS", "ERROR_RANGE_DEG"]
@@ -130,7 +133,7 @@ class Overlay:
         return actor
 
     # -- lights --------------------------------------------------------------------
-    def show_lights(self, on: bool, lights=(), scale: float = 1.0) -> None:
+    def show_lights(self, on: bool, lights: Sequence[Light] = (), scale: float = 1.0) -> None:
         """A ball at q for each positional light (with an arrow along the axis for a spot), an
         arrow toward the origin for a directional one; coloured Ld, grey when off."""
         self._clear("lights")
@@ -155,17 +158,18 @@ class Overlay:
                 self._add("lights", self._arrow(1.8 * d, -d, 0.5 * scale, color))
 
     # -- vertex normals, box, error --------------------------------------------------
-    def show_normals(self, on: bool, points=None, normals=None, model_matrix=None, length: float = 0.06) -> None:
+    def show_normals(self, on: bool, points: np.ndarray | None = None, normals: np.ndarray | None = None,
+                     model_matrix: np.ndarray | None = None, length: float = 0.06) -> None:
         self._clear("normals")
-        if not on or points is None:
+        if not on or points is None or normals is None or model_matrix is None:
             return
         a = points_to_world(model_matrix, points)
         n = normals_to_world(model_matrix, normals)
         self._add("normals", _actor(_lines_polydata(a, a + length * n), (0.3, 1.0, 0.3), 1.5))
 
-    def show_box(self, on: bool, points=None, model_matrix=None) -> None:
+    def show_box(self, on: bool, points: np.ndarray | None = None, model_matrix: np.ndarray | None = None) -> None:
         self._clear("box")
-        if not on or points is None:
+        if not on or points is None or model_matrix is None:
             return
         p = np.asarray(points, dtype=float)
         lo, hi = p.min(axis=0), p.max(axis=0)
@@ -176,8 +180,8 @@ class Overlay:
         b = np.array([c[j] for _, j in edges])
         self._add("box", _actor(_lines_polydata(a, b), (0.9, 0.9, 0.9), 1.0))
 
-    def show_error(self, on: bool, points=None, normals=None, model_matrix=None,
-                   faces=None) -> dict | None:
+    def show_error(self, on: bool, points: np.ndarray | None = None, normals: np.ndarray | None = None,
+                   model_matrix: np.ndarray | None = None, faces: np.ndarray | None = None) -> dict | None:
         """The surface coloured by the angle between the shaded normal and the exact one
         (blue 0 deg .. red >= ERROR_RANGE_DEG, with a colour bar), where the surface is
         analytic (see `meshio_course.surfaces.known_normals`); drawn just in front of the
@@ -187,7 +191,7 @@ class Overlay:
         """
         self._clear("error")
         self.error_stats = None
-        if not on or points is None:
+        if not on or points is None or normals is None or model_matrix is None or faces is None:
             return None
         exact, why = known_normals(points)
         if exact is None:

@@ -33,12 +33,14 @@ How the formula (`core.phong`) reaches the screen:
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 
 import numpy as np
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
+from numpy.typing import ArrayLike
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkPolyData
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTexture
 
 from meshio_course.mesh import CourseMesh
 
@@ -77,18 +79,18 @@ class ShadingScene:
     def __init__(self, state: ShadingState, renderer=None):
         self.state = state
         self.renderer = renderer if renderer is not None else vtkRenderer()
-        self.render_callback = None
-        self.mesh = None
-        self.model_override = None
+        self.render_callback: Callable[[], None] | None = None
+        self.mesh: CourseMesh | None = None
+        self.model_override: np.ndarray | None = None
         self._size = (800, 600)
         self._model = np.eye(4)
-        self._full = None          # DrawableMesh: the mesh as it is shaded
-        self._lod = None           # DrawableMesh: its stand-in while interacting (large meshes)
-        self._shown = None         # which of the two is on screen
+        self._full: DrawableMesh | None = None          # DrawableMesh: the mesh as it is shaded
+        self._lod: DrawableMesh | None = None           # DrawableMesh: its stand-in while interacting (large meshes)
+        self._shown: DrawableMesh | None = None         # which of the two is on screen
         self.interacting = False
         self._stand_ins = InteractionStandIns()   # its budget: stand-ins while interacting
-        self._still = None         # a still frame shown instead of the surface (see show_still)
-        self.orbit_eye = None      # the orbit camera's eye when it is not the state's camera_position
+        self._still: vtkTexture | None = None         # a still frame shown instead of the surface (see show_still)
+        self.orbit_eye: np.ndarray | None = None      # the orbit eye when not at the camera_position
         self._visible = VisibleCells()   # the full surface cut to the faces this view can see
         self.triangles_drawn = 0         # what the last frame rasterized (after culling)
         self.cull_seconds = 0.0          # what culling took in the last frame
@@ -121,7 +123,7 @@ class ShadingScene:
             r.AddActor(a)
 
         self._observers = [(r, r.AddObserver(vtkCommand.StartEvent, self._before_render))]
-        self._unsubscribe = state.subscribe(self._on_state)
+        self._unsubscribe: Callable[[], None] | None = state.subscribe(self._on_state)
         self._apply_material()
         self._apply_camera()
         self._apply_view()
@@ -170,7 +172,7 @@ class ShadingScene:
             self._request_lod()        # the budget follows the window's pixel count
             self._changed()
 
-    def set_model_override(self, matrix) -> None:
+    def set_model_override(self, matrix: ArrayLike | None) -> None:
         """Use `matrix` (4x4) as the model matrix instead of the camera mode's fit (None: off)."""
         self.model_override = None if matrix is None else np.array(matrix, dtype=np.float64)
         self._update_model()
@@ -180,7 +182,7 @@ class ShadingScene:
         self._apply_camera(force=True)
         self._changed()
 
-    def set_orbit_eye(self, eye) -> None:
+    def set_orbit_eye(self, eye: ArrayLike | None) -> None:
         """Put the orbit camera's eye at `eye` (None: at the state's `camera_position`); the
         state is not changed, so the course camera's picture never depends on orbiting."""
         self.orbit_eye = None if eye is None else np.array(eye, dtype=np.float64).reshape(3)
@@ -411,7 +413,7 @@ class ShadingScene:
             return 0
         return int(len(self._shown.faces))
 
-    def show_still(self, image) -> None:
+    def show_still(self, image: np.ndarray | None) -> None:
         """Show `image` ((h, w, 3) uint8 at the viewport's size, row 0 on top) as the picture,
         pixel for pixel, instead of drawing the surface; None draws the surface again.  The
         overlays are drawn on top of it.  Any change of the state, the size, the orbit eye or
@@ -421,7 +423,7 @@ class ShadingScene:
             if self._still is not None:
                 self._still = None
                 r.TexturedBackgroundOff()
-                r.SetBackgroundTexture(None)
+                r.SetBackgroundTexture(None)  # type: ignore[arg-type]
                 self._apply_view()
             return
         texture = still_texture(image)

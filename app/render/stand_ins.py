@@ -7,6 +7,8 @@ use: a headless render never makes one) and swapped in when ready.  No Qt here.
 """
 from __future__ import annotations
 
+import numpy as np
+
 from .drawable import DrawableMesh
 from .lod import FrameBudget, LodCache
 from .mesh_plan import interaction_size
@@ -35,7 +37,7 @@ class InteractionStandIns:
             self._cache = LodCache()
         self._cache.request(key, full.points, full.faces, full.normals, key[1])
 
-    def ready(self, full: DrawableMesh, model) -> DrawableMesh | None:
+    def ready(self, full: DrawableMesh, model: np.ndarray) -> DrawableMesh | None:
         """`full`'s stand-in placed under the model matrix `model`, or None while not ready."""
         key = self.key(full)
         if key is None or self._cache is None:

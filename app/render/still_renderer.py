@@ -15,6 +15,7 @@ import threading
 import traceback
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from meshio_course.mesh import CourseMesh
 
@@ -37,7 +38,7 @@ class StillRenderer:
         self._thread.start()
 
     # -- from the host's thread --------------------------------------------------------
-    def set_mesh(self, mesh: CourseMesh | MeshPlan, token) -> None:
+    def set_mesh(self, mesh: CourseMesh | MeshPlan, token: int) -> None:
         """Build the scene of `mesh` (in the worker; a `MeshPlan` of the full mesh is not checked
         again); earlier requests are dropped."""
         with self._lock:
@@ -45,7 +46,8 @@ class StillRenderer:
             self._requests.clear()
             self._lock.notify()
 
-    def request(self, key, token, state: ShadingState, size, orbit_eye=None) -> None:
+    def request(self, key: object, token: int, state: ShadingState, size: tuple[int, int],
+                orbit_eye: ArrayLike | None = None) -> None:
         """Render the current mesh under `state` at `size` (w, h), the orbit camera at
         `orbit_eye`; replaces a pending request of the same `key`."""
         with self._lock:
@@ -53,7 +55,7 @@ class StillRenderer:
                                    None if orbit_eye is None else np.array(orbit_eye, dtype=np.float64))
             self._lock.notify()
 
-    def cancel(self, key) -> None:
+    def cancel(self, key: object) -> None:
         with self._lock:
             self._requests.pop(key, None)
 
@@ -78,7 +80,7 @@ class StillRenderer:
                     if self._stop:
                         return
                     mesh_job, self._mesh = self._mesh, None
-                    key, job = (None, None)
+                    key, job = None, None
                     if mesh_job is None:
                         key = next(iter(self._requests))
                         job = self._requests.pop(key)
@@ -91,6 +93,7 @@ class StillRenderer:
                     except Exception as e:  # noqa: BLE001 -- the host says why in one line
                         self._failed(None, token, str(e).splitlines()[0] if str(e) else type(e).__name__)
                     continue
+                assert job is not None
                 token, values, size, eye = job
                 try:
                     state.update(**values)

@@ -12,6 +12,7 @@ offscreen scene the window and `shading-lab render` use.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -22,6 +23,7 @@ from meshio_course import surfaces
 from meshio_course.mesh import CourseMesh
 
 from ..core.camera import model_matrix_for
+from ..core.state import ShadingState
 from .headless import HeadlessView
 
 __all__ = ["MEAN_TOL", "MAX_TOL", "EDGE_PX", "LADDERS", "fixed_levels", "mesher", "interior_error",
@@ -54,23 +56,23 @@ def fixed_levels(name: str) -> list[int]:
     return list(candidates) + [reference]
 
 
-def mesher(name: str):
+def mesher(name: str) -> Callable[[int], CourseMesh]:
     """level -> CourseMesh of the built-in surface `name`, with its exact unit normals."""
     surf = surfaces.builtin(name)
     if isinstance(surf, surfaces.BezierSurface):
-        def make(level):
+        def make(level: int) -> CourseMesh:
             points, faces, normals = surf.tessellate(int(level))
             return CourseMesh(points, faces, normals)
     elif isinstance(surf, surfaces.SubdividedSphere):
-        def make(level):
+        def make(level: int) -> CourseMesh:
             points, faces = surf.tessellate(int(level))
             return CourseMesh(points, faces, surf.normal(points))
     elif isinstance(surf, surfaces.ParametricSurface):
-        def make(level):
+        def make(level: int) -> CourseMesh:
             points, faces, uv = surf.tessellate(int(level), 2 * int(level))
             return CourseMesh(points, faces, surf.exact_normals(uv))
     else:
-        def make(level):
+        def make(level: int) -> CourseMesh:
             points, faces = surf.tessellate(int(level))
             return CourseMesh(points, faces, surf.normal(points))
     return make
@@ -120,8 +122,8 @@ def _smooth_depth(depth: np.ndarray, covered: np.ndarray) -> np.ndarray:
     return ok
 
 
-def interior_error(a: np.ndarray, b: np.ndarray, edge_px: int = EDGE_PX, depth_a=None,
-                   depth_b=None) -> tuple[float, float, int]:
+def interior_error(a: np.ndarray, b: np.ndarray, edge_px: int = EDGE_PX, depth_a: np.ndarray | None = None,
+                   depth_b: np.ndarray | None = None) -> tuple[float, float, int]:
     """(mean, max, pixels) of |a - b| / 255 over interior pixels of two RGBA images.
 
     Interior: covered in both and `edge_px` away from the silhouette and, when depth
@@ -155,9 +157,10 @@ class DetailChoice:
     reason: str = ""
 
 
-def choose_level(name: str, state, size=(400, 300), *, levels=None, reference=None,
-                 mean_tol: float = MEAN_TOL, max_tol: float = MAX_TOL, all_levels=False,
-                 progress=None) -> DetailChoice:
+def choose_level(name: str, state: ShadingState, size: tuple[int, int] = (400, 300), *,
+                 levels: Sequence[int] | None = None, reference: int | None = None,
+                 mean_tol: float = MEAN_TOL, max_tol: float = MAX_TOL, all_levels: bool = False,
+                 progress: Callable[..., object] | None = None) -> DetailChoice:
     """Pick the coarsest level of surface `name` whose picture matches a finer reference.
 
     `state` fixes the view (camera mode, light, material); all levels share the

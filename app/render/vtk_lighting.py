@@ -34,7 +34,8 @@ def _tints(state: ShadingState):
 
 
 def _strengths(state: ShadingState) -> tuple[float, float, float]:
-    return tuple(k if used else 0.0 for k, used in zip((state.ka, state.kd, state.ks), state.selected_terms()))
+    use_a, use_d, use_s = state.selected_terms()
+    return (state.ka if use_a else 0.0, state.kd if use_d else 0.0, state.ks if use_s else 0.0)
 
 
 def vtk_values(state: ShadingState) -> dict:

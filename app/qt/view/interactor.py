@@ -25,7 +25,9 @@ def make_interactor(parent: QtWidgets.QWidget) -> QtInteractor:
     """A QtInteractor in `parent`, without multisampling, registered in LIVE_INTERACTORS."""
     pyvista.global_theme.multi_samples = 0  # multisampling costs several times over on software OpenGL
     plotter = QtInteractor(parent, off_screen=False, auto_update=False, multi_samples=0)
-    plotter.render_window.SetMultiSamples(0)
+    window = plotter.render_window
+    assert window is not None              # made by the constructor (not off screen)
+    window.SetMultiSamples(0)
     plotter.setAcceptDrops(False)  # drops go to the window, which opens files its own way
     LIVE_INTERACTORS.add(plotter)
     return plotter

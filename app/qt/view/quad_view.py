@@ -7,10 +7,14 @@ a mesh is planned once for the four (one stand-in serves them).
 """
 from __future__ import annotations
 
-from PySide6 import QtCore, QtWidgets
+from numpy.typing import ArrayLike
+from PySide6 import QtCore, QtGui, QtWidgets
+
+from meshio_course.mesh import CourseMesh
 
 from ...core.state import ShadingState
 from ...render.lod import FrameBudget
+from ...render.mesh_plan import MeshPlan
 from ..signals import signals_blocked
 from ..still_frames import StillFrames
 from .scene_view import SceneView
@@ -47,17 +51,17 @@ class QuadView(QtWidgets.QWidget):
         self._unsubscribe = state.subscribe(self._follow)
         self._closed = False
 
-    def _share_eye(self, source: SceneView, eye) -> None:
+    def _share_eye(self, source: SceneView | None, eye) -> None:
         """One view turned or zoomed: the other three follow (their own echo blocked)."""
         for v in self.views:
             if v is not source:
                 with signals_blocked(v):
                     v.set_orbit_eye(eye)
 
-    def set_orbit_eye(self, eye) -> None:
+    def set_orbit_eye(self, eye: ArrayLike) -> None:
         self._share_eye(None, eye)
 
-    def resizeEvent(self, ev):  # noqa: N802
+    def resizeEvent(self, ev: QtGui.QResizeEvent) -> None:  # noqa: N802
         """Four cells of exactly equal size, so the four pictures match pixel for pixel."""
         super().resizeEvent(ev)
         gap = 2
@@ -71,12 +75,13 @@ class QuadView(QtWidgets.QWidget):
             for s in self.states:
                 s.update(**values)
 
-    def set_mesh(self, mesh) -> None:
+    def set_mesh(self, mesh: CourseMesh | MeshPlan) -> None:
         """Show `mesh` (or a `MeshPlan`) in the four views: planned once, so one stand-in
         serves the four (the same geometry)."""
+        plan = mesh
         for v in self.views:
-            v.set_mesh(mesh)
-            mesh = v.plan
+            v.set_mesh(plan)
+            plan = v.plan or plan
 
     def reset_camera(self) -> None:
         for v in self.views:
@@ -96,7 +101,7 @@ class QuadView(QtWidgets.QWidget):
         if self._own_stills:
             self.stills.close()
 
-    def closeEvent(self, ev):  # noqa: N802
+    def closeEvent(self, ev: QtGui.QCloseEvent) -> None:  # noqa: N802
         self.close_view()
         super().closeEvent(ev)
 

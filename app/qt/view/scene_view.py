@@ -23,10 +23,13 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from PySide6 import QtCore, QtWidgets
+from numpy.typing import ArrayLike
+from PySide6 import QtCore, QtGui, QtWidgets
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkInteractionStyle import vtkInteractorStyleUser
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+from meshio_course.mesh import CourseMesh
 
 from ...core.camera import fitted_eye, orbit_turn, orbit_zoom
 from ...core.geometry import shading_geometry
@@ -96,7 +99,7 @@ class SceneView(QtWidgets.QWidget):
         self.scene.render_callback = self.render
 
     # -- rendering ---------------------------------------------------------------------
-    def render(self) -> None:
+    def render(self) -> None:  # type: ignore[override]  # the view's frame, not QWidget.render
         if self._closed:
             return
         t0 = time.perf_counter()
@@ -126,7 +129,7 @@ class SceneView(QtWidgets.QWidget):
 
     def viewport_size(self) -> tuple[int, int]:
         rw = self.plotter.render_window
-        w, h = rw.GetSize()
+        w, h = rw.GetSize() if rw is not None else (0, 0)
         if w <= 0 or h <= 0:
             dpr = self.plotter.devicePixelRatioF()
             w, h = round(self.plotter.width() * dpr), round(self.plotter.height() * dpr)
@@ -151,12 +154,12 @@ class SceneView(QtWidgets.QWidget):
 
     # -- mesh ----------------------------------------------------------------------------
     @property
-    def mesh(self):
+    def mesh(self) -> CourseMesh | None:
         """The mesh on screen (the full one, also while its stand-in is drawn)."""
         return self.plan.mesh if self.plan is not None else None
 
     @property
-    def full_mesh(self):
+    def full_mesh(self) -> CourseMesh | None:
         """A heavy mesh (the scene holds its stand-in), else None."""
         return self.plan.mesh if self.plan is not None and self.plan.heavy else None
 
@@ -171,11 +174,11 @@ class SceneView(QtWidgets.QWidget):
         return self.scene.lod_shown or (self.heavy and not self.scene.still_shown)
 
     @property
-    def stand_in_mesh(self):
+    def stand_in_mesh(self) -> CourseMesh | None:
         """The stand-in the scene draws for a heavy mesh (None for a mesh drawn whole)."""
         return self.plan.stand_in if self.plan is not None else None
 
-    def set_mesh(self, mesh) -> None:
+    def set_mesh(self, mesh: CourseMesh | MeshPlan) -> None:
         """Show `mesh` (a CourseMesh, planned here by `render.mesh_plan.plan_mesh`, or a
         `MeshPlan`); raises (keeping the previous one) if the scene refuses it.  A heavy mesh
         is drawn by its stand-in until its still frame is ready."""
@@ -259,7 +262,7 @@ class SceneView(QtWidgets.QWidget):
         if self.state.camera == "orbit":
             self._ask_still()
 
-    def set_orbit_eye(self, eye) -> None:
+    def set_orbit_eye(self, eye: ArrayLike) -> None:
         """Put the orbit eye at `eye` (a restored or shared view), no longer at home."""
         self.scene.set_orbit_eye(eye)
         self._at_home = False
@@ -300,7 +303,7 @@ class SceneView(QtWidgets.QWidget):
                 self._ask_still()
 
     # -- overlays ----------------------------------------------------------------------------
-    def shading_geometry(self):
+    def shading_geometry(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """(points, faces, unit normals) the scene shades (normals source and creases applied)."""
         if self.scene.mesh is None:
             return None
@@ -364,7 +367,7 @@ class SceneView(QtWidgets.QWidget):
             self.overlay.show_vectors(self.overlay.probe, light=index, halfway=self.state.specular == "blinn")
             self.render()
 
-    def showEvent(self, ev):  # noqa: N802
+    def showEvent(self, ev: QtGui.QShowEvent) -> None:  # noqa: N802
         """Shown again (the 2x2 view closed): a heavy mesh's still frame, if it is missing."""
         super().showEvent(ev)
         if self.full_mesh is not None and not self.scene.still_shown:
@@ -376,8 +379,7 @@ class SceneView(QtWidgets.QWidget):
         if self._closed:
             return
         self._closed = True
-        if self._unsubscribe:
-            self._unsubscribe()
+        self._unsubscribe()
         self.scene.render_callback = None
         self.stills.cancel(self._key)
         if self._own_stills:
@@ -388,7 +390,7 @@ class SceneView(QtWidgets.QWidget):
         self.plotter.close()
         LIVE_INTERACTORS.discard(self.plotter)
 
-    def closeEvent(self, ev):  # noqa: N802
+    def closeEvent(self, ev: QtGui.QCloseEvent) -> None:  # noqa: N802
         self.close_view()
         super().closeEvent(ev)
 

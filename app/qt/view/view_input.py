@@ -10,9 +10,9 @@ the view draws a large mesh's stand-in until the button is let go.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
-from PySide6 import QtCore
+from PySide6 import QtCore, QtGui
 
 if TYPE_CHECKING:
     from .scene_view import SceneView
@@ -34,11 +34,11 @@ class ViewInput(QtCore.QObject):
     def __init__(self, view: SceneView):
         super().__init__(view)
         self.view = view
-        self._press = None            # where the left button went down
-        self._last = None             # the pointer at the last drag step
+        self._press: QtCore.QPointF | None = None    # where the left button went down
+        self._last: QtCore.QPointF | None = None     # the pointer at the last drag step
         self._dragging = False
 
-    def eventFilter(self, obj, ev) -> bool:  # noqa: N802
+    def eventFilter(self, obj: QtCore.QObject, ev: QtCore.QEvent) -> bool:  # noqa: N802
         """The plotter's keys and mouse are the view's: handled here, never passed to VTK."""
         view = self.view
         t = ev.type()
@@ -49,29 +49,31 @@ class ViewInput(QtCore.QObject):
             return False
         if t not in _INPUT_EVENTS or view.closed:
             return False
-        if t == QtCore.QEvent.Type.MouseButtonPress and ev.button() == QtCore.Qt.MouseButton.LeftButton:
-            self._press = self._last = ev.position()
+        mouse = cast(QtGui.QMouseEvent, ev)
+        if t == QtCore.QEvent.Type.MouseButtonPress and mouse.button() == QtCore.Qt.MouseButton.LeftButton:
+            self._press = self._last = mouse.position()
             self._dragging = False
         elif t == QtCore.QEvent.Type.MouseMove and self._press is not None:
-            self._drag(ev.position())
-        elif t == QtCore.QEvent.Type.MouseButtonRelease and ev.button() == QtCore.Qt.MouseButton.LeftButton:
+            self._drag(mouse.position())
+        elif t == QtCore.QEvent.Type.MouseButtonRelease and mouse.button() == QtCore.Qt.MouseButton.LeftButton:
             start, self._press = self._press, None
             if self._dragging:
                 self._dragging = False
                 view.set_interacting(False)
             elif start is not None:
-                at = ev.position()
+                at = mouse.position()
                 QtCore.QTimer.singleShot(0, lambda: self._pick_later(at))
         elif t == QtCore.QEvent.Type.Wheel:
             if view.state.camera == "orbit":
-                notches = ev.angleDelta().y() / 120.0
+                notches = cast(QtGui.QWheelEvent, ev).angleDelta().y() / 120.0
                 view.zoom(ZOOM_PER_NOTCH ** -notches)
             else:
                 view.hint.emit(COURSE_HINT)
         return True
 
-    def _drag(self, pos) -> None:
+    def _drag(self, pos: QtCore.QPointF) -> None:
         view = self.view
+        assert self._press is not None and self._last is not None
         d = pos - self._press
         if not self._dragging and abs(d.x()) <= CLICK_SLOP and abs(d.y()) <= CLICK_SLOP:
             return
