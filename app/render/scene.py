@@ -9,25 +9,17 @@ drawable meshes (`drawable.DrawableMesh`: the full mesh and its interaction stan
 
 How the formula (`core.phong`) reaches the screen:
 
-* flat and phong: VTK rasterises and interpolates; the fragment shader's light loop is
-  the scene's own (`light_loop.py`, which says why), fed with AmbientColor =
-  tint * sum of La over the lights that are on (VTK ignores a light's ambient colour),
-  DiffuseColor = the diffuse tint and SpecularColor = the specular tint, each with its
-  strength, and the lights' Ld, Ls, positions, attenuation and cones as uniforms.
-* shininess: vtkProperty clamps SpecularPower to 128, so a fragment-shader replacement
-  sets the shader's `specularPower` from a custom uniform (any value).
-* v: VTK takes v = normalize(-vertexVC), the viewer at the view-coordinate origin.
-  In `course` the view matrix is therefore translate(-c) and the explicit
-  projection `core.camera.course_projection(c)`: their product is the depth flip
-  (see `core.camera`), while v = (c - p)/|c - p| as the lecture says.
-* Normals: the point normals handed to VTK are pre-scaled so that the normal
-  matrix (the inverse transpose of the model-view matrix) maps them to unit
-  vectors: Phong then interpolates unit world normals and renormalises per
-  fragment.  `flat` uses cell normals (each face's geometric normal).
-* `gouraud`: VTK's OpenGL2 mapper lights per fragment whatever the property says,
-  so true Gouraud is computed here: the formula (`core.phong`) at each vertex, colours
-  clamped to [0, 1], drawn unlit by a second actor whose colours the GPU
-  interpolates (8 bits per vertex colour).  The camera moving (orbit) recomputes them.
+* flat and phong: VTK rasterises and interpolates, the fragment shader's light loop is the
+  scene's own (`light_loop`), fed with the property numbers of `vtk_lighting`; shininess
+  goes through a custom uniform (vtkProperty clamps SpecularPower to 128).
+* v: VTK takes v = normalize(-vertexVC), the viewer at the view origin; `vtk_camera` makes
+  the course camera's view x projection the depth flip, so v = (c - p)/|c - p| as the
+  lecture says.
+* Normals are pre-scaled so that VTK's normal matrix maps them to unit world normals
+  (`DrawableMesh.place`); `flat` uses each face's geometric normal as cell data.
+* `gouraud`: VTK's OpenGL2 mapper lights per fragment whatever the property says, so the
+  formula is evaluated at each vertex (`DrawableMesh.paint_gouraud`) and drawn unlit by a
+  second actor whose 8-bit colours the GPU interpolates; the orbit camera moving repaints.
 * terms: isolating a term sets the other strengths to 0 (both paths).
 """
 from __future__ import annotations
