@@ -76,11 +76,10 @@ class ShadingScene:
         self.model_override: np.ndarray | None = None
         self._size = (800, 600)
         self._model = np.eye(4)
-        self._full: DrawableMesh | None = None          # DrawableMesh: the mesh as it is shaded
-        self._lod: DrawableMesh | None = None           # DrawableMesh: its stand-in while interacting (large meshes)
-        self._shown: DrawableMesh | None = None         # which of the two is on screen
+        self._full: DrawableMesh | None = None      # the mesh as it is shaded
+        self._shown: DrawableMesh | None = None     # on screen: the full mesh or its stand-in
         self.interacting = False
-        self._stand_ins = InteractionStandIns()   # its budget: stand-ins while interacting
+        self._stand_ins = InteractionStandIns()     # the stand-in while interacting (`current`)
         self._still: vtkTexture | None = None         # a still frame shown instead of the surface (see show_still)
         self.orbit_eye: np.ndarray | None = None      # the orbit eye when not at the camera_position
         self._visible = VisibleCells()   # the full surface cut to the faces this view can see
@@ -327,7 +326,7 @@ class ShadingScene:
     # -- geometry ---------------------------------------------------------------
     def _set_geometry(self, points, faces, normals) -> None:
         self._full = DrawableMesh(points, faces, normals)
-        self._lod = None
+        self._stand_ins.forget()
         self._show(self._full)
         self._update_model()
         self._request_lod()
@@ -348,7 +347,7 @@ class ShadingScene:
     @property
     def lod_shown(self) -> bool:
         """True while the level-of-detail stand-in is on screen."""
-        return self._shown is not None and self._shown is self._lod
+        return self._shown is not None and self._shown is self._stand_ins.current
 
     def set_interacting(self, flag: bool) -> None:
         """Draw the stand-in while the user turns the camera or drags a slider (when the mesh
@@ -358,9 +357,8 @@ class ShadingScene:
             self.show_still(None)
         if self._full is None:
             return
-        if self.interacting and (self._lod is None or self._lod.key != self._lod_key()):
-            self._lod = self._ready_lod()
-        target = self._lod if (self.interacting and self._lod is not None) else self._full
+        lod = self._stand_ins.for_interaction(self._full, self._model) if self.interacting else None
+        target = lod if lod is not None else self._full
         if target is not self._shown:
             self._show(target)
             self._changed()
@@ -372,25 +370,14 @@ class ShadingScene:
         dearer)."""
         if not self.interacting or self._full is None or self._still is not None:
             return
-        key = self._lod_key()
-        if key is None or (self._lod is not None and self._lod.key == key):
-            return
-        self._request_lod()
-        lod = self._ready_lod()
+        lod = self._stand_ins.newer(self._full, self._model)
         if lod is not None:          # interacting: the new stand-in goes on screen at once
-            self._lod = lod
             self._show(lod)
-
-    def _lod_key(self):
-        return self._stand_ins.key(self._full)
 
     def _request_lod(self) -> None:
         """Start computing the stand-in in the background when the mesh is large enough."""
         if self._full is not None:
             self._stand_ins.request(self._full)
-
-    def _ready_lod(self):
-        return self._stand_ins.ready(self._full, self._model)
 
     @property
     def still_shown(self) -> bool:
@@ -441,7 +428,7 @@ class ShadingScene:
         vm = vtk_matrix(M)
         for a in (self.actor, self.gouraud_actor):
             a.SetUserMatrix(vm)
-        for s in (self._full, self._lod):
+        for s in (self._full, self._stand_ins.current):
             if s is not None:
                 s.place(M)
 

@@ -21,7 +21,31 @@ class InteractionStandIns:
 
     def __init__(self) -> None:
         self.budget: FrameBudget | None = None
+        self.current: DrawableMesh | None = None     # the stand-in made ready last
         self._cache: LodCache | None = None
+
+    def forget(self) -> None:
+        """A new full mesh: the current stand-in is of the old one."""
+        self.current = None
+
+    def for_interaction(self, full: DrawableMesh, model: np.ndarray) -> DrawableMesh | None:
+        """What to draw of `full` now that the user interacts: its ready stand-in of the size
+        the budget asks for, None while there is none (the full mesh is drawn)."""
+        if self.current is None or self.current.key != self.key(full):
+            self.current = self.ready(full, model)
+        return self.current
+
+    def newer(self, full: DrawableMesh, model: np.ndarray) -> DrawableMesh | None:
+        """While interacting: when the budget now asks for another size, its stand-in if it is
+        ready (it becomes the current one), else None after starting its computation."""
+        key = self.key(full)
+        if key is None or (self.current is not None and self.current.key == key):
+            return None
+        self.request(full)
+        lod = self.ready(full, model)
+        if lod is not None:
+            self.current = lod
+        return lod
 
     def key(self, full: DrawableMesh) -> tuple[int, int] | None:
         """What identifies `full`'s stand-in at the budget's current size (None: it needs none)."""
