@@ -29,7 +29,7 @@ from .state import ShadingState
 
 __all__ = ["pick", "clip_matrix"]
 
-CHUNK = 1 << 20           # faces tested at once (bounds the memory a large mesh's pick takes)
+CHUNK = 1 << 20           # candidate faces tested at once (bounds the memory a pick takes)
 _EDGE = 1e-9              # barycentric slack: a ray through an edge hits (edges inclusive)
 
 
@@ -57,12 +57,34 @@ def _ray(C: np.ndarray, size, x: int, y: int) -> tuple[np.ndarray, np.ndarray]:
     return near, far - near
 
 
+def _straddling(points: np.ndarray, faces: np.ndarray, origin: np.ndarray, direction: np.ndarray) -> np.ndarray:
+    """Indices of the faces whose projection along the ray contains the ray's line (with a
+    little slack): the only ones it can cross.  Two coordinates per point and a min/max per
+    face's three corners, far cheaper than the exact test on every face of a large mesh."""
+    d = direction / np.linalg.norm(direction)
+    helper = np.eye(3)[int(np.argmin(np.abs(d)))]
+    u = np.cross(d, helper)
+    u /= np.linalg.norm(u)
+    w = np.cross(d, u)
+    rel = points - origin
+    slack = 1e-9 * (float(np.abs(rel).max()) + 1.0)
+    away = np.zeros(len(faces), dtype=bool)       # all three corners on one side of the line
+    f0, f1, f2 = faces[:, 0], faces[:, 1], faces[:, 2]
+    for axis in (u, w):
+        c = rel @ axis
+        for side in (c > slack, c < -slack):
+            away |= side[f0] & side[f1] & side[f2]
+    return np.flatnonzero(~away)
+
+
 def _nearest_hit(points, faces, origin, direction):
     """(face, t, (b0, b1, b2)) of the nearest triangle the segment crosses (t in [0, 1]),
-    or None (Moeller-Trumbore, in chunks of CHUNK faces)."""
+    or None (Moeller-Trumbore on the faces that straddle the ray, CHUNK at a time)."""
+    candidates = _straddling(points, faces, origin, direction)
     best = None
-    for start in range(0, len(faces), CHUNK):
-        f = faces[start:start + CHUNK]
+    for start in range(0, len(candidates), CHUNK):
+        ids = candidates[start:start + CHUNK]
+        f = faces[ids]
         v0 = points[f[:, 0]]
         e1 = points[f[:, 1]] - v0
         e2 = points[f[:, 2]] - v0
@@ -81,7 +103,7 @@ def _nearest_hit(points, faces, origin, direction):
             continue
         k = idx[np.argmin(t[idx])]
         if best is None or t[k] < best[1]:
-            best = (start + int(k), float(t[k]), np.array([1.0 - u[k] - v[k], u[k], v[k]]))
+            best = (int(ids[k]), float(t[k]), np.array([1.0 - u[k] - v[k], u[k], v[k]]))
     return best
 
 
