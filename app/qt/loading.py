@@ -22,13 +22,15 @@ from __future__ import annotations
 import gc
 import os
 import threading
+from collections.abc import Callable
 
 from PySide6 import QtCore, QtWidgets
 
 from meshio_course import ReadCancelled, warm_up
 from meshio_course.convert import load_any
+from meshio_course.mesh import CourseMesh
 
-from ..core.background import lower_this_thread
+from ..render.threads import lower_this_thread
 
 __all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
 
@@ -60,7 +62,7 @@ def _one_line(path: str, exc: BaseException) -> str:
     return text
 
 
-def read_mesh(path, progress=None):
+def read_mesh(path: str | os.PathLike, progress: Callable[[int, int], bool] | None = None) -> CourseMesh:
     """Read any supported mesh file into a CourseMesh; LoadError on failure."""
     path = os.fspath(path)
     try:
@@ -141,7 +143,7 @@ class MeshLoader(QtCore.QObject):
     def busy(self) -> bool:
         return self._thread is not None
 
-    def start(self, path) -> bool:
+    def start(self, path: str | os.PathLike) -> bool:
         """Begin loading `path`; False (and nothing emitted) if a load is already running."""
         if self.busy:
             return False

@@ -2,78 +2,58 @@
 
 Owned here: `ShadingScene` (the surface actors, the lights and the camera of one
 vtkRenderer, kept in step with the state).  It builds on the core (the formula, the
-cameras, what is shaded, the material's VTK numbers `core.vtk_lighting.vtk_values`) and
-never on the oracle it is tested against.  No Qt here.
+cameras, what is shaded) and on its render neighbours: the material's VTK numbers
+(`vtk_lighting`), the camera placement (`vtk_camera`), the light loop (`light_loop`), the
+drawable meshes (`drawable.DrawableMesh`: the full mesh and its interaction stand-in,
+`stand_ins`) and culling (`cull`); never on the oracle it is tested against.  No Qt here.
 
 How the formula (`core.phong`) reaches the screen:
 
-* flat and phong: VTK rasterises and interpolates; the fragment shader's light loop is
-  the scene's own (`render/lights.py`, which says why), fed with AmbientColor =
-  tint * sum of La over the lights that are on (VTK ignores a light's ambient colour),
-  DiffuseColor = the diffuse tint and SpecularColor = the specular tint, each with its
-  strength, and the lights' Ld, Ls, positions, attenuation and cones as uniforms.
-* shininess: vtkProperty clamps SpecularPower to 128, so a fragment-shader replacement
-  sets the shader's `specularPower` from a custom uniform (any value).
-* v: VTK takes v = normalize(-vertexVC), the viewer at the view-coordinate origin.
-  In `course` the view matrix is therefore translate(-c) and the explicit
-  projection `core.camera.course_projection(c)`: their product is the depth flip
-  (see `core.camera`), while v = (c - p)/|c - p| as the lecture says.
-* Normals: the point normals handed to VTK are pre-scaled so that the normal
-  matrix (the inverse transpose of the model-view matrix) maps them to unit
-  vectors: Phong then interpolates unit world normals and renormalises per
-  fragment.  `flat` uses cell normals (each face's geometric normal).
-* `gouraud`: VTK's OpenGL2 mapper lights per fragment whatever the property says,
-  so true Gouraud is computed here: the formula (`core.phong`) at each vertex, colours
-  clamped to [0, 1], drawn unlit by a second actor whose colours the GPU
-  interpolates (8 bits per vertex colour).  The camera moving (orbit) recomputes them.
+* flat and phong: VTK rasterises and interpolates, the fragment shader's light loop is the
+  scene's own (`light_loop`), fed with the property numbers of `vtk_lighting`; shininess
+  goes through a custom uniform (vtkProperty clamps SpecularPower to 128).
+* v: VTK takes v = normalize(-vertexVC), the viewer at the view origin; `vtk_camera` makes
+  the course camera's view x projection the depth flip, so v = (c - p)/|c - p| as the
+  lecture says.
+* Normals are pre-scaled so that VTK's normal matrix maps them to unit world normals
+  (`DrawableMesh.place`); `flat` uses each face's geometric normal as cell data.
+* `gouraud`: VTK's OpenGL2 mapper lights per fragment whatever the property says, so the
+  formula is evaluated at each vertex (`DrawableMesh.paint_gouraud`) and drawn unlit by a
+  second actor whose 8-bit colours the GPU interpolates; the orbit camera moving repaints.
 * terms: isolating a term sets the other strengths to 0 (both paths).
 """
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 
 import numpy as np
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
-from vtkmodules.util.numpy_support import numpy_to_vtk
+from numpy.typing import ArrayLike
 from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTexture
 
-from ..core.camera import ORBIT_VIEW_ANGLE, course_projection, model_matrix_for, orbit_clipping, orbit_up
-from ..core.geometry import normal_matrix, normals_to_world, points_to_world, shading_geometry
-from ..core.phong import shade
-from ..core.state import ShadingState
-from ..core.vtk_lighting import vtk_values
-from ._vtk import vtk_cells, vtk_matrix, vtk_points
-from .cull import CULL_FACES, VisibleCells
-from .lights import SceneLights
-from .lod import LodCache
+from meshio_course.mesh import CourseMesh
 
-__all__ = ["ShadingScene", "check_drawable"]
+from ..core.camera import model_matrix_for, orbit_clipping
+from ..core.geometry import points_to_world, shading_geometry
+from ..core.state import ShadingState
+from ._vtk import still_texture, vtk_matrix
+from .cull import CULL_FACES, VisibleCells
+from .drawable import DrawableMesh
+from .light_loop import SceneLights
+from .lod import FrameBudget
+from .mesh_plan import MeshPlan, plan_mesh
+from .stand_ins import InteractionStandIns
+from .vtk_camera import camera_pose, place_camera
+from .vtk_lighting import vtk_values
+
+__all__ = ["ShadingScene"]
 
 _MATERIAL_FIELDS = {"ka", "kd", "ks", "shininess", "specular", "color", "ka_color", "kd_color",
                     "ks_color", "terms", "lights"}
 _GEOMETRY_FIELDS = {"normals_source", "crease_angle"}
-
-
-def check_drawable(mesh) -> None:
-    """ValueError (one line) unless `mesh` has (n, 3) finite points and (m, 3) faces in range."""
-    p0, f0 = np.asarray(mesh.points), np.asarray(mesh.faces)
-    if p0.ndim != 2 or p0.shape[1] != 3 or f0.ndim != 2 or f0.shape[1] != 3:
-        raise ValueError("the mesh needs (n, 3) points and (m, 3) faces")
-    if p0.shape[0] == 0 or f0.shape[0] == 0:
-        raise ValueError("the mesh has no faces to draw")
-    if f0.min() < 0 or f0.max() >= p0.shape[0]:
-        raise ValueError("a face refers to a vertex that does not exist")
-    if not np.all(np.isfinite(p0)):
-        raise ValueError("the mesh has coordinates that are not finite numbers")
-
-
-def _face_normals(points, faces) -> np.ndarray:
-    """Each face's unit geometric normal (right-hand rule); +z for a face of zero area."""
-    fn = np.cross(points[faces[:, 1]] - points[faces[:, 0]], points[faces[:, 2]] - points[faces[:, 0]])
-    n = np.linalg.norm(fn, axis=1, keepdims=True)
-    return np.divide(fn, n, out=np.tile([0.0, 0.0, 1.0], (len(fn), 1)), where=n > 0)
 
 
 class ShadingScene:
@@ -91,19 +71,17 @@ class ShadingScene:
     def __init__(self, state: ShadingState, renderer=None):
         self.state = state
         self.renderer = renderer if renderer is not None else vtkRenderer()
-        self.render_callback = None
-        self.mesh = None
-        self.model_override = None
+        self.render_callback: Callable[[], None] | None = None
+        self.mesh: CourseMesh | None = None
+        self.model_override: np.ndarray | None = None
         self._size = (800, 600)
         self._model = np.eye(4)
-        self._full = None          # _Surface: the mesh as it is shaded
-        self._lod = None           # _Surface: its stand-in while interacting (large meshes)
-        self._shown = None         # which of the two is on screen
+        self._full: DrawableMesh | None = None      # the mesh as it is shaded
+        self._shown: DrawableMesh | None = None     # on screen: the full mesh or its stand-in
         self.interacting = False
-        self.lod_budget = None     # a FrameBudget: stand-ins while interacting (None: never)
-        self._lod_cache = None
-        self._still = None         # a still frame shown instead of the surface (see show_still)
-        self.orbit_eye = None      # the orbit camera's eye when it is not the state's camera_position
+        self._stand_ins = InteractionStandIns()     # the stand-in while interacting (`current`)
+        self._still: vtkTexture | None = None         # a still frame shown instead of the surface (see show_still)
+        self.orbit_eye: np.ndarray | None = None      # the orbit eye when not at the camera_position
         self._visible = VisibleCells()   # the full surface cut to the faces this view can see
         self.triangles_drawn = 0         # what the last frame rasterized (after culling)
         self.cull_seconds = 0.0          # what culling took in the last frame
@@ -136,12 +114,21 @@ class ShadingScene:
             r.AddActor(a)
 
         self._observers = [(r, r.AddObserver(vtkCommand.StartEvent, self._before_render))]
-        self._unsubscribe = state.subscribe(self._on_state)
+        self._unsubscribe: Callable[[], None] | None = state.subscribe(self._on_state)
         self._apply_material()
         self._apply_camera()
         self._apply_view()
 
     # -- public API -------------------------------------------------------------
+    @property
+    def lod_budget(self) -> FrameBudget | None:
+        """The FrameBudget that sizes the stand-ins while interacting (None: never any)."""
+        return self._stand_ins.budget
+
+    @lod_budget.setter
+    def lod_budget(self, budget: FrameBudget | None) -> None:
+        self._stand_ins.budget = budget
+
     @property
     def _camera(self):
         return self.renderer.GetActiveCamera()   # looked up each time: a host may replace it
@@ -154,9 +141,11 @@ class ShadingScene:
     def viewport_size(self) -> tuple[int, int]:
         return self._size
 
-    def set_mesh(self, mesh) -> None:
-        """Show `mesh`; if it cannot be built, raise and keep the previous one."""
-        check_drawable(mesh)
+    def set_mesh(self, mesh: CourseMesh | MeshPlan) -> None:
+        """Show `mesh`, or what a `MeshPlan` draws (checked already: a heavy mesh's stand-in);
+        if a mesh cannot be drawn, raise and keep the previous one."""
+        plan = mesh if isinstance(mesh, MeshPlan) else plan_mesh(mesh, self.state)
+        mesh = plan.drawn
         points, faces, normals = shading_geometry(mesh, self.state)
         self.mesh = mesh
         self._set_geometry(points, faces, normals)
@@ -174,7 +163,7 @@ class ShadingScene:
             self._request_lod()        # the budget follows the window's pixel count
             self._changed()
 
-    def set_model_override(self, matrix) -> None:
+    def set_model_override(self, matrix: ArrayLike | None) -> None:
         """Use `matrix` (4x4) as the model matrix instead of the camera mode's fit (None: off)."""
         self.model_override = None if matrix is None else np.array(matrix, dtype=np.float64)
         self._update_model()
@@ -184,7 +173,7 @@ class ShadingScene:
         self._apply_camera(force=True)
         self._changed()
 
-    def set_orbit_eye(self, eye) -> None:
+    def set_orbit_eye(self, eye: ArrayLike | None) -> None:
         """Put the orbit camera's eye at `eye` (None: at the state's `camera_position`); the
         state is not changed, so the course camera's picture never depends on orbiting."""
         self.orbit_eye = None if eye is None else np.array(eye, dtype=np.float64).reshape(3)
@@ -221,9 +210,7 @@ class ShadingScene:
             self.renderer.RemoveActor(a)
         self.lights.close()
         self.render_callback = None
-        if self._lod_cache is not None:
-            self._lod_cache.close()
-            self._lod_cache = None
+        self._stand_ins.close()
 
     # -- state -> VTK -----------------------------------------------------------
     def _on_state(self, changed: set[str]) -> None:
@@ -281,38 +268,15 @@ class ShadingScene:
         self.renderer.SetBackground(*st.background)
 
     def _apply_camera(self, force: bool = False) -> None:
-        cam = self._camera
-        c = np.asarray(self.state.camera_position, dtype=np.float64)
-        if self.state.camera == "orbit" and self.orbit_eye is not None:
-            c = self.orbit_eye
-        if self.state.camera == "course":
-            cam.SetParallelProjection(False)
-            cam.SetPosition(*c)
-            cam.SetFocalPoint(c[0], c[1], c[2] - 1.0)
-            cam.SetViewUp(0.0, 1.0, 0.0)
-            cam.SetExplicitProjectionTransformMatrix(vtk_matrix(course_projection(c)))
-            cam.UseExplicitProjectionTransformMatrixOn()
-        else:
-            cam.UseExplicitProjectionTransformMatrixOff()
-            cam.SetParallelProjection(False)
-            if not np.any(c):
-                c = np.array([0.0, 0.0, 5.0])
-            cam.SetPosition(*c)
-            cam.SetFocalPoint(0.0, 0.0, 0.0)
-            cam.SetViewUp(*orbit_up(c))
-            cam.SetViewAngle(ORBIT_VIEW_ANGLE)
-            cam.SetClippingRange(*orbit_clipping(c))
-        self._course_pose = self._pose()
-
-    def _pose(self):
-        cam = self._camera
-        return (cam.GetPosition(), cam.GetFocalPoint(), cam.GetViewUp())
+        place_camera(self._camera, self.state, self.orbit_eye)
+        self._course_pose = camera_pose(self._camera)
 
     def _before_render(self, obj=None, event=None) -> None:
         """Keep the course camera fixed; follow the orbit camera (clipping, Gouraud colours);
         give the light loop the lights in this frame's view coordinates."""
         if self.state.camera == "course":
-            if self._pose() != self._course_pose or not self._camera.GetUseExplicitProjectionTransformMatrix():
+            cam = self._camera
+            if camera_pose(cam) != self._course_pose or not cam.GetUseExplicitProjectionTransformMatrix():
                 self._apply_camera()
         else:
             self._camera.SetClippingRange(*orbit_clipping(self._camera.GetPosition()))
@@ -361,8 +325,8 @@ class ShadingScene:
 
     # -- geometry ---------------------------------------------------------------
     def _set_geometry(self, points, faces, normals) -> None:
-        self._full = _Surface(points, faces, normals)
-        self._lod = None
+        self._full = DrawableMesh(points, faces, normals)
+        self._stand_ins.forget()
         self._show(self._full)
         self._update_model()
         self._request_lod()
@@ -383,7 +347,7 @@ class ShadingScene:
     @property
     def lod_shown(self) -> bool:
         """True while the level-of-detail stand-in is on screen."""
-        return self._shown is not None and self._shown is self._lod
+        return self._shown is not None and self._shown is self._stand_ins.current
 
     def set_interacting(self, flag: bool) -> None:
         """Draw the stand-in while the user turns the camera or drags a slider (when the mesh
@@ -393,9 +357,8 @@ class ShadingScene:
             self.show_still(None)
         if self._full is None:
             return
-        if self.interacting and (self._lod is None or self._lod.key != self._lod_key()):
-            self._lod = self._ready_lod()
-        target = self._lod if (self.interacting and self._lod is not None) else self._full
+        lod = self._stand_ins.for_interaction(self._full, self._model) if self.interacting else None
+        target = lod if lod is not None else self._full
         if target is not self._shown:
             self._show(target)
             self._changed()
@@ -407,43 +370,14 @@ class ShadingScene:
         dearer)."""
         if not self.interacting or self._full is None or self._still is not None:
             return
-        key = self._lod_key()
-        if key is None or (self._lod is not None and self._lod.key == key):
-            return
-        self._request_lod()
-        lod = self._ready_lod()
+        lod = self._stand_ins.newer(self._full, self._model)
         if lod is not None:          # interacting: the new stand-in goes on screen at once
-            self._lod = lod
             self._show(lod)
-
-    def _lod_key(self):
-        target = None if self.lod_budget is None else self.lod_budget.stand_in_size(len(self._full.faces))
-        if target is None:
-            return None
-        target = int(2 ** (round(2 * np.log2(target)) / 2))     # sizes a factor sqrt(2) apart
-        return id(self._full), target
 
     def _request_lod(self) -> None:
         """Start computing the stand-in in the background when the mesh is large enough."""
-        key = self._full is not None and self._lod_key()
-        if not key:
-            return
-        if self._lod_cache is None:
-            self._lod_cache = LodCache()
-        s = self._full
-        self._lod_cache.request(key, s.points, s.faces, s.normals, key[1])
-
-    def _ready_lod(self):
-        key = self._lod_key()
-        if not key or self._lod_cache is None:
-            return None
-        got = self._lod_cache.get(key)
-        if got is None:
-            return None
-        lod = _Surface(*got)
-        lod.key = key
-        lod.place(self._model)
-        return lod
+        if self._full is not None:
+            self._stand_ins.request(self._full)
 
     @property
     def still_shown(self) -> bool:
@@ -458,7 +392,7 @@ class ShadingScene:
             return 0
         return int(len(self._shown.faces))
 
-    def show_still(self, image) -> None:
+    def show_still(self, image: np.ndarray | None) -> None:
         """Show `image` ((h, w, 3) uint8 at the viewport's size, row 0 on top) as the picture,
         pixel for pixel, instead of drawing the surface; None draws the surface again.  The
         overlays are drawn on top of it.  Any change of the state, the size, the orbit eye or
@@ -468,28 +402,19 @@ class ShadingScene:
             if self._still is not None:
                 self._still = None
                 r.TexturedBackgroundOff()
-                r.SetBackgroundTexture(None)
+                r.SetBackgroundTexture(None)  # type: ignore[arg-type]
                 self._apply_view()
             return
-        h, w, _ = image.shape
-        data = vtkImageData()
-        data.SetDimensions(w, h, 1)
-        data.GetPointData().SetScalars(numpy_to_vtk(np.ascontiguousarray(image[::-1]).reshape(-1, 3), deep=True))
-        texture = vtkTexture()
-        texture.SetInputData(data)
-        texture.InterpolateOff()
+        texture = still_texture(image)
         self._still = texture
         r.SetBackgroundTexture(texture)
         r.TexturedBackgroundOn()
         self.actor.VisibilityOff()
         self.gouraud_actor.VisibilityOff()
 
-    def wait_for_lod(self, timeout=None) -> bool:
+    def wait_for_lod(self, timeout: float | None = None) -> bool:
         """Block until the stand-in is computed (tests, benchmarks); True when there is one."""
-        key = self._lod_key()
-        if not key or self._lod_cache is None:
-            return False
-        return self._lod_cache.wait(key, timeout) is not None
+        return self._full is not None and self._stand_ins.wait(self._full, timeout)
 
     def _update_model(self) -> None:
         if self._full is None:
@@ -503,87 +428,11 @@ class ShadingScene:
         vm = vtk_matrix(M)
         for a in (self.actor, self.gouraud_actor):
             a.SetUserMatrix(vm)
-        for s in (self._full, self._lod):
+        for s in (self._full, self._stand_ins.current):
             if s is not None:
                 s.place(M)
 
     def _update_gouraud(self) -> None:
         s = self._shown
-        if s is None or s.model is None:
-            return
-        eye = self.eye()
-        col = np.clip(shade(*s.world(), self.state, eye), 0.0, 1.0)
-        rgb = np.rint(col * 255.0).astype(np.uint8)
-        arr = numpy_to_vtk(rgb, deep=True)
-        arr.SetName("GouraudColors")
-        s.gpoly.GetPointData().SetScalars(arr)
-        s.gpoly.Modified()
-        s.eye_used = eye
-
-
-class _Surface:
-    """One drawable version of the surface: its arrays, the lit and the Gouraud vtkPolyData
-    (sharing points and cells, which VTK reads in place from the NumPy arrays), and what
-    only some modes need, made on first use: the cells (when drawn whole, not culled), face
-    normals (flat) and world-space copies of points and normals (the per-vertex formula of
-    gouraud).  A 10M-triangle mesh drawn culled thus costs its arrays and one float32 array
-    of pre-scaled normals."""
-
-    def __init__(self, points, faces, normals):
-        self.points = np.ascontiguousarray(points, dtype=np.float64)
-        self.faces = np.ascontiguousarray(faces, dtype=np.int64)
-        self.normals = normals
-        pts = vtk_points(self.points)
-        self._keep = ()
-        self.poly, self.gpoly = vtkPolyData(), vtkPolyData()
-        for poly in (self.poly, self.gpoly):
-            poly.SetPoints(pts)
-        self.model = None
-        self._world = None
-        self.cell_normals = None       # (m, 3) face normals once flat has asked for them
-        self.eye_used = None
-        self.key = None
-
-    def ensure_cells(self) -> None:
-        """The faces as the polydata's cells, made when the surface is first drawn whole (a
-        culled surface draws the cells of `cull.VisibleCells` instead)."""
-        if self._keep:
-            return
-        cells, offsets = vtk_cells(self.faces)
-        self._keep = (offsets,)
-        for poly in (self.poly, self.gpoly):
-            poly.SetPolys(cells)
-            poly.Modified()
-
-    def ensure_cell_normals(self) -> None:
-        """Each face's geometric normal as cell data (what `flat` shades with)."""
-        if self.cell_normals is not None:
-            return
-        self.cell_normals = _face_normals(self.points, self.faces)
-        cn = numpy_to_vtk(self.cell_normals, deep=False)
-        cn.SetName("Normals")
-        self.poly.GetCellData().SetNormals(cn)
-        self.poly.Modified()
-
-    def place(self, M: np.ndarray) -> None:
-        """Follow the model matrix: normals pre-scaled so that VTK's normal matrix (the
-        inverse transpose of M) maps them to unit vectors."""
-        mapped = normal_matrix(M) @ self.normals.T           # (3, n): the shape BLAS is quick at
-        length = np.sqrt(np.einsum("ij,ij->j", mapped, mapped))
-        length[length <= 1e-300] = 1.0
-        # float32, as VTK would convert them for the GPU anyway: the same bits, half the memory;
-        # VTK reads them in place (numpy_to_vtk keeps the array alive with the VTK array)
-        scaled = numpy_to_vtk((self.normals / length[:, None]).astype(np.float32), deep=False)
-        scaled.SetName("Normals")
-        self.poly.GetPointData().SetNormals(scaled)
-        self.poly.Modified()
-        self.model = M
-        self._world = None
-        self.eye_used = None
-
-    def world(self):
-        """(points, unit normals) in world space, for the per-vertex formula."""
-        if self._world is None:
-            self._world = (points_to_world(self.model, self.points),
-                           normals_to_world(self.model, self.normals))
-        return self._world
+        if s is not None and s.model is not None:
+            s.paint_gouraud(self.state, self.eye())

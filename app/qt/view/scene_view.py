@@ -1,87 +1,55 @@
-"""The 3-D views: one pyvistaqt QtInteractor hosting a ShadingScene, and the 2x2 term view.
+"""The window's 3-D view: `SceneView`, one pyvistaqt QtInteractor hosting a ShadingScene.
 
-`SceneView` gives its interactor's renderer to `render.scene.ShadingScene` and sets
-the scene's `render_callback` to its own `render`, so every state change ends in
-one new frame; it times each frame (`last_frame_ms`).  It never edits the
-scene's actors.  A click on the surface (press and release within a few pixels)
-asks `oracle.probe` for p, n, l, v, r and the three terms there, shows the
-arrows through its `Overlay`, and emits `picked(probe)`.
+It gives its interactor's renderer to `render.scene.ShadingScene` and sets the scene's
+`render_callback` to its own `render`, so every state change ends in one new frame; it
+times each frame (`last_frame_ms`).  It never edits the scene's actors.  A click on the
+surface asks `core.picking.pick` for p, n, l, v, r and the three terms there (on the mesh on
+screen: a heavy mesh's full mesh), shows the arrows through its `Overlay`, and emits
+`picked(probe)`.  Its mouse and keys are `view_input.ViewInput`'s.
 
-A mesh this machine cannot draw within a still frame's budget (`render.lod.FrameBudget`,
-learnt from the view's own frames) is "heavy": the view's scene holds its stand-in, drawn
+How a mesh is drawn is `render.mesh_plan`'s decision: a heavy mesh's stand-in is drawn
 whenever the picture changes, and the full mesh's still frame comes from `StillFrames` (a
 thread of its own) and is shown pixel for pixel as soon as it is ready; the window never
 waits for a full frame.  Lighter meshes are drawn whole, with a stand-in only while the
 user interacts.
 
-The view owns its mouse and keys: VTK's interactor (and PyVista's key bindings) get
-none of them, so nothing can change the picture behind the state's back.  In the orbit
-camera a left drag turns the eye about the model (`core.camera.orbit_turn`) and the wheel
-moves it nearer or farther; `home()` puts it where the model fits the view
-(`core.camera.fitted_eye`, along the state's camera_position).  The eye lives in the view
-(`orbit_eye`, emitted by `orbit_moved`), never in the state: the course camera's picture
-depends only on the file and the state.  In the course camera a drag or the wheel only
-emits `hint(text)`.
-
-`QuadView` shows four SceneViews side by side, each with its own copy of the
-state that follows the main one but pins `terms` to ambient, diffuse, specular
-and all: the lecture's pictures of the Phong sum.
-
-Every QtInteractor made here is registered in `LIVE_INTERACTORS` (a weak set) so
-that the test suite can fail a test that leaks one.
+The orbit camera: `home()` puts the eye where the model fits the view (`core.camera.fitted_eye`,
+along the state's camera_position), `turn` and `zoom` move it (`core.camera.orbit_turn`,
+`orbit_zoom`).  The eye lives in the view (`orbit_eye`, emitted by `orbit_moved`), never in
+the state: the course camera's picture depends only on the file and the state.
 """
 from __future__ import annotations
 
 import time
-import weakref
 
 import numpy as np
-import pyvista
-from PySide6 import QtCore, QtWidgets
-from pyvistaqt import QtInteractor
+from numpy.typing import ArrayLike
+from PySide6 import QtCore, QtGui, QtWidgets
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkInteractionStyle import vtkInteractorStyleUser
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
+from meshio_course.mesh import CourseMesh
+
 from ...core.camera import fitted_eye, orbit_turn, orbit_zoom
 from ...core.geometry import shading_geometry
+from ...core.picking import pick as pick_surface
 from ...core.state import ShadingState
-from ...oracle import probe
-from ...render.lod import INTERACTIVE_FRAME, FrameBudget, stand_in
+from ...render.lod import FrameBudget
+from ...render.mesh_plan import MeshPlan, plan_mesh
 from ...render.overlays import Overlay
-from ...render.scene import ShadingScene, check_drawable
-from ..stills import StillFrames
+from ...render.scene import ShadingScene
+from ..still_frames import StillFrames
+from .interactor import LIVE_INTERACTORS, make_interactor
+from .view_input import ViewInput
 
-__all__ = ["SceneView", "QuadView", "LIVE_INTERACTORS", "live_interactors", "make_interactor"]
-
-LIVE_INTERACTORS: "weakref.WeakSet" = weakref.WeakSet()
-CLICK_SLOP = 4  # pixels a click may move and still count as a click
-TURN_DEGREES_PER_PIXEL = 0.4
-ZOOM_PER_NOTCH = 1.1
-COURSE_HINT = "the course camera is fixed: switch to orbit to turn the model"
-_INPUT_EVENTS = {QtCore.QEvent.Type.KeyPress, QtCore.QEvent.Type.KeyRelease, QtCore.QEvent.Type.MouseButtonPress,
-                 QtCore.QEvent.Type.MouseButtonRelease, QtCore.QEvent.Type.MouseButtonDblClick,
-                 QtCore.QEvent.Type.MouseMove, QtCore.QEvent.Type.Wheel}
-
-
-def live_interactors() -> list:
-    """The QtInteractors made here that have not been closed."""
-    return [p for p in list(LIVE_INTERACTORS) if not getattr(p, "_closed", True)]
-
-
-def make_interactor(parent: QtWidgets.QWidget):
-    pyvista.global_theme.multi_samples = 0  # multisampling costs several times over on software OpenGL
-    plotter = QtInteractor(parent, off_screen=False, auto_update=False, multi_samples=0)
-    plotter.render_window.SetMultiSamples(0)
-    plotter.setAcceptDrops(False)  # drops go to the window, which opens files its own way
-    LIVE_INTERACTORS.add(plotter)
-    return plotter
+__all__ = ["SceneView"]
 
 
 class SceneView(QtWidgets.QWidget):
     """A QtInteractor showing one ShadingScene of `state`."""
 
-    picked = QtCore.Signal(object)          # the oracle's probe dict, or None for a miss
+    picked = QtCore.Signal(object)          # core.picking's dict, or None for a miss
     frame_rendered = QtCore.Signal(float)   # milliseconds the frame took
     orbit_moved = QtCore.Signal(object)     # the orbit eye (3,) after a turn, a zoom or home()
     hint = QtCore.Signal(str)               # one line for the status bar (a gesture that does nothing)
@@ -96,7 +64,7 @@ class SceneView(QtWidgets.QWidget):
         self.stills = stills if stills is not None else StillFrames(self)
         self.stills.ready.connect(self._still_ready)
         self.stills.failed.connect(self._still_failed)
-        self.full_mesh = None         # a heavy mesh (the scene holds its stand-in), else None
+        self.plan: MeshPlan | None = None     # the mesh on screen and how it is drawn
         self._still_token = 0
         self._key = object()          # this view's requests to the still frames
         lay = QtWidgets.QVBoxLayout(self)
@@ -118,21 +86,20 @@ class SceneView(QtWidgets.QWidget):
         self.overlay = Overlay(self.plotter.renderer)
         self.overlay_flags = {"normals": False, "box": False, "error": False, "lights": True}
         self.vector_light: int | None = None      # whose l, r, h the picked point's arrows show
+        self._pick_cache = None       # ((mesh, normals source, crease angle), shading geometry)
         self.last_frame_ms = float("nan")
         self._closed = False
-        self._press = None            # where the left button went down
-        self._last = None             # the pointer at the last drag step
-        self._dragging = False
         self._at_home = True          # the orbit eye is the fitted one (refitted on resize)
         self._size = (0, 0)
-        self.plotter.installEventFilter(self)
+        self.input = ViewInput(self)
+        self.plotter.installEventFilter(self.input)
         if self.plotter.iren is not None:
             self.plotter.iren.interactor.SetInteractorStyle(vtkInteractorStyleUser())
         self._unsubscribe = state.subscribe(self._state_changed)
         self.scene.render_callback = self.render
 
     # -- rendering ---------------------------------------------------------------------
-    def render(self) -> None:
+    def render(self) -> None:  # type: ignore[override]  # the view's frame, not QWidget.render
         if self._closed:
             return
         t0 = time.perf_counter()
@@ -148,7 +115,7 @@ class SceneView(QtWidgets.QWidget):
     def image(self) -> np.ndarray:
         """The current frame as an (h, w, 3) uint8 array, top row first (renders first)."""
         self.plotter._check_has_ren_win()  # realise the GL context if needed (pyvistaqt's own hook)
-        self._sync_size()                  # a resize whose event is still queued
+        self.sync_size()                  # a resize whose event is still queued
         self.render()
         f = vtkWindowToImageFilter()
         f.SetInput(self.plotter.render_window)
@@ -162,13 +129,20 @@ class SceneView(QtWidgets.QWidget):
 
     def viewport_size(self) -> tuple[int, int]:
         rw = self.plotter.render_window
-        w, h = rw.GetSize()
+        w, h = rw.GetSize() if rw is not None else (0, 0)
         if w <= 0 or h <= 0:
             dpr = self.plotter.devicePixelRatioF()
             w, h = round(self.plotter.width() * dpr), round(self.plotter.height() * dpr)
         return int(w), int(h)
 
-    def _sync_size(self) -> None:
+    @property
+    def closed(self) -> bool:
+        return self._closed
+
+    def sync_size(self) -> None:
+        """Follow the plotter's size: the scene, a fitted eye, the overlays, a still frame."""
+        if self._closed:
+            return
         size = self.viewport_size()
         if size != self._size and size[0] > 0 and size[1] > 0:
             self._size = size
@@ -180,43 +154,41 @@ class SceneView(QtWidgets.QWidget):
 
     # -- mesh ----------------------------------------------------------------------------
     @property
-    def mesh(self):
+    def mesh(self) -> CourseMesh | None:
         """The mesh on screen (the full one, also while its stand-in is drawn)."""
-        return self.full_mesh if self.full_mesh is not None else self.scene.mesh
+        return self.plan.mesh if self.plan is not None else None
+
+    @property
+    def full_mesh(self) -> CourseMesh | None:
+        """A heavy mesh (the scene holds its stand-in), else None."""
+        return self.plan.mesh if self.plan is not None and self.plan.heavy else None
 
     @property
     def heavy(self) -> bool:
-        return self.full_mesh is not None
+        return self.plan is not None and self.plan.heavy
 
     @property
     def stand_in_shown(self) -> bool:
         """True while a stand-in is on screen instead of the full mesh (the interaction
         stand-in, or a heavy mesh's before its still frame arrives)."""
-        return self.scene.lod_shown or (self.full_mesh is not None and not self.scene.still_shown)
+        return self.scene.lod_shown or (self.heavy and not self.scene.still_shown)
 
     @property
-    def stand_in_mesh(self):
+    def stand_in_mesh(self) -> CourseMesh | None:
         """The stand-in the scene draws for a heavy mesh (None for a mesh drawn whole)."""
-        return self.scene.mesh if self.full_mesh is not None else None
+        return self.plan.stand_in if self.plan is not None else None
 
-    def set_mesh(self, mesh, stand_in_mesh=None) -> None:
-        """Show `mesh`; raises (keeping the previous one) if the scene refuses it.  A heavy mesh
-        is drawn by its stand-in until its still frame is ready: `stand_in_mesh`, made here
-        when not given (a caller that gives one has checked `mesh` with `check_drawable`)."""
-        self._sync_size()
+    def set_mesh(self, mesh: CourseMesh | MeshPlan) -> None:
+        """Show `mesh` (a CourseMesh, planned here by `render.mesh_plan.plan_mesh`, or a
+        `MeshPlan`); raises (keeping the previous one) if the scene refuses it.  A heavy mesh
+        is drawn by its stand-in until its still frame is ready."""
+        self.sync_size()
+        plan = mesh if isinstance(mesh, MeshPlan) else plan_mesh(mesh, self.state, self.budget)
         self.scene.render_callback = None          # one frame at the end, not one per step
         try:
-            if self.budget.heavy(mesh.n_faces):
-                if stand_in_mesh is None:
-                    check_drawable(mesh)
-                    stand_in_mesh = stand_in(mesh, self.state, self.budget.triangles_for(INTERACTIVE_FRAME))
-                self.scene.show_still(None)
-                self.scene.set_mesh(stand_in_mesh)
-                self.full_mesh = mesh
-            else:
-                self.scene.set_mesh(mesh)
-                self.full_mesh = None
-                self.scene.show_still(None)
+            self.scene.show_still(None)
+            self.scene.set_mesh(plan)
+            self.plan = plan
         finally:
             self.scene.render_callback = self.render
         if self._at_home:
@@ -224,16 +196,16 @@ class SceneView(QtWidgets.QWidget):
         self.overlay.show_vectors(None)
         self._refresh_overlays()
         self.render()
-        if self.full_mesh is mesh:
+        if plan.heavy:
             # once the stand-in's frame is on screen (from a timer, after the repaint the event
             # loop has queued): the still-frame thread's work on the full mesh would otherwise
             # share the cores with it
-            QtCore.QTimer.singleShot(1, self, lambda: self._start_stills(mesh))
+            QtCore.QTimer.singleShot(1, self, lambda: self._start_stills(plan))
 
-    def _start_stills(self, mesh) -> None:
-        if self.full_mesh is mesh and not self._closed:
+    def _start_stills(self, plan: MeshPlan) -> None:
+        if self.plan is plan and not self._closed:
             self._still_token += 1
-            self.stills.set_mesh(mesh, self._still_token)
+            self.stills.set_mesh(plan, self._still_token)
             self._ask_still()
 
     # -- still frames of a heavy mesh --------------------------------------------------
@@ -290,7 +262,7 @@ class SceneView(QtWidgets.QWidget):
         if self.state.camera == "orbit":
             self._ask_still()
 
-    def set_orbit_eye(self, eye) -> None:
+    def set_orbit_eye(self, eye: ArrayLike) -> None:
         """Put the orbit eye at `eye` (a restored or shared view), no longer at home."""
         self.scene.set_orbit_eye(eye)
         self._at_home = False
@@ -331,7 +303,7 @@ class SceneView(QtWidgets.QWidget):
                 self._ask_still()
 
     # -- overlays ----------------------------------------------------------------------------
-    def shading_geometry(self):
+    def shading_geometry(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """(points, faces, unit normals) the scene shades (normals source and creases applied)."""
         if self.scene.mesh is None:
             return None
@@ -360,22 +332,33 @@ class SceneView(QtWidgets.QWidget):
 
     # -- picking --------------------------------------------------------------------------------
     def pick(self, x: float, y: float) -> dict | None:
-        """Probe the surface at widget pixel (x, y) (top-left origin); show and emit the result."""
-        mesh = self.scene.mesh
+        """Explain the surface at widget pixel (x, y) (top-left origin): the mesh on screen
+        (a heavy mesh's full mesh, never its stand-in) as it is shaded; show and emit it."""
+        mesh = self.mesh
         if mesh is None:
             return None
         dpr = self.plotter.devicePixelRatioF()
         w, h = self.viewport_size()
         px, py = int(x * dpr), int(y * dpr)
-        result = probe(mesh, self.state, (w, h), px, py,
-                              model_matrix=self.scene.model_matrix, eye=self.scene.eye())
+        points, faces, normals = self._picked_geometry(mesh)
+        # a heavy mesh's model matrix is its own fit (its still frame's), not the stand-in's
+        model = None if self.heavy else self.scene.model_matrix
+        result = pick_surface(points, faces, normals, self.state, (w, h), px, py, model_matrix=model,
+                              eye=self.scene.eye())
         if result is not None:
-            result = dict(result)
-            result.setdefault("pixel", (px, py))
+            result["pixel"] = (px, py)
         self.overlay.show_vectors(result, light=self.vector_light, halfway=self.state.specular == "blinn")
         self.render()
         self.picked.emit(result)
         return result
+
+    def _picked_geometry(self, mesh):
+        """`shading_geometry` of the mesh on screen, kept while the mesh and its normals stay."""
+        key = (self.state.normals_source, self.state.crease_angle)
+        cached = self._pick_cache
+        if cached is None or cached[0] is not mesh or cached[1] != key:
+            cached = self._pick_cache = (mesh, key, shading_geometry(mesh, self.state))
+        return cached[2]
 
     def show_light_vectors(self, index: int | None) -> None:
         """Draw the picked point's l, r (or h) of light `index` (None: the first that is on)."""
@@ -384,62 +367,7 @@ class SceneView(QtWidgets.QWidget):
             self.overlay.show_vectors(self.overlay.probe, light=index, halfway=self.state.specular == "blinn")
             self.render()
 
-    def eventFilter(self, obj, ev):  # noqa: N802
-        """The plotter's keys and mouse are the view's: handled here, never passed to VTK."""
-        t = ev.type()
-        if obj is not self.plotter:
-            return False
-        if t == QtCore.QEvent.Type.Resize:
-            QtCore.QTimer.singleShot(0, self._sync_size_later)
-            return False
-        if t not in _INPUT_EVENTS or self._closed:
-            return False
-        if t == QtCore.QEvent.Type.MouseButtonPress and ev.button() == QtCore.Qt.MouseButton.LeftButton:
-            self._press = self._last = ev.position()
-            self._dragging = False
-        elif t == QtCore.QEvent.Type.MouseMove and self._press is not None:
-            self._drag(ev.position())
-        elif t == QtCore.QEvent.Type.MouseButtonRelease and ev.button() == QtCore.Qt.MouseButton.LeftButton:
-            start, self._press = self._press, None
-            if self._dragging:
-                self._dragging = False
-                self.set_interacting(False)
-            elif start is not None:
-                at = ev.position()
-                QtCore.QTimer.singleShot(0, lambda: self._pick_later(at))
-        elif t == QtCore.QEvent.Type.Wheel:
-            if self.state.camera == "orbit":
-                notches = ev.angleDelta().y() / 120.0
-                self.zoom(ZOOM_PER_NOTCH ** -notches)
-            else:
-                self.hint.emit(COURSE_HINT)
-        return True
-
-    def _drag(self, pos) -> None:
-        d = pos - self._press
-        if not self._dragging and abs(d.x()) <= CLICK_SLOP and abs(d.y()) <= CLICK_SLOP:
-            return
-        if self.state.camera != "orbit":
-            if not self._dragging:
-                self.hint.emit(COURSE_HINT)
-            self._dragging = True
-            return
-        if not self._dragging:
-            self._dragging = True
-            self.set_interacting(True)
-        step = pos - self._last
-        self._last = pos
-        self.turn(-TURN_DEGREES_PER_PIXEL * step.x(), TURN_DEGREES_PER_PIXEL * step.y())
-
-    def _pick_later(self, pos) -> None:
-        if not self._closed:
-            self.pick(pos.x(), pos.y())
-
-    def _sync_size_later(self) -> None:
-        if not self._closed:
-            self._sync_size()
-
-    def showEvent(self, ev):  # noqa: N802
+    def showEvent(self, ev: QtGui.QShowEvent) -> None:  # noqa: N802
         """Shown again (the 2x2 view closed): a heavy mesh's still frame, if it is missing."""
         super().showEvent(ev)
         if self.full_mesh is not None and not self.scene.still_shown:
@@ -451,100 +379,19 @@ class SceneView(QtWidgets.QWidget):
         if self._closed:
             return
         self._closed = True
-        if self._unsubscribe:
-            self._unsubscribe()
+        self._unsubscribe()
         self.scene.render_callback = None
         self.stills.cancel(self._key)
         if self._own_stills:
             self.stills.close()
         self.overlay.clear()
-        self.plotter.removeEventFilter(self)
+        self.plotter.removeEventFilter(self.input)
         self.scene.close()
         self.plotter.close()
         LIVE_INTERACTORS.discard(self.plotter)
 
-    def closeEvent(self, ev):  # noqa: N802
+    def closeEvent(self, ev: QtGui.QCloseEvent) -> None:  # noqa: N802
         self.close_view()
         super().closeEvent(ev)
 
 
-QUAD_TERMS = (("ambient", "ambient: ka La"), ("diffuse", "diffuse: kd Ld max(l.n, 0)"),
-              ("specular", "specular: ks Ls max(r.v, 0)^shininess"), ("all", "sum"))
-
-
-class QuadView(QtWidgets.QWidget):
-    """Four SceneViews: ambient, diffuse, specular, and their sum, turned together."""
-
-    hint = QtCore.Signal(str)
-
-    def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None,
-                 budget: FrameBudget | None = None, stills: StillFrames | None = None):
-        super().__init__(parent)
-        self.state = state
-        self.states: list[ShadingState] = []
-        self.views: list[SceneView] = []
-        budget = budget if budget is not None else FrameBudget()
-        self._own_stills = stills is None          # the four views share one still renderer
-        self.stills = stills if stills is not None else StillFrames(self)
-        for term, title in QUAD_TERMS:
-            s = state.copy()
-            s.terms = term
-            v = SceneView(s, self, title=title, budget=budget, stills=self.stills)
-            v.orbit_moved.connect(lambda eye, v=v: self._share_eye(v, eye))
-            v.hint.connect(self.hint)
-            self.states.append(s)
-            self.views.append(v)
-        self._unsubscribe = state.subscribe(self._follow)
-        self._closed = False
-
-    def _share_eye(self, source: SceneView, eye) -> None:
-        """One view turned or zoomed: the other three follow (their own echo blocked)."""
-        for v in self.views:
-            if v is not source:
-                blocker = QtCore.QSignalBlocker(v)
-                v.set_orbit_eye(eye)
-                blocker.unblock()
-
-    def set_orbit_eye(self, eye) -> None:
-        self._share_eye(None, eye)
-
-    def resizeEvent(self, ev):  # noqa: N802
-        """Four cells of exactly equal size, so the four pictures match pixel for pixel."""
-        super().resizeEvent(ev)
-        gap = 2
-        w, h = (self.width() - gap) // 2, (self.height() - gap) // 2
-        for i, v in enumerate(self.views):
-            v.setGeometry((i % 2) * (w + gap), (i // 2) * (h + gap), w, h)
-
-    def _follow(self, changed: set[str]) -> None:
-        values = {k: getattr(self.state, k) for k in changed if k != "terms"}
-        if values:
-            for s in self.states:
-                s.update(**values)
-
-    def set_mesh(self, mesh, stand_in_mesh=None) -> None:
-        for v in self.views:
-            v.set_mesh(mesh, stand_in_mesh)
-            stand_in_mesh = v.stand_in_mesh       # one stand-in for the four (same geometry)
-
-    def reset_camera(self) -> None:
-        for v in self.views:
-            v.reset_camera()
-
-    def set_overlays(self, flags: dict) -> None:
-        for v in self.views:
-            v.set_overlays(flags)
-
-    def close_view(self) -> None:
-        if self._closed:
-            return
-        self._closed = True
-        self._unsubscribe()
-        for v in self.views:
-            v.close_view()
-        if self._own_stills:
-            self.stills.close()
-
-    def closeEvent(self, ev):  # noqa: N802
-        self.close_view()
-        super().closeEvent(ev)

@@ -1,5 +1,5 @@
 """Still frames of large meshes for the window's views: `StillFrames`, the Qt side of
-`render.still.StillRenderer`.
+`render.still_renderer.StillRenderer`.
 
 One per window (the 2x2 view's four views share it, one key each): it starts the renderer
 on the first large mesh, and turns the renderer's results, which arrive in its thread, into
@@ -11,9 +11,12 @@ stand-ins the window draws, which are never culled.
 """
 from __future__ import annotations
 
+import numpy as np
 from PySide6 import QtCore
 
-from ..render.still import StillRenderer
+from ..core.state import ShadingState
+from ..render.mesh_plan import MeshPlan
+from ..render.still_renderer import StillRenderer
 
 __all__ = ["StillFrames"]
 
@@ -34,16 +37,17 @@ class StillFrames(QtCore.QObject):
                                            lambda k, t, msg: self.failed.emit(k, t, msg))
         return self._renderer
 
-    def set_mesh(self, mesh, token: int) -> None:
+    def set_mesh(self, plan: MeshPlan, token: int) -> None:
         """The full mesh the still frames show (built in the renderer's thread)."""
-        if mesh is not self._mesh:
-            self._mesh = mesh
-            self._worker().set_mesh(mesh, token)
+        if plan.mesh is not self._mesh:
+            self._mesh = plan.mesh
+            self._worker().set_mesh(plan.full(), token)
 
-    def request(self, key, token: int, state, size, orbit_eye) -> None:
+    def request(self, key: object, token: int, state: ShadingState, size: tuple[int, int],
+                orbit_eye: np.ndarray | None) -> None:
         self._worker().request(key, token, state, size, orbit_eye)
 
-    def cancel(self, key) -> None:
+    def cancel(self, key: object) -> None:
         if self._renderer is not None:
             self._renderer.cancel(key)
 
