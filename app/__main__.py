@@ -1,4 +1,6 @@
 """`python -m shading_lab`: the `shading-lab` command."""
+import sys
+
 from .cli.main import console
 
-console()
+sys.exit(console())

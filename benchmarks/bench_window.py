@@ -32,8 +32,6 @@ OURS = r"""
 import gc, sys, time
 t_spawn = float(sys.argv[1])
 gc.disable()                                    # as `shading-lab` starts (cli.main.console)
-from shading_lab.render import vtk_loading
-vtk_loading.index_modules()
 import shading_lab.cli.window                   # what `shading-lab` imports for the window
 from shading_lab.qt.settings import AppSettings
 from shading_lab.qt.window import start

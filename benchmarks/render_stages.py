@@ -20,10 +20,7 @@ import time
 T0 = time.perf_counter()
 gc.disable()          # as `shading-lab` loads a command (cli.main.console): frozen after the imports
 
-from shading_lab.render import vtk_loading  # noqa: E402  (timed from the process's start)
-
-vtk_loading.index_modules()
-from meshio_course.convert import load_any  # noqa: E402
+from meshio_course.convert import load_any  # noqa: E402  (timed from the process's start)
 from shading_lab.core.geometry import shading_geometry  # noqa: E402
 from shading_lab.core.state import ShadingState  # noqa: E402
 from shading_lab.render.cull import CULL_FACES, covering_faces  # noqa: E402

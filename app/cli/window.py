@@ -78,7 +78,8 @@ def build_parser() -> OneLineParser:
     return p
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
+    """Open the window on the file `argv` names, or where none can open write the headless render."""
     argv = list(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(glue_negative_values(argv))
     ok, why = display_available()
@@ -87,6 +88,6 @@ def main(argv=None) -> int:
         ok = why is None
     if not ok:
         return headless(args.file, args.output, why)
-    gc.disable()     # until the window is up: see qt.window.start
+    gc.disable()     # until the window is up, then frozen (qt.window.start; docs/benchmarks.md)
     from ..qt.window import run  # PySide6 and PyVista are slow to load: only for the window
     return run(args.file, args.settings)
