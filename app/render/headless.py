@@ -1,10 +1,10 @@
 """Headless rendering: `HeadlessView` and `render_image`, offscreen pictures of a mesh.
 
 Owned here: offscreen pictures of a mesh under a ShadingState through the same
-`ShadingScene` the window uses.  No Qt and no PyVista are imported on this path
-(start-up time).  Offscreen VTK: every HeadlessView draws through EGL (`vtkEGLRenderWindow`)
-unless VTK_DEFAULT_OPENGL_WINDOW names another window class; no multisampling and no FXAA
-unless asked for (exact pixels; software OpenGL pays several times over for multisampling).
+`ShadingScene` the window uses.  No Qt and no PyVista are imported on this path.
+Offscreen VTK: every HeadlessView draws through EGL (`vtkEGLRenderWindow`) unless
+VTK_DEFAULT_OPENGL_WINDOW names another window class; no multisampling and no FXAA unless
+asked for (exact pixels; software OpenGL pays several times over for multisampling).
 """
 from __future__ import annotations
 
@@ -12,10 +12,13 @@ import os
 import sys
 
 import numpy as np
+from numpy.typing import ArrayLike
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 from vtkmodules.vtkRenderingCore import vtkRenderWindow
 from vtkmodules.vtkRenderingOpenGL2 import vtkEGLRenderWindow, vtkXOpenGLRenderWindow
+
+from meshio_course import CourseMesh
 
 from ..core.state import ShadingState
 from .scene import ShadingScene
@@ -26,14 +29,16 @@ MAX_SIZE = 16384     # pixels on a side
 EGL_WINDOW = "vtkEGLRenderWindow"
 
 
-def _offscreen_window(egl: bool = False):
-    """An offscreen render window that needs no display: EGL, made directly (VTK's factory,
-    `vtkRenderWindow()`, would first make a whole test context and drop it), unless the
-    environment names another class in VTK_DEFAULT_OPENGL_WINDOW.  Inside a running Qt
-    program (whose views draw through GLX on the same display) an offscreen X window instead,
-    since Qt making its own GLX context current between two of our frames leaves an EGL context
-    drawing garbage, while VTK's X window takes its context back before every frame; `egl`
-    insists on EGL, for a thread of its own that no other context ever shares."""
+def _offscreen_window(egl: bool = False) -> vtkRenderWindow:
+    """An offscreen render window that needs no display: EGL, unless the environment names
+    another class in VTK_DEFAULT_OPENGL_WINDOW (VTK's factory, `vtkRenderWindow()`, then makes
+    that one).  EGL is chosen, not left to the factory, because the factory tries an X window
+    first: without a display it warns on stderr at every render, and with one it ties a headless
+    picture to the display.  Inside a running Qt program (whose views draw through GLX on the
+    same display) an offscreen X window instead, since Qt making its own GLX context current
+    between two of our frames leaves an EGL context drawing garbage, while VTK's X window takes
+    its context back before every frame; `egl` insists on EGL, for a thread of its own that no
+    other context ever shares."""
     if egl:
         return vtkEGLRenderWindow()
     qt = sys.modules.get("PySide6.QtWidgets")
@@ -52,8 +57,8 @@ class HeadlessView:
     themselves here); `view.grab()` renders and returns (h, w, 3|4) uint8, row 0 on top.
     """
 
-    def __init__(self, state: ShadingState, size=(800, 600), *, transparent: bool = False,
-                 fxaa: bool = False, egl: bool = False):
+    def __init__(self, state: ShadingState, size: tuple[int, int] = (800, 600), *,
+                 transparent: bool = False, fxaa: bool = False, egl: bool = False) -> None:
         w, h = int(size[0]), int(size[1])
         if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
             raise ValueError(f"image size must be between 1x1 and {MAX_SIZE}x{MAX_SIZE}, got {w}x{h}")
@@ -96,15 +101,16 @@ class HeadlessView:
             self.window.Finalize()
             self.window = None
 
-    def __enter__(self):
+    def __enter__(self) -> HeadlessView:
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
 
-def render_image(mesh, state: ShadingState, size=(800, 600), scale=1, transparent: bool = False,
-                 *, model_matrix=None, fxaa: bool = False, orbit_eye=None) -> np.ndarray:
+def render_image(mesh: CourseMesh, state: ShadingState, size: tuple[int, int] = (800, 600),
+                 scale: float = 1, transparent: bool = False, *, model_matrix: ArrayLike | None = None,
+                 fxaa: bool = False, orbit_eye: ArrayLike | None = None) -> np.ndarray:
     """Render `mesh` under `state` offscreen; returns (h, w, 3) uint8, (h, w, 4) if transparent.
 
     The picture is size * scale pixels; `model_matrix` overrides the camera mode's fit;
