@@ -56,11 +56,12 @@ baselines: venv
 screenshot: sysdeps venv
 	$(BIN)/python -m tools.snapshot docs/window.png
 
-# The charts and pictures under docs/: the normals study (with the installed peers), the render
-# cost, and the lighting pictures (each made by shading-lab render).
+# The measured charts and their tables under benchmarks/results/ (the normals study, with the
+# installed peers; the render cost), and the lighting pictures of docs/lighting.md (each made by
+# shading-lab render).
 charts: venv
-	$(BIN)/python -m benchmarks.study_normals
-	$(BIN)/python -m benchmarks.charts_render
+	$(BIN)/python -m benchmarks.study_normals --out benchmarks/results
+	$(BIN)/python -m benchmarks.charts_render --out benchmarks/results
 	$(BIN)/python -m tools.lighting_figures
 
 # The benchmarks against their peers (the `bench` extra; Open3D needs libusb).
@@ -68,7 +69,7 @@ bench: sysdeps venv
 	@sh tools/sysdeps.sh libusb-1.0-0
 	$(BIN)/python -m pip install -q -e '.[test,bench]'
 	$(BIN)/python -m benchmarks.bench_reader
-	$(BIN)/python -m benchmarks.bench_normals --md docs/normals_benchmark.md
+	$(BIN)/python -m benchmarks.bench_normals --md benchmarks/results/normals_benchmark.md
 	$(BIN)/python -m benchmarks.bench_screenshot
 	$(BIN)/python -m benchmarks.bench_gui
 	$(BIN)/python -m benchmarks.bench_lod

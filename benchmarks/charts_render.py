@@ -1,8 +1,8 @@
-"""What detail costs, as charts and tables under docs/: `python -m benchmarks.charts_render [--out DIR]`.
+"""What detail costs, as charts and tables: `python -m benchmarks.charts_render [--out DIR]`.
 
-Writes `docs/render_cost.png` + `.md` (frame time against triangle count for the full
+Writes `benchmarks/results/render_cost.png` + `.md` (frame time against triangle count for the full
 mesh and its level-of-detail stand-in, 800x600, the orbit camera turning 2 degrees a
-frame) and `docs/tessellation_error.png` + `.md` (image error and frame time against the
+frame) and `benchmarks/results/tessellation_error.png` + `.md` (image error and frame time against the
 tessellation level for the teapot and the sphere, with the automatically chosen level
 marked).  Every frame goes through the offscreen scene that `shading-lab render` uses.
 """
@@ -13,6 +13,7 @@ import os
 import statistics
 import sys
 import time
+from collections.abc import Callable
 
 import matplotlib
 import matplotlib.pyplot as plt
@@ -27,6 +28,8 @@ from shading_lab.render.lod import FrameBudget, cluster
 from shading_lab.render.tessellation import choose_level
 
 matplotlib.use("Agg")     # charts to files, whatever display there is
+
+RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
 
 __all__ = ["frame_times", "render_cost", "tessellation_error", "run"]
 
@@ -95,7 +98,7 @@ def _atomic_figure(fig, path):
         fig.savefig(tmp, dpi=110, format="png")
 
 
-def run(out_dir="docs", log=print) -> list[str]:
+def run(out_dir: str = RESULTS, log: Callable[[str], object] = print) -> list[str]:
     """Measure, then write both charts and their tables into `out_dir`; returns the paths."""
     os.makedirs(out_dir, exist_ok=True)
     log("render cost (800x600, orbit camera turning):")
@@ -172,7 +175,7 @@ def run(out_dir="docs", log=print) -> list[str]:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m benchmarks.charts_render", description=__doc__.splitlines()[0])
-    ap.add_argument("--out", default="docs", help="folder for the charts and the tables (default docs)")
+    ap.add_argument("--out", default=RESULTS, help="folder for the charts and the tables (default %(default)s)")
     run(ap.parse_args(argv).out)
     return 0
 
