@@ -3,9 +3,11 @@ shortcuts, and the documentation pages (docs/*.md, installed with the program)."
 from __future__ import annotations
 
 import platform
+from collections.abc import Iterable
 
 import vtkmodules
 from PySide6 import QtCore, QtGui, QtWidgets
+from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
 from .. import __version__
 from ..docs import FOLDER, PAGES
@@ -19,7 +21,7 @@ GESTURES = (("left click", "probe the point: p, n, l, v, r and the terms in the 
             ("drop a file on the window", "open it"))
 
 
-def gl_renderer(render_window) -> str:
+def gl_renderer(render_window: vtkRenderWindow) -> str:
     """The OpenGL renderer string VTK's window reports (what draws the pictures)."""
     for line in (render_window.ReportCapabilities() or "").splitlines():
         if line.lower().startswith("opengl renderer string"):
@@ -27,7 +29,8 @@ def gl_renderer(render_window) -> str:
     return "unknown"
 
 
-def about_text(render_window) -> str:
+def about_text(render_window: vtkRenderWindow) -> str:
+    """The About box's text: the versions of the program, Python, VTK and Qt, and the OpenGL renderer."""
     return (f"Shading Lab {__version__}\n"
             f"Python {platform.python_version()}, VTK {vtkmodules.__version__}, "
             f"Qt {QtCore.qVersion()} (PySide6)\n"
@@ -35,7 +38,7 @@ def about_text(render_window) -> str:
 
 
 class AboutDialog(QtWidgets.QMessageBox):
-    def __init__(self, render_window, parent=None):
+    def __init__(self, render_window: vtkRenderWindow, parent: QtWidgets.QWidget | None = None) -> None:
         super().__init__(QtWidgets.QMessageBox.Icon.Information, "About Shading Lab", about_text(render_window),
                          QtWidgets.QMessageBox.StandardButton.Ok, parent)
         self.setInformativeText("The lecture's Phong shading of a triangle mesh, live and offscreen. MIT licence.")
@@ -45,7 +48,7 @@ class AboutDialog(QtWidgets.QMessageBox):
 class ShortcutsDialog(QtWidgets.QDialog):
     """Every menu action with a shortcut, and the view's mouse gestures."""
 
-    def __init__(self, actions, parent=None):
+    def __init__(self, actions: Iterable[QtGui.QAction], parent: QtWidgets.QWidget | None = None) -> None:
         super().__init__(parent)
         self.setWindowTitle("Keyboard and mouse")
         rows = [(a.text().replace("&", ""), a.shortcut().toString(QtGui.QKeySequence.SequenceFormat.NativeText))
@@ -69,7 +72,7 @@ class ShortcutsDialog(QtWidgets.QDialog):
 class DocsWindow(QtWidgets.QDialog):
     """The documentation pages, rendered from their Markdown (pictures included)."""
 
-    def __init__(self, parent=None):
+    def __init__(self, parent: QtWidgets.QWidget | None = None) -> None:
         super().__init__(parent)
         self.setWindowTitle("Shading Lab documentation")
         self.pages = QtWidgets.QListWidget()

@@ -9,6 +9,7 @@ project itself can come from nowhere but the wheel.
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -105,6 +106,22 @@ def test_the_wheel_holds_the_packages_their_data_and_the_licence(built):
                     f"{Path(built[1]).name.split('-')[1]}.dist-info"}, tops
     meta = zipfile.ZipFile(built[1]).read(next(n for n in names if n.endswith("METADATA"))).decode()
     assert "License-Expression: MIT" in meta
+
+
+def test_the_wheel_ships_the_user_pages_and_not_the_measurement_logs(built):
+    from shading_lab.docs import PAGES
+
+    wheel = zipfile.ZipFile(built[1])
+    names = set(wheel.namelist())
+    for page in PAGES:
+        assert f"shading_lab/docs/{page}" in names, page
+        text = wheel.read(f"shading_lab/docs/{page}").decode()
+        for target in re.findall(r"\]\(([^)\s]+)\)", text):
+            if not re.match(r"[a-z]+:|#", target):
+                assert f"shading_lab/docs/{target.split('#')[0]}" in names, (page, target)
+    logs = {p.name for p in (ROOT / "benchmarks" / "results").iterdir()}
+    assert "runs.md" in logs and "normals_speed_accuracy.md" in logs
+    assert not {n.rsplit("/", 1)[-1] for n in names} & logs
 
 
 def test_the_sdist_holds_the_data_tests_and_docs(built):
