@@ -20,11 +20,11 @@ import subprocess
 import sys
 import tempfile
 import time
+from typing import IO
 
 import numpy as np
 
 import meshio_course as mc
-from meshio_course.format import _format_rows
 from meshio_course.teapot import build_teapot
 
 PEAK_SCRIPT = r"""
@@ -58,15 +58,20 @@ print(json.dumps({"base_kb": base, "peak_kb": peak,
 """
 
 
-def write_wavefront(path, mesh):
+def _write_rows(f: IO[str], line: str, rows: np.ndarray) -> None:
+    """`line % row` for every row of `rows`, written in blocks."""
+    for i in range(0, len(rows), 65536):
+        block = rows[i:i + 65536]
+        f.write((line * len(block)) % tuple(block.ravel().tolist()))
+
+
+def write_wavefront(path: str | os.PathLike, mesh: mc.CourseMesh) -> None:
+    """`mesh` as a Wavefront OBJ with v, vn and f a//a b//b c//c lines."""
     with open(path, "w") as f:
         f.write("# teapot, same geometry as the course file\n")
-        _format_rows(mesh.points, "%.6g", f, prefix="v ")
-        _format_rows(mesh.normals, "%.6g", f, prefix="vn ")
-        corners = np.repeat(np.asarray(mesh.faces) + 1, 2, axis=1)     # f a//a b//b c//c
-        for i in range(0, len(corners), 65536):
-            block = corners[i:i + 65536]
-            f.write(("f %d//%d %d//%d %d//%d\n" * len(block)) % tuple(block.ravel().tolist()))
+        _write_rows(f, "v %.6g %.6g %.6g\n", mesh.points)
+        _write_rows(f, "vn %.6g %.6g %.6g\n", mesh.normals)
+        _write_rows(f, "f %d//%d %d//%d %d//%d\n", np.repeat(np.asarray(mesh.faces) + 1, 2, axis=1))
 
 
 def median_time(fn, repeat):
