@@ -85,8 +85,11 @@ def _one_file(tmp: Path, course: Path, mesh: mc.CourseMesh, runs: int, w: int, h
     if ours and peers:
         best = min(peers, key=peers.__getitem__)
         ratio = ours / peers[best]
-        verdict = "met" if ratio <= 1.0 else "NOT met"
-        print(f"ratio to the fastest peer ({best}): {ratio:.2f}  (target <= 1.0: {verdict})")
+        rounds = [a[0] / b[0] for a, b in zip(got[OURS], got[best])]
+        paired = statistics.median(rounds)
+        verdict = "met" if paired <= 1.0 else "NOT met"
+        print(f"ratio to the fastest peer ({best}), median over the rounds: {paired:.2f} "
+              f"({min(rounds):.2f}-{max(rounds):.2f}; target <= 1.0: {verdict}); ratio of the medians {ratio:.2f}")
     if ours:
         ratio = max(g[1] for g in got[OURS]) / file_mb
         print(f"our peak over the course file: {ratio:.2f}x  (target <= 3: {'met' if ratio <= 3 else 'NOT met'})")
