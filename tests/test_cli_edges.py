@@ -12,7 +12,6 @@ import pytest
 
 import meshio_course as mc
 from meshio_course import files
-from meshio_course.report import report_lines
 from meshio_course.resources import TEAPOT
 
 
@@ -34,29 +33,6 @@ def test_course_mesh_info_piped_into_head_prints_one_line():
     r = subprocess.run(f"{sys.executable} -m meshio_course info {TEAPOT} | head -1", shell=True,
                        capture_output=True, text=True, timeout=120)
     assert r.stdout.startswith("Center: (") and r.stdout.count("\n") == 1 and r.stderr == ""
-
-
-def test_the_headless_fallback_into_a_closed_pipe_ends_quietly(tmp_path):
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
-    rc, err = _reader_gone(["-m", "shading_lab", str(TEAPOT), "-o", str(tmp_path / "t.png")], env=env)
-    assert rc == 0 and "Traceback" not in err and "Broken pipe" not in err
-    assert (tmp_path / "t.png").stat().st_size > 1000
-
-
-def test_the_command_ends_at_once_with_its_output_whole_and_its_exit_code(tmp_path):
-    # the console script ends with os._exit: block-buffered stdout must still arrive in full
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM", "PYTHONUNBUFFERED")}
-    r = subprocess.run([sys.executable, "-m", "shading_lab", str(TEAPOT), "-o", str(tmp_path / "t.png")],
-                       capture_output=True, text=True, env=env, timeout=120)
-    assert r.returncode == 0 and r.stdout.splitlines() == report_lines(mc.read(TEAPOT))
-    assert (tmp_path / "t.png").stat().st_size > 1000
-    bad = tmp_path / "bad.obj"
-    bad.write_text("2 1\n0 0 0\n")
-    r = subprocess.run([sys.executable, "-m", "shading_lab", "render", str(bad), "-o", str(tmp_path / "b.png")],
-                       capture_output=True, text=True, env=env, timeout=120)
-    assert r.returncode == 2 and r.stderr.count("\n") == 1 and str(bad) in r.stderr
-    assert not (tmp_path / "b.png").exists()
 
 
 @pytest.mark.parametrize("kind", ["fifo", "folder", "missing", "device"])

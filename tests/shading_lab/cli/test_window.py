@@ -1,0 +1,43 @@
+"""`shading-lab` without a window (`shading_lab.cli.window`'s headless fallback) through the entry
+point: its output whole, its exit code, and a reader that leaves early."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import meshio_course as mc
+from meshio_course.report import report_lines
+from meshio_course.resources import TEAPOT
+
+
+def _reader_gone(args, **kw):
+    """Run `args` with its stdout a pipe whose reader has already left (as `| head -1` does once
+    it has its line); returns (exit code, stderr)."""
+    p = subprocess.Popen([sys.executable, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)
+    p.stdout.close()
+    err = p.stderr.read().decode()
+    return p.wait(timeout=120), err
+
+
+def test_the_headless_fallback_into_a_closed_pipe_ends_quietly(tmp_path):
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
+    rc, err = _reader_gone(["-m", "shading_lab", str(TEAPOT), "-o", str(tmp_path / "t.png")], env=env)
+    assert rc == 0 and "Traceback" not in err and "Broken pipe" not in err
+    assert (tmp_path / "t.png").stat().st_size > 1000
+
+
+def test_the_command_ends_with_its_output_whole_and_its_exit_code(tmp_path):
+    # block-buffered stdout (no PYTHONUNBUFFERED) must arrive in full
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM", "PYTHONUNBUFFERED")}
+    r = subprocess.run([sys.executable, "-m", "shading_lab", str(TEAPOT), "-o", str(tmp_path / "t.png")],
+                       capture_output=True, text=True, env=env, timeout=120)
+    assert r.returncode == 0 and r.stdout.splitlines() == report_lines(mc.read(TEAPOT))
+    assert (tmp_path / "t.png").stat().st_size > 1000
+    bad = tmp_path / "bad.obj"
+    bad.write_text("2 1\n0 0 0\n")
+    r = subprocess.run([sys.executable, "-m", "shading_lab", "render", str(bad), "-o", str(tmp_path / "b.png")],
+                       capture_output=True, text=True, env=env, timeout=120)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and str(bad) in r.stderr
+    assert not (tmp_path / "b.png").exists()
