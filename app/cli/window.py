@@ -83,11 +83,9 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(glue_negative_values(argv))
     ok, why = display_available()
-    if ok:
-        why = platform_problem()
-        ok = why is None
-    if not ok:
-        return headless(args.file, args.output, why)
+    problem = platform_problem() if ok else why
+    if problem is not None:
+        return headless(args.file, args.output, problem)
     gc.disable()     # until the window is up, then frozen (qt.window.start; docs/benchmarks.md)
     from ..qt.window import run  # PySide6 and PyVista are slow to load: only for the window
     return run(args.file, args.settings)

@@ -72,6 +72,7 @@ class HeadlessView:
         win.SetSize(w, h)
         self.window = win
         self.scene = ShadingScene(state)
+        self._open = True
         ren = self.scene.renderer
         ren.SetUseFXAA(bool(fxaa))
         if self.transparent:
@@ -88,18 +89,18 @@ class HeadlessView:
         w, h = self.size
         self.window.Render()
         arr = vtkUnsignedCharArray()
-        self.window.GetRGBACharPixelData(0, 0, w - 1, h - 1, 0, arr)
+        self.window.GetRGBACharPixelData(0, 0, w - 1, h - 1, 0, arr, 0)    # back buffer, left eye
         img = vtk_to_numpy(arr).reshape(h, w, 4)[::-1]
         return np.ascontiguousarray(img if self.transparent else img[:, :, :3])
 
     def close(self) -> None:
-        if self.scene is not None:
+        """Let go of the scene and the window, and of their arrays (once; again: nothing)."""
+        if self._open:
+            self._open = False
             self.scene.close()
             self.window.RemoveRenderer(self.scene.renderer)
-            self.scene = None
-        if self.window is not None:
             self.window.Finalize()
-            self.window = None
+            del self.scene, self.window
 
     def __enter__(self) -> HeadlessView:
         return self
