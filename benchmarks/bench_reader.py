@@ -1,14 +1,14 @@
 """Reader benchmark: meshio_course.read against VTK's vtkOBJReader on the same geometry.
 
-Generates, in a temporary folder, Newell's teapot at 160x160 samples per patch
-(1.64M triangles) as a course file and as a Wavefront OBJ (v, vn, f), then times in
+Generates, in a temporary folder, Newell's teapot at 160x160 and 60x60 samples per patch
+(1.64M and 230k triangles; `--steps`) as a course file and as a Wavefront OBJ (v, vn, f), then times in
 this one process, median of 5: `read`, `read` + `to_polydata`, and vtkOBJReader.
 Peak memory is measured in a fresh process per reader (VmHWM above the
 interpreter's baseline after imports and a warm-up read through the compiled tokenizer, whose
 one-off load of numba is reported apart).  Targets: read >= 2.0x faster than
 vtkOBJReader, read + to_polydata >= 1.5x, peak memory <= 2x the file size.
 
-    python -m benchmarks.bench_reader [--steps 160] [--repeat 5]
+    python -m benchmarks.bench_reader [--steps 160 60] [--repeat 5]
 """
 from __future__ import annotations
 
@@ -90,18 +90,15 @@ def peak_memory(which, path, warm):
     return (d["peak_kb"] - d["base_kb"]) * 1024, d["kernels_kb"] * 1024
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--steps", type=int, default=160)
-    ap.add_argument("--repeat", type=int, default=5)
-    args = ap.parse_args(argv)
+def one_size(steps: int, repeat: int) -> bool:
+    """Time and measure the readers on the teapot at `steps` samples per patch; True if the targets are met."""
     import vtk
 
     from meshio_course.convert import to_polydata
 
     with tempfile.TemporaryDirectory() as tmp:
         t = time.perf_counter()
-        mesh = build_teapot(args.steps)
+        mesh = build_teapot(steps)
         course = os.path.join(tmp, "teapot.course")
         wave = os.path.join(tmp, "teapot_wavefront.obj")
         warm = os.path.join(tmp, "warm.course")
@@ -109,7 +106,7 @@ def main(argv=None):
         write_wavefront(wave, mesh)
         mc.write(warm, build_teapot(2))
         size = os.path.getsize(course)
-        print(f"teapot {args.steps}x{args.steps} per patch: {mesh.n_points} points, "
+        print(f"teapot {steps}x{steps} per patch: {mesh.n_points} points, "
               f"{mesh.n_faces} triangles; course file {size / 1e6:.1f} MB, Wavefront "
               f"{os.path.getsize(wave) / 1e6:.1f} MB (generated in {time.perf_counter() - t:.1f} s)")
 
@@ -124,9 +121,9 @@ def main(argv=None):
 
         check = mc.read(course)
         assert check.n_faces == mesh.n_faces
-        t_read = median_time(lambda: mc.read(course), args.repeat)
-        t_poly = median_time(lambda: to_polydata(mc.read(course)), args.repeat)
-        t_vtk = median_time(vtk_read, args.repeat)
+        t_read = median_time(lambda: mc.read(course), repeat)
+        t_poly = median_time(lambda: to_polydata(mc.read(course)), repeat)
+        t_vtk = median_time(vtk_read, repeat)
         out = vtk_read()
         assert out.GetNumberOfCells() == mesh.n_faces
 
@@ -147,6 +144,17 @@ def main(argv=None):
           f"{kernels / 1e6:.0f} MB; small files never load them)")
     met = r1 >= 2.0 and r2 >= 1.5 and m_read <= 2 * size
     print("targets met" if met else "targets NOT met")
+    return met
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--steps", type=int, nargs="+", default=[160, 60],
+                    help="teapot samples per patch side, one run for each (160: 1.64M triangles, 60: 230k)")
+    ap.add_argument("--repeat", type=int, default=5)
+    args = ap.parse_args(argv)
+    met = [one_size(steps, args.repeat) for steps in args.steps]
+    print(f"\ntargets met on {sum(met)} of {len(met)} sizes")
     return 0
 
 
