@@ -43,7 +43,7 @@ def hwm_kb():   # this process's resident high-water mark
 t0 = time.perf_counter()
 if which == "formats":
     import meshio_course as mc
-    import meshio_course.format as fmt
+    import meshio_course.course.stream as fmt
     small, fmt.SMALL_FILE = fmt.SMALL_FILE, -1      # warm up through the compiled tokenizer too
     mc.load_any(warm)
     fmt.SMALL_FILE = small

@@ -22,7 +22,7 @@ from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 from meshio_course.surfaces import known_normals
 
 from ..core.geometry import normals_to_world, points_to_world
-from ..core.lights import Light
+from ..core.light import Light
 from ._vtk import polydata, vtk_matrix
 
 __all__ = ["Overlay", "VECTOR_COLORS", "ERROR_RANGE_DEG"]
