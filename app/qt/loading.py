@@ -128,7 +128,7 @@ class MeshLoader(QtCore.QObject):
     cancelled = QtCore.Signal(str)
 
     def __init__(self, parent: QtWidgets.QWidget | None = None, threshold_bytes: int = DIALOG_THRESHOLD,
-                 prepare=None):
+                 prepare: Callable | None = None):
         super().__init__(parent)
         self.parent_widget = parent
         self.prepare = prepare

@@ -25,7 +25,7 @@ class StillFrames(QtCore.QObject):
     ready = QtCore.Signal(object, int, object)     # key, token, image
     failed = QtCore.Signal(object, object, str)    # key, token, message
 
-    def __init__(self, parent=None):
+    def __init__(self, parent: QtCore.QObject | None = None):
         super().__init__(parent)
         self._renderer: StillRenderer | None = None
         self._mesh = None

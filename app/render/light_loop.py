@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from vtkmodules.vtkRenderingCore import vtkCamera, vtkLight
+from vtkmodules.vtkRenderingCore import vtkActor, vtkCamera, vtkLight, vtkRenderer
 
 from ..core.state import ShadingState
 
@@ -81,7 +81,7 @@ class SceneLights:
     """The lights of one renderer and the light loop of one actor's shader, kept in step with
     the state by `apply(state)`; `before_render(camera)` sets the loop's uniforms."""
 
-    def __init__(self, renderer, actor):
+    def __init__(self, renderer: vtkRenderer, actor: vtkActor):
         self.renderer = renderer
         self.actor = actor
         self.vtk_lights: list[vtkLight] = []

@@ -17,7 +17,7 @@ from vtkmodules.vtkCommonCore import vtkLookupTable
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersSources import vtkArrowSource, vtkSphereSource
 from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 
 from meshio_course.surfaces import known_normals
 
@@ -63,7 +63,7 @@ def _actor(source_or_data, color, line_width: float | None = None) -> vtkActor:
 class Overlay:
     """The overlay actors of one view's renderer."""
 
-    def __init__(self, renderer):
+    def __init__(self, renderer: vtkRenderer):
         self.renderer = renderer
         self.actors: dict[str, list] = {"vectors": [], "normals": [], "box": [], "error": [], "lights": []}
         self.probe: dict | None = None

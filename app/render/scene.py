@@ -68,7 +68,7 @@ class ShadingScene:
     creation off: the host must not add lights of its own.
     """
 
-    def __init__(self, state: ShadingState, renderer=None):
+    def __init__(self, state: ShadingState, renderer: vtkRenderer | None = None):
         self.state = state
         self.renderer = renderer if renderer is not None else vtkRenderer()
         self.render_callback: Callable[[], None] | None = None

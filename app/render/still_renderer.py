@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import threading
 import traceback
+from collections.abc import Callable
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -28,7 +29,7 @@ __all__ = ["StillRenderer"]
 
 
 class StillRenderer:
-    def __init__(self, done, failed):
+    def __init__(self, done: Callable[..., None], failed: Callable[..., None]):
         self._done, self._failed = done, failed
         self._lock = threading.Condition()
         self._mesh = None                 # (mesh, token) to build, newest only

@@ -14,6 +14,7 @@ that holds this package, appended after ParaView's own finders.  That has to hap
 reader runs its NumPy tokenizer and NumPy normals.
 """
 import importlib.abc
+import importlib.machinery
 import importlib.util
 import sys
 from pathlib import Path
@@ -22,13 +23,14 @@ from pathlib import Path
 class OnlyThese(importlib.abc.MetaPathFinder):
     """Finds the named top-level packages in the given folders, and nothing else."""
 
-    def __init__(self):
-        self.packages = {}
+    def __init__(self) -> None:
+        self.packages: dict[str, Path] = {}
 
-    def add(self, name, folder):
+    def add(self, name: str, folder: str | Path) -> None:
         self.packages[name] = Path(folder)
 
-    def find_spec(self, name, path=None, target=None):
+    def find_spec(self, name: str, path: object = None,
+                  target: object = None) -> importlib.machinery.ModuleSpec | None:
         folder = self.packages.get(name)
         if folder is None:
             return None
@@ -36,7 +38,7 @@ class OnlyThese(importlib.abc.MetaPathFinder):
                                                       submodule_search_locations=[str(folder)])
 
 
-def expose(name, folder):
+def expose(name: str, folder: str | Path) -> None:
     """Make the package `name` in `folder` importable, after every other finder."""
     finder = next((f for f in sys.meta_path if type(f).__name__ == "OnlyThese"), None)
     if finder is None:
@@ -64,11 +66,11 @@ class CourseMeshReader(CourseReader):
     @smproperty.stringvector(name="FileName", panel_visibility="never")
     @smdomain.filelist()
     @smhint.filechooser(extensions=list(EXTENSIONS), file_description="Course mesh files")
-    def SetFileName(self, name):
+    def SetFileName(self, name: str) -> None:
         CourseReader.SetFileName(self, name)
 
     @smproperty.intvector(name="IndexBase", default_values=-1)
     @smdomain.xml('<EnumerationDomain name="enum"><Entry value="-1" text="Detect"/>'
                   '<Entry value="0" text="0-based"/><Entry value="1" text="1-based"/></EnumerationDomain>')
-    def SetIndexBase(self, base):
+    def SetIndexBase(self, base: int) -> None:
         CourseReader.SetIndexBase(self, base)
