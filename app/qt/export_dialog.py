@@ -20,6 +20,8 @@ from .signals import signals_blocked
 from .widgets import file_dialog
 
 if TYPE_CHECKING:
+    import numpy as np
+
     from meshio_course.mesh import CourseMesh
 
     from ..core.state import ShadingState
@@ -44,7 +46,7 @@ class ExportError(Exception):
 
 def export_screenshot(mesh: CourseMesh, state: ShadingState, path: str, size: tuple[int, int], scale: int = 1,
                       transparent: bool = False, overwrite: bool = False,
-                      orbit_eye: Sequence[float] | None = None) -> str:
+                      orbit_eye: Sequence[float] | np.ndarray | None = None) -> str:
     """Render `mesh` in `state` headlessly (the orbit camera at `orbit_eye`, as on screen) and
     write it to `path`; returns the path."""
     path = os.fspath(path)
@@ -61,7 +63,8 @@ def export_screenshot(mesh: CourseMesh, state: ShadingState, path: str, size: tu
     if mesh is None:
         raise ExportError("no model is loaded")
     try:
-        image = render_image(mesh, state, tuple(int(v) for v in size), scale=int(scale), transparent=transparent,
+        width, height = size
+        image = render_image(mesh, state, (int(width), int(height)), scale=int(scale), transparent=transparent,
                              orbit_eye=orbit_eye)
         save_image(path, image)
     except (OSError, ValueError, RuntimeError) as e:
@@ -76,7 +79,7 @@ class ExportDialog(QtWidgets.QDialog):
     exported = QtCore.Signal(str)
 
     def __init__(self, mesh: CourseMesh, state: ShadingState, size: tuple[int, int], folder: str,
-                 parent: QtWidgets.QWidget | None = None, orbit_eye: Sequence[float] | None = None):
+                 parent: QtWidgets.QWidget | None = None, orbit_eye: Sequence[float] | np.ndarray | None = None):
         super().__init__(parent)
         self.setWindowTitle("Export Screenshot")
         self.mesh, self.state, self.orbit_eye = mesh, state, orbit_eye

@@ -21,15 +21,16 @@ GESTURES = (("left click", "probe the point: p, n, l, v, r and the terms in the 
             ("drop a file on the window", "open it"))
 
 
-def gl_renderer(render_window: vtkRenderWindow) -> str:
+def gl_renderer(render_window: vtkRenderWindow | None) -> str:
     """The OpenGL renderer string VTK's window reports (what draws the pictures)."""
-    for line in (render_window.ReportCapabilities() or "").splitlines():
+    report = render_window.ReportCapabilities() if render_window is not None else ""
+    for line in (report or "").splitlines():
         if line.lower().startswith("opengl renderer string"):
             return line.split(":", 1)[1].strip()
     return "unknown"
 
 
-def about_text(render_window: vtkRenderWindow) -> str:
+def about_text(render_window: vtkRenderWindow | None) -> str:
     """The About box's text: the versions of the program, Python, VTK and Qt, and the OpenGL renderer."""
     return (f"Shading Lab {__version__}\n"
             f"Python {platform.python_version()}, VTK {vtkmodules.__version__}, "
@@ -38,7 +39,7 @@ def about_text(render_window: vtkRenderWindow) -> str:
 
 
 class AboutDialog(QtWidgets.QMessageBox):
-    def __init__(self, render_window: vtkRenderWindow, parent: QtWidgets.QWidget | None = None) -> None:
+    def __init__(self, render_window: vtkRenderWindow | None, parent: QtWidgets.QWidget | None = None) -> None:
         super().__init__(QtWidgets.QMessageBox.Icon.Information, "About Shading Lab", about_text(render_window),
                          QtWidgets.QMessageBox.StandardButton.Ok, parent)
         self.setInformativeText("The lecture's Phong shading of a triangle mesh, live and offscreen. MIT licence.")

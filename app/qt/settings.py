@@ -16,10 +16,14 @@ import json
 import math
 import os
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from PySide6 import QtCore
 
 from ..core.state import ShadingState, ShadingStateError
+
+if TYPE_CHECKING:
+    import numpy as np
 
 __all__ = ["AppSettings", "MAX_RECENT", "ENV_VAR"]
 
@@ -166,7 +170,7 @@ class AppSettings:
             return None
         return eye
 
-    def set_orbit_eye(self, eye: Sequence[float] | None) -> None:
+    def set_orbit_eye(self, eye: Sequence[float] | np.ndarray | None) -> None:
         self._qs.setValue("view/orbit_eye", "" if eye is None else json.dumps([float(x) for x in eye]))
 
     # -- shading state ----------------------------------------------------------------

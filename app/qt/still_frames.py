@@ -14,6 +14,8 @@ from __future__ import annotations
 import numpy as np
 from PySide6 import QtCore
 
+from meshio_course.mesh import CourseMesh
+
 from ..core.state import ShadingState
 from ..render.mesh_plan import MeshPlan
 from ..render.still_renderer import StillRenderer
@@ -28,7 +30,7 @@ class StillFrames(QtCore.QObject):
     def __init__(self, parent: QtCore.QObject | None = None):
         super().__init__(parent)
         self._renderer: StillRenderer | None = None
-        self._mesh = None
+        self._mesh: CourseMesh | None = None
 
     def _worker(self) -> StillRenderer:
         if self._renderer is None:

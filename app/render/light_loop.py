@@ -21,6 +21,7 @@ import math
 import numpy as np
 from vtkmodules.vtkRenderingCore import vtkActor, vtkCamera, vtkLight, vtkRenderer
 
+from ..core.light import Light
 from ..core.state import ShadingState
 
 __all__ = ["SceneLights", "SHININESS_UNIFORM"]
@@ -85,7 +86,7 @@ class SceneLights:
         self.renderer = renderer
         self.actor = actor
         self.vtk_lights: list[vtkLight] = []
-        self._state_lights = ()
+        self._state_lights: tuple[Light, ...] = ()
         self._blinn = 0
         sp = actor.GetShaderProperty()
         sp.AddFragmentShaderReplacement(

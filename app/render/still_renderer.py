@@ -32,7 +32,7 @@ class StillRenderer:
     def __init__(self, done: Callable[..., None], failed: Callable[..., None]):
         self._done, self._failed = done, failed
         self._lock = threading.Condition()
-        self._mesh = None                 # (mesh, token) to build, newest only
+        self._mesh: tuple[CourseMesh | MeshPlan, int] | None = None     # to build, newest only
         self._requests: dict = {}         # key -> (token, state dict, size, orbit eye)
         self._stop = False
         self._thread = threading.Thread(target=self._run, name="still-frames", daemon=True)

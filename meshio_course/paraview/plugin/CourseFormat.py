@@ -18,6 +18,7 @@ import importlib.machinery
 import importlib.util
 import sys
 from pathlib import Path
+from typing import Any
 
 
 class OnlyThese(importlib.abc.MetaPathFinder):
@@ -40,7 +41,8 @@ class OnlyThese(importlib.abc.MetaPathFinder):
 
 def expose(name: str, folder: str | Path) -> None:
     """Make the package `name` in `folder` importable, after every other finder."""
-    finder = next((f for f in sys.meta_path if type(f).__name__ == "OnlyThese"), None)
+    # by the class's name: ParaView may run this file again, which makes a new class
+    finder: Any = next((f for f in sys.meta_path if type(f).__name__ == "OnlyThese"), None)
     if finder is None:
         finder = OnlyThese()
         sys.meta_path.append(finder)
