@@ -18,8 +18,8 @@ from tools.xvfb import ensure_display
 
 HERE = Path(__file__).resolve().parent
 PARAVIEW_TESTS = HERE / "paraview"
-# folders whose every test drives a window or a child process: all marked slow
-SLOW_FOLDERS = (HERE / "gui", HERE / "e2e", HERE / "paraview")
+# folders whose every test drives a window (or ParaView): all marked slow
+SLOW_FOLDERS = (HERE / "shading_lab" / "qt", HERE / "paraview")
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 os.environ.setdefault("PYVISTA_OFF_SCREEN", "true")

@@ -23,6 +23,7 @@ def run_cli(*args):
                           capture_output=True, text=True, timeout=120)
 
 
+@pytest.mark.slow
 def test_polydata_has_the_mesh_normals_active(teapot):
     poly = convert.to_polydata(teapot)
     vtk_normals = poly.GetPointData().GetNormals()
@@ -43,6 +44,7 @@ def test_from_polydata_triangulates_quads():
     assert m.n_faces == 12 and m.n_points == plane.n_points
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fmt", ["ply", "stl", "vtp", "vtk", "obj"])
 def test_convert_round_trip_through_each_format(tmp_path, teapot_path, teapot, fmt):
     # the extension lies on purpose: formats are recognised by content
@@ -183,6 +185,7 @@ def test_broken_files_of_other_formats_get_one_line_and_no_vtk_log(tmp_path):
         assert not (tmp_path / "out.course").exists()
 
 
+@pytest.mark.slow
 def test_write_errors_name_the_users_path_not_a_temporary_file(tmp_path, teapot_path):
     target = tmp_path / "no such folder" / "out.ply"
     r = run_cli("convert", teapot_path, target)
@@ -193,6 +196,7 @@ def test_write_errors_name_the_users_path_not_a_temporary_file(tmp_path, teapot_
     assert sorted(p.name for p in tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_negative_values_and_usage_errors_on_one_line():
     r = run_cli("normal", "--implicit", "x**2 + y**2 + z**2 - 1", "--at", "-1,0,0")
     assert r.returncode == 0 and "gradient: (-2, 0, 0)" in r.stdout

@@ -33,6 +33,7 @@ def _as_nobody():
     return [setpriv, "--reuid=65534", "--regid=65534", "--clear-groups"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("damage", ["dangling python", "no pip", "another python version"])
 def test_a_broken_venv_is_made_again(tmp_path, damage):
     venv = tmp_path / ".venv"

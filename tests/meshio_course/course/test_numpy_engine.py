@@ -46,6 +46,7 @@ def _run(module, data, stop, cap, marks):
             return status, pos, count, err, out, m
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", range(40))
 def test_scan_agrees_with_the_compiled_kernel(seed, monkeypatch):
     if seed % 3 == 0:

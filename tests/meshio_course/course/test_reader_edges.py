@@ -171,6 +171,7 @@ def _tokens(rng, count):
     return out
 
 
+@pytest.mark.slow
 def test_numbers_of_16_to_19_digits_are_rounded_as_python_rounds_them(tmp_path, monkeypatch):
     """The compiled tokenizer's two-double path (and its hand-back near midpoints) against float()."""
     from decimal import Decimal, getcontext

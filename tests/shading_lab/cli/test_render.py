@@ -88,6 +88,7 @@ def test_headless_path_imports_no_qt_and_no_pyvista(tmp_path):
     assert r.returncode == 0, r.stderr[-2000:]
 
 
+@pytest.mark.slow
 def test_shading_lab_render_process_exit_codes(tmp_path):
     exe = [sys.executable, "-m", "shading_lab", "render"]
     r = subprocess.run(exe + [str(TEAPOT), "-o", str(tmp_path / "t.png"), "--size", "40x30"],

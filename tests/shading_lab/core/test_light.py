@@ -161,6 +161,7 @@ def test_render_a_built_in_surface(tmp_path, capsys):
 
 
 # --------------------------------------------------------------------------- the subdivided sphere
+@pytest.mark.slow
 @pytest.mark.parametrize("level", range(0, 9))
 def test_the_subdivided_tetrahedron_is_a_closed_outward_sphere(level):
     p, f = SubdividedSphere().tessellate(level)

@@ -34,6 +34,7 @@ def _render(mesh, fields, cull_faces, monkeypatch):
     return image, drawn
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("interpolation", ["phong", "gouraud", "flat"])
 @pytest.mark.parametrize("name", list(VIEWS))
 def test_the_culled_picture_is_the_whole_picture(mesh, monkeypatch, name, interpolation):
@@ -63,6 +64,7 @@ def test_a_state_change_after_culling_reaches_the_culled_faces(mesh, monkeypatch
     assert np.array_equal(image, expected)
 
 
+@pytest.mark.slow
 def test_a_face_that_covers_a_pixel_centre_is_kept_and_one_between_centres_is_not():
     points = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0],
                        [2.1, 2.1, 0.0], [2.4, 2.1, 0.0], [2.1, 2.4, 0.0],     # between centres

@@ -1,10 +1,13 @@
-"""The headless view's window (`shading_lab.render.headless`): EGL, which needs no display, unless
-the environment names another class."""
+"""Headless pictures (`shading_lab.render.headless`): `render_image`, and the offscreen window (EGL,
+which needs no display, unless the environment names another class)."""
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
+from shading_lab.core.state import ShadingState
 from shading_lab.render import headless
+from tests.helpers import uv_sphere
 
 
 @pytest.mark.parametrize("named, factory_used", [(None, False), ("vtkEGLRenderWindow", False),
@@ -20,3 +23,14 @@ def test_the_offscreen_window_is_egl_unless_the_environment_names_another(monkey
     window = headless._offscreen_window()
     assert bool(made) == factory_used
     assert factory_used or window.GetClassName() == "vtkEGLRenderWindow"
+
+
+def test_render_image_shapes_and_transparency():
+    s = uv_sphere(12, 6)
+    a = headless.render_image(s, ShadingState(), (64, 48))
+    assert a.shape == (48, 64, 3) and a.dtype == np.uint8
+    b = headless.render_image(s, ShadingState(), (32, 24), scale=2, transparent=True)
+    assert b.shape == (48, 64, 4)
+    assert b[0, 0, 3] == 0 and b[24, 32, 3] == 255          # background clear, sphere opaque
+    assert np.abs(b[..., :3].astype(int) - a.astype(int))[b[..., 3] == 255].max() <= 1
+

@@ -33,6 +33,7 @@ VIEWS = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name, view", [("sphere-uv", v) for v in VIEWS] + [
     ("ellipsoid-uv", "orbit from (2, 3, 4)"), ("sphere", "course")])
 def test_chosen_level_meets_the_bound_and_is_the_coarsest(name, view):
@@ -60,6 +61,7 @@ def test_chosen_level_meets_the_bound_and_is_the_coarsest(name, view):
     assert m2 > MEAN_BOUND or w2 > MAX_BOUND
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("view", list(VIEWS))
 def test_teapot_level_meets_the_bound_on_three_views(view):
     """The teapot hides parts of itself (spout, handle): occlusion contours are masked as
@@ -74,6 +76,7 @@ def test_teapot_level_meets_the_bound_on_three_views(view):
     assert all(r["mean"] > MEAN_BOUND or r["max"] > MAX_BOUND for r in choice.rows[:-1])
 
 
+@pytest.mark.slow
 def test_teapot_level_needs_more_detail_when_bigger_on_screen():
     from shading_lab.core.state import ShadingState
     from shading_lab.render.tessellation import choose_level

@@ -6,6 +6,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+import pytest
+
 from tests.fuzz import run as fuzz
 
 FAKE = r"""
@@ -27,6 +29,7 @@ def _args(tmp_path, **kw):
     return argparse.Namespace(workers=2, timeout=2.0, keep=str(tmp_path / "keep"), seed=1, course=0, other=0, **kw)
 
 
+@pytest.mark.slow
 def test_the_supervisor_counts_crashes_hangs_and_other_exceptions(tmp_path):
     data = [b"ok", b"crash", b"bad", b"hang", b"boom", b"ok", b"exit", b"ok", b"bad"]
     cases = [(("course" if k % 2 else "other", k, "angle"), d) for k, d in enumerate(data)]
@@ -40,6 +43,7 @@ def test_the_supervisor_counts_crashes_hangs_and_other_exceptions(tmp_path):
     assert (tmp_path / "keep" / "course-1.bin").read_bytes() == b"crash"
 
 
+@pytest.mark.slow
 def test_the_real_worker_reads_and_refuses_cleanly(tmp_path, teapot_path):
     cases = [(("course", 0, "max"), teapot_path.read_bytes()), (("course", 1, "area"), b"3 x\n"),
              (("other", 2, "angle"), b"ply\nformat ascii 1.0\nelement vertex -4\nend_header\n")]

@@ -1,5 +1,5 @@
-"""How the commands end and what they refuse: a reader that leaves early, paths that are not
-files, and the atomic writer's promises (fsync, symbolic links, the umask)."""
+"""The atomic writer's promises (`meshio_course.files`): fsync, symbolic links, the umask, nothing
+left behind by a killed write."""
 from __future__ import annotations
 
 import os
@@ -12,7 +12,6 @@ import pytest
 
 import meshio_course as mc
 from meshio_course import files
-from meshio_course.resources import TEAPOT
 
 
 def _reader_gone(args, **kw):
@@ -24,43 +23,8 @@ def _reader_gone(args, **kw):
     return p.wait(timeout=120), err
 
 
-def test_course_mesh_info_into_a_closed_pipe_ends_quietly():
-    rc, err = _reader_gone(["-m", "meshio_course", "info", str(TEAPOT), "--check"])
-    assert rc == 0 and err == ""
-
-
-def test_course_mesh_info_piped_into_head_prints_one_line():
-    r = subprocess.run(f"{sys.executable} -m meshio_course info {TEAPOT} | head -1", shell=True,
-                       capture_output=True, text=True, timeout=120)
-    assert r.stdout.startswith("Center: (") and r.stdout.count("\n") == 1 and r.stderr == ""
-
-
-@pytest.mark.parametrize("kind", ["fifo", "folder", "missing", "device"])
-def test_paths_that_are_not_mesh_files_are_refused_at_once(tmp_path, kind):
-    path = {"fifo": tmp_path / "pipe", "folder": tmp_path, "missing": tmp_path / "nope.obj",
-            "device": "/dev/zero"}[kind]
-    if kind == "fifo":
-        os.mkfifo(path)
-    r = subprocess.run([sys.executable, "-m", "meshio_course", "info", str(path)], capture_output=True,
-                       text=True, timeout=60)
-    assert r.returncode == 2 and r.stderr.count("\n") == 1 and str(path) in r.stderr
-    assert {"fifo": "not a regular file", "folder": "folder", "missing": "no such file",
-            "device": "not a regular file"}[kind] in r.stderr
-
-
 def _mesh():
     return mc.CourseMesh(np.eye(3), [[0, 1, 2]], np.tile([0.0, 0.0, 1.0], (3, 1)))
-
-
-def test_atomic_writes_go_through_a_symbolic_link(tmp_path):
-    real = tmp_path / "real.obj"
-    real.write_text("old")
-    link = tmp_path / "link.obj"
-    link.symlink_to(real)
-    mc.write(link, _mesh())
-    assert link.is_symlink() and os.readlink(link) == str(real)
-    assert mc.read(real).n_faces == 1
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.obj", "real.obj"]
 
 
 def _scheme(monkeypatch, tmp_path, scheme):
@@ -74,6 +38,28 @@ def _scheme(monkeypatch, tmp_path, scheme):
     os.close(fd)
 
 
+_KILLED_MID_WRITE = """
+import os, signal, sys
+from meshio_course.files import atomic_path
+with atomic_path(sys.argv[1], ".tmp") as tmp:
+    with open(tmp, "wb") as f:
+        f.write(b"x" * (1 << 20))
+        f.flush()
+        os.kill(os.getpid(), signal.SIGKILL)
+"""
+
+
+def test_atomic_writes_go_through_a_symbolic_link(tmp_path):
+    real = tmp_path / "real.obj"
+    real.write_text("old")
+    link = tmp_path / "link.obj"
+    link.symlink_to(real)
+    mc.write(link, _mesh())
+    assert link.is_symlink() and os.readlink(link) == str(real)
+    assert mc.read(real).n_faces == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.obj", "real.obj"]
+
+
 @pytest.mark.parametrize("scheme", ["unnamed", "named"])
 def test_atomic_writes_are_flushed_to_disk_before_the_file_gets_its_name(tmp_path, monkeypatch, scheme):
     _scheme(monkeypatch, tmp_path, scheme)
@@ -84,17 +70,6 @@ def test_atomic_writes_are_flushed_to_disk_before_the_file_gets_its_name(tmp_pat
     monkeypatch.setattr(files, "_into_place", lambda fd, t: (events.append("name"), real_into_place(fd, t))[1])
     mc.write(tmp_path / "m.obj", _mesh())
     assert events[:2] == ["fsync", "name"] and mc.read(tmp_path / "m.obj").n_faces == 1
-
-
-_KILLED_MID_WRITE = """
-import os, signal, sys
-from meshio_course.files import atomic_path
-with atomic_path(sys.argv[1], ".tmp") as tmp:
-    with open(tmp, "wb") as f:
-        f.write(b"x" * (1 << 20))
-        f.flush()
-        os.kill(os.getpid(), signal.SIGKILL)
-"""
 
 
 @pytest.mark.parametrize("target_exists", [False, True])
@@ -152,9 +127,3 @@ def test_the_umask_is_read_without_changing_it():
         os.umask(mask)
     assert r.stdout.strip() == "0o27"
 
-
-def test_warm_up_loads_the_compiled_tokenizer():
-    code = ("import sys; from meshio_course import warm_up; warm_up(); "
-            "assert 'meshio_course.course.compiled' in sys.modules; print('ok')")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
-    assert r.returncode == 0 and r.stdout.strip() == "ok", r.stderr

@@ -1,25 +1,11 @@
-"""Headless rendering: render_image and the atomic save_image (the command itself:
-tests/shading_lab/cli/test_render.py)."""
+"""Image files (`shading_lab.render.images`): the atomic save_image and the PNG encoder."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 from PIL import Image
 
-from shading_lab.core.state import ShadingState
-from shading_lab.render import headless as render
 from shading_lab.render.images import ImageSaveError, save_image
-from tests.helpers import uv_sphere
-
-
-def test_render_image_shapes_and_transparency():
-    s = uv_sphere(12, 6)
-    a = render.render_image(s, ShadingState(), (64, 48))
-    assert a.shape == (48, 64, 3) and a.dtype == np.uint8
-    b = render.render_image(s, ShadingState(), (32, 24), scale=2, transparent=True)
-    assert b.shape == (48, 64, 4)
-    assert b[0, 0, 3] == 0 and b[24, 32, 3] == 255          # background clear, sphere opaque
-    assert np.abs(b[..., :3].astype(int) - a.astype(int))[b[..., 3] == 255].max() <= 1
 
 
 def test_save_image_is_atomic(tmp_path, monkeypatch):
@@ -44,3 +30,4 @@ def test_png_encoder_round_trips(tmp_path):
         a = rng.integers(0, 256, (17, 23, c), dtype=np.uint8)
         save_image(tmp_path / f"r{c}.png", a)
         assert (np.asarray(Image.open(tmp_path / f"r{c}.png")) == a).all()
+

@@ -1,8 +1,8 @@
-"""The end-to-end scenario, run by tests/e2e/test_window_e2e.py in a process of its own on a
+"""The end-to-end scenario, run by tests/shading_lab/qt/e2e/test_window_e2e.py in a process of its own on a
 display with a window manager: the real window, driven by real X input (xdotool), checked
 from inside.  Prints one JSON line: each step's name and "ok" or what went wrong.
 
-    python -m tests.e2e.driver SPHERE BAD OUT_PNG SETTINGS
+    python -m tests.shading_lab.qt.e2e.driver SPHERE BAD OUT_PNG SETTINGS
 """
 from __future__ import annotations
 

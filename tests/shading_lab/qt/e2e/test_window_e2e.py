@@ -1,5 +1,5 @@
 """The window end to end, with real X input: a display of its own (Xvfb), a window manager
-(openbox) and xdotool drive tests/e2e/driver.py, which opens a file through the File menu and
+(openbox) and xdotool drive tests/shading_lab/qt/e2e/driver.py, which opens a file through the File menu and
 its dialog, drags the ks slider, orbits and comes back to the same course picture, exports a
 screenshot through the menu, opens a bad file and quits with Ctrl+Q."""
 from __future__ import annotations
@@ -55,7 +55,7 @@ def test_the_window_with_real_mouse_and_keyboard(desktop, tmp_path):
     env = dict(os.environ, DISPLAY=desktop, QT_QPA_PLATFORM="xcb", PYTHONPATH=str(ROOT),
                SHADING_LAB_SETTINGS=str(tmp_path / "settings.ini"))
     env.pop("VTK_DEFAULT_OPENGL_WINDOW", None)
-    r = subprocess.run([sys.executable, "-m", "tests.e2e.driver", sphere, bad, tmp_path / "shot.png",
+    r = subprocess.run([sys.executable, "-m", "tests.shading_lab.qt.e2e.driver", sphere, bad, tmp_path / "shot.png",
                         tmp_path / "settings.ini"], env=env, cwd=ROOT, capture_output=True, text=True, timeout=600)
     line = [ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")]
     assert line, r.stdout[-2000:] + r.stderr[-3000:]

@@ -1,1 +1,0 @@
-"""GUI tests (pytest-qt, real widgets under Xvfb)."""
