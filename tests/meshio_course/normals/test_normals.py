@@ -8,7 +8,7 @@ import pytest
 
 from meshio_course import normals as N
 from meshio_course.mesh import CourseMesh
-from meshio_course.normals import _kernels as K
+from meshio_course.normals import _accumulate, _path
 from meshio_course.surfaces import icosphere
 
 
@@ -419,12 +419,11 @@ def test_parallel_path_matches_serial_and_checks_indices(monkeypatch):
     p, f = icosphere(4)
     rng = np.random.default_rng(7)
     p = p + rng.normal(scale=1e-3, size=p.shape)
-    monkeypatch.setattr(K, "_BLOCK", 1000)          # many blocks on a small mesh
-    monkeypatch.setattr(K, "_VBLOCK", 700)
+    monkeypatch.setattr(_accumulate, "_VBLOCK", 700)  # many blocks on a small mesh
     for w in N.WEIGHTINGS:
-        monkeypatch.setattr(K, "FORCE_THREADS", 1)
+        monkeypatch.setattr(_path, "FORCE_THREADS", 1)
         serial = N.vertex_normals(p, f, w)
-        monkeypatch.setattr(K, "FORCE_THREADS", 3)
+        monkeypatch.setattr(_path, "FORCE_THREADS", 3)
         par = N.vertex_normals(p, f, w)
         np.testing.assert_allclose(par, serial, atol=1e-14)
     bad = f.copy()

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from meshio_course.normals import WEIGHTINGS, _numpy, vertex_normals, vertex_normals_report
-from meshio_course.normals import _kernels as K
+from meshio_course.normals import _path
 from meshio_course.teapot import tessellate_teapot
 
 
@@ -26,7 +26,7 @@ def permuted(p, f, perm):
 @pytest.fixture(scope="module")
 def orders():
     p, f, _ = tessellate_teapot(40)
-    assert f.shape[0] >= K.RENUMBER_MIN_FACES
+    assert f.shape[0] >= _path.RENUMBER_MIN_FACES
     rng = np.random.default_rng(3)
     perms = {"file": np.arange(p.shape[0]),
              "sorted": np.lexsort((p[:, 2], p[:, 1], p[:, 0])),
@@ -35,17 +35,17 @@ def orders():
 
 
 def test_the_kernels_renumber_the_scattered_orders_only(orders):
-    chosen = {name: K._poor_locality(f, p.shape[0]) for name, (p, f, _) in orders.items()}
+    chosen = {name: _path.path_for(f, p.shape[0]).renumbered for name, (p, f, _) in orders.items()}
     assert chosen == {"file": False, "sorted": True, "random": True}
     p, f, _ = orders["file"]
     shuffled_faces = f[np.random.default_rng(4).permutation(f.shape[0])]
-    assert not K._poor_locality(shuffled_faces, p.shape[0])   # no numbering helps those
+    assert not _path.path_for(shuffled_faces, p.shape[0]).renumbered   # no numbering helps those
 
 
 @pytest.mark.parametrize("threads", [1, 2])
 @pytest.mark.parametrize("weighting", WEIGHTINGS)
 def test_the_same_bits_in_every_vertex_order(orders, weighting, threads, monkeypatch):
-    monkeypatch.setattr(K, "FORCE_THREADS", threads)
+    monkeypatch.setattr(_path, "FORCE_THREADS", threads)
     results = {}
     for name, (p, f, perm) in orders.items():
         n = vertex_normals(p, f, weighting)
@@ -62,7 +62,7 @@ def test_the_same_bits_in_every_vertex_order(orders, weighting, threads, monkeyp
 def test_renumbered_meshes_keep_every_rule(orders):
     """Isolated and cancelled vertices and bad indices, on a shuffled (renumbered) mesh."""
     p, f, perm = orders["random"]
-    assert K._poor_locality(f, p.shape[0])
+    assert _path.path_for(f, p.shape[0]).renumbered
     n = p.shape[0]
     p2 = np.concatenate([p, [[5.0, 0, 0]]])                 # vertex n: on no face
     f2 = np.concatenate([f, f[:1][:, [0, 2, 1]]])           # face 0 again, wound oppositely

@@ -11,6 +11,7 @@ import pytest
 
 from meshio_course.normals import WEIGHTINGS, vertex_normals
 from meshio_course.normals import _kernels as K
+from meshio_course.normals import _path
 from meshio_course.teapot import tessellate_teapot
 
 
@@ -97,7 +98,7 @@ def test_non_finite_points_are_a_value_error():
 @pytest.fixture(scope="module")
 def large_mesh():
     p, f, _ = tessellate_teapot(64)          # 262,144 triangles: the lanes path
-    assert f.shape[0] >= K.PARALLEL_MIN_FACES
+    assert f.shape[0] >= _path.PARALLEL_MIN_FACES
     return p, f
 
 
@@ -106,11 +107,11 @@ def test_large_meshes_give_the_same_bits_for_any_threads_and_every_run(large_mes
     p, f = large_mesh
     results = []
     for threads in (1, 2, 3, 2, 1):
-        monkeypatch.setattr(K, "FORCE_THREADS", threads)
+        monkeypatch.setattr(_path, "FORCE_THREADS", threads)
         results.append(vertex_normals(p, f, weighting))
     for r in results[1:]:
         assert np.array_equal(r, results[0])
-    monkeypatch.setattr(K, "FORCE_THREADS", None)
+    monkeypatch.setattr(_path, "FORCE_THREADS", None)
     assert np.array_equal(vertex_normals(p, f, weighting), results[0])
 
 
@@ -121,6 +122,6 @@ def test_lanes_of_a_scrambled_mesh_cover_every_vertex(large_mesh, monkeypatch):
     rng = np.random.default_rng(1)
     f = f[rng.permutation(len(f))]
     lanes = K.vertex_normals(p, f, "angle")
-    monkeypatch.setattr(K, "PARALLEL_MIN_FACES", 10 ** 12)
+    monkeypatch.setattr(_path, "PARALLEL_MIN_FACES", 10 ** 12)
     serial = K.vertex_normals(p, f, "angle")
     np.testing.assert_allclose(lanes, serial, rtol=0, atol=1e-12)
