@@ -172,10 +172,24 @@ def normal_lengths(normals) -> tuple[np.ndarray, np.ndarray]:
     return length, broken
 
 
-def unit_rows(normals) -> np.ndarray:
-    """Rows of finite non-zero normals scaled to unit length (by their largest component first)."""
-    unit = normals / np.max(np.abs(normals), axis=1, keepdims=True)
-    return unit / np.sqrt(np.einsum("ij,ij->i", unit, unit))[:, None]
+def unit_rows(normals, *, fallback=None) -> np.ndarray:
+    """Rows (the last axis: one vector, or an (n, 3) array) scaled to unit length, by their largest
+    component first so that neither 1e-161 nor 1.8e308 under- or overflows on the way.
+
+    Without `fallback` every row must be finite and non-zero; with it, a row that is zero or not
+    finite becomes `fallback` (e.g. (0, 0, 1))."""
+    normals = np.asarray(normals)
+    if fallback is None:
+        unit = normals / np.max(np.abs(normals), axis=-1, keepdims=True)
+        return unit / np.sqrt(np.einsum("...i,...i->...", unit, unit))[..., None]
+    normals = normals.astype(np.float64, copy=False)
+    with np.errstate(invalid="ignore", over="ignore"):
+        big = np.max(np.abs(normals), axis=-1, keepdims=True)
+        ok = np.isfinite(big) & (big > 0)
+        unit = normals / np.where(ok, big, 1.0)
+        length = np.sqrt(np.einsum("...i,...i->...", unit, unit))[..., None]
+        ok &= np.isfinite(length)
+    return np.where(ok, unit / np.where(ok, length, 1.0), np.asarray(fallback, dtype=np.float64))
 
 
 def settle_given(points, faces, normals=None) -> tuple[np.ndarray | None, list[str]]:

@@ -81,13 +81,17 @@ def _vertex_kernels():
     return _compiled()
 
 
-def face_normals(points, faces) -> np.ndarray:
+def face_normals(points, faces, *, fallback=None) -> np.ndarray:
     """Unit face normals (m, 3) float64, right-hand rule on (i, j, k).
 
     A degenerate face (zero area or a repeated index) has no normal: its row is
-    (0, 0, 0), the only non-unit rows this returns.
+    (0, 0, 0), the only non-unit rows this returns, or `fallback` (e.g. (0, 0, 1))
+    where one is given.
     """
-    return _compiled().face_normals(points, faces)
+    out = _compiled().face_normals(points, faces)
+    if fallback is not None:
+        out[~np.any(out != 0, axis=1)] = np.asarray(fallback, dtype=np.float64)
+    return out
 
 
 def vertex_normals(points, faces, weighting: str = "angle") -> np.ndarray:

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from ..mesh import unit_rows
 from ..teapot import tessellate_teapot
 from .expressions import SurfaceError
 from .grids import SubdividedSphere
@@ -80,9 +81,7 @@ def known_normals(points) -> tuple[np.ndarray | None, str]:
     for steps in (4, 3, 5, 6, 8):
         tp, _, ex = tessellate_teapot(steps)
         if tp.shape == p.shape and np.allclose(tp, p, atol=1e-3 * float(np.ptp(p))):
-            length = np.linalg.norm(ex, axis=1, keepdims=True)
-            n = np.divide(ex, length, out=np.full_like(ex, np.nan), where=length > 0)
-            return n, "Bezier teapot"
+            return unit_rows(ex, fallback=(np.nan, np.nan, np.nan)), "Bezier teapot"
         if tp.shape[0] > p.shape[0]:
             break
     return None, "no analytic surface is known for this mesh"

@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 
+from ..mesh import unit_rows
+
 __all__ = ["grid_tessellate", "subdivide", "icosphere", "SubdividedSphere"]
 
 
@@ -75,7 +77,7 @@ def subdivide(p: np.ndarray, f: np.ndarray, levels: int) -> tuple[np.ndarray, np
         uniq, inv = np.unique(e, axis=0, return_inverse=True)
         inv = inv.ravel()
         mid = p[uniq[:, 0]] + p[uniq[:, 1]]
-        mid /= np.linalg.norm(mid, axis=1, keepdims=True)
+        mid = unit_rows(mid)
         m = f.shape[0]
         a = inv[:m] + p.shape[0]
         b = inv[m:2 * m] + p.shape[0]
@@ -108,7 +110,7 @@ class SubdividedSphere:
     @staticmethod
     def normal(points) -> np.ndarray:
         p = np.asarray(points, dtype=np.float64)
-        return p / np.linalg.norm(p, axis=-1, keepdims=True)
+        return unit_rows(p)
 
 
 def icosphere(subdivisions: int = 3):
@@ -121,5 +123,4 @@ def icosphere(subdivisions: int = 3):
                   [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2],
                   [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10],
                   [8, 6, 7], [9, 8, 1]], dtype=np.int64)
-    p /= np.linalg.norm(p, axis=1, keepdims=True)
-    return subdivide(p, f, subdivisions)
+    return subdivide(unit_rows(p), f, subdivisions)

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import bezier
+from ..mesh import unit_rows
 from ..teapot import COURSE_ROTATION, to_course_frame
 from .parametric import ParametricSurface
 
@@ -61,7 +62,7 @@ class BezierSurface:
         p, f, exact, where = bezier.tessellate(self.control, self.patches, int(k))
         f = f[(f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])]
         length = np.linalg.norm(exact, axis=1)
-        n = exact / np.where(length > 0, length, 1.0)[:, None]
+        n = unit_rows(exact, fallback=(0.0, 0.0, 0.0))
         for i in np.flatnonzero(length <= 1e-12 * max(float(length.max()), 1e-300)):
             n[i] = self.normal(int(where[i, 0]), where[i, 1], where[i, 2], course=False)
         if course:
