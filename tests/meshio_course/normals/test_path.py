@@ -1,5 +1,7 @@
-"""Vertex normals do not depend on the vertices' order: the same bits in the file's order, sorted
-by coordinate and shuffled, once the permutation is undone.
+"""The path a mesh's vertex normals take (`_path.path_for`: threads, renumbered or not) is decided by
+the data alone, the same on every call; and the normals do not depend on the vertices' order:
+the same bits in the file's order, sorted by coordinate and shuffled, once the permutation is
+undone.
 
 The promise (meshio_course/normals/__init__.py): every vertex sums its faces in face order, so
 renumbering the vertices (as the caller may, or as the kernels do internally for locality)
@@ -12,8 +14,10 @@ import numpy as np
 import pytest
 
 from meshio_course.normals import WEIGHTINGS, _numpy, vertex_normals, vertex_normals_report
-from meshio_course.normals import _path
+from meshio_course.normals import _kernels, _path
 from meshio_course.teapot import tessellate_teapot
+
+STEPS = 40
 
 
 def permuted(p, f, perm):
@@ -25,7 +29,7 @@ def permuted(p, f, perm):
 
 @pytest.fixture(scope="module")
 def orders():
-    p, f, _ = tessellate_teapot(40)
+    p, f, _ = tessellate_teapot(STEPS)
     assert f.shape[0] >= _path.RENUMBER_MIN_FACES
     rng = np.random.default_rng(3)
     perms = {"file": np.arange(p.shape[0]),
@@ -40,6 +44,68 @@ def test_the_kernels_renumber_the_scattered_orders_only(orders):
     p, f, _ = orders["file"]
     shuffled_faces = f[np.random.default_rng(4).permutation(f.shape[0])]
     assert not _path.path_for(shuffled_faces, p.shape[0]).renumbered   # no numbering helps those
+
+
+def face_orders(f):
+    """The teapot's faces (patch by patch, rows of STEPS cells, two triangles a cell) by columns, by
+    tiles of 16 x 16 cells, and rows of all patches interleaved (more than one new vertex per
+    face in a window of 512 faces)."""
+    cell = np.arange(f.shape[0]) // 2
+    patch, row, col = cell // STEPS ** 2, cell % STEPS ** 2 // STEPS, cell % STEPS
+    return {"columns": np.lexsort((row, col, patch)),
+            "tiles": np.lexsort((col, row, col // 16, row // 16, patch)),
+            "interleaved": np.lexsort((col, patch, row))}
+
+
+def test_coherent_faces_in_any_order_are_renumbered_when_their_vertices_are_scattered(orders):
+    for name, order in face_orders(orders["file"][1]).items():
+        for vertices in ("file", "sorted", "random"):
+            p, f, _ = orders[vertices]
+            loc = _path.locality(f[order], p.shape[0])
+            assert loc.coherent, (name, vertices)
+            assert _path.path_for(f[order], p.shape[0]).renumbered == (vertices != "file"), (name, vertices)
+    p, f, _ = orders["file"]
+    interleaved = f[face_orders(f)["interleaved"]]
+    loc = _path.locality(interleaved, p.shape[0])
+    assert loc.touched > loc.faces                # the old rule's limit: at most one vertex a face
+
+
+@pytest.fixture(scope="module")
+def large():
+    """A mesh above PARALLEL_MIN_FACES, with its vertices sorted (so renumbered) and not."""
+    p, f, _ = tessellate_teapot(64)
+    assert f.shape[0] >= _path.PARALLEL_MIN_FACES
+    return {"file": (p, f), "sorted": permuted(p, f, np.lexsort((p[:, 2], p[:, 1], p[:, 0])))}
+
+
+@pytest.mark.parametrize("vertices", ["file", "sorted"])
+def test_the_same_input_takes_the_same_path_on_every_call(large, vertices, monkeypatch):
+    """The kernels that run, call after call, are the ones path_for names, and path_for answers
+    from the arrays' values alone (a copy gets the same answer; a clock that jumps changes
+    nothing)."""
+    p, f = large[vertices]
+    ran = []
+
+    def spy(name, fn):
+        def run(*args):
+            ran.append(name)
+            return fn(*args)
+        monkeypatch.setattr(_kernels, fn.__name__, run)
+    spy("renumbered", _kernels._vertex_normals_renumbered)
+    spy("parallel", _kernels._vertex_normals_par)
+    spy("serial", _kernels._vertex_normals_serial)
+    ticks = iter(np.random.default_rng(5).random(10_000) * 1e3)
+    monkeypatch.setattr("time.perf_counter", lambda: float(next(ticks)))
+    monkeypatch.setattr("time.monotonic", lambda: float(next(ticks)))
+    path = _path.path_for(f, p.shape[0])
+    first = vertex_normals(p, f, "area")
+    for _ in range(11):
+        assert np.array_equal(vertex_normals(p, f, "area"), first)
+        assert _path.path_for(f.copy(), p.shape[0]) == path
+    want = "renumbered" if path.renumbered else ("parallel" if path.threads > 1 else "serial")
+    assert ran == [want] * 12
+    assert path.renumbered == (vertices == "sorted")
+    assert path.threads == _path.THREADS
 
 
 @pytest.mark.parametrize("threads", [1, 2])
