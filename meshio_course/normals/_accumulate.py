@@ -18,8 +18,6 @@ from ._geometry import _SAFE_HI, _SAFE_LO, _edges, _geometry, _geometry_scaled, 
 from ._numpy import CANCEL_TOL, DEGENERATE_TOL
 from ._weights import _weights_mode
 
-_VBLOCK = 65536          # vertices per work item of the parallel path's normalisation
-
 
 @njit(cache=True, inline="always")
 def _add(acc, v, w, cx, cy, cz, cn):
@@ -221,52 +219,73 @@ def _pool(workers):
 
 
 def _run_blocks(nthreads, nblocks, job):
-    """Run job(block) for every block; threads take the next free block (so a thread the OS
-    preempts just does fewer).  The calling thread works too."""
+    """Run job(block) for every block; threads take the next free block, the calling thread too,
+    and it returns once every block is done.  A worker the OS preempts just does fewer, and one
+    that wakes after the last block was taken finds none and touches nothing, so it is not
+    waited for."""
+    if nblocks <= 0:
+        return
     counter = itertools.count()
+    lock = threading.Lock()
+    done = [0]
+    finished = threading.Event()
+    errors = []
 
     def worker():
         while True:
             b = next(counter)          # atomic under the GIL
             if b >= nblocks:
                 return
-            job(b)
-    futures = [_pool(nthreads - 1).submit(worker) for _ in range(1, nthreads)]
+            try:
+                job(b)
+            except BaseException as exc:   # raised in the caller, below
+                errors.append(exc)
+            with lock:
+                done[0] += 1
+                if done[0] == nblocks:
+                    finished.set()
+    for _ in range(1, nthreads):
+        _pool(nthreads - 1).submit(worker)
     worker()
-    for fut in futures:
-        fut.result()
+    finished.wait()
+    if errors:
+        raise errors[0]
 
 
-def _cuts(n, nthreads):
-    """The runs of vertices the threads own: thread t owns cuts[t]..cuts[t+1]-1."""
-    return (np.arange(nthreads + 1, dtype=np.int64) * n) // nthreads
+def _cuts(n, nblocks):
+    """The runs of vertices the blocks own: block t owns cuts[t]..cuts[t+1]-1."""
+    return (np.arange(nblocks + 1, dtype=np.int64) * n) // nblocks
+
+
+# Blocks of vertices per thread on a renumbered mesh (whose blocks' faces lie in narrow spans):
+# a thread the OS preempts then holds up a quarter of its share, not all of it.
+BLOCKS_PER_THREAD = 4
 
 
 def _vertex_normals_par(p, faces, s, es, mode, nthreads, dest=_SAME, spans=None):
-    """`_vertex_normals_serial` on `nthreads` threads: each owns a run of vertices (`_cuts`) and
-    sums, over all faces in face order (or faces spans[t]..spans[t+1]-1 of a renumbered mesh,
-    which hold every face that touches its run), the contributions to its own (the others it
-    passes over), into one shared buffer; then blocks of vertices are normalised.  Every vertex
-    sums the same terms in the same order as the serial kernel: the same bits for any threads."""
+    """`_vertex_normals_serial` on `nthreads` threads: blocks of vertices (`_cuts`), taken by the
+    threads in turn, each summing, over all faces in face order (or over faces spans[t, 0] to
+    spans[t, 1] - 1 of a renumbered mesh, which hold every face that touches block t), the
+    contributions to its own vertices (the others it passes over), into one
+    shared buffer, and normalises them.  Every vertex sums the same terms in the same order as
+    the serial kernel: the same bits for any threads and any blocks."""
     n = p.shape[0]
     out = np.empty((n, 3), np.float64)
     vstatus = np.zeros(n, np.uint8)
     acc = np.zeros((n, 4), np.float64)
-    cuts = _cuts(n, nthreads)
-    bads = np.zeros(nthreads, np.int64)
+    nblocks = nthreads if spans is None else spans.shape[0]
+    cuts = _cuts(n, nblocks)
+    bads = np.zeros(nblocks, np.int64)
+    flags = np.zeros(nblocks, np.int64)
 
-    def acc_job(t):
+    def job(t):
         ft = faces if spans is None else faces[spans[t, 0]:spans[t, 1]]
         bads[t] = _accumulate(p, ft, s, es, mode, acc, cuts[t], cuts[t + 1])
-    _run_blocks(nthreads, nthreads, acc_job)
+        if bads[t] >= 0:           # the block owns its vertices: their sums are complete
+            flags[t] = _finalize_range(acc, out, vstatus, cuts[t], cuts[t + 1], dest)
+    _run_blocks(nthreads, nblocks, job)
     if bads.min() < 0:
         return out, vstatus, int(bads.min()), 0
-    nvb = (n + _VBLOCK - 1) // _VBLOCK
-    flags = np.zeros(max(nvb, 1), np.int64)
-
-    def fin_job(b):
-        flags[b] = _finalize_range(acc, out, vstatus, b * _VBLOCK, (b + 1) * _VBLOCK, dest)
-    _run_blocks(nthreads, nvb, fin_job)
     return out, vstatus, int(bads.sum()), int(flags.sum())
 
 

@@ -16,11 +16,14 @@ import numpy as np
 from numba import njit
 
 __all__ = ["Path", "Locality", "path_for", "locality", "PARALLEL_MIN_FACES", "RENUMBER_MIN_FACES",
-           "THREADS", "FORCE_THREADS", "FORCE_RENUMBER"]
+           "PARALLEL_MIN_CPUS", "THREADS", "FORCE_THREADS", "FORCE_RENUMBER"]
 
 # Meshes with fewer faces run the serial kernel (a thread launch costs more than it saves
 # there); set to a huge number to force serial everywhere.
 PARALLEL_MIN_FACES = 200_000
+# Fewer CPUs run the serial kernel at any size: with two, the threads' extra reading (each block
+# of vertices passes over every face) leaves little to gain, and the other CPU is often busy.
+PARALLEL_MIN_CPUS = 3
 # Below this the points and the sums fit in cache and the numbering does not matter; set to a
 # huge number to never renumber.
 RENUMBER_MIN_FACES = 65536
@@ -112,10 +115,11 @@ def _windows(faces, n, starts, size):
 
 def path_for(faces: np.ndarray, n: int) -> Path:
     """The path `vertex_normals` takes for `faces` (m, 3) int64 over `n` vertices: `THREADS`
-    threads from `PARALLEL_MIN_FACES` faces on, else one; renumbered from `RENUMBER_MIN_FACES`
+    threads from `PARALLEL_MIN_FACES` faces on where `PARALLEL_MIN_CPUS` CPUs or more are there,
+    else one; renumbered from `RENUMBER_MIN_FACES`
     faces on when the faces are coherent but their vertices scattered (`Locality`)."""
     m = faces.shape[0]
-    threads = 1 if m < PARALLEL_MIN_FACES else THREADS
+    threads = THREADS if m >= PARALLEL_MIN_FACES and THREADS >= PARALLEL_MIN_CPUS else 1
     if FORCE_THREADS:
         threads = int(FORCE_THREADS)
     if FORCE_RENUMBER is not None:

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ._accumulate import _cuts, _vertex_normals_par, _vertex_normals_serial
+from ._accumulate import BLOCKS_PER_THREAD, _cuts, _vertex_normals_par, _vertex_normals_serial
 
 
 @njit(cache=True, nogil=True)
@@ -83,6 +83,6 @@ def _vertex_normals_renumbered(p, faces, s, es, mode, nthreads):
     if used < 0:
         return np.empty((n, 3), np.float64), np.zeros(n, np.uint8), used, 0
     if nthreads > 1:
-        spans = _spans(nf, born, _cuts(n, nthreads))
+        spans = _spans(nf, born, _cuts(n, BLOCKS_PER_THREAD * nthreads))
         return _vertex_normals_par(pn, nf, s, es, mode, nthreads, old, spans)
     return _vertex_normals_serial(pn, nf, s, es, mode, old)

@@ -9,9 +9,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from meshio_course.normals import WEIGHTINGS, vertex_normals
+from meshio_course.normals import WEIGHTINGS, _path, vertex_normals
 from meshio_course.normals import _kernels as K
-from meshio_course.normals import _path
 from meshio_course.teapot import tessellate_teapot
 
 

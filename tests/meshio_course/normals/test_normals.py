@@ -8,7 +8,7 @@ import pytest
 
 from meshio_course import normals as N
 from meshio_course.mesh import CourseMesh
-from meshio_course.normals import _accumulate, _path
+from meshio_course.normals import _path
 from meshio_course.surfaces import icosphere
 
 
@@ -419,7 +419,6 @@ def test_parallel_path_matches_serial_and_checks_indices(monkeypatch):
     p, f = icosphere(4)
     rng = np.random.default_rng(7)
     p = p + rng.normal(scale=1e-3, size=p.shape)
-    monkeypatch.setattr(_accumulate, "_VBLOCK", 700)  # many blocks on a small mesh
     for w in N.WEIGHTINGS:
         monkeypatch.setattr(_path, "FORCE_THREADS", 1)
         serial = N.vertex_normals(p, f, w)

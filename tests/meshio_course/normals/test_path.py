@@ -13,8 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from meshio_course.normals import WEIGHTINGS, _numpy, vertex_normals, vertex_normals_report
-from meshio_course.normals import _kernels, _path
+from meshio_course.normals import WEIGHTINGS, _kernels, _numpy, _path, vertex_normals, vertex_normals_report
 from meshio_course.teapot import tessellate_teapot
 
 STEPS = 40
@@ -105,7 +104,7 @@ def test_the_same_input_takes_the_same_path_on_every_call(large, vertices, monke
     want = "renumbered" if path.renumbered else ("parallel" if path.threads > 1 else "serial")
     assert ran == [want] * 12
     assert path.renumbered == (vertices == "sorted")
-    assert path.threads == _path.THREADS
+    assert path.threads == (_path.THREADS if _path.THREADS >= _path.PARALLEL_MIN_CPUS else 1)
 
 
 @pytest.mark.parametrize("threads", [1, 2])
