@@ -7,7 +7,10 @@ S(u, v) = sum_i sum_j B_i(u) B_j(v) P[4i + j], u, v in [0, 1].
 """
 from __future__ import annotations
 
+import os
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .mesh import weld
 from .resources import TEAPOT_PATCHES
@@ -15,7 +18,7 @@ from .resources import TEAPOT_PATCHES
 __all__ = ["read_patches", "bernstein", "evaluate", "tessellate", "TEAPOT_PATCHES"]
 
 
-def read_patches(path=TEAPOT_PATCHES) -> tuple[np.ndarray, np.ndarray]:
+def read_patches(path: str | os.PathLike[str] = TEAPOT_PATCHES) -> tuple[np.ndarray, np.ndarray]:
     """Return (control_points (P, 3) float64, patches (K, 16) int64)."""
     tokens = []
     with open(path, encoding="utf-8") as f:
@@ -35,7 +38,7 @@ def read_patches(path=TEAPOT_PATCHES) -> tuple[np.ndarray, np.ndarray]:
     return cp, patches
 
 
-def bernstein(t) -> tuple[np.ndarray, np.ndarray]:
+def bernstein(t: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Cubic Bernstein basis and its derivative at t: two arrays of shape t.shape + (4,)."""
     t = np.asarray(t, dtype=np.float64)[..., None]
     s = 1.0 - t
@@ -45,7 +48,7 @@ def bernstein(t) -> tuple[np.ndarray, np.ndarray]:
     return b, db
 
 
-def evaluate(control: np.ndarray, u, v) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def evaluate(control: np.ndarray, u: ArrayLike, v: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Evaluate one patch, `control` (16, 3) or (4, 4, 3) row-major, at broadcast (u, v).
 
     Returns S, dS/du, dS/dv, each of shape broadcast(u, v).shape + (3,).  The row
@@ -61,7 +64,8 @@ def evaluate(control: np.ndarray, u, v) -> tuple[np.ndarray, np.ndarray, np.ndar
     return s, su, sv
 
 
-def tessellate(control: np.ndarray, patches: np.ndarray, steps: int, weld_tol: float = 1e-9):
+def tessellate(control: np.ndarray, patches: np.ndarray, steps: int,
+               weld_tol: float = 1e-9) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Sample every patch at u, v in {0, 1/steps, ..., 1} and triangulate, welded.
 
     Points are emitted patch by patch with u varying fastest; a point an earlier patch
@@ -78,7 +82,10 @@ def tessellate(control: np.ndarray, patches: np.ndarray, steps: int, weld_tol: f
     vv, uu = np.meshgrid(t, t, indexing="ij")           # u varies fastest
     uc = (t[:-1] + t[1:]) / 2
     vc, ucg = np.meshgrid(uc, uc, indexing="ij")
-    samples, exact, centre_normals, where = [], [], [], []
+    samples: list[np.ndarray] = []
+    exact: list[np.ndarray] = []
+    centre_normals: list[np.ndarray] = []
+    where: list[np.ndarray] = []
     for k, patch in enumerate(patches):
         s, su, sv = evaluate(control[patch], uu.ravel(), vv.ravel())
         samples.append(s)
@@ -86,9 +93,9 @@ def tessellate(control: np.ndarray, patches: np.ndarray, steps: int, weld_tol: f
         where.append(np.stack([np.full(uu.size, float(k)), uu.ravel(), vv.ravel()], axis=1))
         _, su_c, sv_c = evaluate(control[patch], ucg.ravel(), vc.ravel())
         centre_normals.append(np.cross(sv_c, su_c))
-    samples = np.concatenate(samples)
-    first, ids = weld(samples, weld_tol)
-    pts = samples[first]
+    sampled = np.concatenate(samples)
+    first, ids = weld(sampled, weld_tol)
+    pts = sampled[first]
     per_patch = (steps + 1) ** 2
     faces = []
     for k in range(len(patches)):

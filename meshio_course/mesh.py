@@ -9,6 +9,7 @@ returned stale after the points change.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .normals import vertex_normals
 
@@ -21,13 +22,13 @@ DEFAULT_MARGIN = 0.05
 UNIT_TOLERANCE = 1e-5
 
 
-def _frozen(a: np.ndarray, dtype, name: str, cols: int = 3) -> np.ndarray:
-    a = np.ascontiguousarray(a, dtype=dtype)
-    if a.ndim != 2 or a.shape[1] != cols:
-        raise ValueError(f"{name} must have shape (k, {cols}), got {a.shape}")
-    a = a.view()
-    a.flags.writeable = False
-    return a
+def _frozen(a: ArrayLike, dtype: type, name: str, cols: int = 3) -> np.ndarray:
+    arr: np.ndarray = np.ascontiguousarray(a, dtype=dtype)
+    if arr.ndim != 2 or arr.shape[1] != cols:
+        raise ValueError(f"{name} must have shape (k, {cols}), got {arr.shape}")
+    arr = arr.view()
+    arr.flags.writeable = False
+    return arr
 
 
 class CourseMesh:
@@ -44,7 +45,7 @@ class CourseMesh:
                  weighting: str = "angle"):
         self._points = _frozen(points, np.float64, "points")
         self._faces = _frozen(faces, np.int64, "faces")
-        self._box = None
+        self._box: tuple[np.ndarray, np.ndarray] | None = None
         n, f = self._points.shape[0], self._faces
         if f.size and (f.min() < 0 or f.max() >= n):
             k = int(np.argmax(((f < 0) | (f >= n)).any(axis=1)))
@@ -70,11 +71,11 @@ class CourseMesh:
         return self._points
 
     @points.setter
-    def points(self, value) -> None:
-        value = _frozen(value, np.float64, "points")
-        if value.shape != self._points.shape:
-            raise ValueError(f"new points shape {value.shape} != {self._points.shape}")
-        self._points = value
+    def points(self, value: ArrayLike) -> None:
+        points = _frozen(value, np.float64, "points")
+        if points.shape != self._points.shape:
+            raise ValueError(f"new points shape {points.shape} != {self._points.shape}")
+        self._points = points
         self._normals = None  # stale: recomputed on next read
         self._box = None
 
@@ -90,18 +91,19 @@ class CourseMesh:
         return self._normals
 
     @normals.setter
-    def normals(self, value) -> None:
-        value = _frozen(value, np.float64, "normals")
-        if value.shape != self._points.shape:
-            raise ValueError(f"normals shape {value.shape} != points shape {self._points.shape}")
-        self._normals = value
+    def normals(self, value: ArrayLike) -> None:
+        normals = _frozen(value, np.float64, "normals")
+        if normals.shape != self._points.shape:
+            raise ValueError(f"normals shape {normals.shape} != points shape {self._points.shape}")
+        self._normals = normals
 
     def bounding_box(self) -> tuple[np.ndarray, np.ndarray]:
         """(center, lengths) of the points' box (`bounding_box`), computed once: the points
         are read-only, and a large mesh's box is a pass over all of them."""
-        if self._box is None:
-            self._box = bounding_box(self._points)
-        return self._box
+        box = self._box
+        if box is None:
+            box = self._box = bounding_box(self._points)
+        return box
 
     @property
     def n_points(self) -> int:
@@ -122,7 +124,7 @@ class CourseMesh:
         return f"<CourseMesh {self.n_points} points, {self.n_faces} faces{src}>"
 
 
-def bounding_box(points) -> tuple[np.ndarray, np.ndarray]:
+def bounding_box(points: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Return (center, lengths) of the axis-aligned bounding box of `points`."""
     p = np.asarray(points, dtype=np.float64)
     if p.ndim != 2 or p.shape[1] != 3 or p.shape[0] == 0:
@@ -132,7 +134,7 @@ def bounding_box(points) -> tuple[np.ndarray, np.ndarray]:
     return (lo + hi) / 2.0, hi - lo
 
 
-def fit_matrix(points, aspect: float = 1.0, margin: float = DEFAULT_MARGIN) -> np.ndarray:
+def fit_matrix(points: ArrayLike, aspect: float = 1.0, margin: float = DEFAULT_MARGIN) -> np.ndarray:
     """4x4 model matrix placing the box of `points` inside the [-1, 1] cube.
 
     The scale is uniform in model space (a sphere stays a sphere on screen) and
@@ -154,7 +156,7 @@ def fit_matrix(points, aspect: float = 1.0, margin: float = DEFAULT_MARGIN) -> n
     return m
 
 
-def normal_lengths(normals) -> tuple[np.ndarray, np.ndarray]:
+def normal_lengths(normals: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """(lengths, broken) of rows of normals: broken ones are zero, NaN or infinite.  A row
     whose squared length would under- or overflow is measured after dividing it by its largest
     component, so 1e-161 and 1.8e308 get their true lengths."""
@@ -172,7 +174,7 @@ def normal_lengths(normals) -> tuple[np.ndarray, np.ndarray]:
     return length, broken
 
 
-def unit_rows(normals, *, fallback=None) -> np.ndarray:
+def unit_rows(normals: ArrayLike, *, fallback: ArrayLike | None = None) -> np.ndarray:
     """Rows (the last axis: one vector, or an (n, 3) array) scaled to unit length, by their largest
     component first so that neither 1e-161 nor 1.8e308 under- or overflows on the way.
 
@@ -192,7 +194,8 @@ def unit_rows(normals, *, fallback=None) -> np.ndarray:
     return np.where(ok, unit / np.where(ok, length, 1.0), np.asarray(fallback, dtype=np.float64))
 
 
-def settle_given(points, faces, normals=None) -> tuple[np.ndarray | None, list[str]]:
+def settle_given(points: ArrayLike, faces: ArrayLike,
+                 normals: ArrayLike | None = None) -> tuple[np.ndarray | None, list[str]]:
     """What every reader does last with checked arrays: (normals, warnings).
 
     Faces that repeat an index are counted.  Given normals (`normals` not None) whose length is
@@ -208,22 +211,22 @@ def settle_given(points, faces, normals=None) -> tuple[np.ndarray | None, list[s
         warnings.append(f"{repeated} face(s) repeat a vertex index (degenerate, kept)")
     if normals is None:
         return None, warnings
-    normals = np.asarray(normals, dtype=np.float64)
-    if not normals.flags.writeable:
-        normals = normals.copy()
-    length, broken = normal_lengths(normals)
+    given = np.asarray(normals, dtype=np.float64)
+    if not given.flags.writeable:
+        given = given.copy()
+    length, broken = normal_lengths(given)
     off = ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)
     if off.any():
-        normals[off] = unit_rows(normals[off])
+        given[off] = unit_rows(given[off])
         warnings.append(f"{int(off.sum())} normal(s) were not unit length (normalised)")
     if broken.any():
-        normals[broken] = vertex_normals(points, faces, "angle")[broken]
+        given[broken] = vertex_normals(points, faces, "angle")[broken]
         warnings.append(f"{int(broken.sum())} normal(s) were zero, NaN or infinite "
                         "(recomputed with angle weights)")
-    return normals, warnings
+    return given, warnings
 
 
-def weld(points, rel_tol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
+def weld(points: ArrayLike, rel_tol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
     """Merge points that agree to `rel_tol` of the largest coordinate (rel_tol 0: equal points).
 
     Returns (first, ids): the welded points are points[first], in order of first

@@ -17,17 +17,19 @@ Numerics (one rule each; nothing returned is ever NaN or Inf):
   offset (1e6, 1e8) nor on the absolute size of the mesh, anywhere between the
   smallest subnormal and the largest finite double, beyond the input's own
   rounding; a NaN or infinite point is a ValueError.
-* Reproducible: from PARALLEL_MIN_FACES faces on, each thread owns a run of
-  vertices and adds, over all faces in face order, only to its own; one thread
-  adds every face, in the same order, to all three corners.  Every vertex sums
-  the same terms in the same order, so the normals are the same bits for any
-  number of threads and on every run.
+* Reproducible: on several threads (`_path.path_for`), each block of vertices
+  is owned by one thread, which adds, over all faces in face order, only to its
+  own; one thread adds every face, in the same order, to all three corners.
+  Every vertex sums the same terms in the same order, so the normals are the
+  same bits for any number of threads and on every run.
 * Vertex order: the normals do not depend on how the vertices are numbered (the
   same bits once the permutation is undone), since each vertex sums its faces in
-  face order whatever its number.  A large mesh whose faces use vertices far apart
-  in memory (points sorted by a coordinate, shuffled) is renumbered internally in
-  the order the faces first use them, which keeps the sums in cache, and the
-  results are written back to the caller's rows; faces are never reordered.
+  face order whatever its number.  A large mesh whose consecutive faces are
+  neighbours but use vertices far apart in memory (points sorted by a coordinate,
+  shuffled) is renumbered internally in the order the faces first use them, which
+  keeps the sums in cache, and the results are written back to the caller's rows;
+  faces are never reordered.  Which path a call takes is decided by the data
+  alone (`_path.py`), the same on every call.
 * Degenerate face (zero area, including a zero-length edge; the test is relative:
   |e1 x e2| <= 1e-13 (|e1|^2 + |e2|^2), e1, e2 the edges from the first corner)
   and repeated index (i == j etc.): the face is skipped for every weighting and
@@ -47,17 +49,18 @@ Numerics (one rule each; nothing returned is ever NaN or Inf):
 * Stale normals: these functions are pure; `CourseMesh` drops its normals
   whenever `points` is assigned, so they are recomputed on the next read.
 
-The weightings and the kernels that apply them are in `_kernels.py`, compiled with
-numba.  numba is slow to load (a large share of a start-up), so the kernels are imported
-on the first call: reading a file that has good normals and shading it never loads numba.
-Where numba cannot be imported, `vertex_normals` runs `_numpy.py` (the other functions
-need numba).
+The compiled side is entered through `_kernels.py` (the weightings are in `_weights.py`; the
+other modules are listed in docs/normals.md), compiled with numba.  numba is slow to load
+(a large share of a start-up), so the kernels are imported on the first call: reading a
+file that has good normals and shading it never loads numba.  Where numba cannot be
+imported, `vertex_normals` runs `_numpy.py` (the other functions need numba).
 """
 from __future__ import annotations
 
 import importlib.util
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _numpy
 from .reports import WEIGHTINGS, EdgeReport, NormalsReport, OrientReport
@@ -81,7 +84,7 @@ def _vertex_kernels():
     return _compiled()
 
 
-def face_normals(points, faces, *, fallback=None) -> np.ndarray:
+def face_normals(points: ArrayLike, faces: ArrayLike, *, fallback: ArrayLike | None = None) -> np.ndarray:
     """Unit face normals (m, 3) float64, right-hand rule on (i, j, k).
 
     A degenerate face (zero area or a repeated index) has no normal: its row is
@@ -94,7 +97,7 @@ def face_normals(points, faces, *, fallback=None) -> np.ndarray:
     return out
 
 
-def vertex_normals(points, faces, weighting: str = "angle") -> np.ndarray:
+def vertex_normals(points: ArrayLike, faces: ArrayLike, weighting: str = "angle") -> np.ndarray:
     """Unit vertex normals (n, 3) float64, always finite (see the module's rules).
 
     `weighting` is one of `constant`, `area`, `angle`, `max`.
@@ -102,12 +105,13 @@ def vertex_normals(points, faces, weighting: str = "angle") -> np.ndarray:
     return _vertex_kernels().vertex_normals(points, faces, weighting)
 
 
-def vertex_normals_report(points, faces, weighting: str = "angle") -> tuple[np.ndarray, NormalsReport]:
+def vertex_normals_report(points: ArrayLike, faces: ArrayLike,
+                          weighting: str = "angle") -> tuple[np.ndarray, NormalsReport]:
     """`(normals, NormalsReport)`: `vertex_normals` plus counts of every failure case."""
     return _compiled().vertex_normals_report(points, faces, weighting)
 
 
-def edge_report(points, faces) -> EdgeReport:
+def edge_report(points: ArrayLike, faces: ArrayLike) -> EdgeReport:
     """Count boundary, manifold, non-manifold and inconsistently wound edges.
 
     Faces with a repeated index are ignored.
@@ -115,7 +119,7 @@ def edge_report(points, faces) -> EdgeReport:
     return _compiled().edge_report(points, faces)
 
 
-def orient(points, faces) -> tuple[np.ndarray, OrientReport]:
+def orient(points: ArrayLike, faces: ArrayLike) -> tuple[np.ndarray, OrientReport]:
     """Make the winding consistent across manifold edges, outward on closed surfaces.
 
     Returns `(new_faces, OrientReport)`.  Per connected component (through
@@ -127,7 +131,8 @@ def orient(points, faces) -> tuple[np.ndarray, OrientReport]:
     return _compiled().orient(points, faces)
 
 
-def split_creases(points, faces, feature_angle: float = 30.0):
+def split_creases(points: ArrayLike, faces: ArrayLike,
+                  feature_angle: float = 30.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Duplicate vertices along edges sharper than `feature_angle` (degrees).
 
     An edge is sharp when the angle between its two faces' normals exceeds

@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 from numba import njit
+from numpy.typing import ArrayLike
 
 from ._frame import FACE_DEGENERATE, FACE_REPEATED, _exponent, _frame, _prepare
 from ._numpy import DEGENERATE_TOL
@@ -144,7 +145,7 @@ def _face_normals_kernel(p, faces, s, es):
     return out
 
 
-def face_normals(points, faces) -> np.ndarray:
+def face_normals(points: ArrayLike, faces: ArrayLike) -> np.ndarray:
     """Unit face normals (m, 3), (0, 0, 0) for a degenerate face (`meshio_course.normals`)."""
     p, f = _prepare(points, faces)
     _, s = _frame(p)

@@ -10,6 +10,7 @@ the topology (`_topology`).
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._accumulate import _fix_cancelled, _vertex_normals_par, _vertex_normals_serial
 from ._frame import (
@@ -30,7 +31,7 @@ from ._path import path_for
 from ._renumber import _vertex_normals_renumbered
 from ._topology import orient, split_creases
 from ._weights import _MODE
-from .reports import WEIGHTINGS, NormalsReport, edge_census
+from .reports import WEIGHTINGS, EdgeReport, NormalsReport, edge_census
 
 
 def _compute(points, faces, weighting, want_status=False):
@@ -59,16 +60,17 @@ def _compute(points, faces, weighting, want_status=False):
     return p, f, out, status, vstatus
 
 
-def vertex_normals(points, faces, weighting):
+def vertex_normals(points: ArrayLike, faces: ArrayLike, weighting: str) -> np.ndarray:
     return _compute(points, faces, weighting)[2]
 
 
-def edge_report(points, faces):
+def edge_report(points: ArrayLike, faces: ArrayLike) -> EdgeReport:
     p, f = _prepare(points, faces)
     return edge_census(f, p.shape[0])
 
 
-def vertex_normals_report(points, faces, weighting):
+def vertex_normals_report(points: ArrayLike, faces: ArrayLike,
+                          weighting: str) -> tuple[np.ndarray, NormalsReport]:
     p, f, out, status, vstatus = _compute(points, faces, weighting, want_status=True)
     e = edge_census(f, p.shape[0])
     rep = NormalsReport(weighting=weighting, n_points=p.shape[0], n_faces=f.shape[0],
@@ -82,7 +84,7 @@ def vertex_normals_report(points, faces, weighting):
     return out, rep
 
 
-def warm_up():
+def warm_up() -> None:
     p = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
     t = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
     s = scale_of(p)

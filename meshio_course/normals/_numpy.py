@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .reports import WEIGHTINGS
 
@@ -23,7 +24,7 @@ CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
 _BLOCK = 1 << 20         # faces per step
 
 
-def scale_of(p) -> float:
+def scale_of(p: np.ndarray) -> float:
     """An exact power of two that takes the largest side of a sample of the points' box into
     [0.5, 1) (clamped to 2**-1022 .. 2**1023), in halves so no side overflows.  The compiled
     kernels' plain path uses it and computes a face the sample misjudges in a frame of its
@@ -38,7 +39,7 @@ def scale_of(p) -> float:
     return math.ldexp(1.0, min(1023, max(-1022, -math.frexp(half)[1] - 1)))
 
 
-def radial(points, centre) -> np.ndarray:
+def radial(points: np.ndarray, centre: ArrayLike) -> np.ndarray:
     """Unit vectors from `centre` to `points` (the isolated vertices' normals), +z on it;
     taken in halves, so no difference overflows at 1.7e308."""
     d = points * 0.5 - np.asarray(centre) * 0.5
@@ -91,7 +92,7 @@ def _faces(p, f, s, mode):
     return ok, c, cn, w
 
 
-def vertex_normals(points, faces, weighting: str = "angle") -> np.ndarray:
+def vertex_normals(points: ArrayLike, faces: ArrayLike, weighting: str = "angle") -> np.ndarray:
     """Unit vertex normals (n, 3), as `meshio_course.normals.vertex_normals` computes them."""
     if weighting not in WEIGHTINGS:
         raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
+from numpy.typing import ArrayLike
 
 from ._frame import _frame, _prepare
 from ._geometry import face_normals
@@ -55,7 +56,7 @@ def _runs_of(sorted_keys):
 
 
 
-def orient(points, faces):
+def orient(points: ArrayLike, faces: ArrayLike) -> tuple[np.ndarray, OrientReport]:
     p, f = _prepare(points, faces)
     n, m = p.shape[0], f.shape[0]
     if m == 0:
@@ -132,7 +133,8 @@ def _union_corners(parent, ca, cb):
                 parent[ra] = rb
 
 
-def split_creases(points, faces, feature_angle):
+def split_creases(points: ArrayLike, faces: ArrayLike,
+                  feature_angle: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     if not np.isfinite(feature_angle) or not 0 <= feature_angle <= 180:
         raise ValueError(f"feature_angle must be in [0, 180] degrees, got {feature_angle!r}")
     p, f = _prepare(points, faces)

@@ -77,7 +77,7 @@ class OrientReport:
         return int(len(self.flipped))
 
 
-def edges_sorted(f, n):
+def edges_sorted(f: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Undirected edge keys of all 3m corners, their sort order and direction flags."""
     a = f[:, [0, 1, 2]].ravel()
     b = f[:, [1, 2, 0]].ravel()
@@ -88,7 +88,8 @@ def edges_sorted(f, n):
     return key, order, (a < b)
 
 
-def edge_census(f, n):
+def edge_census(f: np.ndarray, n: int) -> EdgeReport:
+    """The `EdgeReport` of faces `f` (m, 3) int64 over n vertices (faces with a repeated index left out)."""
     ok = (f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])
     f = f[ok]
     if f.shape[0] == 0:

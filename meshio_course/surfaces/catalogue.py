@@ -3,8 +3,11 @@ mesh that samples a known surface (a sphere, the course teapot)."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..mesh import unit_rows
 from ..teapot import tessellate_teapot
@@ -35,7 +38,7 @@ def _ellipsoid_param(a=1.0, b=2.0, c=3.0):
                              v_range=(0, 2 * math.pi), periodic_v=True)
 
 
-BUILTINS = {
+BUILTINS: dict[str, Callable[..., Any]] = {
     "sphere": lambda: ImplicitSurface("x**2 + y**2 + z**2 - 1", "sphere (implicit)"),
     "sphere-uv": _sphere_param,
     "torus": lambda R=1.0, r=0.4: ImplicitSurface(
@@ -56,7 +59,7 @@ BUILTINS = {
 }
 
 
-def builtin(name: str, **kw):
+def builtin(name: str, **kw: float) -> ImplicitSurface | ParametricSurface | BezierSurface | SubdividedSphere:
     """A built-in surface by name (see `BUILTINS`)."""
     try:
         return BUILTINS[name](**kw)
@@ -65,7 +68,7 @@ def builtin(name: str, **kw):
                            f"{', '.join(BUILTINS)}") from None
 
 
-def known_normals(points) -> tuple[np.ndarray | None, str]:
+def known_normals(points: ArrayLike) -> tuple[np.ndarray | None, str]:
     """Exact unit normals at a mesh's vertices where the surface is known, else (None, why).
 
     Known: a sphere (every point at the same distance from the box centre, to 1e-3)

@@ -5,14 +5,17 @@ into one NumPy function), `SurfaceError` and `NoNormalError`.  sympy loads on fi
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 __all__ = ["SurfaceError", "NoNormalError", "sympy", "parse_expression", "split_components",
            "lambdify", "fmt"]
 
 
-def sympy():
+def sympy() -> Any:
     """sympy, imported on first use (it is slow to load)."""
     import sympy
     return sympy
@@ -32,7 +35,7 @@ _TOKEN = re.compile(r"\s*(?:(\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)|
                     r"(\*\*|[-+*/^(),]))")
 
 
-def parse_expression(text: str, variables: tuple[str, ...], what: str):
+def parse_expression(text: str, variables: tuple[str, ...], what: str) -> tuple[Any, list[Any]]:
     """Parse one expression string into sympy, allowing only numbers, operators,
     the variables and a fixed set of functions (no attribute access, no eval of names)."""
     sp = sympy()
@@ -86,7 +89,9 @@ def parse_expression(text: str, variables: tuple[str, ...], what: str):
 
 def split_components(text: str) -> list[str]:
     """Split "X, Y, Z" at top-level commas."""
-    parts, depth, cur = [], 0, []
+    parts: list[str] = []
+    cur: list[str] = []
+    depth = 0
     for ch in text:
         if ch == "(":
             depth += 1
@@ -101,7 +106,7 @@ def split_components(text: str) -> list[str]:
     return parts
 
 
-def lambdify(syms, exprs):
+def lambdify(syms: Sequence[Any], exprs: Sequence[Any]) -> Callable[..., np.ndarray]:
     """One NumPy function (..., len(exprs)) of the sympy expressions `exprs` in `syms`."""
     fns = [sympy().lambdify(syms, e, modules="numpy") for e in exprs]
 
@@ -114,6 +119,6 @@ def lambdify(syms, exprs):
     return call
 
 
-def fmt(p) -> str:
+def fmt(p: ArrayLike) -> str:
     """A point or a pair as "(a, b, c)", six significant digits."""
     return "(" + ", ".join(f"{float(c):.6g}" for c in np.ravel(p)) + ")"

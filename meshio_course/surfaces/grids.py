@@ -4,15 +4,18 @@ spheres built that way (`icosphere`, `SubdividedSphere`)."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..mesh import unit_rows
 
 __all__ = ["grid_tessellate", "subdivide", "icosphere", "SubdividedSphere"]
 
 
-def grid_tessellate(evaluate, u_range, v_range, nu: int, nv: int, periodic_u: bool, periodic_v: bool,
+def grid_tessellate(evaluate: Callable[..., tuple[np.ndarray, ...]], u_range: Sequence[float],
+                    v_range: Sequence[float], nu: int, nv: int, periodic_u: bool, periodic_v: bool,
                     orientation: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(points, faces, uv) of `evaluate` (S(u, v) first of what it returns) sampled on nu x nv
     points (periodic directions not repeated), two triangles a cell wound along `orientation`;
@@ -29,7 +32,8 @@ def grid_tessellate(evaluate, u_range, v_range, nu: int, nv: int, periodic_u: bo
     row_c = np.array([np.max(np.abs(P[i] - P[i, 0])) <= tol for i in range(nu)])
     col_c = np.array([np.max(np.abs(P[:, j] - P[0, j])) <= tol for j in range(nv)])
     idx = np.full((nu, nv), -1, np.int64)
-    pts, uvs = [], []
+    pts: list[np.ndarray] = []
+    uvs: list[ArrayLike] = []
     k = 0
     for j in np.flatnonzero(col_c):          # a collapsed column: one vertex
         idx[:, j] = k
@@ -51,8 +55,8 @@ def grid_tessellate(evaluate, u_range, v_range, nu: int, nv: int, periodic_u: bo
         pts.append(P[i, new])
         uvs.append(np.stack([np.full(new.size, u[i]), v[new]], 1))
         k += new.size
-    pts = np.concatenate(pts)
-    uvs = np.concatenate([np.asarray(x, np.float64).reshape(-1, 2) for x in uvs])
+    points = np.concatenate(pts)
+    uv = np.concatenate([np.asarray(x, np.float64).reshape(-1, 2) for x in uvs])
     iu = np.arange(nu if periodic_u else nu - 1)
     iv = np.arange(nv if periodic_v else nv - 1)
     I, J = np.meshgrid(iu, iv, indexing="ij")
@@ -65,7 +69,7 @@ def grid_tessellate(evaluate, u_range, v_range, nu: int, nv: int, periodic_u: bo
     if orientation < 0:
         faces = faces[:, [0, 2, 1]]
     keep = (faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 0] != faces[:, 2])
-    return pts, faces[keep], uvs
+    return points, faces[keep], uv
 
 
 def subdivide(p: np.ndarray, f: np.ndarray, levels: int) -> tuple[np.ndarray, np.ndarray]:
@@ -97,7 +101,7 @@ class SubdividedSphere:
     def __init__(self, name: str = "sphere (subdivided tetrahedron)"):
         self.name = name
 
-    def tessellate(self, level: int):
+    def tessellate(self, level: int) -> tuple[np.ndarray, np.ndarray]:
         """(points on the unit sphere, outward faces) at subdivision `level` (0-8)."""
         if int(level) not in self.LEVELS:
             raise ValueError(f"subdivision level must be 0 to {self.LEVELS[-1]}, got {level!r}")
@@ -108,12 +112,12 @@ class SubdividedSphere:
         return subdivide(p, f, level)
 
     @staticmethod
-    def normal(points) -> np.ndarray:
+    def normal(points: ArrayLike) -> np.ndarray:
         p = np.asarray(points, dtype=np.float64)
         return unit_rows(p)
 
 
-def icosphere(subdivisions: int = 3):
+def icosphere(subdivisions: int = 3) -> tuple[np.ndarray, np.ndarray]:
     """Unit icosphere: (points on the unit sphere, outward faces)."""
     t = (1 + 5 ** 0.5) / 2
     p = np.array([[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t],

@@ -4,6 +4,7 @@ a point from), projection onto the surface and tessellation by VTK's flying edge
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D
@@ -40,14 +41,14 @@ class ImplicitSurface:
             raise ValueError(f"points must end in a dimension of 3, got shape {p.shape}")
         return p[..., 0], p[..., 1], p[..., 2]
 
-    def f(self, points) -> np.ndarray:
+    def f(self, points: ArrayLike) -> np.ndarray:
         """The residual f at `points` (..., 3)."""
         return self._f(*self._xyz(points))[..., 0]
 
-    def gradient(self, points) -> np.ndarray:
+    def gradient(self, points: ArrayLike) -> np.ndarray:
         return self._g(*self._xyz(points))
 
-    def normal(self, points) -> np.ndarray:
+    def normal(self, points: ArrayLike) -> np.ndarray:
         """Unit normals at `points` (..., 3); `NoNormalError` where the gradient vanishes."""
         p = np.asarray(points, dtype=np.float64)
         g = self.gradient(p)
@@ -61,7 +62,7 @@ class ImplicitSurface:
                                 f"{self.text} is zero (or undefined) there")
         return g / gn[..., None]
 
-    def project(self, points, iterations: int = 4) -> np.ndarray:
+    def project(self, points: ArrayLike, iterations: int = 4) -> np.ndarray:
         """Move points onto f = 0 along the gradient (Newton steps)."""
         p = np.array(points, dtype=np.float64)
         for _ in range(iterations):
@@ -72,7 +73,7 @@ class ImplicitSurface:
             p -= step
         return p
 
-    def tessellate(self, resolution: int = 64, project: bool = True):
+    def tessellate(self, resolution: int = 64, project: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """Sample f on a resolution^3 grid over `bounds`, contour f = 0 with VTK's
         flying edges, wind faces along the gradient and (optionally) project the
         vertices onto the surface.  Returns (points, faces)."""

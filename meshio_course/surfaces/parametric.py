@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import math
 from functools import cached_property
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .expressions import NoNormalError, SurfaceError, fmt, lambdify, parse_expression, split_components, sympy
 from .grids import grid_tessellate
@@ -30,8 +32,8 @@ class ParametricSurface:
             raise SurfaceError(f"bad parametric expression {self.text!r}: expected 3 "
                                f"comma-separated components X, Y, Z, found {len(parts)}")
         self.name = name or self.text
-        comps = []
-        syms = None
+        comps: list[Any] = []
+        syms: list[Any] = []
         for part in parts:
             e, syms = parse_expression(part, ("u", "v"), "parametric")
             comps.append(e)
@@ -56,7 +58,7 @@ class ParametricSurface:
     def __repr__(self):
         return f"ParametricSurface({self.text!r})"
 
-    def evaluate(self, u, v):
+    def evaluate(self, u: ArrayLike, v: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(S, dS/du, dS/dv), each of shape broadcast(u, v).shape + (3,)."""
         return self._S(u, v), self._Su(u, v), self._Sv(u, v)
 
@@ -64,7 +66,7 @@ class ParametricSurface:
         _, su, sv = self.evaluate(u, v)
         return self.orientation * np.cross(su, sv), su, sv
 
-    def normal(self, u, v) -> np.ndarray:
+    def normal(self, u: ArrayLike, v: ArrayLike) -> np.ndarray:
         """Unit normals at (u, v); limit normals at singular points, else `NoNormalError`."""
         c, su, sv = self._raw_normal(u, v)
         cn = np.linalg.norm(c, axis=-1)
@@ -86,8 +88,8 @@ class ParametricSurface:
         """Typical size of a partial derivative: the surface's extent over the domain's."""
         ur = self.u_range if all(map(math.isfinite, self.u_range)) else (-1.0, 1.0)
         vr = self.v_range if all(map(math.isfinite, self.v_range)) else (-1.0, 1.0)
-        u = np.linspace(*ur, 9)
-        v = np.linspace(*vr, 9)
+        u = np.linspace(ur[0], ur[1], 9)
+        v = np.linspace(vr[0], vr[1], 9)
         U, V = np.meshgrid(u, v, indexing="ij")
         P = self._S(U, V).reshape(-1, 3)
         P = P[np.all(np.isfinite(P), axis=1)]
@@ -164,7 +166,7 @@ class ParametricSurface:
         n = d.mean(axis=0)
         return n / np.linalg.norm(n)
 
-    def tessellate(self, nu: int, nv: int):
+    def tessellate(self, nu: int, nv: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """A (u, v) grid of nu x nv samples (periodic directions not repeated), two
         triangles per cell wound along the normal; rows or columns that collapse to
         one point (poles) become one vertex.  Returns (points, faces, uv)."""
@@ -173,5 +175,5 @@ class ParametricSurface:
         return grid_tessellate(self.evaluate, self.u_range, self.v_range, nu, nv,
                                 self.periodic_u, self.periodic_v, self.orientation)
 
-    def exact_normals(self, uv) -> np.ndarray:
+    def exact_normals(self, uv: np.ndarray) -> np.ndarray:
         return self.normal(uv[:, 0], uv[:, 1])

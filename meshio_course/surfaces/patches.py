@@ -4,6 +4,7 @@ maps into the course teapot's coordinates.  The patch arithmetic is `meshio_cour
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import bezier
 from ..mesh import unit_rows
@@ -24,10 +25,10 @@ class BezierSurface:
         self.name = name
         self.control, self.patches = bezier.read_patches(path or bezier.TEAPOT_PATCHES)
 
-    def evaluate(self, patch: int, u, v):
+    def evaluate(self, patch: int, u: ArrayLike, v: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         return bezier.evaluate(self.control[self.patches[patch]], u, v)
 
-    def normal(self, patch: int, u, v, course: bool = True) -> np.ndarray:
+    def normal(self, patch: int, u: ArrayLike, v: ArrayLike, course: bool = True) -> np.ndarray:
         """Unit normal(s) at (u, v) of `patch`; limits on collapsed rows."""
         _, su, sv = self.evaluate(patch, u, v)
         c = np.cross(sv, su)
@@ -56,7 +57,7 @@ class BezierSurface:
             self.evaluate(patch, uu, vv))
         return ParametricSurface.limit_normal(surf, u0, v0)
 
-    def tessellate(self, k: int = 8, course: bool = True):
+    def tessellate(self, k: int = 8, course: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """k x k cells per patch (`bezier.tessellate`), without the faces that collapse to a
         line.  Returns (points, faces, unit exact normals) with faces wound outward."""
         p, f, exact, where = bezier.tessellate(self.control, self.patches, int(k))
