@@ -231,9 +231,11 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    print(f"CPUs: {os.cpu_count()}, threads of the parallel path: {_path.THREADS} "
-          f"(from {_path.PARALLEL_MIN_FACES} faces); renumbering considered from "
-          f"{_path.RENUMBER_MIN_FACES} faces")
+    parallel = _path.THREADS >= _path.PARALLEL_MIN_CPUS
+    print(f"CPUs: {os.cpu_count()}; threads: "
+          + (f"{_path.THREADS} from {_path.PARALLEL_MIN_FACES} faces" if parallel else
+             f"one (the parallel path needs {_path.PARALLEL_MIN_CPUS} CPUs)")
+          + f"; renumbering considered from {_path.RENUMBER_MIN_FACES} faces")
     warm = first_call()
     with tempfile.TemporaryDirectory() as d:
         cold = first_call(d)
