@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import functools
 import io
 import os
 import subprocess
@@ -211,10 +212,11 @@ def main(argv: list[str] | None = None) -> int:
     if not args.md:
         return _run(args)
     buf = io.StringIO()
+    real = sys.stdout
 
     class Tee(io.TextIOBase):
         def write(self, s: str) -> int:
-            sys.__stdout__.write(s)
+            real.write(s)
             buf.write(s)
             return len(s)
     with contextlib.redirect_stdout(Tee()):
@@ -265,7 +267,7 @@ def _run(args: argparse.Namespace) -> int:
                         seen.add(_path.path_for(f, p.shape[0]))
                 for w in N.WEIGHTINGS:
                     names = ["project"]
-                    fns: list[Callable[[], object]] = [lambda p=p, f=f, w=w: N.vertex_normals(p, f, w)]
+                    fns: list[Callable[[], object]] = [functools.partial(N.vertex_normals, p, f, w)]
                     for meth in (mt for mt in peers if mt.weighting == w):
                         try:
                             st = meth.prepare(p, f)
@@ -273,7 +275,7 @@ def _run(args: argparse.Namespace) -> int:
                             print(f"notice: {meth.name} failed: {exc}")
                             continue
                         names.append(meth.name)
-                        fns.append(lambda meth=meth, st=st: meth.run(st))
+                        fns.append(functools.partial(meth.run, st))
                     times = interleaved(fns, args.repeat, before=ask)
                     out = N.vertex_normals(p, f, w)
                     back[w][vo] = np.empty_like(out)

@@ -15,14 +15,17 @@ import os
 import platform
 import sys
 import time
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.lines import Line2D
 from matplotlib.ticker import LogLocator, NullFormatter
+from numpy.typing import ArrayLike
 
 from meshio_course import normals as N
 from meshio_course import surfaces as S
@@ -52,7 +55,7 @@ class StudyMesh:
         return float(np.mean(np.linalg.norm(e, axis=1)))
 
 
-def angular_error(n, exact) -> np.ndarray:
+def angular_error(n: ArrayLike, exact: ArrayLike) -> np.ndarray:
     """Angle in degrees between rows (atan2 form: accurate for tiny angles)."""
     n = np.asarray(n, np.float64)
     exact = np.asarray(exact, np.float64)
@@ -136,10 +139,10 @@ FAMILIES = ("uv sphere", "uv sphere (float32)", "icosphere", "jittered sphere",
             "ellipsoid 1:2:3", "torus", "sliver torus", "teapot")
 
 
-def study_meshes(quick: bool = False, families=None):
+def study_meshes(quick: bool = False, families: Iterable[str] | None = None) -> Iterator[StudyMesh]:
     """Yield StudyMesh for every family (or those named) at 5 resolutions (2 small ones when quick)."""
     rng = np.random.default_rng(2024)
-    plan = {
+    plan: dict[str, list[Any]] = {
         "uv sphere": [(25, 50), (50, 100), (100, 200), (200, 400), (300, 600)],
         "uv sphere (float32)": [(25, 50), (50, 100), (100, 200), (200, 400), (300, 600)],
         "icosphere": [3, 4, 5, 6, 7],
@@ -156,7 +159,7 @@ def study_meshes(quick: bool = False, families=None):
             if fam == "uv sphere":
                 p, f, e = _uv_sphere(*res)
             elif fam == "uv sphere (float32)":
-                p, f, e = _uv_sphere(*res, dtype=np.float32)
+                p, f, e = _uv_sphere(res[0], res[1], dtype=np.float32)
             elif fam == "icosphere":
                 p, f = S.icosphere(res)
                 e = p.copy()
@@ -167,7 +170,7 @@ def study_meshes(quick: bool = False, families=None):
             elif fam == "torus":
                 p, f, e = _torus(*res)
             elif fam == "sliver torus":
-                p, f, e = _sliver_torus(*res, rng)
+                p, f, e = _sliver_torus(res[0], res[1], rng)
             else:
                 p, f, e = _teapot(res)
             label = "x".join(map(str, res)) if isinstance(res, tuple) else str(res)
@@ -180,8 +183,8 @@ class Method:
     name: str          # e.g. "libigl angle"
     library: str       # "project", "libigl", ...
     weighting: str
-    prepare: object    # (points, faces) -> state
-    run: object        # state -> (n, 3) normals
+    prepare: Callable[..., Any]    # (points, faces) -> state
+    run: Callable[..., Any]        # state -> (n, 3) normals
 
 
 def _project_methods():
@@ -192,7 +195,7 @@ def _project_methods():
     return out
 
 
-def peer_methods(notice=print):
+def peer_methods(notice: Callable[[str], object] = print) -> list[Method]:
     """Every installed peer's vertex-normal routines, by weighting; absent ones noticed."""
     out = []
     try:
@@ -291,7 +294,7 @@ def peer_methods(notice=print):
     return out
 
 
-def time_method(method, state, repeat=3):
+def time_method(method: Method, state: object, repeat: int = 3) -> tuple[float, np.ndarray]:
     """(median seconds, last result) of `repeat` runs after one warm-up run."""
     res = method.run(state)
     ts = []
@@ -303,7 +306,9 @@ def time_method(method, state, repeat=3):
 
 
 # --------------------------------------------------------------------------- the study
-def run_study(out_dir="docs", quick=False, peers=True, log=print, repeat=3, families=None):
+def run_study(out_dir: str = "docs", quick: bool = False, peers: bool = True,
+              log: Callable[[str], object] = print, repeat: int = 3,
+              families: Iterable[str] | None = None) -> list[dict]:
     """Measure every method on every mesh; write the charts and the table.  Returns the rows."""
     N.warm_up()
     methods = _project_methods() + (peer_methods(log) if peers else [])
