@@ -36,7 +36,7 @@ lint: venv
 typecheck: venv
 	@sh tools/typecheck.sh $(BIN)/python
 
-test: sysdeps venv lint
+test: sysdeps venv lint typecheck
 	$(BIN)/python -m pytest -q
 
 # The inner loop: the suite without the tests marked slow (windows, child processes, builds).
