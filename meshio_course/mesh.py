@@ -8,6 +8,9 @@ returned stale after the points change.
 """
 from __future__ import annotations
 
+import os
+from collections.abc import Sequence
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -40,8 +43,9 @@ class CourseMesh:
     normals are recomputed when missing or stale).
     """
 
-    def __init__(self, points, faces, normals=None, *, index_base: int = 0,
-                 normals_given: bool | None = None, warnings=None, path=None,
+    def __init__(self, points: ArrayLike, faces: ArrayLike, normals: ArrayLike | None = None, *,
+                 index_base: int = 0, normals_given: bool | None = None,
+                 warnings: Sequence[str] | None = None, path: str | os.PathLike | None = None,
                  weighting: str = "angle"):
         self._points = _frozen(points, np.float64, "points")
         self._faces = _frozen(faces, np.int64, "faces")

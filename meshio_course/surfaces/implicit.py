@@ -21,7 +21,7 @@ class ImplicitSurface:
     """
 
     def __init__(self, expr: str, name: str | None = None,
-                 bounds=((-1.5, 1.5), (-1.5, 1.5), (-1.5, 1.5))):
+                 bounds: ArrayLike = ((-1.5, 1.5), (-1.5, 1.5), (-1.5, 1.5))):
         sp = sympy()
         self.text = expr
         self.name = name or expr

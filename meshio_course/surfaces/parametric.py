@@ -4,6 +4,7 @@ eight directions at 1e-7 and 1e-5, a `NoNormalError` when they disagree by more 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from functools import cached_property
 from typing import Any
 
@@ -23,7 +24,8 @@ class ParametricSurface:
     `u_range`, `v_range` the domain; `periodic_u/v` tell `tessellate` to wrap.
     """
 
-    def __init__(self, expr, name: str | None = None, u_range=None, v_range=None,
+    def __init__(self, expr: str | Sequence[str], name: str | None = None,
+                 u_range: tuple[float, float] | None = None, v_range: tuple[float, float] | None = None,
                  periodic_u: bool = False, periodic_v: bool = False, orientation: int = 1):
         sp = sympy()
         parts = split_components(expr) if isinstance(expr, str) else list(expr)

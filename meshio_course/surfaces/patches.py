@@ -3,6 +3,8 @@ outward normal dS/dv x dS/du, the limit normal on collapsed rows, and its tessel
 maps into the course teapot's coordinates.  The patch arithmetic is `meshio_course.bezier`."""
 from __future__ import annotations
 
+import os
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -21,7 +23,7 @@ class BezierSurface:
     R: (x, y, z) -> (x, z, -y), the course coordinates of resources/teapot.obj.
     """
 
-    def __init__(self, path=None, name: str = "teapot"):
+    def __init__(self, path: str | os.PathLike | None = None, name: str = "teapot"):
         self.name = name
         self.control, self.patches = bezier.read_patches(path or bezier.TEAPOT_PATCHES)
 
