@@ -3,6 +3,7 @@ and table it writes."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from benchmarks import study_normals as study
 
@@ -36,6 +37,7 @@ def test_sliver_torus_really_has_aspect_ratio_1e6():
     assert (e.max(1) / e.min(1)).max() > 1e5
 
 
+@pytest.mark.slow
 def test_run_study_writes_the_charts_and_table(tmp_path):
     rows = study.run_study(out_dir=tmp_path, quick=True, peers=False, log=lambda s: None,
                            repeat=1, families=["uv sphere", "torus"])

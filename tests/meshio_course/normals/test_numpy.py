@@ -40,6 +40,7 @@ def _cases():
     yield "no faces", noisy[:5], np.zeros((0, 3), np.int64)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("weighting", N.WEIGHTINGS)
 @pytest.mark.parametrize("name, points, faces", list(_cases()), ids=[c[0] for c in _cases()])
 def test_numpy_normals_equal_the_compiled_ones(name, points, faces, weighting):

@@ -230,6 +230,7 @@ def test_cli_errors_are_one_line_value_errors(argv, match):
     assert "\n" not in str(exc.value)
 
 
+@pytest.mark.slow
 def test_course_mesh_exits_2_with_one_line(python_exe):
     r = subprocess.run([python_exe, "-c", "import sys; from meshio_course.cli.main import main; "
                         "sys.exit(main(sys.argv[1:]))", "normal", "--implicit", "x**2 + (y",
