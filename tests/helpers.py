@@ -8,6 +8,8 @@ Thresholds (stated once, used by every oracle comparison):
 """
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -122,3 +124,12 @@ def compare_with_oracle(name, mesh, state, size=(160, 120), *, model_matrix=None
         raise AssertionError(f"{name}: VTK vs oracle mean {mean * 255:.3f}/255 (limit {mean_tol * 255:.2f}), "
                              f"max {mx * 255:.2f}/255 (limit {max_tol * 255:.2f}); images in {folder}")
     return img, det
+
+
+def reader_gone(args: list[str], **kw) -> tuple[int, str]:
+    """Run `python *args` with its stdout a pipe whose reader has already left (as `| head -1`
+    does once it has its line); returns (exit code, stderr)."""
+    p = subprocess.Popen([sys.executable, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)
+    p.stdout.close()
+    err = p.stderr.read().decode()
+    return p.wait(timeout=120), err

@@ -14,15 +14,6 @@ import meshio_course as mc
 from meshio_course import files
 
 
-def _reader_gone(args, **kw):
-    """Run `args` with its stdout a pipe whose reader has already left (as `| head -1` does once
-    it has its line); returns (exit code, stderr)."""
-    p = subprocess.Popen([sys.executable, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)
-    p.stdout.close()
-    err = p.stderr.read().decode()
-    return p.wait(timeout=120), err
-
-
 def _mesh():
     return mc.CourseMesh(np.eye(3), [[0, 1, 2]], np.tile([0.0, 0.0, 1.0], (3, 1)))
 

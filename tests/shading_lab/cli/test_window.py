@@ -9,20 +9,12 @@ import sys
 import meshio_course as mc
 from meshio_course.report import report_lines
 from meshio_course.resources import TEAPOT
-
-
-def _reader_gone(args, **kw):
-    """Run `args` with its stdout a pipe whose reader has already left (as `| head -1` does once
-    it has its line); returns (exit code, stderr)."""
-    p = subprocess.Popen([sys.executable, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)
-    p.stdout.close()
-    err = p.stderr.read().decode()
-    return p.wait(timeout=120), err
+from tests.helpers import reader_gone
 
 
 def test_the_headless_fallback_into_a_closed_pipe_ends_quietly(tmp_path):
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
-    rc, err = _reader_gone(["-m", "shading_lab", str(TEAPOT), "-o", str(tmp_path / "t.png")], env=env)
+    rc, err = reader_gone(["-m", "shading_lab", str(TEAPOT), "-o", str(tmp_path / "t.png")], env=env)
     assert rc == 0 and "Traceback" not in err and "Broken pipe" not in err
     assert (tmp_path / "t.png").stat().st_size > 1000
 
