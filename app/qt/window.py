@@ -30,9 +30,9 @@ from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
 from .loading import MeshLoader
 from .menus import build_menus
-from .panels.detail import SurfacePanel
 from .panels.lighting_dock import LightingPanel
 from .panels.readout import PointReadout
+from .panels.surface_dock import SurfacePanel
 from .settings import AppSettings
 from .signals import signals_blocked
 from .status import StatusBar

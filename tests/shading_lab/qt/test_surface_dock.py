@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from PySide6 import QtCore, QtWidgets
 
-from shading_lab.qt.panels.detail import AUTOMATIC
+from shading_lab.qt.panels.surface_dock import AUTOMATIC
 from shading_lab.render.tessellation import LADDERS, choose_level, mesher
 
 LEFT = QtCore.Qt.MouseButton.LeftButton
