@@ -17,7 +17,7 @@ import pytest
 import meshio_course
 from tests.helpers import uv_sphere
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[4]
 NEEDED = ("Xvfb", "openbox", "xdotool")
 
 
