@@ -23,7 +23,7 @@ from . import formats
 from .course import open_mesh, read, sniff_wavefront, write
 from .errors import MeshFileError, ReadCancelled
 from .files import atomic_path
-from .mesh import UNIT_TOLERANCE, CourseMesh
+from .mesh import CourseMesh, settle_given
 
 if TYPE_CHECKING:
     import pyvista as pv
@@ -63,19 +63,13 @@ def from_polydata(poly: pv.DataSet, path: str | os.PathLike[str] | None = None) 
     if poly.n_lines or poly.n_verts:
         poly = poly.extract_cells_by_type(pv.CellType.TRIANGLE).extract_surface()
     faces = poly.regular_faces if poly.n_cells else np.zeros((0, 3), np.int64)
+    points = np.asarray(poly.points, dtype=np.float64)
     vtk_normals = poly.GetPointData().GetNormals()
-    normals = None
+    given = None
     if vtk_normals is not None:
-        normals = np.array(poly.point_data[vtk_normals.GetName()], dtype=np.float64)
-        length = np.linalg.norm(normals, axis=1)
-        bad = ~np.isfinite(length) | (length == 0)
-        if bad.any():
-            normals = None        # recomputed with angle weights below, for all vertices
-        else:
-            off = np.abs(length - 1.0) > UNIT_TOLERANCE
-            normals[off] /= length[off, None]
-    return CourseMesh(np.asarray(poly.points, dtype=np.float64), faces, normals,
-                      path=os.fspath(path) if path else None)
+        given = np.array(poly.point_data[vtk_normals.GetName()], dtype=np.float64)
+    normals, warnings = settle_given(points, faces, given)      # the readers' own repair
+    return CourseMesh(points, faces, normals, warnings=warnings, path=os.fspath(path) if path else None)
 
 
 def sniff(path: str | os.PathLike[str]) -> str:

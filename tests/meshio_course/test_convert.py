@@ -37,6 +37,23 @@ def test_polydata_has_the_mesh_normals_active(teapot):
     np.testing.assert_allclose(back.normals, teapot.normals, atol=1e-12)
 
 
+def test_from_polydata_repairs_given_normals_as_every_reader_does():
+    """One broken normal is recomputed alone, a huge one is normalised without overflow, and the
+    rest are kept as given (mesh.settle_given, the rule of the readers)."""
+    import pyvista as pv
+    plane = pv.Plane(i_resolution=2, j_resolution=2).triangulate()
+    given = np.tile([0.0, 0.6, 0.8], (plane.n_points, 1))          # unit, but not the plane's own
+    given[0] = np.nan
+    given[1] = [0.0, 1e300, 1e300]
+    plane.point_data["Normals"] = given
+    plane.point_data.active_normals_name = "Normals"
+    m = convert.from_polydata(plane)
+    np.testing.assert_allclose(m.normals[2:], given[2:], atol=1e-15)
+    np.testing.assert_allclose(m.normals[1], [0.0, 2 ** -0.5, 2 ** -0.5], atol=1e-15)
+    np.testing.assert_allclose(np.abs(m.normals[0]), [0.0, 0.0, 1.0], atol=1e-12)   # the plane's own
+    assert any("recomputed" in w for w in m.warnings)
+
+
 def test_from_polydata_triangulates_quads():
     import pyvista as pv
     plane = pv.Plane(i_resolution=3, j_resolution=2)
