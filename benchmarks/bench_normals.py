@@ -16,7 +16,8 @@ and whether the normals are the same bits in every order once the permutations a
 Also measures, in fresh interpreters, the first call (import + cached kernels) and a first
 call with an empty numba cache (the one-off compile).
 
-    python -m benchmarks.bench_normals [--cells 80] [--repeat 3] [--quick] [--md PATH]
+    python -m benchmarks.bench_normals [--cells 80] [--repeat 3] [--quick] [--faces shuffled]
+        [--weightings constant,area] [--md PATH]
 """
 from __future__ import annotations
 
@@ -199,7 +200,7 @@ def interleaved(fns: list[Callable[[], object]], repeat: int,
 
 
 def path_text(path: _path.Path) -> str:
-    return f"{path.threads}t{' renumbered' if path.renumbered else ''}"
+    return f"{path.threads}t" + (" renumbered" if path.renumbered else "") + (" scattered" if path.scattered else "")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -207,8 +208,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--cells", type=int, default=80, help="teapot cells per patch side (default 80)")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--quick", action="store_true", help="meshes a quarter the size")
+    ap.add_argument("--faces", default=",".join(FACE_ORDERS), metavar="ORDERS",
+                    help=f"face orders to time, comma-separated (default all: {','.join(FACE_ORDERS)})")
+    ap.add_argument("--weightings", default=",".join(N.WEIGHTINGS), metavar="NAMES",
+                    help="weightings to time, comma-separated (default all)")
     ap.add_argument("--md", metavar="PATH", help="also write the printed report to PATH as Markdown")
     args = ap.parse_args(argv)
+    for opt, allowed in (("faces", FACE_ORDERS), ("weightings", N.WEIGHTINGS)):
+        chosen = getattr(args, opt).split(",")
+        if not chosen or set(chosen) - set(allowed):
+            ap.error(f"--{opt}: expected some of {','.join(allowed)}")
+        setattr(args, opt, [x for x in allowed if x in chosen])
     if not args.md:
         return _run(args)
     buf = io.StringIO()
@@ -251,12 +261,12 @@ def _run(args: argparse.Namespace) -> int:
         print(f"\nmesh: {mname}: {p0.shape[0]} points, {m} triangles")
         print(f"{'faces':8s} {'vertices':8s} {'weighting':9s} {'path':14s} {'project':>8s} "
               f"{'fastest peer':24s} {'Mtri/s':>7s} {'ratio':>6s}")
-        for fo in FACE_ORDERS:
+        for fo in args.faces:
             fperm = face_order(fo, key)
             if fo == "rows" and np.array_equal(fperm, np.arange(m)):
                 continue                       # the file's order already
             ff = f0[fperm]
-            back: dict[str, dict[str, np.ndarray]] = {w: {} for w in N.WEIGHTINGS}
+            back: dict[str, dict[str, np.ndarray]] = {w: {} for w in args.weightings}
             for vo in VERTEX_ORDERS:
                 vperm = vertex_order(vo, p0)
                 p, f = renumbered(p0, ff, vperm)
@@ -265,7 +275,7 @@ def _run(args: argparse.Namespace) -> int:
                 def ask(i: int, p: np.ndarray = p, f: np.ndarray = f, seen: set = seen) -> None:
                     if i == 0:
                         seen.add(_path.path_for(f, p.shape[0]))
-                for w in N.WEIGHTINGS:
+                for w in args.weightings:
                     names = ["project"]
                     fns: list[Callable[[], object]] = [functools.partial(N.vertex_normals, p, f, w)]
                     for meth in (mt for mt in peers if mt.weighting == w):
@@ -295,7 +305,7 @@ def _run(args: argparse.Namespace) -> int:
                     print(f"{fo:8s} {vo:8s} {w:9s} {shown:14s} {m / ours / 1e6:8.1f} {peer_text}",
                           flush=True)
                 paths_seen[(mname, fo, vo)] = seen
-            for w in N.WEIGHTINGS:
+            for w in args.weightings:
                 same = all(np.array_equal(back[w][vo], back[w]["file"]) for vo in VERTEX_ORDERS)
                 if not same:
                     identity.append(f"{mname} / {fo} faces / {w}: normals differ between vertex orders")

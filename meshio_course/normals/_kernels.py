@@ -4,7 +4,8 @@
 The package loads this module on the first call (numba is slow to load).  The work is done in
 modules of their own, all numba-compiled once and cached on disk (`cache=True`): the input and
 the frame (`_frame`), one face's shape (`_geometry`), the weightings (`_weights`), the sums
-(`_accumulate`), the renumbering for locality (`_renumber`), the choice of path (`_path`) and
+(`_accumulate`), the renumbering for locality (`_renumber`), the two-pass sums of faces in no
+useful order (`_scatter`), the choice of path (`_path`) and
 the topology (`_topology`).
 """
 from __future__ import annotations
@@ -29,6 +30,7 @@ from ._geometry import _face_status, face_normals
 from ._numpy import scale_of
 from ._path import path_for
 from ._renumber import _vertex_normals_renumbered
+from ._scatter import _vertex_normals_scattered
 from ._topology import orient, split_creases
 from ._weights import _MODE
 from .reports import WEIGHTINGS, EdgeReport, NormalsReport, edge_census
@@ -44,6 +46,8 @@ def _compute(points, faces, weighting, want_status=False):
     path = path_for(f, p.shape[0])
     if path.renumbered:
         out, vstatus, bad, flagged = _vertex_normals_renumbered(p, f, s, es, mode, path.threads)
+    elif path.scattered:
+        out, vstatus, bad, flagged = _vertex_normals_scattered(p, f, s, es, mode, path.threads)
     elif path.threads > 1:
         out, vstatus, bad, flagged = _vertex_normals_par(p, f, s, es, mode, path.threads)
     else:
@@ -92,6 +96,8 @@ def warm_up() -> None:
         vertex_normals(p, t, w)
         _vertex_normals_renumbered(p, t, s, _exponent(s), _MODE[w], 1)
         _vertex_normals_renumbered(p, t, s, _exponent(s), _MODE[w], 2)
+        _vertex_normals_scattered(p, t, s, _exponent(s), _MODE[w], 1)
+        _vertex_normals_scattered(p, t, s, _exponent(s), _MODE[w], 2)
     face_normals(p, t)
     orient(p, t)
     split_creases(p, t, 30.0)

@@ -1,7 +1,7 @@
 """Which path a mesh's vertex normals take, decided by the data alone: how many threads (from the
-number of faces and the CPUs the process may use) and whether the vertices are renumbered first
-(from the measured locality of the faces, `locality`).  The same input takes the same path on
-every call (`path_for`); nothing here reads a clock.
+number of faces and the CPUs the process may use), and from the measured locality of the faces
+(`locality`) whether the vertices are renumbered first or the sums taken in two passes.  The
+same input takes the same path on every call (`path_for`); nothing here reads a clock.
 
 The normals are the same bits on every path (each vertex sums its faces in face order whatever
 the threads and the numbering), so the path changes the speed only.  The rule and the
@@ -63,9 +63,12 @@ class Locality:
 
 @dataclass(frozen=True)
 class Path:
-    """The path of one call: threads, and whether the vertices are renumbered first."""
+    """The path of one call: threads, whether the vertices are renumbered first, and whether
+    the faces' terms are computed in one pass and added at the corners in another
+    (`scattered`: faces in no useful order, `_scatter.py`)."""
     threads: int
     renumbered: bool
+    scattered: bool = False
 
 
 def locality(faces: np.ndarray, n: int) -> Locality:
@@ -116,8 +119,9 @@ def _windows(faces, n, starts, size):
 def path_for(faces: np.ndarray, n: int) -> Path:
     """The path `vertex_normals` takes for `faces` (m, 3) int64 over `n` vertices: `THREADS`
     threads from `PARALLEL_MIN_FACES` faces on where `PARALLEL_MIN_CPUS` CPUs or more are there,
-    else one; renumbered from `RENUMBER_MIN_FACES`
-    faces on when the faces are coherent but their vertices scattered (`Locality`)."""
+    else one; from `RENUMBER_MIN_FACES` faces on, where the vertices a window of faces touches
+    are scattered (`Locality`), renumbered when the faces are coherent, else scattered (no
+    numbering makes incoherent faces local; two short loops wait less on their loads)."""
     m = faces.shape[0]
     threads = THREADS if m >= PARALLEL_MIN_FACES and THREADS >= PARALLEL_MIN_CPUS else 1
     if FORCE_THREADS:
@@ -127,4 +131,6 @@ def path_for(faces: np.ndarray, n: int) -> Path:
     if m < RENUMBER_MIN_FACES or n < 2:
         return Path(threads, False)
     loc = locality(faces, n)
-    return Path(threads, loc.coherent and loc.scattered)
+    if not loc.scattered:
+        return Path(threads, False)
+    return Path(threads, loc.coherent, not loc.coherent)

@@ -42,7 +42,20 @@ def test_the_kernels_renumber_the_scattered_orders_only(orders):
     assert chosen == {"file": False, "sorted": True, "random": True}
     p, f, _ = orders["file"]
     shuffled_faces = f[np.random.default_rng(4).permutation(f.shape[0])]
-    assert not _path.path_for(shuffled_faces, p.shape[0]).renumbered   # no numbering helps those
+    path = _path.path_for(shuffled_faces, p.shape[0])
+    assert not path.renumbered                     # no numbering helps those
+    assert path.scattered                          # their sums take two passes
+
+
+def test_faces_in_no_order_over_packed_vertices_take_the_plain_path():
+    """A triangle soup (no face shares a vertex, each face's own three in a row) is incoherent,
+    but every window touches packed vertices: one pass is best there."""
+    m = _path.RENUMBER_MIN_FACES
+    f = np.arange(3 * m).reshape(m, 3)
+    loc = _path.locality(f, 3 * m)
+    assert not loc.coherent and not loc.scattered
+    assert _path.path_for(f, 3 * m) == _path.Path(1 if _path.THREADS < _path.PARALLEL_MIN_CPUS
+                                                  else _path.path_for(f, 3 * m).threads, False, False)
 
 
 def face_orders(f):
@@ -138,5 +151,64 @@ def test_renumbered_meshes_keep_every_rule(orders):
     assert np.isfinite(normals).all()
     bad = f.copy()
     bad[77777, 2] = -4
+    with pytest.raises(ValueError, match="face 77777 index out of range: found -4"):
+        vertex_normals(p, bad, "angle")
+
+
+@pytest.fixture(scope="module")
+def shuffled(orders):
+    """The teapot's faces shuffled, in each vertex order (the scattered path)."""
+    order = np.random.default_rng(6).permutation(orders["file"][1].shape[0])
+    return {name: (p, f[order], perm) for name, (p, f, perm) in orders.items()}
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+@pytest.mark.parametrize("weighting", WEIGHTINGS)
+def test_shuffled_faces_give_the_serial_kernels_bits_in_every_vertex_order(shuffled, weighting, threads,
+                                                                           monkeypatch):
+    """The two passes of the scattered path add the same terms in the same order as the one pass
+    of the serial kernel: the same bits, on any threads, in every vertex order."""
+    monkeypatch.setattr(_path, "FORCE_THREADS", threads)
+    results = {}
+    for name, (p, f, perm) in shuffled.items():
+        assert _path.path_for(f, p.shape[0]).scattered, name
+        n = vertex_normals(p, f, weighting)
+        back = np.empty_like(n)
+        back[perm] = n
+        results[name] = back
+    p, f, _ = shuffled["file"]
+    monkeypatch.setattr(_path, "FORCE_RENUMBER", False)       # the plain path, one pass
+    monkeypatch.setattr(_path, "FORCE_THREADS", 1)
+    assert not _path.path_for(f, p.shape[0]).scattered
+    plain = vertex_normals(p, f, weighting)
+    for name in shuffled:
+        assert np.array_equal(results[name], plain), (weighting, threads, name)
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_the_scattered_path_keeps_every_rule(shuffled, threads, monkeypatch):
+    """Isolated and cancelled vertices, repeated indices and the first bad index, on shuffled
+    faces: the same normals and report as the plain path."""
+    p, f, _ = shuffled["random"]
+    n = p.shape[0]
+    p2 = np.concatenate([p, [[5.0, 0, 0], [6.0, 0, 0], [6.0, 1, 0], [6.0, 0, 1]]])  # n: on no face
+    extra = [[n + 1, n + 2, n + 3], [n + 1, n + 3, n + 2], [0, 0, 1]]     # cancelling; repeated
+    f2 = np.concatenate([f[:50000], extra, f[50000:]])
+    monkeypatch.setattr(_path, "FORCE_THREADS", threads)
+    assert _path.path_for(f2, n + 4).scattered
+    normals, rep = vertex_normals_report(p2, f2, "area")
+    assert list(rep.isolated) == [n]
+    assert list(rep.cancelled) == [n + 1, n + 2, n + 3]
+    monkeypatch.setattr(_path, "FORCE_RENUMBER", False)
+    monkeypatch.setattr(_path, "FORCE_THREADS", 1)
+    plain, plain_rep = vertex_normals_report(p2, f2, "area")
+    assert np.array_equal(normals, plain)
+    assert repr(rep) == repr(plain_rep)
+    monkeypatch.undo()
+    monkeypatch.setattr(_path, "FORCE_THREADS", threads)
+    bad = f.copy()
+    bad[90000, 1] = n
+    bad[77777, 2] = -4
+    assert _path.path_for(bad, n).scattered
     with pytest.raises(ValueError, match="face 77777 index out of range: found -4"):
         vertex_normals(p, bad, "angle")
