@@ -1,15 +1,19 @@
 """The sums of a mesh whose faces come in no useful order (shuffled faces), in two passes: each
 face's terms computed and stored in face order (`_face_terms`: the three points gathered, nothing
 written at the vertices; on threads, by runs of faces), then added at the corners in face order
-(`_add_terms`: the sums written, nothing gathered).  Each loop is short, so many of its scattered
-loads are in flight at once, where the one loop of `_accumulate` waits on them.  Every vertex
-sums the same terms in the same order as `_vertex_normals_serial`: the same bits."""
+(`_add_terms`: the sums written, nothing gathered).  Each loop is short and asks for the rows it
+will need a few faces ahead (`_prefetch`), so its scattered loads are in flight together, where
+the one loop of `_accumulate` waits on each.  Every vertex sums the same terms in the same order
+as `_vertex_normals_serial`: the same bits."""
 from __future__ import annotations
 
 import math
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 from ._accumulate import _SAME, _accumulate_scaled, _add, _cuts, _finalize_range, _run_blocks
 from ._geometry import _SAFE_HI, _SAFE_LO, _edges, _shape, _size
@@ -17,6 +21,34 @@ from ._numpy import DEGENERATE_TOL
 from ._weights import _weights_mode
 
 _SKIPPED, _SCALED = -1.0, -2.0      # terms[f, 3] of a face not added (no area; a frame of its own)
+AHEAD = 12                          # faces ahead whose rows are asked for (`_prefetch`)
+
+
+def _prefetcher(write):
+    """An intrinsic that asks the cache for row `row` of the 2-d array `arr`, to be read or (with
+    `write`) updated: LLVM's prefetch, a hint, which never faults, whatever the row."""
+    @intrinsic
+    def prefetch(typingctx, arr, row):
+        def codegen(context, builder, sig, args):
+            aryty = sig.args[0]
+            ary = context.make_array(aryty)(context, builder, args[0])
+            ptr = cgutils.get_item_pointer(context, builder, aryty, ary,
+                                           [args[1], context.get_constant(types.intp, 0)],
+                                           wraparound=False)
+            i8p = ir.IntType(8).as_pointer()
+            i32 = ir.IntType(32)
+            fnty = ir.FunctionType(ir.VoidType(), [i8p, i32, i32, i32])
+            fn = builder.module.declare_intrinsic("llvm.prefetch", [i8p], fnty)
+            # (address, read 0 / write 1, locality 3: keep in every level, data cache)
+            builder.call(fn, [builder.bitcast(ptr, i8p), ir.Constant(i32, int(write)),
+                              ir.Constant(i32, 3), ir.Constant(i32, 1)])
+            return context.get_dummy_value()
+        return types.void(arr, row), codegen
+    return prefetch
+
+
+_prefetch = _prefetcher(False)
+_prefetch_write = _prefetcher(True)
 
 
 @njit(cache=True, inline="always")
@@ -29,6 +61,10 @@ def _terms(p, faces, s, mode, terms, lo, hi):
     scaled = 0
     n = p.shape[0]
     for f in range(lo, hi):
+        if f + AHEAD < hi:
+            _prefetch(p, faces[f + AHEAD, 0])
+            _prefetch(p, faces[f + AHEAD, 1])
+            _prefetch(p, faces[f + AHEAD, 2])
         i = faces[f, 0]
         j = faces[f, 1]
         k = faces[f, 2]
@@ -79,7 +115,12 @@ def _face_terms(p, faces, s, mode, terms, lo, hi):
 @njit(cache=True, inline="always")
 def _add_all(faces, terms, mode, acc):
     """Add every face's terms at its corners, in face order (faces not added passed over)."""
-    for f in range(faces.shape[0]):
+    m = faces.shape[0]
+    for f in range(m):
+        if f + AHEAD < m:
+            _prefetch_write(acc, faces[f + AHEAD, 0])
+            _prefetch_write(acc, faces[f + AHEAD, 1])
+            _prefetch_write(acc, faces[f + AHEAD, 2])
         cn = terms[f, 3]
         if not cn > 0.0:
             continue
