@@ -15,7 +15,15 @@ from numba import njit, types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-from ._accumulate import _SAME, _accumulate_scaled, _add, _cuts, _finalize_range, _run_blocks
+from ._accumulate import (
+    _SAME,
+    BLOCKS_PER_THREAD,
+    _accumulate_scaled,
+    _add,
+    _cuts,
+    _finalize_range,
+    _run_blocks,
+)
 from ._geometry import _SAFE_HI, _SAFE_LO, _edges, _shape, _size
 from ._numpy import DEGENERATE_TOL
 from ._weights import _weights_mode
@@ -161,12 +169,13 @@ def _vertex_normals_scattered(p, faces, s, es, mode, nthreads):
     out = np.empty((n, 3), np.float64)
     vstatus = np.zeros(n, np.uint8)
     terms = np.empty((m, _width(mode)), np.float64)
-    cuts = _cuts(m, nthreads)
-    found = np.zeros((nthreads, 3), np.int64)
+    nblocks = 1 if nthreads == 1 else BLOCKS_PER_THREAD * nthreads   # runs of faces
+    cuts = _cuts(m, nblocks)
+    found = np.zeros((nblocks, 3), np.int64)
 
     def job(t):
         found[t] = _face_terms(p, faces, s, mode, terms, cuts[t], cuts[t + 1])
-    _run_blocks(nthreads, nthreads, job)
+    _run_blocks(nthreads, nblocks, job)
     if found[:, 2].min() < 0:                      # the first face out of range, whichever run
         return out, vstatus, int(found[:, 2][found[:, 2] < 0].max()), 0
     acc = np.zeros((n, 4), np.float64)

@@ -212,3 +212,12 @@ def test_the_scattered_path_keeps_every_rule(shuffled, threads, monkeypatch):
     assert _path.path_for(bad, n).scattered
     with pytest.raises(ValueError, match="face 77777 index out of range: found -4"):
         vertex_normals(p, bad, "angle")
+
+
+def test_large_shuffled_faces_take_every_cpu(large):
+    """The scattered path's threads split the faces, so it takes them on two CPUs as well."""
+    p, f = large["file"]
+    shuffled_faces = f[np.random.default_rng(7).permutation(f.shape[0])]
+    assert _path.path_for(shuffled_faces, p.shape[0]) == _path.Path(_path.THREADS, False, True)
+    assert _path.path_for(f[:_path.PARALLEL_MIN_FACES - 1][np.random.default_rng(8).permutation(
+        _path.PARALLEL_MIN_FACES - 1)], p.shape[0]).threads == 1
