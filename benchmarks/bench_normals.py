@@ -10,7 +10,7 @@ the project's default path and every installed peer routine for that weighting a
 at a time, interleaved (one run of each in turn, so the machine's slow spells fall on all
 alike), median of `--repeat` runs after a warm-up each.  Printed: Mtri/s, the ratio of the
 fastest peer's time to the project's (>= 1: the project is at least as fast), the path the
-project took (threads, renumbered or not: `meshio_course.normals._path.path_for`, which
+project took (threads; renumbered, scattered (two passes) or neither: `_path.path_for`, which
 decides by the data alone; asked again before every timed run, and checked to be the same),
 and whether the normals are the same bits in every order once the permutations are undone.
 Also measures, in fresh interpreters, the first call (import + cached kernels) and a first
