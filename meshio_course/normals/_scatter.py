@@ -8,6 +8,8 @@ as `_vertex_normals_serial`: the same bits."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 from llvmlite import ir
@@ -32,12 +34,12 @@ _SKIPPED, _SCALED = -1.0, -2.0      # terms[f, 3] of a face not added (no area; 
 AHEAD = 12                          # faces ahead whose rows are asked for (`_prefetch`)
 
 
-def _prefetcher(write):
+def _prefetcher(write: bool) -> Callable[..., Any]:
     """An intrinsic that asks the cache for row `row` of the 2-d array `arr`, to be read or (with
     `write`) updated: LLVM's prefetch, a hint, which never faults, whatever the row."""
     @intrinsic
-    def prefetch(typingctx, arr, row):
-        def codegen(context, builder, sig, args):
+    def prefetch(typingctx: Any, arr: Any, row: Any) -> tuple[Any, Callable[..., Any]]:
+        def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:
             aryty = sig.args[0]
             ary = context.make_array(aryty)(context, builder, args[0])
             ptr = cgutils.get_item_pointer(context, builder, aryty, ary,
@@ -60,7 +62,8 @@ _prefetch_write = _prefetcher(True)
 
 
 @njit(cache=True, inline="always")
-def _terms(p, faces, s, mode, terms, lo, hi):
+def _terms(p: np.ndarray, faces: np.ndarray, s: float, mode: int, terms: np.ndarray, lo: int,
+           hi: int) -> tuple[int, int, int]:
     """terms[f] = (cx, cy, cz, cn, w0, w1, w2) for faces lo..hi-1 (no weights for area, where
     they are 1), as `_accumulate`'s first pass computes
     them, or terms[f, 3] = _SKIPPED / _SCALED.  Returns (faces skipped, faces scaled, -1 - f for
@@ -111,7 +114,8 @@ def _terms(p, faces, s, mode, terms, lo, hi):
 
 
 @njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
-def _face_terms(p, faces, s, mode, terms, lo, hi):
+def _face_terms(p: np.ndarray, faces: np.ndarray, s: float, mode: int, terms: np.ndarray, lo: int,
+                hi: int) -> tuple[int, int, int]:
     """`_terms`, with each weighting compiled on a loop of its own."""
     if mode == 0:
         return _terms(p, faces, s, 0, terms, lo, hi)
@@ -121,7 +125,7 @@ def _face_terms(p, faces, s, mode, terms, lo, hi):
 
 
 @njit(cache=True, inline="always")
-def _add_all(faces, terms, mode, acc):
+def _add_all(faces: np.ndarray, terms: np.ndarray, mode: int, acc: np.ndarray) -> None:
     """Add every face's terms at its corners, in face order (faces not added passed over)."""
     m = faces.shape[0]
     for f in range(m):
@@ -147,7 +151,7 @@ def _add_all(faces, terms, mode, acc):
 
 
 @njit(cache=True, nogil=True, fastmath={"contract"})   # FMA only: no reassociation
-def _add_terms(faces, terms, mode, acc):
+def _add_terms(faces: np.ndarray, terms: np.ndarray, mode: int, acc: np.ndarray) -> None:
     """`_add_all`, with each weighting compiled on a loop of its own."""
     if mode == 1:
         _add_all(faces, terms, 1, acc)
@@ -155,12 +159,13 @@ def _add_terms(faces, terms, mode, acc):
         _add_all(faces, terms, mode, acc)
 
 
-def _width(mode):
+def _width(mode: int) -> int:
     """Columns of a face's terms: the cross product and its length, then its weights."""
     return 4 if mode == 1 else 7
 
 
-def _vertex_normals_scattered(p, faces, s, es, mode, nthreads):
+def _vertex_normals_scattered(p: np.ndarray, faces: np.ndarray, s: float, es: int, mode: int,
+                              nthreads: int) -> tuple[np.ndarray, np.ndarray, int, int]:
     """The normals of a mesh with incoherent faces: the faces' terms on `nthreads` threads (runs
     of faces), added at the corners on one, then the faces off the plain path
     (`_accumulate_scaled`) and the normalisation.  The same bits as `_vertex_normals_serial`."""
@@ -173,7 +178,7 @@ def _vertex_normals_scattered(p, faces, s, es, mode, nthreads):
     cuts = _cuts(m, nblocks)
     found = np.zeros((nblocks, 3), np.int64)
 
-    def job(t):
+    def job(t: int) -> None:
         found[t] = _face_terms(p, faces, s, mode, terms, cuts[t], cuts[t + 1])
     _run_blocks(nthreads, nblocks, job)
     if found[:, 2].min() < 0:                      # the first face out of range, whichever run
