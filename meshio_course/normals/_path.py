@@ -119,10 +119,10 @@ def _windows(faces, n, starts, size):
 def path_for(faces: np.ndarray, n: int) -> Path:
     """The path `vertex_normals` takes for `faces` (m, 3) int64 over `n` vertices: `THREADS`
     threads from `PARALLEL_MIN_FACES` faces on where `PARALLEL_MIN_CPUS` CPUs or more are there
-    (on the scattered path, any number), else one; from `RENUMBER_MIN_FACES` faces on, where
-    the vertices a window of faces touches are scattered (`Locality`), renumbered when the faces
-    are coherent, else scattered (no numbering makes incoherent faces local; two short loops
-    wait less on their loads)."""
+    (on the scattered path, at any size and number of CPUs), else one; from `RENUMBER_MIN_FACES`
+    faces on, where the vertices a window of faces touches are scattered (`Locality`),
+    renumbered when the faces are coherent, else scattered (no numbering makes incoherent faces
+    local; two short loops wait less on their loads)."""
     m = faces.shape[0]
     threads = THREADS if m >= PARALLEL_MIN_FACES and THREADS >= PARALLEL_MIN_CPUS else 1
     if FORCE_THREADS:
@@ -137,7 +137,5 @@ def path_for(faces: np.ndarray, n: int) -> Path:
     if loc.coherent:
         return Path(threads, True)
     # the scattered path's threads split the faces and read no more than one thread does: they
-    # need no third CPU
-    if not FORCE_THREADS:
-        threads = THREADS if m >= PARALLEL_MIN_FACES else 1
-    return Path(threads, False, True)
+    # need no third CPU, and pay from RENUMBER_MIN_FACES on
+    return Path(threads if FORCE_THREADS else THREADS, False, True)

@@ -54,8 +54,8 @@ def test_faces_in_no_order_over_packed_vertices_take_the_plain_path():
     f = np.arange(3 * m).reshape(m, 3)
     loc = _path.locality(f, 3 * m)
     assert not loc.coherent and not loc.scattered
-    assert _path.path_for(f, 3 * m) == _path.Path(1 if _path.THREADS < _path.PARALLEL_MIN_CPUS
-                                                  else _path.path_for(f, 3 * m).threads, False, False)
+    path = _path.path_for(f, 3 * m)
+    assert not path.renumbered and not path.scattered
 
 
 def face_orders(f):
@@ -214,10 +214,10 @@ def test_the_scattered_path_keeps_every_rule(shuffled, threads, monkeypatch):
         vertex_normals(p, bad, "angle")
 
 
-def test_large_shuffled_faces_take_every_cpu(large):
-    """The scattered path's threads split the faces, so it takes them on two CPUs as well."""
-    p, f = large["file"]
-    shuffled_faces = f[np.random.default_rng(7).permutation(f.shape[0])]
-    assert _path.path_for(shuffled_faces, p.shape[0]) == _path.Path(_path.THREADS, False, True)
-    assert _path.path_for(f[:_path.PARALLEL_MIN_FACES - 1][np.random.default_rng(8).permutation(
-        _path.PARALLEL_MIN_FACES - 1)], p.shape[0]).threads == 1
+def test_shuffled_faces_take_every_cpu(large, orders):
+    """The scattered path's threads split the faces, so it takes them on two CPUs as well, and
+    from its first size on (the teapot at 40 steps, below PARALLEL_MIN_FACES)."""
+    for p, f in (large["file"], orders["file"][:2]):
+        shuffled_faces = f[np.random.default_rng(7).permutation(f.shape[0])]
+        assert _path.path_for(shuffled_faces, p.shape[0]) == _path.Path(_path.THREADS, False, True)
+    assert orders["file"][1].shape[0] < _path.PARALLEL_MIN_FACES
