@@ -65,9 +65,9 @@ _prefetch_write = _prefetcher(True)
 def _terms(p: np.ndarray, faces: np.ndarray, s: float, mode: int, terms: np.ndarray, lo: int,
            hi: int) -> tuple[int, int, int]:
     """terms[f] = (cx, cy, cz, cn, w0, w1, w2) for faces lo..hi-1 (no weights for area, where
-    they are 1), as `_accumulate`'s first pass computes
-    them, or terms[f, 3] = _SKIPPED / _SCALED.  Returns (faces skipped, faces scaled, -1 - f for
-    the first face f with an index out of range, else 0; nothing after it computed)."""
+    they are 1), as `_accumulate`'s first pass computes them, or terms[f, 3] = _SKIPPED /
+    _SCALED.  Returns (faces skipped, faces scaled, -1 - f for the first face f with an index
+    out of range, else 0; nothing after it computed)."""
     bad = 0
     scaled = 0
     n = p.shape[0]
