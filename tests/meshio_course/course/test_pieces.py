@@ -13,15 +13,8 @@ from meshio_course.course.pieces import piece_of, read_piece
 from meshio_course.teapot import build_teapot
 from tests import corpus
 
-
-@pytest.fixture(autouse=True, params=["compiled", "numpy"])
-def tokenizer(request, monkeypatch):
-    """Every test runs through both engines: the NumPy one (small files, and Python without
-    numba; forced here for every size) and the compiled one (large files; forced here by a
-    negative size threshold)."""
-    from meshio_course.course import stream
-    monkeypatch.setattr(stream, "SMALL_FILE", -1 if request.param == "compiled" else 1 << 62)
-    return request.param
+# every test runs through both engines (conftest.py)
+pytestmark = pytest.mark.usefixtures("tokenizer")
 
 
 @pytest.fixture(scope="module")

@@ -12,15 +12,8 @@ import meshio_course as mc
 from meshio_course import CourseFormatError
 from tests.corpus import TETRA_FACES, TETRA_POINTS, tetra_text
 
-
-@pytest.fixture(autouse=True, params=["numpy", "compiled"])
-def tokenizer(request, monkeypatch):
-    """Every test runs through both engines: the NumPy one (small files, and Python without
-    numba; forced here for every size) and the compiled one (large files; forced here by a
-    negative size threshold)."""
-    from meshio_course.course import stream
-    monkeypatch.setattr(stream, "SMALL_FILE", -1 if request.param == "compiled" else 1 << 62)
-    return request.param
+# every test runs through both engines (conftest.py)
+pytestmark = pytest.mark.usefixtures("tokenizer")
 
 
 def write_text(tmp_path, text, name="m.obj"):
