@@ -51,3 +51,12 @@ def test_every_module_is_named_in_the_architecture_doc():
 def test_every_file_the_doc_names_exists():
     gone = sorted(p for p in named_files(DOC.read_text(encoding="utf-8")) if not (ROOT / p).exists())
     assert not gone, f"docs/architecture.md names files that do not exist: {gone}"
+
+
+def test_every_file_the_other_pages_name_exists():
+    """The user pages and the README name files by their path from the top of the tree; each one
+    must exist (a moved module leaves no stale path behind)."""
+    pages = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+    gone = sorted({f"{page.name}: {p}" for page in pages
+                   for p in named_files(page.read_text(encoding="utf-8")) if not (ROOT / p).exists()})
+    assert not gone, f"pages name files that do not exist: {gone}"
