@@ -8,8 +8,6 @@
 No Qt and no rendering here, and nothing from the application (`shading_lab`) is
 imported: the application builds on this package, never the other way round.
 """
-from __future__ import annotations
-
 from .convert import from_polydata, load_any, save_any, to_polydata
 from .course import open_mesh, read, warm_up, write
 from .errors import (
