@@ -24,7 +24,8 @@ from typing import cast
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-from ..core.state import FIELDS, ShadingState
+from ..core.options import STATE_OPTIONS
+from ..core.state import ShadingState
 from ..render.lod import FrameBudget
 from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
@@ -217,7 +218,7 @@ class MainWindow(WindowFiles):
     def reset_camera(self) -> None:
         """Orbit: back to the fitted view.  Course: the viewer c back at the lecture's."""
         if self.state.camera == "course":
-            self.state.camera_position = FIELDS["camera_position"][0]
+            self.state.camera_position = STATE_OPTIONS["camera_position"].default
         self.view.reset_camera()
         if self.quad is not None:
             self.quad.reset_camera()
