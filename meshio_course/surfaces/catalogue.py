@@ -38,16 +38,24 @@ def _ellipsoid_param(a=1.0, b=2.0, c=3.0):
                              v_range=(0, 2 * math.pi), periodic_v=True)
 
 
+def _torus(R=1.0, r=0.4):
+    return ImplicitSurface(
+        f"(x**2 + y**2 + z**2 + {R}**2 - {r}**2)**2 - 4*{R}**2*(x**2 + y**2)", "torus (implicit)",
+        bounds=((-R - r - 0.1, R + r + 0.1),) * 2 + ((-r - 0.1, r + 0.1),))
+
+
+def _ellipsoid(a=1.0, b=2.0, c=3.0):
+    return ImplicitSurface(
+        f"x**2/{a * a} + y**2/{b * b} + z**2/{c * c} - 1", "ellipsoid 1:2:3 (implicit)",
+        bounds=((-a * 1.1, a * 1.1), (-b * 1.1, b * 1.1), (-c * 1.1, c * 1.1)))
+
+
 BUILTINS: dict[str, Callable[..., Any]] = {
     "sphere": lambda: ImplicitSurface("x**2 + y**2 + z**2 - 1", "sphere (implicit)"),
     "sphere-uv": _sphere_param,
-    "torus": lambda R=1.0, r=0.4: ImplicitSurface(
-        f"(x**2 + y**2 + z**2 + {R}**2 - {r}**2)**2 - 4*{R}**2*(x**2 + y**2)", "torus (implicit)",
-        bounds=((-R - r - 0.1, R + r + 0.1),) * 2 + ((-r - 0.1, r + 0.1),)),
+    "torus": _torus,
     "torus-uv": _torus_param,
-    "ellipsoid": lambda a=1.0, b=2.0, c=3.0: ImplicitSurface(
-        f"x**2/{a * a} + y**2/{b * b} + z**2/{c * c} - 1", "ellipsoid 1:2:3 (implicit)",
-        bounds=((-a * 1.1, a * 1.1), (-b * 1.1, b * 1.1), (-c * 1.1, c * 1.1))),
+    "ellipsoid": _ellipsoid,
     "ellipsoid-uv": _ellipsoid_param,
     "cone": lambda: ImplicitSurface("x**2 + y**2 - z**2", "cone (implicit)",
                                     bounds=((-1, 1), (-1, 1), (-1, 1))),
