@@ -11,6 +11,9 @@ other systems, or a file system without O_TMPFILE, the writer writes such a hidd
 itself (a kill can leave that one).  The path may not end in the target's extension:
 writers must be told their format.  A target that is a symbolic link is written through: the link's target is
 replaced and the link stays.  OSErrors name the target, not the temporary file.
+
+`discard_unfinished()` removes the hidden files this process is still writing: for an end that
+runs no `finally` block (the command line's Ctrl-C watchdog, `meshio_course.cli.interrupt`).
 """
 from __future__ import annotations
 
@@ -21,9 +24,19 @@ import os
 import tempfile
 from collections.abc import Iterator
 
-__all__ = ["atomic_path"]
+__all__ = ["atomic_path", "discard_unfinished"]
 
 _PREFIX = ".shading-lab-"
+_UNFINISHED: set[str] = set()     # the hidden named files being written, until renamed or removed
+
+
+def discard_unfinished() -> None:
+    """Remove every hidden file this process is still writing (an unnamed one needs nothing:
+    it goes with the process)."""
+    for name in list(_UNFINISHED):
+        with contextlib.suppress(OSError):
+            os.unlink(name)
+        _UNFINISHED.discard(name)
 
 
 def _read_umask() -> int:
@@ -103,6 +116,7 @@ def _hidden_name(folder: str) -> str:
 def _copy_named(fd: int, folder: str) -> str:
     """The unnamed file's bytes copied to a fresh hidden file in `folder`, flushed; its name."""
     out, name = tempfile.mkstemp(prefix=_PREFIX, suffix=".tmp", dir=folder)
+    _UNFINISHED.add(name)
     try:
         offset = 0
         while chunk := os.pread(fd, 1 << 20, offset):
@@ -113,6 +127,7 @@ def _copy_named(fd: int, folder: str) -> str:
     except BaseException:
         os.close(out)
         os.unlink(name)
+        _UNFINISHED.discard(name)
         raise
     os.close(out)
     return name
@@ -129,16 +144,22 @@ def _into_place(fd: int, target: str) -> None:
         while True:         # a fresh hidden name beside the target, then renamed over it
             name = _hidden_name(folder)
             try:
+                _UNFINISHED.add(name)
                 if not _link(fd, name):
+                    _UNFINISHED.discard(name)
                     name = _copy_named(fd, folder)
                 break
             except FileExistsError:
+                _UNFINISHED.discard(name)
                 continue
     try:
         os.replace(name, target)
-    except OSError:
-        os.unlink(name)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(name)
         raise
+    finally:
+        _UNFINISHED.discard(name)
 
 
 @contextlib.contextmanager
@@ -172,6 +193,7 @@ def _named(path: str, target: str, folder: str, suffix: str):
     """The portable scheme: a hidden named file beside the target, renamed over it."""
     try:
         fd, tmp = tempfile.mkstemp(prefix=_PREFIX, suffix=suffix, dir=folder)
+        _UNFINISHED.add(tmp)
         os.close(fd)
     except OSError as e:
         raise OSError(e.errno, f"cannot write here: {e.strerror}", path) from None
@@ -189,3 +211,4 @@ def _named(path: str, target: str, folder: str, suffix: str):
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
+        _UNFINISHED.discard(tmp)

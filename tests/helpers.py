@@ -133,3 +133,53 @@ def reader_gone(args: list[str], **kw) -> tuple[int, str]:
     p.stdout.close()
     err = p.stderr.read().decode()
     return p.wait(timeout=120), err
+
+
+def interrupted_run(args: list[str], *, after: float | str | None = None, when_stderr_has: str | None = None,
+                    timeout: float = 120, **kw) -> tuple[int, str, float | None]:
+    """Run `python *args` with SIGINT's default handler (a non-interactive shell's background
+    job ignores SIGINT, and a child inherits that) and send it SIGINT `after` seconds, or once
+    its stderr shows `when_stderr_has`, or with after="started" as soon as it runs a second
+    thread (Linux: `meshio_course.cli.interrupt`'s watchdog is the first, started once the
+    command has taken over Ctrl-C); returns (exit code, stderr, seconds from the signal to
+    the exit, None when the child ended before the signal)."""
+    import signal
+    import threading
+    import time
+
+    p = subprocess.Popen([sys.executable, *args], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                         text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL), **kw)
+    lines: list[str] = []
+    seen = threading.Event()
+
+    def pump():
+        for line in p.stderr:
+            lines.append(line)
+            if when_stderr_has is not None and when_stderr_has in line:
+                seen.set()
+
+    reader = threading.Thread(target=pump, daemon=True)
+    reader.start()
+    start = time.monotonic()
+    if when_stderr_has is not None:
+        while not seen.wait(0.01) and p.poll() is None and time.monotonic() - start < timeout:
+            pass
+    elif after == "started":
+        import os
+        while p.poll() is None and time.monotonic() - start < timeout:
+            try:
+                if len(os.listdir(f"/proc/{p.pid}/task")) > 1:
+                    break
+            except FileNotFoundError:
+                break
+            time.sleep(0.001)
+    else:
+        time.sleep(float(after or 0.0))
+    sent = None
+    if p.poll() is None:
+        p.send_signal(signal.SIGINT)
+        sent = time.monotonic()
+    rc = p.wait(timeout=timeout)
+    ended = time.monotonic()
+    reader.join(timeout=10)
+    return rc, "".join(lines), (ended - sent) if sent is not None else None

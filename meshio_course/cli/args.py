@@ -1,25 +1,16 @@
 """Command-line helpers shared by `course-mesh` and `shading-lab`: one-line usage errors, negative
-numbers after an option, comma-separated numbers (with multiples of pi), and a quiet end
-when the reader of the output leaves."""
+numbers after an option, comma-separated numbers (with multiples of pi); the quiet end when the
+reader of the output leaves (`quiet_broken_pipe`) lives with the other ends in `interrupt.py`."""
 from __future__ import annotations
 
 import argparse
 import math
-import os
 import re
-import sys
 from typing import Any, NoReturn
 
+from .interrupt import quiet_broken_pipe
+
 __all__ = ["OneLineParser", "glue_negative_values", "parse_numbers", "quiet_broken_pipe"]
-
-
-def quiet_broken_pipe() -> int:
-    """The reader of stdout has gone (`... | head -1`): send the rest of the output nowhere, so
-    the interpreter's last flush does not complain, and end with 0 as `head` expects."""
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(devnull, sys.stdout.fileno())
-    os.close(devnull)
-    return 0
 
 
 class OneLineParser(argparse.ArgumentParser):

@@ -47,7 +47,8 @@ MESHIO_LAYERS = {
 # load and that the module's docstring says it loads on first use
 DEFERRED = ("numba", "sympy", "pyvista", "PIL", "PySide6", "vtkmodules.vtkIO", "vtkmodules.vtkCommonCore",
             "meshio_course.normals._kernels", "meshio_course.course.compiled", "shading_lab.render._cull_kernels",
-            "shading_lab.qt.window", "concurrent.futures")
+            "shading_lab.qt.window", "concurrent.futures", "tqdm", "ctypes",
+            "meshio_course.cli.commands", "meshio_course.files", "meshio_course.surfaces")
 
 
 def _modules() -> dict[str, Path]:
