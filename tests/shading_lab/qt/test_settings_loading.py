@@ -134,7 +134,7 @@ def test_cancel_keeps_the_previous_model(window, qtbot, tmp_path):
         cancel = window.loader.dialog.findChild(QtWidgets.QPushButton)
         cancel.click()
     assert window.view.mesh is before
-    assert window.current_path.endswith("teapot.obj")
+    assert window.current_path.endswith("teapot.course")
     assert not window.loader.busy
 
 

@@ -15,7 +15,7 @@ def _assert_still_shows(window, before, frame_before, name):
     text = box.text()
     assert "\n" not in text and name in text and "Traceback" not in text, text
     box.close()
-    assert window.view.mesh is before and window.current_path.endswith("teapot.obj")
+    assert window.view.mesh is before and window.current_path.endswith("teapot.course")
     assert np.array_equal(window.view.image(), frame_before)
 
 

@@ -23,7 +23,7 @@ def test_opens_the_teapot_in_the_course_camera(window, teapot_path):
     n, m = header_counts(teapot_path)
     assert window.view.mesh.n_points == n and window.view.mesh.n_faces == m
     assert window.state.camera == "course"
-    assert "teapot.obj" in window.windowTitle()
+    assert "teapot.course" in window.windowTitle()
     assert window.statusBar().counts.text() == f"{n:,} vertices, {m:,} faces"
     # the HW#21 centre and box lengths, from the file's own points
     pts = np.loadtxt(teapot_path, skiprows=1, max_rows=n)
@@ -56,7 +56,7 @@ def test_file_open_dialog_opens_the_chosen_file(window, qtbot, sphere_path, sphe
     assert window.statusBar().counts.text() == f"{sphere_mesh.n_points:,} vertices, {sphere_mesh.n_faces:,} faces"
     # recent files: newest first, in the menu
     recent = [a.data() for a in window.recent_menu.actions()]
-    assert recent[0] == str(sphere_path) and recent[1].endswith("teapot.obj")
+    assert recent[0] == str(sphere_path) and recent[1].endswith("teapot.course")
     # Reload (F5) reads the file again: a changed file shows its new content
     assert window.act_reload.shortcut().toString() == "F5"
     import meshio_course
@@ -66,7 +66,7 @@ def test_file_open_dialog_opens_the_chosen_file(window, qtbot, sphere_path, sphe
     assert window.view.mesh.n_faces == 10
     # Open Recent re-opens the teapot
     window.recent_menu.actions()[1].trigger()
-    assert window.current_path.endswith("teapot.obj")
+    assert window.current_path.endswith("teapot.course")
 
 
 def test_shortcuts(window):
@@ -100,7 +100,7 @@ def test_dropped_file_opens(window, qtbot, sphere_path, sphere_mesh):
 def test_drop_of_a_folder_is_refused(window, tmp_path):
     enter, _ = _drop(window, tmp_path)
     assert not enter.isAccepted()
-    assert window.current_path.endswith("teapot.obj")
+    assert window.current_path.endswith("teapot.course")
 
 
 BAD_FILES = {
@@ -130,7 +130,7 @@ def test_bad_file_shows_one_line_and_keeps_the_model(window, tmp_path, name):
         assert where in text, text
     # the previous model stays, on screen, and the window still works
     assert window.view.mesh is before
-    assert window.current_path.endswith("teapot.obj")
+    assert window.current_path.endswith("teapot.course")
     assert np.array_equal(window.view.image(), frame_before)
     box.close()
     window.panel.sliders["ka"].slider.setValue(500)
