@@ -48,9 +48,11 @@ test-paraview: sysdeps venv
 	@sh tools/sysdeps.sh $(PVPKGS)
 	$(BIN)/python -m pytest -q --paraview tests/paraview
 
-# Regenerate resources/teapot.obj from resources/newell_teapot.txt.
+# Regenerate resources/teapot.course (and its copy under the course's name, teapot.obj) from
+# resources/newell_teapot.txt.
 teapot: venv
-	$(BIN)/python -m meshio_course.teapot resources/newell_teapot.txt resources/teapot.obj
+	$(BIN)/python -m meshio_course.teapot resources/newell_teapot.txt resources/teapot.course
+	cp resources/teapot.course resources/teapot.obj
 
 # Regenerate the stored rendering baselines under tests/baselines/.
 baselines: venv
