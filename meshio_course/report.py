@@ -3,15 +3,29 @@
 `report_lines(mesh)`: four lines, `Center: (x, y, z)` and `Box length in x/y/z-direction: L`
 ({:.6g}); `report_dict(mesh)`: the same values and the counts; `check_mesh(mesh)`: counts,
 index base, degenerate faces, unused vertices, boundary and non-manifold edges, and the
-share of faces wound against the given normals.
+share of faces wound against the given normals; `problems(check)`: which of those figures
+make `course-mesh info --check` fail (`PROBLEMS`); `winding_warning(check)`: the one line for
+a winding that runs against the normals on most faces.
+
+What counts as a problem is what changes the picture: faces wound against their given
+normals (shaded inside out) and non-manifold edges (normals averaged across a fold).
+Degenerate faces (a patch's pole), unused vertices and boundary edges (an open surface) are
+reported but are no problem: the bundled teapot has all three kinds.
 """
 from __future__ import annotations
+
+from collections.abc import Callable
 
 import numpy as np
 
 from .mesh import CourseMesh, bounding_box
 
-__all__ = ["report_lines", "report_dict", "check_mesh"]
+__all__ = ["report_lines", "report_dict", "check_mesh", "problems", "winding_warning", "PROBLEMS"]
+
+# a check figure -> the words that name it as a problem, when it is above zero
+PROBLEMS = {"faces_wound_against_normals": "faces wound against the given normals",
+            "non_manifold_edges": "non-manifold edges"}
+_STEPS = 4
 
 
 def report_lines(mesh: CourseMesh) -> list[str]:
@@ -30,20 +44,28 @@ def report_dict(mesh: CourseMesh) -> dict:
             "n_points": mesh.n_points, "n_faces": mesh.n_faces}
 
 
-def check_mesh(mesh: CourseMesh) -> dict:
+def check_mesh(mesh: CourseMesh, progress: Callable[[int, int], object] | None = None) -> dict:
     """Validation figures: counts, index base, degenerate faces, unused vertices,
-    non-manifold edges and the share of faces wound against the given normals."""
+    non-manifold edges and the share of faces wound against the given normals.
+    progress: optional callable(steps_done, steps) after each of its steps."""
+    def tick(done: int) -> None:
+        if progress is not None:
+            progress(done, _STEPS)
+
     p, f = np.asarray(mesh.points), np.asarray(mesh.faces)
     repeated = (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
     cross = np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]])
     area2 = np.linalg.norm(cross, axis=1)
     scale = max(float(np.ptp(p, axis=0).max()) if len(p) else 0.0, 1e-300)
     zero_area = ~repeated & (area2 <= 1e-14 * scale * scale)
+    tick(1)
     used = np.zeros(mesh.n_points, bool)
     used[f.ravel()] = True
     good = f[~repeated]
     edges = np.sort(np.concatenate([good[:, [0, 1]], good[:, [1, 2]], good[:, [2, 0]]]), axis=1)
+    tick(2)
     _, counts = np.unique(edges, axis=0, return_counts=True) if len(edges) else (None, np.zeros(0))
+    tick(3)
     report: dict[str, int | float | bool | None] = {
               "n_points": mesh.n_points, "n_faces": mesh.n_faces, "index_base": mesh.index_base,
               "normals_given": mesh.normals_given,
@@ -58,4 +80,19 @@ def check_mesh(mesh: CourseMesh) -> dict:
         report["faces_wound_against_normals"] = float(against[valid].mean()) if valid.any() else 0.0
     else:
         report["faces_wound_against_normals"] = None
+    tick(_STEPS)
     return report
+
+
+def problems(check: dict) -> list[str]:
+    """The problems that `check` (from `check_mesh`) shows, in words; empty when none."""
+    return [words for key, words in PROBLEMS.items() if (check.get(key) or 0) > 0]
+
+
+def winding_warning(check: dict) -> str | None:
+    """A line for a winding that runs against the given normals on most faces, else None."""
+    share = check.get("faces_wound_against_normals")
+    if share is None or share <= 0.5:
+        return None
+    return (f"faces wound against normals: {100 * share:.1f}%: the winding (or the normals) "
+            "looks flipped")

@@ -1,14 +1,23 @@
-"""`course-mesh info FILE`: the HW#21 report, as text or JSON, with an optional validation report."""
+"""`course-mesh info [FILE]`: the HW#21 report, as text or JSON, with an optional validation report.
+
+Without FILE it reports the bundled teapot.  `--check` adds the validation figures and exits 1
+when they show a problem (`report.PROBLEMS`); a winding that runs against the given normals
+on most faces gets a warning line of its own.
+"""
 from __future__ import annotations
 
 import argparse
-import json
 from typing import Any
 
-from ..convert import load_any
-from ..report import check_mesh, report_dict, report_lines
+from ..convert import load_any, sniff
+from ..mesh import CourseMesh
+from ..report import check_mesh, problems, report_dict, report_lines, winding_warning
+from ..resources import TEAPOT
+from .output import Output, add_output_options
 
-__all__ = ["add_parser", "index_base"]
+__all__ = ["add_parser", "index_base", "load_for_command", "EXIT_PROBLEMS"]
+
+EXIT_PROBLEMS = 1           # --check found a problem (bad input is 2, as everywhere)
 
 
 def index_base(text: str) -> int:
@@ -18,34 +27,59 @@ def index_base(text: str) -> int:
     return int(text)
 
 
+def load_for_command(path: str, out: Output, index_base: int | None = None) -> CourseMesh:
+    """The mesh at `path`, read with a progress bar where one is shown, timed as the step
+    "read"; a ValueError naming the file when it holds no triangle (nothing to show)."""
+    out.detail(f"{path}: recognised as {sniff(path)}")
+    with out.step("read"), out.progress(f"reading {path}") as tick:
+        mesh = load_any(path, progress=tick, index_base=index_base)
+    if mesh.n_faces == 0:
+        raise ValueError(f"{path}: the file holds no triangle: nothing to show")
+    for w in mesh.warnings:
+        out.detail(f"{path}: {w}")
+    return mesh
+
+
 def info_command(args: argparse.Namespace) -> int:
-    mesh = load_any(args.file, index_base=args.index_base)
-    if args.json:
-        data = report_dict(mesh)
-        if args.check:
-            data["check"] = check_mesh(mesh)
-            data["warnings"] = mesh.warnings
-        print(json.dumps(data, indent=2))
-        return 0
+    out = Output.from_args(args, prog="course-mesh")
+    mesh = load_for_command(args.file, out, args.index_base)
+    data: dict[str, Any] = {"file": args.file, **report_dict(mesh)}
     for line in report_lines(mesh):
-        print(line)
+        out.result(line)
+    code = 0
     if args.check:
-        print()
-        print("Check:")
-        for key, value in check_mesh(mesh).items():
+        with out.step("check"), out.progress(f"checking {args.file}", unit="step") as tick:
+            check = check_mesh(mesh, progress=tick)
+        found = problems(check)
+        data.update(check=check, warnings=mesh.warnings, problems=found)
+        out.result()
+        out.result("Check:")
+        for key, value in check.items():
             if key == "faces_wound_against_normals" and value is not None:
                 value = f"{100 * value:.1f}%"
-            print(f"  {key.replace('_', ' ')}: {value}")
+            out.result(f"  {key.replace('_', ' ')}: {value}")
         for w in mesh.warnings:
-            print(f"  warning: {w}")
-    return 0
+            out.result(f"  warning: {w}")
+        flipped = winding_warning(check)
+        if flipped:
+            out.warn(f"{args.file}: {flipped}")
+        if found:
+            out.result(f"  problems: {', '.join(found)}")
+            code = EXIT_PROBLEMS
+    if args.json:
+        out.json("info", data)
+    return code
 
 
 def add_parser(subparsers: Any) -> None:
     """Add `info` to the `course-mesh` subcommands."""
-    p = subparsers.add_parser("info", help="the HW#21 report: bounding-box centre and lengths")
-    p.add_argument("file")
-    p.add_argument("--json", action="store_true", help="print the values and counts as JSON")
-    p.add_argument("--check", action="store_true", help="add a validation report")
+    p = subparsers.add_parser("info", help="the HW#21 report: bounding-box centre and lengths",
+                              description="The HW#21 report of a mesh file (any supported format). "
+                                          "--check exits 1 when it finds degenerate faces, "
+                                          "non-manifold edges or faces wound against the given normals.")
+    p.add_argument("file", nargs="?", default=str(TEAPOT),
+                   help="any supported mesh file (default: the bundled teapot)")
+    p.add_argument("--check", action="store_true", help="add a validation report; exit 1 on a problem")
     p.add_argument("--index-base", type=index_base, default=None, help="0 or 1 (default: detect)")
+    add_output_options(p, json_help="print the values and counts as one JSON document")
     p.set_defaults(func=info_command)
