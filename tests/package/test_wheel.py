@@ -128,8 +128,8 @@ def test_the_wheel_ships_the_user_pages_and_not_the_measurement_logs(built):
 def test_the_sdist_holds_the_data_tests_and_docs(built):
     with tarfile.open(built[0]) as tar:
         names = {n.split("/", 1)[1] for n in tar.getnames() if "/" in n}
-    for name in ("resources/teapot.course", "resources/teapot.obj", "resources/newell_teapot.txt", "LICENSE", "CHANGELOG.md",
-                 "README.md", "tests/package/test_wheel.py", "docs/architecture.md", "pyproject.toml"):
+    for name in ("resources/teapot.course", "resources/teapot.obj", "resources/newell_teapot.txt", "LICENSE",
+                 "CHANGELOG.md", "README.md", "tests/package/test_wheel.py", "docs/architecture.md", "pyproject.toml"):
         assert name in names, name
 
 
