@@ -1,5 +1,9 @@
-"""The meshio plugin: no cell is lost without a word (refused, or fanned on request)."""
+"""The meshio plugin: no cell is lost without a word (refused, or fanned on request), and the
+README's section runs as written."""
 from __future__ import annotations
+
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -8,6 +12,7 @@ meshio = pytest.importorskip("meshio")
 import meshio_course  # noqa: E402
 import meshio_course.meshio_plugin  # noqa: E402,F401  (registers the format)
 
+README = Path(__file__).resolve().parents[2] / "README.md"
 POINTS = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [2, 0, 0]], float)
 
 
@@ -32,3 +37,13 @@ def test_cells_that_are_not_faces_are_refused_even_with_triangulate(tmp_path):
     with pytest.raises(ValueError, match=r"^2 of 3 cells are not triangles \(2 line\).*not faces"):
         meshio.write(tmp_path / "m.course", mesh, file_format="course", triangulate=True)
 
+
+def test_the_readme_section_runs(tmp_path, monkeypatch):
+    text = README.read_text(encoding="utf-8")
+    section = text.split("## The meshio plugin", 1)[1].split("\n## ", 1)[0]
+    code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    monkeypatch.chdir(tmp_path)
+    namespace: dict = {}
+    exec(compile(code, "README.md", "exec"), namespace)
+    assert meshio_course.read(tmp_path / "teapot_copy.course").n_faces == 1024
+    assert meshio_course.read(tmp_path / "mixed.course").n_faces == 3
