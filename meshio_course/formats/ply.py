@@ -16,7 +16,7 @@ import re
 import numpy as np
 
 from ..errors import PlyError
-from ..mesh import CourseMesh
+from ..mesh import CourseMesh, unit_rows
 from ._common import fail, finish, polygons
 from .ply_ascii import read_body
 
@@ -270,9 +270,12 @@ def read(path: str, data: bytes) -> CourseMesh:
 
 def write(path: str, mesh: CourseMesh) -> None:
     """Write `mesh` to `path` as binary little-endian PLY, the layout vtkPLYWriter writes:
-    float32 x y z nx ny nz per vertex, a uchar count and int32 indices per face."""
+    float32 x y z nx ny nz per vertex, a uchar count and int32 indices per face.  The normals
+    are scaled to unit length first (by their largest component, so that one of 5e-324 keeps
+    its direction instead of becoming float32's zero); a zero or non-finite one is written as
+    zero, which a reader recomputes."""
     vertex = np.empty(mesh.n_points, np.dtype([("p", "<f4", 3), ("n", "<f4", 3)]))
-    vertex["p"], vertex["n"] = mesh.points, mesh.normals
+    vertex["p"], vertex["n"] = mesh.points, unit_rows(mesh.normals, fallback=(0.0, 0.0, 0.0))
     face = np.empty(mesh.n_faces, np.dtype([("c", "u1"), ("i", "<i4", 3)]))
     face["c"], face["i"] = 3, mesh.faces
     header = (f"ply\nformat binary_little_endian 1.0\ncomment written by meshio_course\n"
