@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from meshio_course.jit import njit
 
 _BIG = 4              # pixel centres in a triangle's box above which it is kept untested
 

@@ -13,8 +13,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from ..jit import njit
 from .tokens import BAD_TOKEN, OK, SLOW_FULL, STOPPED
 
 __all__ = ["scan", "locate_token", "index_stats", "to_indices_inplace"]

@@ -11,8 +11,8 @@ import threading
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
-from numba import njit
 
+from ..jit import njit
 from ._frame import VERT_CANCELLED, VERT_ISOLATED
 from ._geometry import _SAFE_HI, _SAFE_LO, _edges, _geometry, _geometry_scaled, _shape, _size
 from ._numpy import CANCEL_TOL, DEGENERATE_TOL

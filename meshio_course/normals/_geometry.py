@@ -6,9 +6,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike
 
+from ..jit import njit
 from ._frame import FACE_DEGENERATE, FACE_REPEATED, _exponent, _frame, _prepare
 from ._numpy import DEGENERATE_TOL
 

@@ -13,7 +13,8 @@ import os
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+
+from ..jit import njit
 
 __all__ = ["Path", "Locality", "path_for", "locality", "PARALLEL_MIN_FACES", "RENUMBER_MIN_FACES",
            "PARALLEL_MIN_CPUS", "THREADS", "FORCE_THREADS", "FORCE_RENUMBER"]

@@ -5,8 +5,8 @@ what changes is that consecutive faces touch neighbouring rows, which keeps the 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from ..jit import njit
 from ._accumulate import BLOCKS_PER_THREAD, _cuts, _vertex_normals_par, _vertex_normals_serial
 
 

@@ -13,10 +13,11 @@ from typing import Any
 
 import numpy as np
 from llvmlite import ir
-from numba import njit, types
+from numba import types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
+from ..jit import njit
 from ._accumulate import (
     _SAME,
     BLOCKS_PER_THREAD,

@@ -3,9 +3,9 @@ on closed components) and `split_creases` (vertices duplicated along sharp edges
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike
 
+from ..jit import njit
 from ._frame import _frame, _prepare
 from ._geometry import face_normals
 from .reports import OrientReport, edges_sorted

@@ -30,7 +30,7 @@ PARAVIEW_MAY_IMPORT = ("shading_lab.core", "shading_lab.paraview", "shading_lab.
 # that holds everything it imports; test_every_library_module_has_a_layer names one missing.
 MESHIO_LAYERS = {
     # foundations: they import nothing of the library but each other
-    "errors": 0, "files": 0, "normals": 0, "resources": 0,
+    "errors": 0, "files": 0, "jit": 0, "normals": 0, "resources": 0,
     # the mesh and its helpers (unit rows, given-normal repair)
     "mesh": 1,
     # reading and describing meshes: the course format (the `course` subpackage), the other

@@ -1,0 +1,52 @@
+"""numba's `njit` for the project's kernels, with their compiled cache in the user's cache folder.
+
+numba keeps what a `cache=True` function compiles beside its source, in `__pycache__` inside
+site-packages, where `pip uninstall` leaves it behind (some twenty files).  `njit` here is
+numba's, but it points that cache at `CACHE_DIR`: the user's cache folder (platformdirs;
+`~/.cache/shading-lab/numba` on Linux), one subfolder per installed copy of the source, so two
+environments never share a stale kernel.  A `NUMBA_CACHE_DIR` the user set wins.  Other
+libraries' numba functions are cached where numba puts them: the folder is numba's setting
+only while one of ours is decorated (at import, in one thread).
+"""
+from __future__ import annotations
+
+import contextlib
+import os
+from collections.abc import Callable, Iterator
+from typing import Any
+
+import numba
+from platformdirs import user_cache_dir
+
+__all__ = ["njit", "CACHE_DIR"]
+
+CACHE_DIR = os.path.join(user_cache_dir("shading-lab", appauthor=False), "numba")
+
+
+@contextlib.contextmanager
+def _our_cache_dir() -> Iterator[None]:
+    """numba's cache folder set to CACHE_DIR while a function is decorated (numba fixes a
+    function's cache location then), unless the user chose one (NUMBA_CACHE_DIR)."""
+    before = numba.config.CACHE_DIR
+    if before:
+        yield
+        return
+    numba.config.CACHE_DIR = CACHE_DIR
+    try:
+        yield
+    finally:
+        numba.config.CACHE_DIR = before
+
+
+def njit(*args: Any, **kwargs: Any) -> Callable[..., Any]:
+    """`numba.njit(...)` as a decorator (`@njit(cache=True, ...)`), its cache under CACHE_DIR."""
+    if args and callable(args[0]):
+        func, *signatures = args
+        with _our_cache_dir():
+            return numba.njit(*signatures, **kwargs)(func)
+
+    def decorate(func: Callable[..., Any]) -> Callable[..., Any]:
+        with _our_cache_dir():
+            return numba.njit(*args, **kwargs)(func)
+
+    return decorate
