@@ -13,6 +13,7 @@ never needs.
 from __future__ import annotations
 
 import os
+import re
 import struct
 from collections.abc import Callable
 from typing import TYPE_CHECKING
@@ -93,13 +94,25 @@ def _sniff_head(head: bytes, size: int) -> str:
         return "vtk"
     if len(head) >= 84:
         (count,) = struct.unpack("<I", head[80:84])
-        if size == 84 + 50 * count:
+        if size == 84 + 50 * count or _truncated_binary_stl(head, size, count):
             return "stl"
     if stripped[:5].lower() == b"solid" and b"facet" in head:
         return "stl"
     if sniff_wavefront(head):
         return "obj"
     return "course"
+
+
+_TEXT_HEADER = re.compile(rb"[\x20-\x7e\t\r\n\x00]*")
+_CONTROL = re.compile(rb"[\x00-\x08\x0e-\x1f\x7f]")
+
+
+def _truncated_binary_stl(head: bytes, size: int, count: int) -> bool:
+    """A binary STL cut short: an 80-byte header of text or zeros, a count that announces more
+    triangles than the file holds, and binary bytes after it (no course file has those), so
+    that the STL reader can say what is missing."""
+    return (0 < count and 84 < size < 84 + 50 * count and _TEXT_HEADER.fullmatch(head[:80]) is not None
+            and _CONTROL.search(head[84:]) is not None)
 
 
 def load_any(path: str | os.PathLike[str], *, progress: Callable[[int, int], object] | None = None,

@@ -220,3 +220,21 @@ def test_negative_values_and_usage_errors_on_one_line():
     r = run_cli("convert", "a.obj", "b.obj", "--to", "nosuch")
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
     assert "invalid choice: 'nosuch'" in r.stderr
+
+
+@pytest.mark.parametrize("keep", [90, 84 + 50 * 100 + 17])
+def test_a_truncated_binary_stl_is_reported_as_an_stl(tmp_path, teapot, keep):
+    whole = tmp_path / "whole.stl"
+    mc.save_any(whole, teapot)
+    cut = tmp_path / "cut.stl"
+    cut.write_bytes(whole.read_bytes()[:keep])
+    assert convert.sniff(cut) == "stl"
+    with pytest.raises(mc.StlError, match=r"binary STL of the wrong size: its count announces \d+ bytes, "
+                                          rf"the file has {keep}$"):
+        mc.load_any(cut)
+
+
+def test_random_binary_data_is_still_not_taken_for_an_stl(tmp_path):
+    path = tmp_path / "noise.bin"
+    path.write_bytes(bytes(range(256)) * 4)
+    assert convert.sniff(path) == "course"
