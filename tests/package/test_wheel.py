@@ -185,3 +185,31 @@ def test_versions_and_module_entry_points(fresh, outside, command):
     assert r.returncode == 0, r.stderr
     name = "course-mesh" if "meshio_course" in command or "course-mesh" in command else "shading-lab"
     assert r.stdout.strip().startswith(name) and r.stdout.strip().split()[-1][0].isdigit()
+
+
+def test_uninstall_leaves_nothing_behind_and_numba_caches_in_the_users_folder(built, tmp_path):
+    """Install, compile the kernels (normals of a file that has none), uninstall: not one file of
+    the packages is left in site-packages; numba's cache is in the user's cache folder."""
+    venv = tmp_path / "venv"
+    assert _run([sys.executable, "-m", "venv", "--without-pip", venv]).returncode == 0
+    python = venv / "bin" / "python"
+    pip = [sys.executable, "-m", "pip", "--python", python]
+    r = _run([*pip, "install", "--no-deps", "--no-index", "-q", built[1]])
+    assert r.returncode == 0, r.stderr[-3000:]
+    site = Path(_run([python, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"]).stdout.strip())
+    (site / "dependencies.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV",
+                                                             "NUMBA_CACHE_DIR")}
+    env.update(HOME=str(tmp_path / "home"), XDG_CACHE_HOME=str(tmp_path / "cache"))
+    work = tmp_path / "work"
+    work.mkdir()
+    (work / "tri.course").write_text("4 2\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 1 2\n1 3 2\n")
+    r = _run([venv / "bin" / "course-mesh", "convert", "tri.course", "tri.ply"], cwd=work, env=env)
+    assert r.returncode == 0, r.stderr[-3000:]
+    cached = [p for p in (tmp_path / "cache" / "shading-lab" / "numba").rglob("*.nbi")]
+    assert cached, "the kernels were not cached in the user's cache folder"
+    r = _run([*pip, "uninstall", "-y", "-q", "shading-lab"])
+    assert r.returncode == 0, r.stderr[-3000:]
+    left = sorted(str(p.relative_to(site)) for p in site.rglob("*")
+                  if p.relative_to(site).parts[0] in ("meshio_course", "shading_lab"))
+    assert left == [], left
