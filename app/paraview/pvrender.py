@@ -4,7 +4,8 @@
     mpiexec -n 4 pvbatch pvrender.py FILE -o out.png ...    (each rank reads and draws a piece)
 
 `shading-lab paraview` builds and runs this command line.  A FILE in the course format is read
-by the course reader plugin (in pieces under MPI), any other by ParaView's own readers; the
+by the course reader plugin (in pieces under MPI), any other by ParaView's own readers after
+the project's reader of its format has checked it (ParaView's crash on some broken files); the
 state is `ShadingState.load`'s JSON (default: the defaults) and `state.apply_state` applies
 it.  What ParaView cannot express of it is one warning on stderr; bad input is one line on
 stderr and exit status 2; the picture is written atomically.
@@ -27,7 +28,7 @@ sys.modules["CourseFormat"].expose("shading_lab", HERE.parent)
 
 from meshio_course import MeshFileError  # noqa: E402
 from meshio_course.cli.args import OneLineParser  # noqa: E402
-from meshio_course.convert import sniff  # noqa: E402
+from meshio_course.convert import load_any, sniff  # noqa: E402
 from meshio_course.files import atomic_path  # noqa: E402
 from shading_lab.core.state import ShadingState, ShadingStateError  # noqa: E402
 from shading_lab.paraview.state import apply_state  # noqa: E402
@@ -50,10 +51,13 @@ def _size(text):
 
 
 def _source(path):
-    """The reader of `path`: the course reader for the course format, else ParaView's."""
+    """The reader of `path`: the course reader for the course format, else ParaView's, once the
+    project's own reader of that format has checked the file (ParaView's crash on some broken
+    files, a PLY cut short among them: a MeshFileError says what is wrong in one line)."""
     if sniff(path) == "course":
         source = simple.CourseMeshReader(FileName=path)
     else:
+        load_any(path)
         source = simple.OpenDataFile(path)
         if source is None:
             raise _Bad(f"{path}: ParaView has no reader for this file")

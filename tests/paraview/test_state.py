@@ -112,3 +112,18 @@ def test_the_lighting_paraview_cannot_express_is_named_too(paraview, tmp_path):
     assert len(warnings) == 1
     for part in ("lights 1 to 1", "attenuation", "spotlight", "'blinn'"):
         assert part in warnings[0], part
+
+
+@pytest.mark.parametrize("fmt", ["ply", "stl", "vtp"])
+def test_a_file_cut_short_is_one_line_not_a_crash_of_paraviews_reader(paraview, tmp_path, fmt):
+    """ParaView's PLY reader died of SIGSEGV (pvbatch exit 250) on a PLY cut in half: the
+    project's own reader checks the file first."""
+    whole = tmp_path / f"whole.{fmt}"
+    mc.save_any(whole, mc.read(TEAPOT))
+    cut = tmp_path / f"cut.{fmt}"
+    cut.write_bytes(whole.read_bytes()[:whole.stat().st_size // 2])
+    r = paraview.run("pvbatch", SCRIPT, cut, "-o", tmp_path / "out.png", "--size", "64x48")
+    lines = r.stderr.strip().splitlines()
+    assert r.returncode == 2 and len(lines) == 1, r.stderr[-3000:]
+    assert lines[0].startswith(f"shading-lab paraview: error: {cut}:")
+    assert not (tmp_path / "out.png").exists()
