@@ -156,3 +156,41 @@ def test_the_bundled_data_is_findable(capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     assert run(capsys, "convert", "teapot.ply")[0] == 0            # one file: the output
     assert meshio_course.load_any(tmp_path / "teapot.ply").n_faces == 1024
+
+
+@pytest.mark.slow
+def test_a_big_read_and_check_draw_a_bar_on_a_terminal_and_not_on_a_pipe(big_course):
+    import fcntl
+    import pty
+    import subprocess
+    import sys
+    import termios
+    import threading
+
+    args = [sys.executable, "-m", "meshio_course", "info", "--check", str(big_course)]
+    leader, follower = pty.openpty()
+    fcntl.ioctl(follower, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 80, 0, 0))    # 80 columns
+    drawn = bytearray()
+
+    def pump():                         # the terminal's reader, while the command runs
+        while True:
+            try:
+                chunk = os.read(leader, 65536)
+            except OSError:
+                return
+            if not chunk:
+                return
+            drawn.extend(chunk)
+
+    reader = threading.Thread(target=pump, daemon=True)
+    reader.start()
+    try:
+        r = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=follower, timeout=300)
+    finally:
+        os.close(follower)
+        reader.join(timeout=10)
+        os.close(leader)
+    assert r.returncode == 0
+    assert b"reading " in drawn and b"checking " in drawn and b"|" in drawn, drawn[-500:]
+    piped = subprocess.run(args, capture_output=True, timeout=300)
+    assert piped.returncode == 0 and piped.stderr == b""
