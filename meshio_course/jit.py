@@ -21,21 +21,23 @@ from platformdirs import user_cache_dir
 __all__ = ["njit", "CACHE_DIR"]
 
 CACHE_DIR = os.path.join(user_cache_dir("shading-lab", appauthor=False), "numba")
+# numba's settings (NUMBA_* read at import); set at run time, which its stubs do not say
+_config: Any = numba.config
 
 
 @contextlib.contextmanager
 def _our_cache_dir() -> Iterator[None]:
     """numba's cache folder set to CACHE_DIR while a function is decorated (numba fixes a
     function's cache location then), unless the user chose one (NUMBA_CACHE_DIR)."""
-    before = numba.config.CACHE_DIR
+    before = _config.CACHE_DIR
     if before:
         yield
         return
-    numba.config.CACHE_DIR = CACHE_DIR
+    _config.CACHE_DIR = CACHE_DIR
     try:
         yield
     finally:
-        numba.config.CACHE_DIR = before
+        _config.CACHE_DIR = before
 
 
 def njit(*args: Any, **kwargs: Any) -> Callable[..., Any]:
