@@ -45,8 +45,11 @@ def test_ctrl_c_as_soon_as_the_command_has_started(tmp_path, big_course):
 
 @pytest.mark.parametrize("after", [0.4, 1.0])
 def test_ctrl_c_while_loading(tmp_path, big_course, after):
-    out = tmp_path / "out.ply"
-    rc, err, dt = interrupted_run(["-m", "meshio_course", "convert", str(big_course), str(out)], after=after)
+    """At fixed moments: the modules loading, the file being read; the output is Wavefront OBJ,
+    whose writer takes seconds on this file even on a fast machine, so the signal comes first."""
+    out = tmp_path / "out.obj"
+    rc, err, dt = interrupted_run(["-m", "meshio_course", "convert", "--to", "obj", str(big_course), str(out)],
+                                  after=after)
     if dt is None:
         pytest.fail(f"the command ended before {after} s: the file is too small to test this")
     _assert_interrupted(rc, err, tmp_path, [])
