@@ -30,7 +30,7 @@ PARAVIEW_MAY_IMPORT = ("shading_lab.core", "shading_lab.paraview", "shading_lab.
 # that holds everything it imports; test_every_library_module_has_a_layer names one missing.
 MESHIO_LAYERS = {
     # foundations: they import nothing of the library but each other
-    "errors": 0, "files": 0, "normals": 0, "resources": 0,
+    "errors": 0, "files": 0, "jit": 0, "normals": 0, "resources": 0,
     # the mesh and its helpers (unit rows, given-normal repair)
     "mesh": 1,
     # reading and describing meshes: the course format (the `course` subpackage), the other
@@ -47,7 +47,8 @@ MESHIO_LAYERS = {
 # load and that the module's docstring says it loads on first use
 DEFERRED = ("numba", "sympy", "pyvista", "PIL", "PySide6", "vtkmodules.vtkIO", "vtkmodules.vtkCommonCore",
             "meshio_course.normals._kernels", "meshio_course.course.compiled", "shading_lab.render._cull_kernels",
-            "shading_lab.qt.window", "concurrent.futures")
+            "shading_lab.qt.window", "concurrent.futures", "tqdm", "ctypes",
+            "meshio_course.cli.commands", "meshio_course.files", "meshio_course.surfaces")
 
 
 def _modules() -> dict[str, Path]:
