@@ -21,7 +21,7 @@ from ..mesh import CourseMesh, settle_given
 from . import stream
 from .tokens import line_col, token_text
 
-__all__ = ["read", "warm_up", "open_mesh", "sniff_wavefront"]
+__all__ = ["read", "warm_up", "open_mesh", "sniff_wavefront", "check_head"]
 
 _INT64_MAX = np.iinfo(np.int64).max
 _WAVEFRONT_KEYWORDS = {b"v", b"vn", b"vt", b"vp", b"f", b"o", b"g", b"s", b"l",
@@ -149,22 +149,8 @@ class _Reader:
         with f:
             total = os.fstat(f.fileno()).st_size
             self.engine = stream.engine_for(total)
-            head_bytes = f.read(65536)
+            self.check_head(f.read(65536))
             f.seek(0)
-            if head_bytes.startswith(b"\xef\xbb\xbf"):
-                head_bytes = b"   " + head_bytes[3:]
-            if not head_bytes.strip():
-                raise CourseFormatError(path, 1, 1, "empty file: expected a header line 'n m' "
-                                        "(number of vertices and faces)")
-            bad = _looks_binary(head_bytes)
-            if bad >= 0:
-                raise self.error_at_offset(head_bytes, bad, "binary data: expected a course mesh text "
-                                           "file (a line 'n m' followed by numbers)")
-            if sniff_wavefront(head_bytes):
-                raise CourseFormatError(path, None, None,
-                                        "this is a Wavefront OBJ file (v/vn/f lines), not the course "
-                                        "format ('n m' then numbers); convert it with "
-                                        "'course-mesh convert' or read it with meshio_course.load_any")
             n, m, out, count, nonint = self.scan(f, total)
         short, full = 3 * n + 3 * m, 6 * n + 3 * m
         if count == full:
@@ -184,6 +170,24 @@ class _Reader:
                                       f"faces, found {count}: number {short + 1}, here, is the first "
                                       "beyond the count without normals", show=False)
         return self.build(out, n, m, with_normals, nonint, index_base)
+
+    def check_head(self, head_bytes: bytes) -> None:
+        """The checks of the file's first bytes: not empty, not binary, not Wavefront OBJ."""
+        path = self.path
+        if head_bytes.startswith(b"\xef\xbb\xbf"):
+            head_bytes = b"   " + head_bytes[3:]
+        if not head_bytes.strip():
+            raise CourseFormatError(path, 1, 1, "empty file: expected a header line 'n m' "
+                                    "(number of vertices and faces)")
+        bad = _looks_binary(head_bytes)
+        if bad >= 0:
+            raise self.error_at_offset(head_bytes, bad, "binary data: expected a course mesh text "
+                                       "file (a line 'n m' followed by numbers)")
+        if sniff_wavefront(head_bytes):
+            raise CourseFormatError(path, None, None,
+                                    "this is a Wavefront OBJ file (v/vn/f lines), not the course "
+                                    "format ('n m' then numbers); convert it with "
+                                    "'course-mesh convert' or read it with meshio_course.load_any")
 
     def header(self, head: np.ndarray, head_nonint: Callable[[int], bool]) -> tuple[int, int]:
         """(n, m) from the two header values, or the error that names the bad one."""
@@ -296,6 +300,15 @@ def read(path: str | os.PathLike[str], *, index_base: int | None = None,
     cancels the read with ReadCancelled.  Raises CourseFormatError on bad input.
     """
     return _Reader(os.fspath(path), progress).read(index_base)
+
+
+def check_head(path: str | os.PathLike[str]) -> int:
+    """The size of the course file at `path`, after `read`'s checks of its first 64 KiB (it
+    opens, it is not empty, not binary, not Wavefront OBJ): the CourseFormatError `read` raises."""
+    reader = _Reader(os.fspath(path), None)
+    with open_mesh(reader.path) as f:
+        reader.check_head(f.read(65536))
+        return os.fstat(f.fileno()).st_size
 
 
 def warm_up() -> None:

@@ -48,17 +48,17 @@ def engine_for(nbytes: int) -> ModuleType:
     return compiled
 
 
-def chunks(f: BinaryIO, total: int) -> Iterator[tuple[np.ndarray, int]]:
+def chunks(f: BinaryIO, total: int, *, bom: bool = True) -> Iterator[tuple[np.ndarray, int]]:
     """Yield (uint8 view, done_bytes) pieces of the open file `f` of `total` bytes, each
     ending on a line break (the last: at the end of the file); a UTF-8 byte-order mark is
-    blanked, so offsets stay columns.
+    blanked (`bom`: `f` is at the file's start), so offsets stay columns.
 
     One reusable buffer: each view is only valid until the next piece is asked for.
     """
     buf = bytearray(min(CHUNK, total + 4096))
     keep = 0                   # bytes of an unfinished line carried to the front
     done = 0
-    first = True
+    first = bom
     while True:
         if keep == len(buf):   # a line longer than the buffer: move to a bigger one
             bigger = bytearray(2 * len(buf))

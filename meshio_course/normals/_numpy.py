@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike
 
 from .reports import WEIGHTINGS
 
-__all__ = ["vertex_normals", "scale_of", "radial", "DEGENERATE_TOL", "CANCEL_TOL"]
+__all__ = ["vertex_normals", "sums", "from_sums", "scale_of", "radial", "DEGENERATE_TOL", "CANCEL_TOL"]
 
 DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (|e1|^2 + |e2|^2): zero area
 CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
@@ -97,17 +97,48 @@ def vertex_normals(points: ArrayLike, faces: ArrayLike, weighting: str = "angle"
     if weighting not in WEIGHTINGS:
         raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
     p, f = _arrays(points, faces)
-    n = p.shape[0]
     s = scale_of(p)
+    acc = sums(p, f, s, weighting)
+    out, isolated, cancelled = from_sums(acc)
+    if isolated.size or cancelled.size:
+        if not np.isfinite(p).all():
+            bad = int(np.argmin(np.isfinite(p).all(axis=1)))
+            raise ValueError(f"points must be finite: point {bad} is {p[bad].tolist()}")
+    if isolated.size:
+        out[isolated] = radial(p[isolated], (p.min(axis=0) + p.max(axis=0)) / 2.0)
+    if cancelled.size:
+        _heaviest_face(p, f, s, weighting, cancelled, out)
+    return out
+
+
+def sums(p: np.ndarray, f: np.ndarray, s: float, weighting: str = "angle", first_face: int = 0) -> np.ndarray:
+    """The weighted sums (4, n) behind the vertex normals: x, y, z of the sum of weighted face
+    normals and the sum of the weights' magnitudes, over the faces `f` (face `first_face` of
+    a whole mesh onwards), a block of faces at a time with the blocks cut where the whole
+    mesh's blocks are cut, so that a share of a mesh's faces sums its blocks as the whole does."""
+    n = p.shape[0]
     acc = np.zeros((4, n))
-    for lo in range(0, f.shape[0], _BLOCK):
-        fb = f[lo:lo + _BLOCK]
+    lo = 0
+    while lo < f.shape[0]:
+        hi = min(f.shape[0], (first_face + lo) // _BLOCK * _BLOCK + _BLOCK - first_face)
+        fb = f[lo:hi]
         ok, c, cn, w = _faces(p, fb, s, weighting)
         corners = fb[ok].ravel()                       # face by face, corner by corner
         wk = w[ok].ravel()
         for axis in range(3):
             acc[axis] += np.bincount(corners, np.repeat(c[ok, axis], 3) * wk, minlength=n)
         acc[3] += np.bincount(corners, np.repeat(cn[ok], 3) * wk, minlength=n)
+        lo = hi
+    return acc
+
+
+def from_sums(acc: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(normals, isolated, cancelled) from `sums`: the unit normals where the sums give one
+    (+z elsewhere), the vertices with no weight (their normal is `radial`) and those whose
+    sum cancelled (their normal is their heaviest face's).  The sums are taken C-contiguous, as
+    `sums` makes them (NumPy's sums over a row may round otherwise in another layout)."""
+    acc = np.ascontiguousarray(acc)
+    n = acc.shape[1]
     xyz, total = acc[:3].T, acc[3]
     out = np.tile([0.0, 0.0, 1.0], (n, 1))
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
@@ -122,15 +153,7 @@ def vertex_normals(points: ArrayLike, faces: ArrayLike, weighting: str = "angle"
         out[rescued] = scaled[rescued] / ln[rescued, None]
     isolated = np.flatnonzero(~(total > 0))
     cancelled = np.flatnonzero((total > 0) & ~fast & ~rescued)
-    if isolated.size or cancelled.size:
-        if not np.isfinite(p).all():
-            bad = int(np.argmin(np.isfinite(p).all(axis=1)))
-            raise ValueError(f"points must be finite: point {bad} is {p[bad].tolist()}")
-    if isolated.size:
-        out[isolated] = radial(p[isolated], (p.min(axis=0) + p.max(axis=0)) / 2.0)
-    if cancelled.size:
-        _heaviest_face(p, f, s, weighting, cancelled, out)
-    return out
+    return out, isolated, cancelled
 
 
 def _heaviest_face(p, f, s, weighting, vertices, out) -> None:

@@ -7,8 +7,11 @@ faces as triangles, float64 point normals ("Normals", the active normals), plus 
 index of each point and face (the global ids "GlobalPointIds" and "GlobalCellIds").
 
 Pieces: the reader sets CAN_HANDLE_PIECE_REQUEST; asked for piece k of N it returns the
-faces of its share and only the points they use (`meshio_course.course.pieces.read_piece`), so
-memory per process falls with N and the union of the pieces is the mesh.
+faces of its share and only the points they use, so memory per process falls with N and the
+union of the pieces is the mesh.  Where the N pieces are the N processes of the run (pvbatch
+or pvserver under MPI), the processes read the file together, each only about 1/N of its
+bytes (`meshio_course.course.parallel.read_shared` over `collective.group_for`); otherwise
+each piece is read alone (`meshio_course.course.pieces.read_piece`).
 
 Messages: an error is one line, the `CourseFormatError` (path:line:col: what was expected
 and found), and the output is empty (the request itself succeeds, so that VTK's executive
@@ -28,8 +31,10 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkStreamingDemandDrivenPipeline
 
 from ..convert import sniff
+from ..course.parallel import read_shared
 from ..course.pieces import Piece, read_piece
 from ..errors import CourseFormatError, MeshFileError, ReadCancelled
+from .collective import group_for
 
 __all__ = ["CourseReader", "EXTENSIONS", "INDEX_BASES", "polydata"]
 
@@ -129,8 +134,12 @@ class CourseReader(VTKPythonAlgorithmBase):
         try:
             if not self._file_name:
                 raise CourseFormatError(None, None, None, "no file name given (FileName)")
-            part = read_piece(self._file_name, piece, pieces, index_base=INDEX_BASES[self._index_base],
-                              progress=self._progress)
+            group = group_for(piece, pieces)
+            base = INDEX_BASES[self._index_base]
+            if group is not None:
+                part = read_shared(self._file_name, group, index_base=base, progress=self._progress)
+            else:
+                part = read_piece(self._file_name, piece, pieces, index_base=base, progress=self._progress)
         except CourseFormatError as e:
             if piece == 0:
                 vtkOutputWindow.GetInstance().DisplayErrorText(f"{e}\n")

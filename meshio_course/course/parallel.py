@@ -1,0 +1,340 @@
+"""A course file read by a group of processes, each reading only its share of the bytes
+(`read_shared`): piece `rank` of `size`, the same `Piece` as `pieces.read_piece` gives.
+
+Each process tokenizes one byte range (`ranges.byte_range`: about 1/size of the file, cut at
+line starts) and the group agrees, by collective operations (`collective.Group`), on where
+each range's tokens fall: the counts give every token's index, the header's two numbers come
+from the range that holds them, and each range owns the vertex, normal and face rows whose
+first token it holds.  Then three exchanges: the faces go to the processes whose share of m
+holds them (the same contiguous shares as `read_piece`, so the global ids stay), each process
+asks the owners for the points (and normals) its faces use, and, where the file has no
+normals or broken ones, each process sends the angle-weighted sums over its faces at those
+points to their owners, which add them up in rank order and send back the normals.
+
+Every check of `read` is made on the ranges and agreed on; where anything is wrong (or a
+case this path does not take: a normal whose sums cancel), process 0 runs `read` itself and
+the group raises its error, the same one line in every process; or, if `read` finds nothing
+wrong, each process cuts its piece from `read`.  The engines, chunks and warnings are
+`read`'s and `read_piece`'s.
+"""
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from typing import Any, BinaryIO
+
+import numpy as np
+
+from ..errors import CourseFormatError, ReadCancelled
+from ..mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
+from ..normals.partial import from_sums, radial, sample, scale_of_box, sums
+from . import numpy_engine
+from .collective import Group
+from .pieces import Piece, _warnings, face_share, piece_of
+from .ranges import Layout, byte_range, next_values, split_by_owner, transfers
+from .reader import check_head, open_mesh, read
+from .stream import TokenError, Tokens, chunks, engine_for
+
+__all__ = ["read_shared"]
+
+_ALL = np.iinfo(np.int64).max
+# bytes that cannot be part of an integer's text (whitespace, digits and signs can)
+_NOT_INTEGER = np.ones(256, dtype=bool)
+_NOT_INTEGER[list(b"0123456789+-\t\n\v\f\r ")] = False
+
+
+class _Refused(Exception):
+    """Something is wrong in the file (or a case for `read`): `read` says what."""
+
+
+class _Window:
+    """The next `left` bytes of an open file, as `stream.chunks` reads them."""
+
+    def __init__(self, f: BinaryIO, left: int):
+        self.f, self.left = f, left
+
+    def readinto(self, view: memoryview) -> int:
+        got = self.f.readinto(view[:self.left]) if self.left > 0 else 0    # type: ignore[attr-defined]
+        self.left -= got
+        return got
+
+
+def _last_not_integer(b: np.ndarray, count: int) -> int:
+    """The index of the last of the `count` tokens of chunk `b` not written as an integer, or -1."""
+    bad = _NOT_INTEGER[b]
+    if np.count_nonzero(b == 35) or np.count_nonzero((b[:-1] == 47) & (b[1:] == 47)):
+        bad &= ~numpy_engine._tokens(b)[2]           # not inside comments
+    back = int(np.argmax(bad[::-1])) if bad.size else 0
+    if not bad.size or not bad[bad.size - 1 - back]:
+        return -1
+    return count - numpy_engine.count_tokens(b[bad.size - 1 - back:])
+
+
+def _agree(group: Group, path: str, work: Callable[[], Any]) -> list[Any]:
+    """Every process's result of `work()`, once all have one; an error, a cancel or a refusal
+    in any process is raised in all (the first process's error, by rank)."""
+    status: Any = None
+    value = None
+    try:
+        value = work()
+    except CourseFormatError as e:
+        status = ("error", (e.path, e.line, e.col, e.message))
+    except ReadCancelled:
+        status = ("cancel",)
+    except _Refused:
+        status = ("refuse",)
+    except Exception as e:                     # a fault here must not leave the others waiting
+        status = ("fault", f"{type(e).__name__}: {e}")
+    got = group.allgather((status, value if status is None else None))
+    kinds = [s for s, _ in got if s is not None]
+    for s in kinds:
+        if s[0] == "error":
+            raise CourseFormatError(*s[1])
+    for s in kinds:
+        if s[0] == "fault":
+            raise RuntimeError(f"a process reading {path} failed: {s[1]}")
+    if any(s[0] == "cancel" for s in kinds):
+        raise ReadCancelled(path)
+    if kinds:
+        raise _Refused
+    return [v for _, v in got]
+
+
+def read_shared(path: str | os.PathLike[str], group: Group, *, index_base: int | None = None,
+                progress: Callable[[int, int], object] | None = None) -> Piece:
+    """Piece `group.rank` of `group.size` of the course file at `path`, every process of the
+    group calling this at once.  index_base and progress as for `read` (progress counts this
+    process's bytes).  Raises what `read` raises on the same file, in every process."""
+    if index_base not in (None, 0, 1):
+        raise ValueError(f"index_base must be 0, 1 or None, got {index_base!r}")
+    path = os.fspath(path)
+    if group.size == 1:
+        return piece_of(read(path, index_base=index_base, progress=progress), 0, 1)
+    try:
+        return _Shared(path, group, index_base, progress).read()
+    except _Refused:
+        return _ask_read(path, group, index_base)
+
+
+def _ask_read(path: str, group: Group, index_base: int | None) -> Piece:
+    """What `read` says of the file: process 0 reads it, the group raises its error; where it
+    finds none, each process cuts its piece from `read`."""
+    whole, error = None, None
+    if group.rank == 0:
+        try:
+            whole = read(path, index_base=index_base)
+        except CourseFormatError as e:
+            error = (e.path, e.line, e.col, e.message)
+    said = group.allgather(error)[0]
+    if said is not None:
+        raise CourseFormatError(*said)
+    if whole is None:
+        whole = read(path, index_base=index_base)
+    return piece_of(whole, group.rank, group.size)
+
+
+class _Shared:
+    """One process's part of a shared read."""
+
+    def __init__(self, path: str, group: Group, index_base: int | None,
+                 progress: Callable[[int, int], object] | None):
+        self.path, self.group, self.index_base, self.progress = path, group, index_base, progress
+        self.rank, self.size = group.rank, group.size
+
+    def report(self, done: int, total: int) -> None:
+        if self.progress is not None and self.progress(done, max(1, total)) is False:
+            raise ReadCancelled(self.path)
+
+    def read(self) -> Piece:
+        group, r = self.group, self.rank
+        size = _agree(group, self.path, lambda: check_head(self.path) if r == 0 else _size(self.path))[0]
+        ranges = _agree(group, self.path, lambda: self.tokenize(size))
+        layout = Layout.of_counts([c for c, _, _, _ in ranges])
+        n, m, with_normals, fstart = self.header(layout, ranges)
+        sections = self.sections(layout, ranges, n, m, with_normals, fstart)
+        facts = _agree(group, self.path, lambda: self.check(*sections))
+        return self.finish(layout, sections, facts, n, m, with_normals, fstart)
+
+    # -- the byte range --------------------------------------------------------
+    def tokenize(self, size: int):
+        """(count, first non-integer, last non-integer, first two values) of this range's
+        tokens, the values kept chunk by chunk (self.values)."""
+        engine = engine_for(size)
+        self.values: list[np.ndarray] = []
+        count, first_bad, last_bad = 0, -1, -1
+        with open_mesh(self.path) as f:
+            start, stop = byte_range(f, size, self.rank, self.size)
+            self.span = stop - start
+            f.seek(start)
+            buf = np.empty(0)
+            for arr, done in chunks(_Window(f, stop - start), stop - start, bom=start == 0):   # type: ignore[arg-type]
+                if buf.shape[0] < arr.shape[0] // 2 + 1:
+                    buf = np.empty(arr.shape[0] // 2 + 1)      # a chunk holds at most this many
+                state = Tokens(engine, buf, stop=_ALL, marks=(0, _ALL))
+                try:
+                    state.run(arr)
+                except TokenError:
+                    raise _Refused from None
+                if state.count:
+                    if first_bad < 0 and state.marks[2] >= 0:
+                        first_bad = count + int(state.marks[2])
+                    last = _last_not_integer(arr, state.count)
+                    if last >= 0:
+                        last_bad = count + last
+                    self.values.append(buf[:state.count].copy())
+                    count += state.count
+                self.report(done, 2 * self.span)
+        firsts = [float(x) for v in self.values[:2] for x in v[:2]][:2]
+        return count, first_bad, last_bad, firsts
+
+    def header(self, layout: Layout, ranges) -> tuple[int, int, bool, int]:
+        """(n, m, with_normals, first face token), checked as `read` checks them."""
+        if layout.total < 2:
+            raise _Refused
+        head = next_values([[]] + [f for _, _, _, f in ranges], 0)
+        for k in range(2):
+            h = layout.holder(k)
+            first_bad = ranges[h][1]
+            v = head[k]
+            if 0 <= first_bad <= k - layout.starts[h] or not (
+                    np.isfinite(v) and 0 <= v <= 2.0 ** 53 and v == int(v)):
+                raise _Refused
+        n, m = int(head[0]), int(head[1])
+        self.n_points = n
+        body = layout.total - 2
+        if body not in (3 * n + 3 * m, 6 * n + 3 * m):
+            raise _Refused
+        with_normals = body == 6 * n + 3 * m
+        fstart = 2 + (6 * n if with_normals else 3 * n)
+        for h, (_, _, last_bad, _) in enumerate(ranges):
+            if last_bad >= 0 and layout.starts[h] + last_bad >= fstart:
+                raise _Refused                          # a face index not written as an integer
+        return n, m, with_normals, fstart
+
+    def sections(self, layout: Layout, ranges, n: int, m: int, with_normals: bool, fstart: int):
+        """This range's rows of the three sections: (rows, flat values) for points, normals, faces."""
+        r = self.rank
+        spans = [(2, n), (2 + 3 * n, n if with_normals else 0), (fstart, m)]
+        rows = [layout.rows(r, first, count) for first, count in spans]
+        flats = [np.empty(3 * (hi - lo)) for lo, hi in rows]
+        wants = [(first + 3 * lo, first + 3 * hi, out) for (first, _), (lo, hi), out in zip(spans, rows, flats)]
+        t = int(layout.starts[r])
+        tail = np.array(next_values([f for _, _, _, f in ranges], r), dtype=np.float64)
+        self.values.append(tail)
+        self.values.reverse()
+        while self.values:                             # chunk by chunk, each freed once copied
+            v = self.values.pop()
+            for a, b, out in wants:
+                x, y = max(a, t), min(b, t + v.shape[0])
+                if x < y:
+                    out[x - a:y - a] = v[x - t:y - t]
+            t += v.shape[0]
+        return rows, flats
+
+    def check(self, rows, flats):
+        """This range's share of the whole file's checks and counts: the points' box (and its
+        sample's), the faces' smallest and largest index and repeats, the normals' counts."""
+        (plo, _), _, _ = rows
+        points, normals, faces = (f.reshape(-1, 3) for f in flats)
+        if not np.isfinite(points).all():
+            raise _Refused
+        inf = np.full(3, np.inf)
+        box = (points.min(axis=0), points.max(axis=0)) if points.size else (inf, -inf)
+        step = sample(int(self.n_points))
+        picked = points[(-plo) % step::step]
+        sbox = (picked.min(axis=0), picked.max(axis=0)) if picked.size else (inf, -inf)
+        if not np.all((faces == np.floor(faces)) & (np.abs(faces) < 9.0e15)):
+            raise _Refused
+        lo, hi = (float(faces.min()), float(faces.max())) if faces.size else (np.inf, -np.inf)
+        repeated = int(np.count_nonzero((faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2])
+                                        | (faces[:, 0] == faces[:, 2])))
+        length, broken = normal_lengths(normals)
+        off = ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)
+        normals[off] = unit_rows(normals[off])
+        return box, sbox, lo, hi, repeated, int(np.count_nonzero(off)), int(np.count_nonzero(broken))
+
+    # -- the exchanges -------------------------------------------------------------
+    def finish(self, layout, sections, facts, n, m, with_normals, fstart) -> Piece:
+        group, r, size = self.group, self.rank, self.size
+        rows, flats = sections
+        lo = min(f[2] for f in facts)
+        hi = max(f[3] for f in facts)
+        repeated, off, broken = (sum(f[k] for f in facts) for k in (4, 5, 6))
+        if self.index_base is None:
+            base = 1 if m and lo == 1 and hi == n else 0
+        else:
+            base = self.index_base
+        if m and (lo - base < 0 or hi - base >= n):
+            raise _Refused                              # every process decides so, from the same facts
+        share = face_share(m, r, size)
+        owned_faces = layout.all_rows(fstart, m)
+        send, receive = transfers(owned_faces, [face_share(m, d, size) for d in range(size)], r)
+        faces = (flats[2].astype(np.int64) - base).reshape(-1, 3)
+        f0 = rows[2][0]
+        got = group.alltoall([faces[a - f0:b - f0] for a, b in send])
+        mine = np.concatenate(got).reshape(-1, 3) if got else np.zeros((0, 3), np.int64)
+        del faces, got
+        flats[2] = np.empty(0)
+        ids = np.unique(mine)
+        points_rows = layout.all_rows(2, n)
+        asked, points = self.fetch(ids, points_rows, flats[0].reshape(-1, 3))
+        cuts = np.cumsum([0] + [a.shape[0] for a in self.split])
+        need = not with_normals or broken > 0
+        if with_normals:
+            normals = self.fetch(ids, layout.all_rows(2 + 3 * n, n), flats[1].reshape(-1, 3))[1]
+        local = np.searchsorted(ids, mine)
+        self.report(self.span, 2 * self.span)
+        if need:
+            box_lo = np.min([f[0][0] for f in facts], axis=0)
+            box_hi = np.max([f[0][1] for f in facts], axis=0)
+            s = scale_of_box(np.min([f[1][0] for f in facts], axis=0), np.max([f[1][1] for f in facts], axis=0))
+            computed = self.angle_normals(points, local, share[0], s, (box_lo + box_hi) / 2.0,
+                                          cuts, asked, points_rows[r][0], flats[0].reshape(-1, 3))
+            if with_normals:
+                bad = normal_lengths(normals)[1]
+                normals[bad] = computed[bad]
+            else:
+                normals = computed
+        self.report(1, 1)
+        warnings = _warnings(n, m, lo, hi, self.index_base, repeated, off, broken)
+        part = CourseMesh(points, local, normals, index_base=base, normals_given=with_normals,
+                          warnings=warnings, path=self.path, weighting="angle")
+        return Piece(part, ids, share[0], n, m)
+
+    def fetch(self, ids: np.ndarray, owned, table: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
+        """(the ids each process asked of this one, the rows of `ids`) from the processes that
+        own them (`owned`: each process's rows; `table`: this process's)."""
+        lo = owned[self.rank][0]
+        self.split = split_by_owner(ids, owned)
+        asked = self.group.alltoall(self.split)
+        rows = self.group.alltoall([table[a - lo] for a in asked])
+        return asked, (np.concatenate(rows).reshape(-1, 3) if rows else np.zeros((0, 3)))
+
+    def angle_normals(self, points, local, first_face, s, centre, cuts, asked, lo, table) -> np.ndarray:
+        """The angle-weighted normals at this piece's points: the sums over its faces sent to the
+        points' owners (`cuts`: where each owner's points start), which add up every process's
+        sums in rank order and send back the normals."""
+        acc = sums(points, local, s, "angle", first_face)
+        parts = self.group.alltoall([np.ascontiguousarray(acc[:, a:b].T) for a, b in zip(cuts[:-1], cuts[1:])])
+        total = np.zeros((4, table.shape[0]))
+        for a, part in zip(asked, parts):
+            total[:, a - lo] += part.reshape(-1, 4).T
+        wanted = np.unique(np.concatenate(asked)) - lo if asked else np.zeros(0, np.int64)
+        normals, isolated, cancelled = from_sums(total[:, wanted])
+        if isolated.size:
+            normals[isolated] = radial(table[wanted[isolated]], centre)
+        result = np.zeros((table.shape[0], 3))
+        result[wanted] = normals
+        _agree(self.group, self.path, lambda: _no_cancelled(cancelled))
+        back = self.group.alltoall([result[a - lo] for a in asked])
+        return np.concatenate(back).reshape(-1, 3) if back else np.zeros((0, 3))
+
+
+def _size(path: str) -> int:
+    with open_mesh(path) as f:
+        return os.fstat(f.fileno()).st_size
+
+
+def _no_cancelled(cancelled: np.ndarray) -> None:
+    if cancelled.size:
+        raise _Refused                  # read's heaviest-face rule needs all faces around them
