@@ -38,12 +38,15 @@ class ControllerGroup:
         self.size = int(controller.GetNumberOfProcesses())
 
     def allgather(self, value: Any) -> list[Any]:
-        send = _bytes_array(np.frombuffer(pickle.dumps(value), dtype=np.uint8))
-        recv, lengths, offsets = vtkUnsignedCharArray(), vtkIdTypeArray(), vtkIdTypeArray()
-        self.controller.AllGatherV(send, recv, lengths, offsets)
+        payload = np.frombuffer(pickle.dumps(value), dtype=np.uint8)
+        length, lengths = vtkIdTypeArray(), vtkIdTypeArray()
+        length.InsertNextValue(payload.shape[0])
+        self.controller.AllGather(length, lengths)
+        recv = vtkUnsignedCharArray()
+        self.controller.AllGatherV(_bytes_array(payload), recv)
         data = vtk_to_numpy(recv).tobytes() if recv.GetNumberOfTuples() else b""
-        n, o = vtk_to_numpy(lengths), vtk_to_numpy(offsets)
-        return [pickle.loads(data[int(o[k]):int(o[k]) + int(n[k])]) for k in range(self.size)]
+        ends = np.cumsum(vtk_to_numpy(lengths))
+        return [pickle.loads(data[int(e) - int(k):int(e)]) for e, k in zip(ends, vtk_to_numpy(lengths))]
 
     def alltoall(self, arrays: list[np.ndarray]) -> list[np.ndarray]:
         dtype = np.result_type(*arrays) if arrays else np.dtype(np.float64)

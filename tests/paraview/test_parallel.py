@@ -1,7 +1,10 @@
-"""The plugin under MPI: `mpiexec -n 2 pvbatch` reads a large teapot in pieces, one per rank,
-whose union is the mesh (every face exactly once: the counts and a checksum of the sorted
-triangles; each rank holds only the points its faces use, with `read`'s coordinates and
-normals), and the picture composited from the ranks equals the serial one.
+"""The plugin under MPI: `mpiexec -n 2 pvbatch` reads a large teapot (with normals, without,
+and spread over lines with comments, CR LF and 1-based indices) in pieces, one per rank, each
+rank reading less than 0.6 of the file's bytes (/proc/self/io), whose union is the mesh (every
+face exactly once: the counts and a checksum of the sorted triangles; each rank holds only
+the points its faces use, with `read`'s coordinates and normals: given ones bit for bit,
+computed ones as ParaView's serial read computes them but at the points two pieces share),
+and the picture composited from the ranks equals the serial one.
 
 Threshold for the pictures: at most 0.1% of the pixels differ, none by more than 2/255 (sort-
 last compositing picks, per pixel, the nearest fragment of any rank: where two ranks'
@@ -33,33 +36,63 @@ def big(tmp_path_factory):
     return path
 
 
+@pytest.fixture(scope="module")
+def files(tmp_path_factory, big):
+    """The teapot with normals, without, and spread: one token per line, comments between and
+    glued to the tokens, CR LF line ends, 1-based indices, without normals."""
+    folder = tmp_path_factory.mktemp("files")
+    mesh = build_teapot(40)
+    mc.write(folder / "no_normals.obj", mesh, normals=False)
+    rows = [f"{mesh.n_points}\r\n# the header, spread\r\n{mesh.n_faces} // m\r\n"]
+    rows += [f"{float(x)!r}\r\n" for x in mesh.points.reshape(-1)]
+    rows += [f"{i + 1}#c\r\n" for i in mesh.faces.reshape(-1)]
+    (folder / "spread.obj").write_text("".join(rows), newline="")
+    return [big, folder / "no_normals.obj", folder / "spread.obj"]
+
+
 def _checksum(triangles) -> str:
     rows = np.sort(np.asarray(triangles, dtype=np.int64), axis=1)
     rows = rows[np.lexsort(rows.T[::-1])]
     return hashlib.sha256(rows.tobytes()).hexdigest()
 
 
-def test_two_ranks_read_pieces_whose_union_is_the_mesh(paraview, tmp_path, big):
-    out = tmp_path / "pieces.npz"
-    r = paraview.run("pvbatch", SCRIPTS / "pieces_dump.py", paraview.loader, out, big, ranks=RANKS)
+def _pieces(paraview, tmp_path, paths, ranks):
+    out = tmp_path / f"pieces{ranks}.npz"
+    r = paraview.run("pvbatch", SCRIPTS / "pieces_dump.py", paraview.loader, out, *paths, ranks=ranks)
     assert r.returncode == 0, r.stderr[-3000:]
     data = np.load(out)
-    assert int(data["ranks"]) == RANKS
-    mesh = mc.read(big)
-    triangles, cells = [], []
-    for rank in range(RANKS):
-        ids, faces = data[f"{rank}_point_ids"], data[f"{rank}_faces"]
-        assert 0 < faces.shape[0] < mesh.n_faces and ids.shape[0] < mesh.n_points
-        assert np.array_equal(np.unique(faces), np.arange(ids.shape[0]))    # only points it uses
-        np.testing.assert_array_equal(data[f"{rank}_points"], mesh.points[ids])
-        np.testing.assert_array_equal(data[f"{rank}_normals"], mesh.normals[ids])
-        triangles.append(ids[faces])
-        cells.append(data[f"{rank}_cell_ids"])
-    triangles = np.concatenate(triangles)
-    assert triangles.shape[0] == mesh.n_faces
-    assert _checksum(triangles) == _checksum(mesh.faces)
-    np.testing.assert_array_equal(np.sort(np.concatenate(cells)), np.arange(mesh.n_faces))
-    np.testing.assert_array_equal(triangles[np.argsort(np.concatenate(cells))], mesh.faces)
+    assert int(data["ranks"]) == ranks
+    return data
+
+
+def test_two_ranks_read_their_share_of_the_bytes_into_pieces_whose_union_is_the_mesh(paraview, tmp_path, files):
+    data = _pieces(paraview, tmp_path, files, RANKS)
+    serial = _pieces(paraview, tmp_path, files[1:2], 1)          # ParaView's own serial normals
+    for i, path in enumerate(files):
+        mesh = mc.read(path)
+        size = path.stat().st_size
+        triangles, cells = [], []
+        for rank in range(RANKS):
+            key = f"{i}_{rank}"
+            ids, faces = data[f"{key}_point_ids"], data[f"{key}_faces"]
+            assert 0 < faces.shape[0] < mesh.n_faces and ids.shape[0] < mesh.n_points
+            assert np.array_equal(np.unique(faces), np.arange(ids.shape[0]))    # only points it uses
+            np.testing.assert_array_equal(data[f"{key}_points"], mesh.points[ids])
+            if mesh.normals_given:
+                np.testing.assert_array_equal(data[f"{key}_normals"], mesh.normals[ids])
+            else:       # ParaView's NumPy normals: the serial bits but where pieces share a point
+                np.testing.assert_allclose(data[f"{key}_normals"], mesh.normals[ids], rtol=0, atol=1e-12)
+            if i == 1:
+                same = (data[f"{key}_normals"] == serial["0_0_normals"][ids]).all(axis=1)
+                assert same.mean() > 0.99, same.mean()
+            assert data[f"{key}_rchar"] < 0.6 * size, (path.name, rank, int(data[f"{key}_rchar"]), size)
+            triangles.append(ids[faces])
+            cells.append(data[f"{key}_cell_ids"])
+        triangles = np.concatenate(triangles)
+        assert triangles.shape[0] == mesh.n_faces
+        assert _checksum(triangles) == _checksum(mesh.faces)
+        np.testing.assert_array_equal(np.sort(np.concatenate(cells)), np.arange(mesh.n_faces))
+        np.testing.assert_array_equal(triangles[np.argsort(np.concatenate(cells))], mesh.faces)
 
 
 def test_the_composited_picture_equals_the_serial_one(paraview, tmp_path, big):
