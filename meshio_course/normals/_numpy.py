@@ -115,7 +115,8 @@ def sums(p: np.ndarray, f: np.ndarray, s: float, weighting: str = "angle", first
     """The weighted sums (4, n) behind the vertex normals: x, y, z of the sum of weighted face
     normals and the sum of the weights' magnitudes, over the faces `f` (face `first_face` of
     a whole mesh onwards), a block of faces at a time with the blocks cut where the whole
-    mesh's blocks are cut, so that a share of a mesh's faces sums its blocks as the whole does."""
+    mesh's blocks are cut, so that a share of a mesh's faces sums its blocks as the whole does
+    (the sums of shares added up are the whole's at every vertex whose faces one share holds)."""
     n = p.shape[0]
     acc = np.zeros((4, n))
     lo = 0
