@@ -9,7 +9,15 @@ import numpy as np
 import pytest
 
 from meshio_course.course import ranges
-from meshio_course.course.ranges import Layout, byte_range, line_start, next_values, owned_rows, split_by_owner, transfers
+from meshio_course.course.ranges import (
+    Layout,
+    byte_range,
+    line_start,
+    next_values,
+    owned_rows,
+    split_by_owner,
+    transfers,
+)
 
 
 @pytest.mark.parametrize("text, offset, expected", [
