@@ -7,8 +7,10 @@ the course file with the plugin (ParaView's Python has no numba: its NumPy token
 2 ranks, a piece per rank), the others with ParaView's vtkPLYReader and XML reader.  For
 each run: the wall time of UpdatePipeline (on every rank at once; best of `--repeat`), and
 per rank the resident high-water mark (VmHWM) and its rise above the rank's resident set
-before the read, with the points and faces the rank holds.  Prints the table and the
-ratios plugin / ParaView's reader, and how loaded the machine was (load average and the
+before the read, the bytes it read meanwhile (/proc/self/io's rchar: every read call, page
+cache or not, the probe's own few included), with the points and faces the rank holds.
+Prints the table and the ratios plugin / ParaView's reader (time, peak, bytes per rank), the
+plugin's 2 ranks against its 1 rank, and how loaded the machine was (load average and the
 spread of the repeats).  Needs pvbatch, mpiexec and a display (a private Xvfb is started
 when none is set).
 
@@ -40,9 +42,10 @@ PROBE = """
 import numpy as np
 from vtkmodules.vtkCommonCore import vtkDoubleArray
 status = dict(l.split(':', 1) for l in open('/proc/self/status') if ':' in l)
+io = dict(l.split(':', 1) for l in open('/proc/self/io'))
 kb = lambda k: float(status[k].split()[0])
 inp = self.GetInput()
-for name, value in (('rss', kb('VmRSS')), ('hwm', kb('VmHWM')),
+for name, value in (('rss', kb('VmRSS')), ('hwm', kb('VmHWM')), ('rchar', float(io['rchar'])),
                     ('points', inp.GetNumberOfPoints() if inp is not None else 0),
                     ('cells', inp.GetNumberOfCells() if inp is not None else 0)):
     a = vtkDoubleArray(); a.SetName(name); a.InsertNextValue(value)
@@ -68,7 +71,8 @@ reader.UpdatePipeline()
 seconds = time.perf_counter() - t0
 after = probe(reader)
 print("RESULT " + json.dumps({"seconds": seconds, "ranks": ranks, "reader": reader.GetXMLName(),
-      "per_rank": [{"before_kb": b["rss"], "hwm_kb": a["hwm"], "points": a["points"], "cells": a["cells"]}
+      "per_rank": [{"before_kb": b["rss"], "hwm_kb": a["hwm"], "points": a["points"], "cells": a["cells"],
+                    "read_bytes": a["rchar"] - b["rchar"]}
                    for b, a in zip(before, after)]}))
 '''
 
@@ -119,6 +123,7 @@ def main(argv=None) -> int:
         save_any(files["ply"], mesh)
         save_any(files["vtp"], mesh)
         n, m = mesh.n_points, mesh.n_faces
+        sizes = {k: f.stat().st_size for k, f in files.items()}
         del mesh
         print(f"teapot {args.steps}: {n:,} points, {m:,} faces; generated in {time.perf_counter() - t0:.0f} s; "
               + ", ".join(f"{k} {f.stat().st_size / 1e6:.0f} MB" for k, f in files.items()))
@@ -140,16 +145,18 @@ def main(argv=None) -> int:
         for peer in ("ply", "vtp"):
             o = results[f"{peer}-{ranks}"]
             print(f"{ranks} rank(s): plugin / {peer} reader: time {c['seconds'] / o['seconds']:.1f}x, "
-                  f"peak per rank {_peak(c) / _peak(o):.2f}x")
+                  f"peak per rank {_peak(c) / _peak(o):.2f}x, bytes read per rank {_bytes(c) / _bytes(o):.2f}x")
     c1, c2 = results["course-1"], results["course-2"]
+    shares = ", ".join(f"{pr['read_bytes'] / sizes['course']:.2f}" for pr in c2["per_rank"])
     print(f"plugin, 2 ranks / 1 rank: time {c2['seconds'] / c1['seconds']:.2f}x, "
           f"peak per rank {_peak(c2) / _peak(c1):.2f}x, "
-          f"rise per rank {_rise(c2) / _rise(c1):.2f}x")
+          f"rise per rank {_rise(c2) / _rise(c1):.2f}x, "
+          f"bytes read per rank {_bytes(c2) / _bytes(c1):.2f}x ({shares} of the file)")
     spread = max(max(r["all_seconds"]) / min(r["all_seconds"]) for r in results.values())
     print(f"machine: {os.cpu_count()} cores; load average (1 min) {' -> '.join(loads)}; "
           f"slowest/fastest repeat up to {spread:.2f}x")
     if args.json:
-        Path(args.json).write_text(json.dumps({"steps": args.steps, "points": n, "faces": m,
+        Path(args.json).write_text(json.dumps({"steps": args.steps, "points": n, "faces": m, "bytes": sizes,
                                                "loads": loads, "results": results}, indent=2))
     return 0
 
@@ -158,13 +165,18 @@ def _peak(r):
     return max(pr["hwm_kb"] for pr in r["per_rank"])
 
 
+def _bytes(r):
+    return max(pr["read_bytes"] for pr in r["per_rank"])
+
+
 def _rise(r):
     return max(pr["hwm_kb"] - pr["before_kb"] for pr in r["per_rank"])
 
 
 def _line(kind, ranks, r):
     ranks_text = "; ".join(f"rank {i}: {pr['cells']:,.0f} faces, {pr['points']:,.0f} points, "
-                           f"VmHWM {pr['hwm_kb'] / 1024:.0f} MB (+{(pr['hwm_kb'] - pr['before_kb']) / 1024:.0f})"
+                           f"VmHWM {pr['hwm_kb'] / 1024:.0f} MB (+{(pr['hwm_kb'] - pr['before_kb']) / 1024:.0f}), "
+                           f"read {pr['read_bytes'] / 1e6:.0f} MB"
                            for i, pr in enumerate(r["per_rank"]))
     times = "/".join(f"{s:.1f}" for s in r["all_seconds"])
     return f"{kind:6s} {ranks} rank(s) [{r['reader']}]: {r['seconds']:.1f} s (runs {times} s); {ranks_text}"
