@@ -40,7 +40,8 @@ __all__ = ["read_shared"]
 _ALL = np.iinfo(np.int64).max
 # bytes that cannot be part of an integer's text (whitespace, digits and signs can)
 _NOT_INTEGER = np.ones(256, dtype=bool)
-_NOT_INTEGER[list(b"0123456789+-\t\n\v\f\r ")] = False
+_INTEGER_TEXT = b"0123456789+-\t\n\v\f\r "
+_NOT_INTEGER[list(_INTEGER_TEXT)] = False
 
 
 class _Refused(Exception):
@@ -60,14 +61,23 @@ class _Window:
 
 
 def _last_not_integer(b: np.ndarray, count: int) -> int:
-    """The index of the last of the `count` tokens of chunk `b` not written as an integer, or -1."""
-    bad = _NOT_INTEGER[b]
-    if np.count_nonzero(b == 35) or np.count_nonzero((b[:-1] == 47) & (b[1:] == 47)):
-        bad &= ~numpy_engine._tokens(b)[2]           # not inside comments
-    back = int(np.argmax(bad[::-1])) if bad.size else 0
-    if not bad.size or not bad[bad.size - 1 - back]:
-        return -1
-    return count - numpy_engine.count_tokens(b[bad.size - 1 - back:])
+    """The index of the last of the `count` tokens of chunk `b` not written as an integer, or -1:
+    looked for from the end, in windows growing eightfold (a chunk of coordinates shows one in
+    its last line, a chunk of faces has none, which `bytes.translate` tells fast)."""
+    raw = b.tobytes()
+    if b"#" in raw or b"//" in raw:                 # comments: the bytes outside them only
+        bad = _NOT_INTEGER[b] & ~numpy_engine._tokens(b)[2]
+        hits = np.flatnonzero(bad)
+        return count - numpy_engine.count_tokens(b[int(hits[-1]):]) if hits.size else -1
+    window = 4096
+    while True:
+        lo = max(0, len(raw) - window)
+        if raw[lo:].translate(None, _INTEGER_TEXT):
+            p = lo + int(np.flatnonzero(_NOT_INTEGER[b[lo:]])[-1])
+            return count - numpy_engine.count_tokens(b[p:])
+        if lo == 0:
+            return -1
+        window *= 8
 
 
 def _agree(group: Group, path: str, work: Callable[[], Any]) -> list[Any]:
