@@ -14,7 +14,10 @@ plugin's 2 ranks against its 1 rank, and how loaded the machine was (load averag
 spread of the repeats).  Needs pvbatch, mpiexec and a display (a private Xvfb is started
 when none is set).
 
-    python -m benchmarks.bench_paraview [--steps 396] [--repeat 2] [--json out.json]
+`--python-path DIR` puts DIR on ParaView's PYTHONPATH (Debian's python3-numba unpacked there,
+say, to measure the plugin with the compiled tokenizer without installing numba system-wide).
+
+    python -m benchmarks.bench_paraview [--steps 396] [--repeat 2] [--json out.json] [--python-path DIR]
 """
 from __future__ import annotations
 
@@ -77,9 +80,14 @@ print("RESULT " + json.dumps({"seconds": seconds, "ranks": ranks, "reader": read
 '''
 
 
+PYTHON_PATH: list[str] = []
+
+
 def _env():
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV",
                                                              "VTK_DEFAULT_OPENGL_WINDOW")}
+    if PYTHON_PATH:
+        env["PYTHONPATH"] = os.pathsep.join(PYTHON_PATH)
     env["OMPI_ALLOW_RUN_AS_ROOT"] = env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
     env["OMPI_MCA_rmaps_base_oversubscribe"] = "1"
     return env
@@ -106,7 +114,9 @@ def main(argv=None) -> int:
     p.add_argument("--steps", type=int, default=396, help="samples per patch side (396: 10.0M faces)")
     p.add_argument("--repeat", type=int, default=2, help="runs per configuration (best time kept)")
     p.add_argument("--json", help="also write the results as JSON here")
+    p.add_argument("--python-path", action="append", default=[], help="a folder for ParaView's PYTHONPATH")
     args = p.parse_args(argv)
+    PYTHON_PATH[:] = args.python_path
     missing = [t for t in ("pvbatch", "mpiexec") if shutil.which(t) is None]
     if missing:
         print(f"bench_paraview: not installed: {', '.join(missing)} (make test-paraview installs them)",

@@ -27,7 +27,7 @@ import numpy as np
 
 from ..errors import CourseFormatError, ReadCancelled
 from ..mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
-from ..normals.partial import from_sums, radial, sample, scale_of_box, sums
+from ..normals.partial import add_in_order, corner_terms, from_sums, radial, sample, scale_of_box, sums
 from . import numpy_engine
 from .collective import Group
 from .pieces import Piece, _warnings, face_share, piece_of
@@ -298,7 +298,7 @@ class _Shared:
             box_lo = np.min([f[0][0] for f in facts], axis=0)
             box_hi = np.max([f[0][1] for f in facts], axis=0)
             s = scale_of_box(np.min([f[1][0] for f in facts], axis=0), np.max([f[1][1] for f in facts], axis=0))
-            computed = self.angle_normals(points, local, share[0], s, (box_lo + box_hi) / 2.0,
+            computed = self.angle_normals(ids, points, local, share[0], s, (box_lo + box_hi) / 2.0,
                                           cuts, asked, points_rows[r][0], flats[0].reshape(-1, 3))
             if with_normals:
                 bad = normal_lengths(normals)[1]
@@ -320,15 +320,30 @@ class _Shared:
         rows = self.group.alltoall([table[a - lo] for a in asked])
         return asked, (np.concatenate(rows).reshape(-1, 3) if rows else np.zeros((0, 3)))
 
-    def angle_normals(self, points, local, first_face, s, centre, cuts, asked, lo, table) -> np.ndarray:
-        """The angle-weighted normals at this piece's points: the sums over its faces sent to the
-        points' owners (`cuts`: where each owner's points start), which add up every process's
-        sums in rank order and send back the normals."""
+    def angle_normals(self, ids, points, local, first_face, s, centre, cuts, asked, lo, table) -> np.ndarray:
+        """The angle-weighted normals at this piece's points `ids`: the sums over its faces sent
+        to the points' owners (`cuts`: where each owner's points start), which add up every
+        process's sums in rank order and send back the normals.  At a point the faces of several
+        processes use, the owner adds the terms of each of its corners instead, in the whole
+        mesh's order, so that every normal has the serial NumPy bits."""
         acc = sums(points, local, s, "angle", first_face)
         parts = self.group.alltoall([np.ascontiguousarray(acc[:, a:b].T) for a, b in zip(cuts[:-1], cuts[1:])])
+        users = np.zeros(table.shape[0], np.int64)
+        for a in asked:
+            users[a - lo] += 1
+        told = self.group.alltoall([(users[a - lo] > 1).astype(np.uint8) for a in asked])
+        shared = np.concatenate(told).astype(bool) if told else np.zeros(0, bool)
+        near = np.flatnonzero(shared[local].any(axis=1)) if local.size else np.zeros(0, np.int64)
+        vertex, block, terms = corner_terms(points, local[near], s, shared, first_face + near)
+        owner = np.searchsorted(cuts, vertex, side="right") - 1
+        rows = np.column_stack([ids[vertex].astype(np.float64), block.astype(np.float64), terms])
+        sent = self.group.alltoall([rows[owner == d] for d in range(self.size)])
         total = np.zeros((4, table.shape[0]))
         for a, part in zip(asked, parts):
             total[:, a - lo] += part.reshape(-1, 4).T
+        got = np.concatenate([g.reshape(-1, 6) for g in sent])
+        vertices, exact = add_in_order(got[:, 0].astype(np.int64) - lo, got[:, 1].astype(np.int64), got[:, 2:])
+        total[:, vertices] = exact
         wanted = np.unique(np.concatenate(asked)) - lo if asked else np.zeros(0, np.int64)
         normals, isolated, cancelled = from_sums(total[:, wanted])
         if isolated.size:

@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike
 
 from .reports import WEIGHTINGS
 
-__all__ = ["vertex_normals", "sums", "from_sums", "scale_of", "radial", "DEGENERATE_TOL", "CANCEL_TOL"]
+__all__ = ["vertex_normals", "sums", "corner_terms", "add_in_order", "from_sums", "scale_of", "radial", "DEGENERATE_TOL", "CANCEL_TOL"]
 
 DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (|e1|^2 + |e2|^2): zero area
 CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
@@ -131,6 +131,55 @@ def sums(p: np.ndarray, f: np.ndarray, s: float, weighting: str = "angle", first
         acc[3] += np.bincount(corners, np.repeat(cn[ok], 3) * wk, minlength=n)
         lo = hi
     return acc
+
+
+def corner_terms(p: np.ndarray, f: np.ndarray, s: float, want: np.ndarray, face_index: np.ndarray,
+                 weighting: str = "angle") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(vertex, block, terms (k, 4)) of each corner of the faces `f` (the whole mesh's faces
+    `face_index`, in order) at a vertex flagged in `want`, in the order `sums` adds them: the
+    terms `sums` adds for that corner, and the whole mesh's block of its face."""
+    vertex, block, terms = [np.zeros(0, np.int64)], [np.zeros(0, np.int64)], [np.zeros((0, 4))]
+    for lo in range(0, f.shape[0], _BLOCK):
+        fb = f[lo:lo + _BLOCK]
+        ok, c, cn, w = _faces(p, fb, s, weighting)
+        corners = fb[ok].ravel()
+        wk = w[ok].ravel()
+        t = np.stack([np.repeat(c[ok, axis], 3) * wk for axis in range(3)] + [np.repeat(cn[ok], 3) * wk], axis=1)
+        keep = want[corners]
+        vertex.append(corners[keep])
+        block.append(np.repeat(face_index[lo:lo + _BLOCK][ok] // _BLOCK, 3)[keep])
+        terms.append(t[keep])
+    return np.concatenate(vertex), np.concatenate(block), np.concatenate(terms)
+
+
+def add_in_order(vertex: np.ndarray, block: np.ndarray, terms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(vertices, sums (4, k)): the terms of `corner_terms` (of several shares, in face order)
+    added up as `sums` adds them for the whole mesh: one after the other within a block, then
+    block after block."""
+    if vertex.size == 0:
+        return np.zeros(0, np.int64), np.zeros((4, 0))
+    order = np.argsort(vertex, kind="stable")
+    v, b, t = vertex[order], block[order], terms[order]
+    new = np.r_[True, (v[1:] != v[:-1]) | (b[1:] != b[:-1])]
+    group = np.cumsum(new) - 1
+    starts = np.flatnonzero(new)
+    block_sums = _in_turn(group, np.arange(v.size) - starts[group], t, starts.size)
+    gv = v[starts]
+    first = np.r_[True, gv[1:] != gv[:-1]]
+    point = np.cumsum(first) - 1
+    heads = np.flatnonzero(first)
+    totals = _in_turn(point, np.arange(gv.size) - heads[point], block_sums, heads.size)
+    return gv[heads], np.ascontiguousarray(totals.T)
+
+
+def _in_turn(group: np.ndarray, pos: np.ndarray, values: np.ndarray, groups: int) -> np.ndarray:
+    """Per group, its values added one after the other from 0 (`pos`: each value's place in
+    its group)."""
+    out = np.zeros((groups, values.shape[1]))
+    for k in range(int(pos.max()) + 1 if pos.size else 0):
+        sel = pos == k
+        out[group[sel]] += values[sel]
+    return out
 
 
 def from_sums(acc: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

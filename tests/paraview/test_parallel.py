@@ -3,7 +3,7 @@ and spread over lines with comments, CR LF and 1-based indices) in pieces, one p
 rank reading less than 0.6 of the file's bytes (/proc/self/io), whose union is the mesh (every
 face exactly once: the counts and a checksum of the sorted triangles; each rank holds only
 the points its faces use, with `read`'s coordinates and normals: given ones bit for bit,
-computed ones as ParaView's serial read computes them but at the points two pieces share),
+computed ones as ParaView's serial read computes them, bit for bit),
 and the picture composited from the ranks equals the serial one.
 
 Threshold for the pictures: at most 0.1% of the pixels differ, none by more than 2/255 (sort-
@@ -80,11 +80,10 @@ def test_two_ranks_read_their_share_of_the_bytes_into_pieces_whose_union_is_the_
             np.testing.assert_array_equal(data[f"{key}_points"], mesh.points[ids])
             if mesh.normals_given:
                 np.testing.assert_array_equal(data[f"{key}_normals"], mesh.normals[ids])
-            else:       # ParaView's NumPy normals: the serial bits but where pieces share a point
+            else:       # computed: ParaView's serial read's NumPy normals, bit for bit
                 np.testing.assert_allclose(data[f"{key}_normals"], mesh.normals[ids], rtol=0, atol=1e-12)
-            if i == 1:
-                same = (data[f"{key}_normals"] == serial["0_0_normals"][ids]).all(axis=1)
-                assert same.mean() > 0.99, same.mean()
+                if i == 1:
+                    np.testing.assert_array_equal(data[f"{key}_normals"], serial["0_0_normals"][ids])
             assert data[f"{key}_rchar"] < 0.6 * size, (path.name, rank, int(data[f"{key}_rchar"]), size)
             triangles.append(ids[faces])
             cells.append(data[f"{key}_cell_ids"])

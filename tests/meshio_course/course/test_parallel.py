@@ -1,9 +1,8 @@
 """The shared read, N processes simulated as threads (`collective.in_threads`): each piece is
 the piece cut from `read` (the same points, faces, ids and warnings; given normals bit for
-bit, computed ones as the NumPy normals of the whole mesh up to the order of the sums at the
-points that several pieces share), without falling back to `read` on a good file; each
-process reads only about its share of the bytes; every bad file gives `read`'s error in every
-process."""
+bit, computed ones the NumPy normals of the whole mesh bit for bit), without falling back to
+`read` on a good file; each process reads only about its share of the bytes; every bad file
+gives `read`'s error in every process."""
 from __future__ import annotations
 
 import io
@@ -98,15 +97,17 @@ def test_given_normals_are_bits_and_pieces_hold_every_face_once(files, no_fallba
         np.testing.assert_array_equal(p.mesh.normals, whole.normals[p.point_ids])
 
 
-def test_computed_normals_are_the_serial_bits_where_one_piece_holds_all_faces_around(files, no_fallback):
+@pytest.mark.parametrize("block", [1 << 20, 1000])
+def test_computed_normals_are_the_serial_numpy_bits(files, no_fallback, monkeypatch, block):
+    monkeypatch.setattr(numpy_normals, "_BLOCK", block)      # shares that cut the sums' blocks
     whole = mc.read(files["big_no_normals"])
     serial = numpy_normals.vertex_normals(whole.points, whole.faces)
-    parts = in_threads(3, lambda g: read_shared(files["big_no_normals"], g))
-    users = np.bincount(np.concatenate([p.point_ids for p in parts]), minlength=whole.n_points)
-    for p in parts:
-        alone = users[p.point_ids] == 1
-        assert alone.mean() > 0.9
-        np.testing.assert_array_equal(p.mesh.normals[alone], serial[p.point_ids][alone])
+    for ranks in (2, 3):
+        parts = in_threads(ranks, lambda g: read_shared(files["big_no_normals"], g))
+        users = np.bincount(np.concatenate([p.point_ids for p in parts]), minlength=whole.n_points)
+        assert (users > 1).sum() > 10                        # points the faces of several pieces use
+        for p in parts:
+            np.testing.assert_array_equal(p.mesh.normals, serial[p.point_ids])
 
 
 class _Counting(io.RawIOBase):

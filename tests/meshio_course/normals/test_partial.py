@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from meshio_course.normals import _numpy
-from meshio_course.normals.partial import from_sums, sample, scale_of_box, sums
+from meshio_course.normals.partial import add_in_order, corner_terms, from_sums, sample, scale_of_box, sums
 from meshio_course.teapot import build_teapot
 
 
@@ -36,6 +36,21 @@ def test_shares_cut_inside_a_block_differ_only_in_the_last_bits(mesh):
     cut = f.shape[0] // 2
     total = sums(p, f[:cut], s) + sums(p, f[cut:], s, "angle", cut)
     np.testing.assert_allclose(from_sums(total)[0], _numpy.vertex_normals(p, f), rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("block, cut", [(256, 700), (1 << 20, 900)])
+def test_corner_terms_of_shares_added_in_order_are_the_serial_bits(mesh, monkeypatch, block, cut):
+    monkeypatch.setattr(_numpy, "_BLOCK", block)
+    p, f = mesh.points, mesh.faces
+    s = _numpy.scale_of(p)
+    shared = np.intersect1d(f[:cut], f[cut:])
+    want = np.zeros(p.shape[0], dtype=bool)
+    want[shared] = True
+    first = corner_terms(p, f[:cut], s, want, np.arange(cut))
+    second = corner_terms(p, f[cut:], s, want, np.arange(cut, f.shape[0]))
+    vertices, exact = add_in_order(*(np.concatenate([a, b]) for a, b in zip(first, second)))
+    np.testing.assert_array_equal(vertices, shared)
+    np.testing.assert_array_equal(exact, sums(p, f, s)[:, shared])
 
 
 def test_from_sums_does_not_depend_on_the_layout(mesh):
