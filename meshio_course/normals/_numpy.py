@@ -17,7 +17,8 @@ from numpy.typing import ArrayLike
 
 from .reports import WEIGHTINGS
 
-__all__ = ["vertex_normals", "sums", "corner_terms", "add_in_order", "from_sums", "scale_of", "radial", "DEGENERATE_TOL", "CANCEL_TOL"]
+__all__ = ["vertex_normals", "sums", "corner_terms", "add_in_order", "from_sums", "scale_of", "radial",
+           "DEGENERATE_TOL", "CANCEL_TOL"]
 
 DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (|e1|^2 + |e2|^2): zero area
 CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
