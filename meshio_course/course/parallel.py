@@ -151,8 +151,10 @@ class _Shared:
         self.path, self.group, self.index_base, self.progress = path, group, index_base, progress
         self.rank, self.size = group.rank, group.size
 
-    def report(self, done: int, total: int) -> None:
-        if self.progress is not None and self.progress(done, max(1, total)) is False:
+    def report(self, done: int, total: int, may_stop: bool = True) -> None:
+        """Progress; a cancel stops this process only where `may_stop` (inside an agreed step or
+        after the last exchange: elsewhere the others would wait for it)."""
+        if self.progress is not None and self.progress(done, max(1, total)) is False and may_stop:
             raise ReadCancelled(self.path)
 
     def read(self) -> Piece:
@@ -293,7 +295,7 @@ class _Shared:
         if with_normals:
             normals = self.fetch(ids, layout.all_rows(2 + 3 * n, n), flats[1].reshape(-1, 3))[1]
         local = np.searchsorted(ids, mine)
-        self.report(self.span, 2 * self.span)
+        self.report(self.span, 2 * self.span, may_stop=False)
         if need:
             box_lo = np.min([f[0][0] for f in facts], axis=0)
             box_hi = np.max([f[0][1] for f in facts], axis=0)
