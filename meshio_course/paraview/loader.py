@@ -11,7 +11,9 @@ which imports `inspect.getargspec`, a name Python 3.11 removed (Debian 12 ships 
 pair), so every process that loads a Python plugin needs the name back first.  Here it is
 `inspect.getfullargspec` (that module reads only its `args`), set in this process and,
 through an unregistered Programmable Source (ParaView's way to run Python on its servers),
-in each server process; where the name exists, nothing is changed.
+in each server process; where the name exists, nothing is changed.  Connected to a pvserver,
+the plugin is loaded on the client too (ParaView loads a remote plugin on the server alone),
+so that the client has its module (`sys.modules["CourseFormat"]`, its `expose`) as well.
 """
 import inspect
 from pathlib import Path
@@ -30,3 +32,5 @@ _shim.Script = SHIM
 _shim.UpdatePipeline()
 del _shim
 simple.LoadPlugin(str(PLUGIN), remote=True)
+if servermanager.ActiveConnection is not None and servermanager.ActiveConnection.IsRemote():
+    simple.LoadPlugin(str(PLUGIN), remote=False)     # the client's own copy: its module, `expose`
