@@ -182,7 +182,8 @@ class _Shared:
             for arr, done in chunks(_Window(f, stop - start), stop - start, bom=start == 0):   # type: ignore[arg-type]
                 if buf.shape[0] < arr.shape[0] // 2 + 1:
                     buf = np.empty(arr.shape[0] // 2 + 1)      # a chunk holds at most this many
-                state = Tokens(engine, buf, stop=_ALL, marks=(0, _ALL))
+                # the first non-integer matters among the range's first two tokens only
+                state = Tokens(engine, buf, stop=_ALL, marks=(0 if count < 2 else _ALL, _ALL))
                 try:
                     state.run(arr)
                 except TokenError:
