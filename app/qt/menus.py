@@ -2,20 +2,54 @@
 Open Recent list (`rebuild_recent`, `recent_label`).
 
 Every action's shortcut works anywhere in the window (WindowShortcut), and each action is
-kept on the window as `act_...` (the tests and the Help's shortcut list read them).
+kept on the window as `act_...` (the tests and the Help's shortcut list read them).  Undo and
+Redo win over a focused number box's own text undo (`EditKeys`) once what was typed there is
+committed: Ctrl+Z right after Enter undoes the step, as it does from the menu.
 """
 from __future__ import annotations
 
 import os
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
-from PySide6 import QtCore, QtGui
+from PySide6 import QtCore, QtGui, QtWidgets
 
 if TYPE_CHECKING:
     from .window import MainWindow
     from .window_files import WindowFiles
 
-__all__ = ["build_menus", "rebuild_recent", "recent_label"]
+__all__ = ["build_menus", "rebuild_recent", "recent_label", "EditKeys"]
+
+
+class EditKeys(QtCore.QObject):
+    """An application event filter: a focused text field of `window` (a spin box's line edit)
+    claims Undo and Redo for its own text only while an edit is under way there; otherwise the
+    window's Undo and Redo shortcuts take the keys."""
+
+    def __init__(self, window: QtWidgets.QMainWindow, actions: list[QtGui.QAction]):
+        super().__init__(window)
+        self.window = window
+        self.keys = [k for a in actions for k in a.shortcuts()]
+
+    def eventFilter(self, obj: QtCore.QObject, ev: QtCore.QEvent) -> bool:  # noqa: N802
+        if ev.type() != QtCore.QEvent.Type.ShortcutOverride or not isinstance(obj, QtWidgets.QWidget):
+            return False
+        if obj.window() is not self.window:
+            return False
+        key = QtGui.QKeySequence(cast(QtGui.QKeyEvent, ev).keyCombination())
+        if not any(key.matches(k) == QtGui.QKeySequence.SequenceMatch.ExactMatch for k in self.keys):
+            return False
+        return not _editing(obj)        # True: the field never sees it, and the shortcut fires
+
+
+def _editing(w: QtWidgets.QWidget) -> bool:
+    """Whether `w` holds typed text not committed yet (a spin box whose text is not its value's);
+    another text field keeps its own Undo and Redo."""
+    spin = w if isinstance(w, QtWidgets.QAbstractSpinBox) else w.parent()
+    if isinstance(spin, QtWidgets.QDoubleSpinBox):
+        return spin.cleanText() != spin.textFromValue(spin.value())
+    if isinstance(spin, QtWidgets.QSpinBox):
+        return spin.cleanText() != spin.textFromValue(spin.value())
+    return isinstance(w, (QtWidgets.QLineEdit, QtWidgets.QTextEdit, QtWidgets.QPlainTextEdit))
 
 
 def recent_label(index: int, path: str) -> str:
@@ -71,6 +105,10 @@ def build_menus(win: MainWindow) -> None:
     h.addAction("&About Shading Lab", win.show_about)
     for a in win.findChildren(QtGui.QAction):
         a.setShortcutContext(QtCore.Qt.ShortcutContext.WindowShortcut)
+    win.edit_keys = EditKeys(win, [win.act_undo, win.act_redo])
+    app = QtCore.QCoreApplication.instance()
+    if app is not None:
+        app.installEventFilter(win.edit_keys)
 
 
 def rebuild_recent(win: WindowFiles) -> None:

@@ -30,7 +30,7 @@ from ..render.lod import FrameBudget
 from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
 from .loading import MeshLoader
-from .menus import build_menus
+from .menus import EditKeys, build_menus
 from .panels.lighting_dock import LightingPanel
 from .panels.readout import PointReadout
 from .panels.surface_dock import SurfacePanel
@@ -63,6 +63,7 @@ class MainWindow(WindowFiles):
     act_docks: QtGui.QAction
     act_docs: QtGui.QAction
     act_shortcuts: QtGui.QAction
+    edit_keys: EditKeys
 
     def __init__(self, path: str | os.PathLike | None = None, state: ShadingState | None = None,
                  settings: AppSettings | None = None, restore_state: bool = True):
