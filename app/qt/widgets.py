@@ -5,9 +5,9 @@ the control of a declared option (`core/options.py`: range, step, decimals, scal
 
 Two rules.  Two-way binding: `setValue`/`setColor` move the widget WITHOUT emitting (the state
 is the source of that value already); only a user's edit emits `valueChanged`/`colorChanged`.
-The wheel: a control scrolls its value only once it has focus (a click or Tab gives it); over an
-unfocused control the wheel scrolls the dock, as in every Qt program that holds forms in a
-scroll area.
+The wheel: a control scrolls its value only once it was clicked, and while it stays where it was
+clicked with the focus; over any other control the wheel scrolls the dock, as in every Qt program
+that holds forms in a scroll area.
 """
 from __future__ import annotations
 
@@ -29,16 +29,48 @@ REFUSED_MS = 4000          # how long a refused field stays red
 
 class _WheelNeedsFocus:
     """Mixin for a control under the docks' scroll area: it takes focus on click or Tab only, and
-    the wheel changes it only when it has focus; otherwise the wheel scrolls the dock (Qt's idiom)."""
+    the wheel changes it only when it was clicked and has not moved since (the focus kept, the
+    pointer over it, no scrolling of the dock since); otherwise the wheel scrolls the dock.  A
+    control the dock scrolled under the pointer is not armed, so a turn of the wheel that began
+    scrolling the dock goes on scrolling it."""
+
+    _armed_at: QtCore.QPoint | None = None
 
     def _take_focus_on_click(self) -> None:
-        cast(QtWidgets.QWidget, self).setFocusPolicy(QtCore.Qt.FocusPolicy.StrongFocus)
+        w = cast(QtWidgets.QWidget, self)
+        w.setFocusPolicy(QtCore.Qt.FocusPolicy.StrongFocus)
+        if isinstance(w, QtWidgets.QAbstractSpinBox):       # a click in its text goes to its line edit
+            w.lineEdit().installEventFilter(_ArmOnPress(w))
+
+    def _where(self) -> QtCore.QPoint:
+        return cast(QtWidgets.QWidget, self).mapToGlobal(QtCore.QPoint(0, 0))
+
+    def arm(self) -> None:
+        self._armed_at = self._where()
+
+    def mousePressEvent(self, ev):  # noqa: N802
+        self.arm()
+        super().mousePressEvent(ev)
+
+    def wheel_armed(self) -> bool:
+        """Whether the wheel changes this control now (see the class docstring)."""
+        w = cast(QtWidgets.QWidget, self)
+        return w.hasFocus() and self._armed_at is not None and self._armed_at == self._where()
 
     def wheelEvent(self, ev):  # noqa: N802
-        if self.hasFocus():
+        if self.wheel_armed():
             super().wheelEvent(ev)
         else:
             ev.ignore()
+
+
+class _ArmOnPress(QtCore.QObject):
+    """Arms its parent control (`_WheelNeedsFocus.arm`) when a child of it is pressed."""
+
+    def eventFilter(self, obj: QtCore.QObject, ev: QtCore.QEvent) -> bool:  # noqa: N802
+        if ev.type() == QtCore.QEvent.Type.MouseButtonPress:
+            cast(_WheelNeedsFocus, self.parent()).arm()
+        return False
 
 
 class Combo(_WheelNeedsFocus, QtWidgets.QComboBox):
@@ -68,6 +100,7 @@ class DoubleSpin(_WheelNeedsFocus, QtWidgets.QDoubleSpinBox):
         self._take_focus_on_click()
         self.what = what
         self._tip = ""
+        self._revert_pending = False
         self._timer = QtCore.QTimer(self)
         self._timer.setSingleShot(True)
         self._timer.timeout.connect(self._clear_refusal)
@@ -104,11 +137,33 @@ class DoubleSpin(_WheelNeedsFocus, QtWidgets.QDoubleSpinBox):
         state = result[0] if isinstance(result, tuple) else result
         if state == QtGui.QValidator.State.Invalid and text.strip():
             value = self._number(text)
+            kept = f"{self.value():g}"
             if value is None:
-                self._refuse(f"{self.what}: {text.strip()!r} is not a number; it must be {self._range_text()}")
+                self._refuse(f"{self.what}: {text.strip()!r} is not a number; kept {kept}")
+            elif self.minimum() <= value <= self.maximum():
+                self._refuse(f"{self.what}: {text.strip()!r} cannot be typed here (digits, at most "
+                             f"{self.decimals()} decimals); kept {kept}")
             else:
-                self._refuse(f"{self.what}: {value:g} is outside {self._range_text()}; kept {self.value():g}")
+                self._refuse(f"{self.what}: {value:g} is outside {self._range_text()}; kept {kept}")
+            self._revert_pending = True
+            QtCore.QTimer.singleShot(0, self, self._revert)
         return result
+
+    def _revert(self) -> None:
+        """A refused keystroke puts the kept value back in the field (selected, to type over), so
+        that Enter applies what the status bar says was kept, not what was left of the typing."""
+        if self._revert_pending:
+            self._revert_pending = False
+            self.lineEdit().setText(self.prefix() + self.textFromValue(self.value()) + self.suffix())
+            self.lineEdit().selectAll()
+
+    def keyPressEvent(self, ev: QtGui.QKeyEvent) -> None:  # noqa: N802
+        self._revert()                  # before the next key: a refused keystroke is undone first
+        super().keyPressEvent(ev)
+
+    def focusOutEvent(self, ev: QtGui.QFocusEvent) -> None:  # noqa: N802
+        self._revert()
+        super().focusOutEvent(ev)
 
     def fixup(self, text: str) -> Any:  # noqa: D401
         """What was typed cannot stand (out of range, or half a number) when editing ends."""
