@@ -9,8 +9,9 @@ through when `progress` returned False.
 the window needs before the mesh can go on screen, such as the stand-in of a large mesh:
 the GUI thread only swaps it in; `stop()` turns True once the load is cancelled, and
 `prepare` should then leave soon).  For a file larger than `threshold_bytes` it shows a
-QProgressDialog (busy at first, then reading the first 80%, preparing the rest) whose Cancel
-button stops the work at its next chunk or stage; smaller files load without a dialog (they
+QProgressDialog (busy at first, then reading the first 80%, preparing the rest; one size
+throughout, so Cancel stays where it was) whose Cancel button stops the work at its next chunk
+or stage; smaller files load without a dialog (they
 take a few milliseconds).  It emits `loaded(mesh, extra, path)` (extra: what `prepare` returned),
 `failed(message, path)` or `cancelled(path)`, always on the GUI thread, and exactly one of
 them per `start`.  `warm_up()` loads the reader's compiled tokenizer in a background
@@ -36,6 +37,7 @@ __all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
 
 DIALOG_THRESHOLD = 2_000_000   # bytes: above this a progress dialog shows
 READ_SHARE = 800               # of 1000 steps: the reading; `prepare` has the rest
+NAME_CHARS = 48                # a longer file name is cut in the middle in the progress dialog
 
 
 _warm_up_started = threading.Event()
@@ -48,6 +50,13 @@ def _warm_up() -> None:
     except Exception:  # noqa: BLE001 -- the same failure comes again, as one line, when a file is read
         return
     gc.freeze()          # numba's objects live as long as the program, as start-up's (window.start)
+
+
+def _label(doing: str, name: str, tail: str = "...") -> str:
+    """The progress dialog's label: "Reading NAME...", a long name cut in the middle."""
+    if len(name) > NAME_CHARS:
+        name = name[:NAME_CHARS // 2 - 1] + "…" + name[-(NAME_CHARS // 2):]
+    return f"{doing} {name}{tail}"
 
 
 class LoadError(Exception):
@@ -88,7 +97,7 @@ class _Worker(QtCore.QObject):
 
     def _progress(self, done: int, total: int) -> bool:
         if total > 0:
-            self.progressed.emit(int(READ_SHARE * min(done, total) / total), f"Reading {self._name}...")
+            self.progressed.emit(int(READ_SHARE * min(done, total) / total), _label("Reading", self._name))
         return not self.cancel_flag.is_set()
 
     @QtCore.Slot()
@@ -103,7 +112,7 @@ class _Worker(QtCore.QObject):
                 raise ReadCancelled("cancelled")
             extra = None
             if self.prepare is not None:
-                self.progressed.emit(READ_SHARE, f"Preparing {self._name} for the screen...")
+                self.progressed.emit(READ_SHARE, _label("Preparing", self._name, " for the screen..."))
                 try:
                     extra = self.prepare(mesh, self.cancel_flag.is_set)
                 except ValueError as e:
@@ -155,8 +164,12 @@ class MeshLoader(QtCore.QObject):
             size = 0
         if size > self.threshold_bytes:
             # busy (no range) until the reader's first measure of its progress arrives
-            dlg = QtWidgets.QProgressDialog(f"Loading {os.path.basename(path)}...", "Cancel", 0, 0,
+            name = os.path.basename(path)
+            dlg = QtWidgets.QProgressDialog(_label("Preparing", name, " for the screen..."), "Cancel", 0, 0,
                                             self.parent_widget)
+            # one size while it is shown, the widest of its labels': Cancel stays under the pointer
+            dlg.setFixedSize(dlg.sizeHint())
+            dlg.setLabelText(_label("Loading", name))
             dlg.setWindowTitle("Shading Lab")
             dlg.setWindowModality(QtCore.Qt.WindowModality.WindowModal)
             dlg.setMinimumDuration(0)
