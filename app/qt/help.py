@@ -14,11 +14,11 @@ from ..docs import FOLDER, PAGES
 
 __all__ = ["about_text", "AboutDialog", "ShortcutsDialog", "DocsWindow", "GESTURES"]
 
-# what the 3-D view does with the mouse (its keys are the menus' shortcuts)
-GESTURES = (("left click", "probe the point: p, n, l, v, r and the terms in the readout"),
-            ("left drag (orbit camera)", "turn the model"),
-            ("wheel (orbit camera)", "nearer or farther"),
-            ("drop a file on the window", "open it"))
+# what the 3-D view does with the mouse (its keys are the menus' shortcuts): (what, gesture)
+GESTURES = (("probe the point: p, n, l, v, r and the terms in the readout", "left click"),
+            ("turn the model (orbit camera)", "left drag"),
+            ("nearer or farther (orbit camera)", "wheel"),
+            ("open a mesh file", "drop it on the window"))
 
 
 def gl_renderer(render_window: vtkRenderWindow | None) -> str:
@@ -52,8 +52,9 @@ class ShortcutsDialog(QtWidgets.QDialog):
     def __init__(self, actions: Iterable[QtGui.QAction], parent: QtWidgets.QWidget | None = None) -> None:
         super().__init__(parent)
         self.setWindowTitle("Keyboard and mouse")
-        rows = [(a.text().replace("&", ""), a.shortcut().toString(QtGui.QKeySequence.SequenceFormat.NativeText))
-                for a in actions if not a.shortcut().isEmpty()] + list(GESTURES)
+        native = QtGui.QKeySequence.SequenceFormat.NativeText
+        rows = [(a.text().replace("&", ""), " or ".join(k.toString(native) for k in a.shortcuts()))
+                for a in actions if a.shortcuts()] + list(GESTURES)
         self.table = QtWidgets.QTableWidget(len(rows), 2)
         self.table.setHorizontalHeaderLabels(["what", "key or gesture"])
         for i, (what, key) in enumerate(rows):
@@ -61,13 +62,18 @@ class ShortcutsDialog(QtWidgets.QDialog):
             self.table.setItem(i, 1, QtWidgets.QTableWidgetItem(key))
         self.table.resizeColumnsToContents()
         self.table.horizontalHeader().setStretchLastSection(True)
+        self.table.setHorizontalScrollBarPolicy(QtCore.Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
         self.table.setEditTriggers(QtWidgets.QAbstractItemView.EditTrigger.NoEditTriggers)
         lay = QtWidgets.QVBoxLayout(self)
         lay.addWidget(self.table)
         buttons = QtWidgets.QDialogButtonBox(QtWidgets.QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.reject)
         lay.addWidget(buttons)
-        self.resize(520, 420)
+        # as wide as both columns: nothing of a key or a gesture is cut
+        frame = 2 * self.table.frameWidth() + self.table.verticalHeader().width() + 24
+        columns = self.table.columnWidth(0) + self.table.columnWidth(1)
+        self.resize(max(520, columns + frame + lay.contentsMargins().left() + lay.contentsMargins().right()),
+                    420)
 
 
 class DocsWindow(QtWidgets.QDialog):
