@@ -132,7 +132,12 @@ def test_the_wheel_over_an_unfocused_control_scrolls_the_dock_not_the_value(wind
     window.activateWindow()
     window.panel.representation.setFocus()
     qtbot.waitUntil(window.panel.representation.hasFocus)
-    _wheel(window.panel.representation, -1)           # focused: it changes, as a user asked
+    _wheel(window.panel.representation, -1)           # focused but never clicked: it stays
+    assert window.state.representation == "surface"
+    qtbot.mouseClick(window.panel.representation, LEFT)
+    window.panel.representation.hidePopup()
+    qtbot.waitUntil(window.panel.representation.hasFocus)
+    _wheel(window.panel.representation, -1)           # clicked: it changes, as a user asked
     assert window.state.representation == "wireframe"
 
 

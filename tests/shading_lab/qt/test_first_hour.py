@@ -1,0 +1,196 @@
+"""What a student meets in the window's first hour, driven with real keys and mouse (pytest-qt):
+Undo and Redo wherever the focus is, a refused value that stays refused, the wheel over the docks,
+the progress dialog that keeps its size, the Keyboard and mouse page."""
+from __future__ import annotations
+
+import shutil
+import subprocess
+
+import pytest
+from PySide6 import QtCore, QtWidgets
+
+from meshio_course.resources import TEAPOT
+from shading_lab.qt.help import ShortcutsDialog
+from shading_lab.qt.loading import MeshLoader
+
+LEFT = QtCore.Qt.MouseButton.LeftButton
+Key = QtCore.Qt.Key
+CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
+SHIFT = QtCore.Qt.KeyboardModifier.ShiftModifier
+
+
+def _type_into(qtbot, spin, text):
+    """Click the number box, select what is there and type `text` key by key, then Enter."""
+    qtbot.mouseClick(spin.lineEdit(), LEFT)
+    qtbot.waitUntil(spin.hasFocus)
+    spin.lineEdit().selectAll()
+    qtbot.keyClicks(spin.lineEdit(), text)
+    qtbot.keyClick(spin.lineEdit(), Key.Key_Return)
+
+
+def _focused(window, qtbot):
+    window.activateWindow()
+    qtbot.waitUntil(lambda: QtWidgets.QApplication.activeWindow() is window)
+    w = QtWidgets.QApplication.focusWidget()
+    assert w is not None
+    return w
+
+
+def test_ctrl_z_and_redo_work_right_after_enter_in_a_number_box(window, qtbot):
+    spin = window.panel.sliders["ks"].spin
+    ks0 = window.state.ks
+    window.activateWindow()
+    _type_into(qtbot, spin, "0.9")
+    assert window.state.ks == pytest.approx(0.9)
+    focus = _focused(window, qtbot)
+    assert focus in (spin, spin.lineEdit())                 # the number box keeps the focus
+    qtbot.keyClick(focus, Key.Key_Z, CTRL)
+    assert window.state.ks == pytest.approx(ks0)
+    assert spin.value() == pytest.approx(ks0)
+    qtbot.keyClick(focus, Key.Key_Z, CTRL | SHIFT)
+    assert window.state.ks == pytest.approx(0.9)
+    qtbot.keyClick(focus, Key.Key_Z, CTRL)
+    qtbot.keyClick(focus, Key.Key_Y, CTRL)
+    assert window.state.ks == pytest.approx(0.9)
+
+
+def test_ctrl_z_while_typing_undoes_the_typing_not_the_state(window, qtbot):
+    spin = window.panel.sliders["kd"].spin
+    window.state.ka = 0.3                                    # a step the window could undo
+    window.activateWindow()
+    qtbot.mouseClick(spin.lineEdit(), LEFT)
+    qtbot.waitUntil(spin.hasFocus)
+    spin.lineEdit().selectAll()
+    qtbot.keyClicks(spin.lineEdit(), "0.2")                  # not committed yet
+    qtbot.keyClick(spin.lineEdit(), Key.Key_Z, CTRL)
+    assert window.state.ka == pytest.approx(0.3)
+
+
+def test_undo_works_with_the_focus_on_a_combo_and_in_the_view(window, qtbot):
+    window.state.ks = 0.8
+    for w in (window.panel.interpolation, window.view.plotter):
+        window.state.ks = 0.8
+        window.activateWindow()
+        w.setFocus()
+        qtbot.waitUntil(w.hasFocus)
+        qtbot.keyClick(w, Key.Key_Z, CTRL)
+        assert window.state.ks == pytest.approx(0.5)
+
+
+def test_a_value_refused_while_typing_is_refused_when_enter_comes(window, qtbot):
+    spin = window.panel.sliders["ks"].spin
+    window.state.ks = 0.9
+    window.activateWindow()
+    _type_into(qtbot, spin, "1e9")
+    message = window.statusBar().currentMessage()
+    assert "kept 0.9" in message, message
+    assert window.state.ks == pytest.approx(0.9)             # what the status bar says is what holds
+    assert spin.value() == pytest.approx(0.9) and window.panel.sliders["ks"].slider.value() == 900
+    qtbot.wait(10)
+    assert spin.lineEdit().text() == "0.900"                 # the field shows the kept value
+
+
+def _wheel_at(qtbot, global_pos, notches=1):
+    """Turn the wheel `notches` up (down when negative) with the pointer at `global_pos`, through the
+    X server (xdotool), as a mouse does: Qt passes an ignored wheel event on to the parents only when
+    it came from the window system.  Returns the widget that was under the pointer."""
+    if shutil.which("xdotool") is None:
+        pytest.skip("needs xdotool (make sysdeps installs it)")
+    target = QtWidgets.QApplication.widgetAt(global_pos)
+    button = "4" if notches > 0 else "5"
+    subprocess.run(["xdotool", "mousemove", str(global_pos.x()), str(global_pos.y()),
+                    "click", "--repeat", str(abs(notches)), button], check=True, timeout=10)
+    qtbot.wait(60)
+    return target
+
+
+def _click_combo(qtbot, combo, key):
+    """Click a combo (its list opens), then close the list with `key`."""
+    qtbot.mouseClick(combo, LEFT)
+    qtbot.waitUntil(lambda: QtWidgets.QApplication.activePopupWidget() is not None)
+    qtbot.keyClick(QtWidgets.QApplication.focusWidget(), key)
+    qtbot.waitUntil(lambda: QtWidgets.QApplication.activePopupWidget() is None)
+    qtbot.waitUntil(combo.hasFocus)
+
+
+def _scroll_to_top(area, w):
+    """Scroll `area` so that `w` is near the top of its viewport."""
+    area.verticalScrollBar().setValue(w.mapTo(area.widget(), QtCore.QPoint(0, 0)).y() - 5)
+
+
+def test_the_wheel_goes_on_scrolling_the_dock_over_a_combo_it_brings_under_the_pointer(window, qtbot):
+    combo = window.panel.representation
+    window.state.representation = "wireframe"               # the last item: the wheel up would change it
+    area = window.panel.widget()
+    window.activateWindow()
+    _scroll_to_top(area, combo)
+    qtbot.wait(20)
+    _click_combo(qtbot, combo, Key.Key_Return)               # still a wireframe
+    bar = area.verticalScrollBar()
+    below = combo.mapToGlobal(QtCore.QPoint(combo.width() // 2, combo.height() // 2 + 120))
+    assert area.viewport().rect().contains(area.viewport().mapFromGlobal(below))
+    start = bar.value()
+    targets = []
+    for _ in range(8):
+        targets.append(_wheel_at(qtbot, below, 1))                  # up: the combo comes down toward the pointer
+        if bar.value() == bar.minimum():
+            break
+    assert combo in targets, "the combo never came under the pointer: the test proves nothing"
+    assert window.state.representation == "wireframe"
+    assert bar.value() < start
+
+
+def test_the_wheel_changes_a_combo_that_was_clicked_under_the_pointer(window, qtbot):
+    combo = window.panel.representation
+    window.activateWindow()
+    window.panel.widget().ensureWidgetVisible(combo)
+    qtbot.wait(20)
+    _click_combo(qtbot, combo, Key.Key_Escape)
+    assert combo.hasFocus()
+    _wheel_at(qtbot, combo.mapToGlobal(combo.rect().center()), -1)
+    assert window.state.representation == "wireframe"
+
+
+def test_the_progress_dialog_keeps_its_size_while_shown(qtbot, tmp_path):
+    long_name = tmp_path / ("a_rather_long_name_for_a_teapot_" + "x" * 20 + ".obj")
+    long_name.write_bytes(TEAPOT.read_bytes() if hasattr(TEAPOT, "read_bytes") else open(TEAPOT, "rb").read())
+    parent = QtWidgets.QWidget()
+    qtbot.addWidget(parent)
+    parent.show()
+    loader = MeshLoader(parent, threshold_bytes=0, prepare=lambda mesh, stop: None)
+    sizes, labels = [], []
+    original = loader._on_progress
+
+    def watch(steps, label):
+        original(steps, label)
+        if loader.dialog is not None:
+            sizes.append(loader.dialog.size())
+            labels.append(loader.dialog.labelText())
+    loader._on_progress = watch
+    worker_progress = loader.dialog
+    assert worker_progress is None
+    done = []
+    loader.loaded.connect(lambda *a: done.append(a))
+    assert loader.start(long_name)
+    first = loader.dialog.size()
+    qtbot.waitUntil(lambda: bool(done), timeout=20000)
+    assert any(t.startswith("Preparing") for t in labels), labels
+    assert all(s == first for s in sizes), (first, sizes)
+
+
+def test_the_keyboard_and_mouse_page_lists_ctrl_y_and_cuts_nothing(window, qtbot):
+    dlg = window.show_shortcuts()
+    qtbot.waitExposed(dlg)
+    t = dlg.table
+    rows = {t.item(i, 0).text(): t.item(i, 1).text() for i in range(t.rowCount())}
+    assert "Ctrl+Y" in rows["Redo"] and "Ctrl+Shift+Z" in rows["Redo"]
+    assert rows["probe the point: p, n, l, v, r and the terms in the readout"] == "left click"
+    metrics = t.fontMetrics()
+    for i in range(t.rowCount()):
+        for c in (0, 1):
+            need = metrics.horizontalAdvance(t.item(i, c).text()) + 8
+            assert need <= t.columnWidth(c), (t.item(i, c).text(), need, t.columnWidth(c))
+    right = t.horizontalHeader().sectionViewportPosition(1) + t.columnWidth(1)
+    assert right <= t.viewport().width(), (right, t.viewport().width())
+    assert isinstance(dlg, ShortcutsDialog)
+    dlg.close()
