@@ -1,7 +1,8 @@
 """The widget kit the docks and dialogs are made of: combo boxes, spin boxes and sliders that leave
 the wheel to the dock unless they have focus, spin boxes that say when they refuse a value, a
 slider with a spin box, a colour button, and `slider_for` / `spin_for` / `combo_for`, which make
-the control of a declared option (`core/options.py`: range, step, decimals, scale, tooltip).
+the control of a declared option (`core/options.py`: range, step, decimals, scale, tooltip), and
+`Section`, a part of a dock that folds.
 
 Two rules.  Two-way binding: `setValue`/`setColor` move the widget WITHOUT emitting (the state
 is the source of that value already); only a user's edit emits `valueChanged`/`colorChanged`.
@@ -19,7 +20,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 from ..core.options import Option
 from .signals import signals_blocked
 
-__all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "spin", "file_dialog",
+__all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "Section", "spin", "file_dialog",
            "slider_for", "spin_for", "combo_for", "set_combo"]
 
 _STEPS = 1000
@@ -351,6 +352,43 @@ class ColorButton(QtWidgets.QPushButton):
         rgb = (round(c.redF(), 4), round(c.greenF(), 4), round(c.blueF(), 4))
         self.setColor(rgb)
         self.colorChanged.emit(rgb)
+
+
+class Section(QtWidgets.QWidget):
+    """A titled part of a dock that folds: a header button with an arrow, and `body` under it."""
+
+    def __init__(self, title: str, body: QtWidgets.QWidget, tip: str, opened: bool = False,
+                 parent: QtWidgets.QWidget | None = None):
+        super().__init__(parent)
+        self.body = body
+        self.button = QtWidgets.QToolButton()
+        self.button.setObjectName("section_" + title.lower().replace(" ", "_"))
+        self.button.setText(title)
+        self.button.setToolTip(tip)
+        self.button.setCheckable(True)
+        self.button.setAutoRaise(True)
+        self.button.setToolButtonStyle(QtCore.Qt.ToolButtonStyle.ToolButtonTextBesideIcon)
+        self.button.setSizePolicy(QtWidgets.QSizePolicy.Policy.Expanding, QtWidgets.QSizePolicy.Policy.Fixed)
+        font = self.button.font()
+        font.setBold(True)
+        self.button.setFont(font)
+        lay = QtWidgets.QVBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(2)
+        lay.addWidget(self.button)
+        lay.addWidget(body)
+        self.button.toggled.connect(self.set_open)
+        self.set_open(opened)
+
+    def is_open(self) -> bool:
+        return self.button.isChecked()
+
+    def set_open(self, on: bool) -> None:
+        """Unfold (True) or fold the section."""
+        with signals_blocked(self.button):
+            self.button.setChecked(on)
+        self.button.setArrowType(QtCore.Qt.ArrowType.DownArrow if on else QtCore.Qt.ArrowType.RightArrow)
+        self.body.setVisible(on)
 
 
 def file_dialog(parent: QtWidgets.QWidget, title: str, folder: str, filters: str,

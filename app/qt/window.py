@@ -43,7 +43,8 @@ from .window_files import WindowFiles
 
 __all__ = ["MainWindow", "start", "run", "DOCK_SHARE"]
 
-DOCK_SHARE = 0.36         # the docks' column takes at most this share of the window at first
+DOCK_SHARE = 0.38         # the docks' column takes at most this share of the window at first
+LIGHTING_SHARE = 0.64     # of the column's height, the Lighting dock's at first (the readout scrolls)
 
 
 class MainWindow(WindowFiles):
@@ -111,6 +112,7 @@ class MainWindow(WindowFiles):
         for dock in self.docks:
             dock.setFeatures(dock.features() | QtWidgets.QDockWidget.DockWidgetFeature.DockWidgetClosable)
         self.readout.light_chosen.connect(self.view.show_light_vectors)
+        self.readout.set_light_count(len(self.state.lights))
         self.panel.reset_camera_requested.connect(self.reset_camera)
         self.panel.quad_view_toggled.connect(self.set_quad_view)
         self.panel.overlays_changed.connect(self._overlays)
@@ -166,6 +168,10 @@ class MainWindow(WindowFiles):
         want = form.sizeHint().width() + 30
         width = min(want, int(DOCK_SHARE * self.width())) if limit is None else limit
         self.resizeDocks([self.panel], [width], QtCore.Qt.Orientation.Horizontal)
+        if limit is None:       # the Lighting dock the larger share of the column: its top in sight
+            h = self.panel.height() + self.readout.height()
+            self.resizeDocks([self.panel, self.readout], [int(LIGHTING_SHARE * h), h - int(LIGHTING_SHARE * h)],
+                             QtCore.Qt.Orientation.Vertical)
 
     def resizeEvent(self, ev: QtGui.QResizeEvent) -> None:  # noqa: N802
         """A narrower window narrows the docks' column too, to DOCK_SHARE of it at most (Qt
@@ -189,6 +195,8 @@ class MainWindow(WindowFiles):
     def _state_changed(self, changed: set[str]) -> None:
         if "normals_source" in changed:
             self._update_status()
+        if "lights" in changed:
+            self.readout.set_light_count(len(self.state.lights))
 
     def _interacting(self, flag: bool) -> None:
         """A slider is held (or let go): the stand-in draws a large mesh, and the drag is one

@@ -6,6 +6,11 @@ widget) moves the widgets here through the panel's own subscription, without
 echoing back.  The panel never touches VTK.  Things that are not part of the
 state (reset the camera, the 2x2 view, overlays) go out as signals for the window.  Each
 control's range, step, label and tooltip come from the option's declaration (`core/options.py`).
+
+Layout: the most used controls (ka, kd, ks, shininess, the specular model, interpolation, the
+camera, the selected light's q) stay in sight at the top; the rest is in sections that fold
+(`widgets.Section`: the lights, colours, surface, presets, overlays), folded at first.  The form
+is never wider than the dock's column: no horizontal scrolling, no scroll bar over a control.
 """
 from __future__ import annotations
 
@@ -17,7 +22,8 @@ from PySide6 import QtCore, QtWidgets
 from ...core.options import STATE_OPTIONS
 from ...core.state import PRESETS, ShadingState, ShadingStateError
 from ..signals import signals_blocked
-from ..widgets import ColorButton, Combo, SliderSpin, combo_for, file_dialog, set_combo, slider_for, spin_for
+from ..widgets import (ColorButton, Combo, Section, SliderSpin, combo_for, file_dialog, set_combo, slider_for,
+                       spin_for)
 from .lights_box import LightsBox
 
 __all__ = ["LightingPanel", "SLIDERS", "COMBOS", "COLORS"]
@@ -44,10 +50,13 @@ class LightingPanel(QtWidgets.QDockWidget):
         self.file_dialog: QtWidgets.QFileDialog | None = None
         body = QtWidgets.QWidget()
         outer = QtWidgets.QVBoxLayout(body)
+        outer.setSpacing(4)
 
-        # -- material ---------------------------------------------------------------
-        g = QtWidgets.QGroupBox("Material (Phong)")
-        f = QtWidgets.QFormLayout(g)
+        # -- the most used, always in sight: ka, kd, ks, shininess, the models, camera, q ------
+        top = QtWidgets.QWidget()
+        f = QtWidgets.QFormLayout(top)
+        f.setContentsMargins(0, 0, 0, 4)
+        f.setVerticalSpacing(4)
         self.sliders: dict[str, SliderSpin] = {name: slider_for(STATE_OPTIONS[name]) for name in SLIDERS}
         for name, w in self.sliders.items():
             w.setObjectName(f"slider_{name}")
@@ -57,7 +66,31 @@ class LightingPanel(QtWidgets.QDockWidget):
             f.addRow(name, w)
         self.combos: dict[str, Combo] = {name: combo_for(STATE_OPTIONS[name]) for name in COMBOS}
         self.specular = self.combos["specular"]
+        self.interpolation = self.combos["interpolation"]
         f.addRow("specular", self.specular)
+        f.addRow(STATE_OPTIONS["interpolation"].label or "interpolation", self.interpolation)
+        self.camera = self.combos["camera"]
+        self.reset_button = QtWidgets.QToolButton()
+        self.reset_button.setText("Reset")
+        self.reset_button.setToolTip("orbit: back to the view where the model fits; course: the viewer c back "
+                                     "at the lecture's (0, 0, 5)")
+        self.reset_button.clicked.connect(self.reset_camera_requested)
+        camera_row = QtWidgets.QWidget()
+        hc = QtWidgets.QHBoxLayout(camera_row)
+        hc.setContentsMargins(0, 0, 0, 0)
+        hc.addWidget(self.camera, 1)
+        hc.addWidget(self.reset_button)
+        f.addRow("camera", camera_row)
+        self.lights = LightsBox(state, q_elsewhere=True)
+        self.lights.error.connect(self.error)
+        self.lights.message.connect(self.message)
+        f.addRow(self.lights.position_label, self.lights.position_row)
+        outer.addWidget(top)
+
+        # -- the rest, in sections that fold ---------------------------------------------------------
+        colours = QtWidgets.QWidget()
+        fc = QtWidgets.QFormLayout(colours)
+        fc.setContentsMargins(8, 0, 0, 0)
         self.colors: dict[str, ColorButton] = {}
         for name in COLORS:
             label = STATE_OPTIONS[name].label
@@ -66,19 +99,11 @@ class LightingPanel(QtWidgets.QDockWidget):
             b.setObjectName(f"color_{name}")
             b.colorChanged.connect(lambda rgb, n=name: self._edit(**{n: rgb}))
             self.colors[name] = b
-            f.addRow(label, b)
-        outer.addWidget(g)
+            fc.addRow(label, b)
 
-        # -- lights -------------------------------------------------------------------
-        self.lights = LightsBox(state)
-        self.lights.error.connect(self.error)
-        self.lights.message.connect(self.message)
-        outer.addWidget(self.lights)
-
-        # -- surface -----------------------------------------------------------------------
-        gs = QtWidgets.QGroupBox("Surface")
-        fs = QtWidgets.QFormLayout(gs)
-        self.interpolation = self.combos["interpolation"]
+        surface = QtWidgets.QWidget()
+        fs = QtWidgets.QFormLayout(surface)
+        fs.setContentsMargins(8, 0, 0, 0)
         self.normals_source = self.combos["normals_source"]
         self.representation = self.combos["representation"]
         self.terms = self.combos["terms"]
@@ -89,30 +114,20 @@ class LightingPanel(QtWidgets.QDockWidget):
         self.quad = QtWidgets.QCheckBox("2x2: ambient, diffuse, specular, sum")
         self.quad.setToolTip("four views side by side: each term of the formula alone, and their sum")
         self.quad.toggled.connect(self.quad_view_toggled)
-        for name in ("interpolation", "normals_source", "crease_angle", "representation", "terms"):
+        for name in ("normals_source", "crease_angle", "representation", "terms"):
             o = STATE_OPTIONS[name]
             fs.addRow(o.label or name, self.crease if name == "crease_angle" else self.combos[name])
-        fs.addRow("", self.quad)
-        outer.addWidget(gs)
-
-        # -- camera --------------------------------------------------------------------------
-        gc = QtWidgets.QGroupBox("Camera")
-        hc = QtWidgets.QHBoxLayout(gc)
-        self.camera = self.combos["camera"]
-        self.reset_button = QtWidgets.QPushButton("Reset")
-        self.reset_button.setToolTip("orbit: back to the view where the model fits; course: the viewer c back "
-                                     "at the lecture's (0, 0, 5)")
-        self.reset_button.clicked.connect(self.reset_camera_requested)
-        hc.addWidget(self.camera, 1)
-        hc.addWidget(self.reset_button)
-        outer.addWidget(gc)
+        fs.addRow(self.quad)
         for name, c in self.combos.items():
+            # as narrow as the column: a label too long for it is cut with "...", never the combo
+            c.setSizeAdjustPolicy(QtWidgets.QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+            c.setMinimumContentsLength(12)
             c.setObjectName(f"combo_{name}")
             c.currentIndexChanged.connect(lambda _, n=name, c=c: self._edit(**{n: c.currentData()}))
 
-        # -- presets ----------------------------------------------------------------------------
-        gp = QtWidgets.QGroupBox("Presets")
-        vp = QtWidgets.QGridLayout(gp)
+        presets = QtWidgets.QWidget()
+        vp = QtWidgets.QGridLayout(presets)
+        vp.setContentsMargins(8, 0, 0, 0)
         self.preset = Combo()
         self.preset.addItems(list(PRESETS))
         self.apply_preset_button = QtWidgets.QPushButton("Apply")
@@ -130,34 +145,46 @@ class LightingPanel(QtWidgets.QDockWidget):
         vp.addWidget(self.apply_preset_button, 0, 2)
         vp.addWidget(self.save_button, 1, 1)
         vp.addWidget(self.load_button, 1, 2)
-        outer.addWidget(gp)
 
-        # -- overlays -----------------------------------------------------------------------------
-        go = QtWidgets.QGroupBox("Overlays")
-        vo = QtWidgets.QVBoxLayout(go)
+        overlays = QtWidgets.QWidget()
+        vo = QtWidgets.QVBoxLayout(overlays)
+        vo.setContentsMargins(8, 0, 0, 0)
         self.overlay_boxes = {
             "normals": QtWidgets.QCheckBox("vertex normals"),
             "box": QtWidgets.QCheckBox("bounding box"),
-            "error": QtWidgets.QCheckBox("normal error heat map (analytic surfaces)"),
-            "lights": QtWidgets.QCheckBox("light glyphs (a ball at q, an arrow for a direction or a cone)"),
+            "error": QtWidgets.QCheckBox("normal error heat map"),
+            "lights": QtWidgets.QCheckBox("light glyphs (q, a direction, a cone)"),
         }
         self.overlay_boxes["lights"].setChecked(True)
         overlay_tips = {"normals": "a short line along each vertex normal",
                         "box": "the model's bounding box (the HW#21 report's box)",
                         "error": "the surface coloured by the angle between its normals and the exact ones, "
-                                 "0-10 degrees, where the surface is known",
+                                 "0-10 degrees, where the surface is known (analytic surfaces)",
                         "lights": "where the lights are: a ball at q (coloured Ld, grey when off), an arrow "
-                                  "along a spot's axis or toward the origin for a directional light"}
+                                  "along a spot's axis or toward the origin for a directional light, and "
+                                  "a marker at the view's edge toward a light outside it"}
         for k, box in self.overlay_boxes.items():
             box.setToolTip(overlay_tips[k])
             box.setObjectName(f"overlay_{k}")
             box.toggled.connect(lambda _=None: self.overlays_changed.emit(self.overlays()))
             vo.addWidget(box)
-        outer.addWidget(go)
+
+        self.sections: dict[str, Section] = {
+            "lights": Section("Lights", self.lights, "add, remove and choose the lights; the chosen one's "
+                              "kind, colours, attenuation and spotlight"),
+            "colours": Section("Colours", colours, "the material's colour and the background"),
+            "surface": Section("Surface", surface, "normals, crease angle, representation, terms, the 2x2 view"),
+            "presets": Section("Presets", presets, "built-in materials and lights; save or load every "
+                               "shading setting as JSON"),
+            "overlays": Section("Overlays", overlays, "light glyphs, vertex normals, the box, the error map"),
+        }
+        for section in self.sections.values():
+            outer.addWidget(section)
         outer.addStretch(1)
 
         scroll = QtWidgets.QScrollArea()
         scroll.setWidgetResizable(True)
+        scroll.setHorizontalScrollBarPolicy(QtCore.Qt.ScrollBarPolicy.ScrollBarAlwaysOff)   # the form fits
         scroll.setWidget(body)
         self.setWidget(scroll)           # the dock may shrink: its form scrolls
 

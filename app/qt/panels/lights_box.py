@@ -37,16 +37,23 @@ def _row(widgets) -> QtWidgets.QWidget:
 
 
 class LightsBox(QtWidgets.QGroupBox):
-    """Group box with the list of lights and the selected light's controls."""
+    """Group box with the list of lights and the selected light's controls; with `q_elsewhere`
+    the row of the selected light's q (`position_label`, `position_row`) is left for the dock to
+    place."""
 
     error = QtCore.Signal(str)
     message = QtCore.Signal(str)        # a refused value, for the status bar
     selected = QtCore.Signal(int)       # the light whose controls are shown
 
-    def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None):
-        super().__init__("Lights", parent)
+    def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None, q_elsewhere: bool = False):
+        super().__init__("" if q_elsewhere else "Lights", parent)
         self.state = state
         form = QtWidgets.QFormLayout(self)
+        # a row too long for a narrow dock puts its field under its label
+        form.setRowWrapPolicy(QtWidgets.QFormLayout.RowWrapPolicy.WrapLongRows)
+        if q_elsewhere:                              # inside a dock's folding section: no frame of its own
+            self.setFlat(True)
+            form.setContentsMargins(8, 0, 0, 0)
         self.list = QtWidgets.QListWidget()
         self.list.setObjectName("lights_list")
         self.list.setMaximumHeight(80)
@@ -67,7 +74,12 @@ class LightsBox(QtWidgets.QGroupBox):
         self.position = [spin_for(_O["position"], f"{a} ", what=f"q {a}") for a in "xyz"]
         for a, s in zip("xyz", self.position):
             s.setObjectName(f"light_{a}")
-        form.addRow(_O["position"].label, _row(self.position))
+        # q, the most used of a light's settings: the dock may show its row elsewhere
+        self.position_label = QtWidgets.QLabel("q, light 0")
+        self.position_label.setToolTip(_O["position"].tip())
+        self.position_row = _row(self.position)
+        if not q_elsewhere:
+            form.addRow(self.position_label, self.position_row)
         self.colors: dict[str, ColorButton] = {}
         for name in ("la", "ld", "ls"):
             label = _O[name].label
@@ -201,6 +213,7 @@ class LightsBox(QtWidgets.QGroupBox):
             for s, v in zip(spins, values):
                 s.setValue(v)
         set_combo(self.kind, light.positional)
+        self.position_label.setText(f"q, light {self.index}")
         for name, b in self.colors.items():
             b.setColor(getattr(light, name))
         for w in (self.attenuation + self.spot_axis + [self.cutoff, self.exponent, self.spot]):

@@ -101,12 +101,21 @@ class PointReadout(QtWidgets.QDockWidget):
         self.swatch.setFixedHeight(18)
         self.swatch.setFixedWidth(width)
         self.hint.setFixedWidth(width + 70)
+        self.hint.setMinimumHeight(self.hint.heightForWidth(width + 70))     # both of its lines, always
         form.addRow("", self.swatch)
         scroll = QtWidgets.QScrollArea()        # the dock may shrink: its form scrolls
         scroll.setWidgetResizable(True)
         scroll.setWidget(body)
         self.setWidget(scroll)
         self.probe: dict | None = None
+        self.light_count = 1
+        self.show_probe(None)
+
+    def set_light_count(self, n: int) -> None:
+        """The state has `n` lights: before a click, the light choice offers each of them."""
+        self.light_count = n
+        if self.probe is None:
+            self.show_probe(None)
 
     @property
     def chosen_light(self) -> int | None:
@@ -122,8 +131,10 @@ class PointReadout(QtWidgets.QDockWidget):
         keep = self.chosen_light
         with signals_blocked(self.light):
             self.light.clear()
-            for entry in (probe or {}).get("lights", []):
-                self.light.addItem(f"light {entry['index']}", entry["index"])
+            indices = [e["index"] for e in probe.get("lights", [])] if probe is not None else \
+                list(range(self.light_count))
+            for i in indices:
+                self.light.addItem(f"light {i}", i)
             self.light.setCurrentIndex(max(self.light.findData(keep), 0))
         self._fill()
 
