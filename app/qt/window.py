@@ -54,6 +54,8 @@ class MainWindow(WindowFiles):
     act_open: QtGui.QAction
     act_reload: QtGui.QAction
     act_export: QtGui.QAction
+    act_open_state: QtGui.QAction
+    act_save_state: QtGui.QAction
     act_quit: QtGui.QAction
     act_undo: QtGui.QAction
     act_redo: QtGui.QAction
@@ -117,6 +119,7 @@ class MainWindow(WindowFiles):
         self.panel.quad_view_toggled.connect(self.set_quad_view)
         self.panel.overlays_changed.connect(self._overlays)
         self.panel.message.connect(lambda t: self.statusBar().showMessage(t, 6000))
+        self.panel.state_file.connect(self._state_file)
         self.panel.error.connect(self.show_error)
         self.panel.interacting.connect(self._interacting)
         self.surface.message.connect(lambda t: self.statusBar().showMessage(t, 10000))
@@ -192,7 +195,15 @@ class MainWindow(WindowFiles):
         self._status().show_frame(ms, self.view.stand_in_shown)
 
     # -- view ---------------------------------------------------------------------------------------------
+    def _state_file(self, path: str) -> None:
+        """The state was loaded from or saved to `path`: the title names it, unmodified."""
+        self.state_path = path
+        self.update_title()
+        self.setWindowModified(False)
+
     def _state_changed(self, changed: set[str]) -> None:
+        if self.state_path is not None:
+            self.setWindowModified(True)           # "[*]" in the title: the state is not the file's now
         if "normals_source" in changed:
             self._update_status()
         if "lights" in changed:

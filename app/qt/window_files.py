@@ -50,6 +50,8 @@ class WindowFiles(QtWidgets.QMainWindow):
     readout: PointReadout
     recent_menu: QtWidgets.QMenu
     current_path: str | None
+    state_path: str | None = None        # the shading state file last opened or saved
+    mesh_title = ""
     export_dialog: ExportDialog | None
     last_message: QtWidgets.QMessageBox | None
     notices: list[str]
@@ -71,6 +73,14 @@ class WindowFiles(QtWidgets.QMainWindow):
         self.last_message = box
         self.statusBar().showMessage(text, 10000)
         return box
+
+    def update_title(self) -> None:
+        """"Shading Lab - teapot.obj - lecture.json*": the model, and the state file when one was
+        opened or saved (a star once the state has changed since)."""
+        parts = ["Shading Lab"] + [t for t in (self.mesh_title,) if t]
+        if self.state_path is not None:
+            parts.append(os.path.basename(self.state_path) + "[*]")
+        self.setWindowTitle(" - ".join(parts))
 
     def _update_status(self) -> None:
         """The status bar's mesh and normals fields (MainWindow's)."""
@@ -121,7 +131,8 @@ class WindowFiles(QtWidgets.QMainWindow):
             if self.quad is not None and previous is not None:
                 self.quad.set_mesh(previous)
             raise
-        self.setWindowTitle(f"Shading Lab - {title}")
+        self.mesh_title = title
+        self.update_title()
         self.readout.show_probe(None)
         self._update_status()
         self.mesh_changed.emit(mesh)

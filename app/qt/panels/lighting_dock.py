@@ -40,6 +40,7 @@ class LightingPanel(QtWidgets.QDockWidget):
     quad_view_toggled = QtCore.Signal(bool)
     overlays_changed = QtCore.Signal(dict)
     message = QtCore.Signal(str)          # one-line notices for the status bar / a message box
+    state_file = QtCore.Signal(str)       # the state was loaded from, or saved to, this JSON file
     error = QtCore.Signal(str)
     interacting = QtCore.Signal(bool)     # a slider is being dragged (level of detail may stand in)
 
@@ -242,6 +243,7 @@ class LightingPanel(QtWidgets.QDockWidget):
             return False
         self.state.update(**loaded.to_dict())
         self.message.emit(f"state loaded from {path}")
+        self.state_file.emit(path)
         return True
 
     def save_state_file(self, path: str) -> bool:
@@ -250,11 +252,13 @@ class LightingPanel(QtWidgets.QDockWidget):
         except OSError as e:
             self.error.emit(f"{path}: cannot write: {e.strerror or e}")
             return False
-        self.message.emit(f"state saved to {path}")
+        self.message.emit(f"state saved to {path} (shading-lab render MESH --state {os.path.basename(path)} "
+                          "-o PICTURE draws the same)")
+        self.state_file.emit(path)
         return True
 
     def _json_dialog(self, save: bool) -> QtWidgets.QFileDialog:
-        return file_dialog(self, "Save shading state" if save else "Load shading state", os.getcwd(),
+        return file_dialog(self, "Save shading state" if save else "Open shading state", os.getcwd(),
                            "Shading state (*.json);;All files (*)",
                            self.save_state_file if save else self.load_state_file,
                            save=save, suffix="json")
