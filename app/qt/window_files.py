@@ -9,12 +9,14 @@ stand-in made).  A bad file shows its one-line error and the model on screen sta
 from __future__ import annotations
 
 import os
+import re
 import sys
 import time
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from meshio_course.mesh import CourseMesh
+from meshio_course.resources import TEAPOT
 
 from ..core.state import ShadingState
 from ..render.lod import FrameBudget, Stopped
@@ -27,12 +29,37 @@ from .settings import AppSettings
 from .view import QuadView, SceneView
 from .widgets import file_dialog
 
-__all__ = ["WindowFiles", "OPEN_FILTERS", "MESH_PATTERNS"]
+__all__ = ["WindowFiles", "OPEN_FILTERS", "MESH_PATTERNS", "sort_warnings"]
 
 MESH_PATTERNS = "*.obj *.txt *.mesh *.course *.ply *.stl *.vtp *.vtk"
 OPEN_FILTERS = (f"All supported meshes ({MESH_PATTERNS});;Course meshes (*.obj *.txt *.mesh *.course);;"
                 "Wavefront OBJ (*.obj);;PLY (*.ply);;STL (*.stl);;VTK PolyData (*.vtp);;Legacy VTK (*.vtk);;"
                 "All files (*)")
+
+
+_REPEATED = re.compile(r"(\d+) face\(s\) repeat a vertex index \(degenerate, kept\)")
+
+
+def _same_file(a: str | os.PathLike, b: str | os.PathLike) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return False
+
+
+def sort_warnings(path: str, warnings: list[str]) -> tuple[list[str], list[str]]:
+    """(notes, warnings) of what the reader said of `path`: of the bundled teapot, the faces at its
+    poles that repeat a vertex are a fact of Newell's data, told as a note, not a fault."""
+    notes: list[str] = []
+    rest: list[str] = []
+    teapot = _same_file(path, TEAPOT)
+    for w in warnings:
+        m = _REPEATED.fullmatch(w)
+        if teapot and m:
+            notes.append(f"Newell's teapot has {m.group(1)} faces at its poles that repeat a vertex; kept")
+        else:
+            rest.append(w)
+    return notes, rest
 
 
 class WindowFiles(QtWidgets.QMainWindow):
@@ -149,9 +176,13 @@ class WindowFiles(QtWidgets.QMainWindow):
         self.settings.set_last_folder(os.path.dirname(path))
         self.settings.add_recent_file(path)
         rebuild_recent(self)
-        warnings = [f"{os.path.basename(path)}: {w}" for w in mesh.warnings]
-        self.statusBar().showMessage("; ".join(warnings) if warnings else
-                                     f"opened {path} ({1000 * (time.perf_counter() - t0):.0f} ms to show)", 8000)
+        notes, warnings = sort_warnings(path, list(mesh.warnings))
+        opened = f"opened {path} ({1000 * (time.perf_counter() - t0):.0f} ms to show)"
+        if warnings:
+            text = "; ".join(f"{os.path.basename(path)}: {w}" for w in warnings + notes)
+        else:
+            text = "; ".join([opened] + [f"note: {n}" for n in notes])
+        self.statusBar().showMessage(text, 8000)
         return True
 
     def reload(self) -> bool:
