@@ -1,5 +1,6 @@
 """Overlay actors drawn over the shaded surface: the lecture's vectors at a picked point,
-vertex-normal glyphs, the bounding box, the normal-error heat map and a glyph for each light.
+vertex-normal glyphs, the bounding box, the normal-error heat map and a glyph for each light
+(with a marker at the view's edge for a light outside the view: `light_markers`).
 
 The overlay owns its own actors in the view's renderer and never touches the
 scene's surface actor.  Everything is drawn in scene (world) coordinates, the
@@ -24,6 +25,7 @@ from meshio_course.surfaces import known_normals
 from ..core.geometry import normals_to_world, points_to_world
 from ..core.light import Light
 from ._vtk import polydata, vtk_matrix
+from .light_markers import OFF_COLOR, LightMarkers, glyph_point
 
 __all__ = ["Overlay", "VECTOR_COLORS", "ERROR_RANGE_DEG"]
 
@@ -32,7 +34,6 @@ ERROR_RANGE_DEG = 10.0      # the heat map's red end: errors at or above this ma
 # the lecture's four vectors: l toward the light, v toward the viewer, n the normal, r the reflector
 VECTOR_COLORS = {"l": (1.0, 0.85, 0.1), "v": (0.2, 0.9, 1.0), "n": (0.3, 1.0, 0.3), "r": (1.0, 0.3, 0.9),
                  "h": (1.0, 0.55, 0.2)}
-OFF_COLOR = (0.45, 0.45, 0.45)
 
 
 def _lines_polydata(a: np.ndarray, b: np.ndarray) -> vtkPolyData:
@@ -68,6 +69,7 @@ class Overlay:
         self.actors: dict[str, list] = {"vectors": [], "normals": [], "box": [], "error": [], "lights": []}
         self.probe: dict | None = None
         self.error_stats: dict | None = None
+        self.markers = LightMarkers(renderer)
 
     def _clear(self, kind: str) -> None:
         for a in self.actors[kind]:
@@ -81,6 +83,7 @@ class Overlay:
     def clear(self) -> None:
         for kind in self.actors:
             self._clear(kind)
+        self.markers.show(False)
         self.probe = None
 
     # -- the lecture's vectors -----------------------------------------------------
@@ -135,8 +138,10 @@ class Overlay:
     # -- lights --------------------------------------------------------------------
     def show_lights(self, on: bool, lights: Sequence[Light] = (), scale: float = 1.0) -> None:
         """A ball at q for each positional light (with an arrow along the axis for a spot), an
-        arrow toward the origin for a directional one; coloured Ld, grey when off."""
+        arrow toward the origin for a directional one; coloured Ld, grey when off; and a marker at
+        the view's edge toward each one outside the view."""
         self._clear("lights")
+        self.markers.show(on, lights)
         if not on:
             return
         for light in lights:
@@ -153,9 +158,8 @@ class Overlay:
                     s = np.asarray(light.spot_direction, dtype=float)
                     self._add("lights", self._arrow(q, s / np.linalg.norm(s), 0.4 * scale, color))
             else:
-                qn = float(np.linalg.norm(q))
-                d = q / qn if qn > 0 else np.array([0.0, 0.0, 1.0])
-                self._add("lights", self._arrow(1.8 * d, -d, 0.5 * scale, color))
+                p = glyph_point(light)
+                self._add("lights", self._arrow(p, -p / np.linalg.norm(p), 0.5 * scale, color))
 
     # -- vertex normals, box, error --------------------------------------------------
     def show_normals(self, on: bool, points: np.ndarray | None = None, normals: np.ndarray | None = None,

@@ -1,0 +1,140 @@
+"""Markers at the view's edge for the lights the view does not show: `LightMarkers`, `edge_marker`.
+
+A light's glyph sits at q (a directional light's arrow at 1.8 q/|q|), in scene coordinates; the
+lecture's q = (2, 2, 4) lies outside the course camera's view and behind the orbit camera's
+default eye.  For each light whose glyph is outside the view (or behind the eye), a triangle at
+the view's edge points toward it, coloured as its glyph (Ld, grey when off).  The markers are
+placed again before every frame (the renderer's StartEvent), from the active camera, so they
+follow an orbit, a resize and a change of the lights.  No Qt here.
+"""
+from __future__ import annotations
+
+import weakref
+from collections.abc import Sequence
+
+import numpy as np
+from vtkmodules.vtkCommonCore import vtkCommand, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkRenderingCore import vtkActor2D, vtkPolyDataMapper2D, vtkRenderer
+
+from ..core.light import Light
+
+__all__ = ["LightMarkers", "edge_marker", "glyph_point", "MARGIN_PX", "OFF_COLOR"]
+
+MARGIN_PX = 14.0                 # the marker's tip this far inside the view's edge
+SIZE_PX = 13.0                   # the triangle's length along its direction
+OFF_COLOR = (0.45, 0.45, 0.45)
+
+
+def glyph_point(light: Light) -> np.ndarray:
+    """Where the light's glyph is drawn (scene coordinates): q, or 1.8 q/|q| for a directional light."""
+    q = np.asarray(light.position, dtype=float)
+    if light.positional:
+        return q
+    n = float(np.linalg.norm(q))
+    return 1.8 * q / n if n > 0 else np.array([0.0, 0.0, 1.8])
+
+
+def edge_marker(clip: np.ndarray, width: int, height: int,
+                margin: float = MARGIN_PX) -> tuple[np.ndarray, np.ndarray] | None:
+    """(tip, unit direction) in pixels of the marker for a point at clip coordinates `clip`
+    (x, y, z, w) in a view of `width` x `height` pixels; None when the point is in the view.
+
+    In front of the eye (w > 0) the point is on screen at the centre + (x/w, y/w) half sizes; behind
+    it, (x, y) still say on which side of the view axis it lies.  The tip is where the ray from the
+    view's centre toward the point meets the view's rectangle, `margin` pixels inside."""
+    x, y, z, w = (float(v) for v in clip)
+    if w > 0 and abs(x) <= w and abs(y) <= w and abs(z) <= w:
+        return None
+    d = np.array([x * width / 2.0, y * height / 2.0])
+    length = float(np.hypot(*d))
+    if length < 1e-12:
+        return None                     # straight ahead or behind, clipped by depth: no side to point to
+    u = d / length
+    half = np.array([width / 2.0 - margin, height / 2.0 - margin])
+    with np.errstate(divide="ignore"):
+        t = float(np.min(np.where(np.abs(u) > 1e-12, half / np.abs(u), np.inf)))
+    return np.array([width / 2.0, height / 2.0]) + t * u, u
+
+
+def _triangle(tip: np.ndarray, u: np.ndarray) -> np.ndarray:
+    perp = np.array([-u[1], u[0]])
+    base = tip - SIZE_PX * u
+    return np.array([tip, base + 0.55 * SIZE_PX * perp, base - 0.55 * SIZE_PX * perp])
+
+
+class LightMarkers:
+    """The edge markers of one renderer (see the module docstring)."""
+
+    def __init__(self, renderer: vtkRenderer):
+        self.renderer = renderer
+        self.on = True
+        self.lights: tuple[Light, ...] = ()
+        self.actors: list[vtkActor2D] = []
+        self.shapes: list[vtkPolyData] = []       # each actor's triangle
+        self.placed: list[tuple[int, np.ndarray, np.ndarray]] = []     # (light index, tip, direction)
+        me = weakref.ref(self)          # the renderer's observer must not keep the markers alive
+
+        def before_frame(*_) -> None:
+            markers = me()
+            if markers is not None:
+                markers.place()
+        self._tag = renderer.AddObserver(vtkCommand.StartEvent, before_frame)
+
+    def show(self, on: bool, lights: Sequence[Light] = ()) -> None:
+        """Markers for `lights` (none when `on` is False), placed at the next frame."""
+        self.on = on
+        self.lights = tuple(lights)
+        self.place()
+
+    def _actor(self, k: int) -> vtkActor2D:
+        while len(self.actors) <= k:
+            data = vtkPolyData()
+            pts = vtkPoints()
+            pts.SetNumberOfPoints(3)
+            data.SetPoints(pts)
+            cells = vtkCellArray()
+            cells.InsertNextCell(3, [0, 1, 2])
+            data.SetPolys(cells)
+            mapper = vtkPolyDataMapper2D()
+            mapper.SetInputData(data)
+            actor = vtkActor2D()
+            actor.SetMapper(mapper)
+            actor.PickableOff()
+            self.renderer.AddActor(actor)
+            self.actors.append(actor)
+            self.shapes.append(data)
+        return self.actors[k]
+
+    def place(self) -> None:
+        """Put a marker at the edge for each light outside the view, from the camera as it is now."""
+        self.placed = []
+        width, height = self.renderer.GetSize()
+        if self.on and width > 0 and height > 0:
+            cam = self.renderer.GetActiveCamera()
+            m = cam.GetCompositeProjectionTransformMatrix(width / height, -1.0, 1.0)
+            mat = np.array([[m.GetElement(i, j) for j in range(4)] for i in range(4)])
+            for index, light in enumerate(self.lights):
+                marker = edge_marker(mat @ np.append(glyph_point(light), 1.0), width, height)
+                if marker is not None:
+                    self.placed.append((index, *marker))
+        for k, (index, tip, u) in enumerate(self.placed):
+            actor = self._actor(k)
+            data = self.shapes[k]
+            for i, p in enumerate(_triangle(tip, u)):
+                data.GetPoints().SetPoint(i, float(p[0]), float(p[1]), 0.0)
+            data.GetPoints().Modified()
+            data.Modified()
+            light = self.lights[index]
+            color = tuple(min(max(c, 0.0), 1.0) for c in light.ld) if light.on else OFF_COLOR
+            actor.GetProperty().SetColor(*color)
+            actor.VisibilityOn()
+        for actor in self.actors[len(self.placed):]:
+            actor.VisibilityOff()
+
+    def close(self) -> None:
+        self.renderer.RemoveObserver(self._tag)
+        for actor in self.actors:
+            self.renderer.RemoveActor(actor)
+        self.actors = []
+        self.shapes = []
