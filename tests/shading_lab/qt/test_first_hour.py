@@ -6,6 +6,7 @@ from __future__ import annotations
 import shutil
 import subprocess
 
+import numpy as np
 import pytest
 from PySide6 import QtCore, QtWidgets
 
@@ -121,6 +122,9 @@ def _scroll_to_top(area, w):
 def test_the_wheel_goes_on_scrolling_the_dock_over_a_combo_it_brings_under_the_pointer(window, qtbot):
     combo = window.panel.representation
     window.state.representation = "wireframe"               # the last item: the wheel up would change it
+    for section in window.panel.sections.values():           # the dock long enough to scroll
+        section.set_open(True)
+    qtbot.wait(50)
     area = window.panel.widget()
     window.activateWindow()
     _scroll_to_top(area, combo)
@@ -142,6 +146,8 @@ def test_the_wheel_goes_on_scrolling_the_dock_over_a_combo_it_brings_under_the_p
 
 def test_the_wheel_changes_a_combo_that_was_clicked_under_the_pointer(window, qtbot):
     combo = window.panel.representation
+    window.panel.sections["surface"].set_open(True)
+    qtbot.wait(50)
     window.activateWindow()
     window.panel.widget().ensureWidgetVisible(combo)
     qtbot.wait(20)
@@ -194,3 +200,133 @@ def test_the_keyboard_and_mouse_page_lists_ctrl_y_and_cuts_nothing(window, qtbot
     assert right <= t.viewport().width(), (right, t.viewport().width())
     assert isinstance(dlg, ShortcutsDialog)
     dlg.close()
+
+
+# --------------------------------------------------------------------------- the default window's docks
+def _controls(dock):
+    """The dock's visible controls (not Qt's own parts of them)."""
+    kinds = (QtWidgets.QAbstractButton, QtWidgets.QComboBox, QtWidgets.QAbstractSpinBox, QtWidgets.QSlider,
+             QtWidgets.QListWidget, QtWidgets.QLabel)
+    out = []
+    for w in dock.widget().widget().findChildren(QtWidgets.QWidget):
+        if isinstance(w, kinds) and w.isVisible() and not isinstance(
+                w.parent(), (QtWidgets.QAbstractSpinBox, QtWidgets.QComboBox)):
+            out.append(w)
+    return out
+
+
+def _clipped(area, w) -> str | None:
+    """Why `w` is cut off in the scroll area `area` (sideways, or smaller than it needs), or None."""
+    vp = area.viewport()
+    left = w.mapTo(vp, QtCore.QPoint(0, 0)).x()
+    name = f"{type(w).__name__} {w.objectName() or getattr(w, 'text', lambda: '')()}"
+    if left < 0 or left + w.width() > vp.width():
+        return f"{name}: x {left}..{left + w.width()} outside 0..{vp.width()}"
+    need = w.minimumSizeHint()
+    if w.width() < need.width() or w.height() < need.height():
+        return f"{name}: {w.width()}x{w.height()} smaller than {need.width()}x{need.height()}"
+    if isinstance(w, QtWidgets.QComboBox):
+        opt = QtWidgets.QStyleOptionComboBox()
+        w.initStyleOption(opt)
+        field = w.style().subControlRect(QtWidgets.QStyle.ComplexControl.CC_ComboBox, opt,
+                                         QtWidgets.QStyle.SubControl.SC_ComboBoxEditField, w)
+        if w.fontMetrics().horizontalAdvance(w.currentText()) > field.width():
+            return f"{name}: its text {w.currentText()!r} is cut"
+    return None
+
+
+@pytest.mark.parametrize("size", [(1200, 760), (1024, 640)])
+def test_the_default_window_shows_the_most_used_controls_and_clips_nothing(qtbot, tmp_path, size):
+    from shading_lab.qt.settings import AppSettings
+    from shading_lab.qt.window import MainWindow
+    win = MainWindow(TEAPOT, settings=AppSettings(tmp_path / "first.ini"), restore_state=False)
+    qtbot.addWidget(win)
+    if size != (1200, 760):
+        win.resize(*size)
+    win.show()
+    qtbot.waitExposed(win)
+    qtbot.wait(50)
+    assert (win.width(), win.height()) == size
+    p = win.panel
+    area = p.widget()
+    assert area.horizontalScrollBar().maximum() == 0 and not area.horizontalScrollBar().isVisible()
+    assert area.verticalScrollBar().value() == 0
+    vp = area.viewport()
+    wanted = [*(p.sliders[n] for n in ("ka", "kd", "ks", "shininess")), p.interpolation, p.camera,
+              p.reset_button, *p.lights.position]
+    for w in wanted:
+        top = w.mapTo(vp, QtCore.QPoint(0, 0)).y()
+        assert w.isVisible() and 0 <= top and top + w.height() <= vp.height(), (w.objectName(), top, vp.height())
+    assert p.lights.position_label.text() == "q, light 0"
+    # the rest folds; nothing is cut, folded or not
+    assert p.sections and not any(s.is_open() for s in p.sections.values())
+    for opened in (False, True):
+        for s in p.sections.values():
+            s.set_open(opened)
+        qtbot.wait(20)
+        problems = [why for w in _controls(p) if (why := _clipped(area, w))]
+        assert problems == [], problems
+        assert area.horizontalScrollBar().maximum() == 0
+    # the Picked point dock: its hint whole, its light choice filled before the first click
+    r = win.readout
+    assert r.hint.height() >= r.hint.heightForWidth(r.hint.width())
+    assert r.light.count() == len(win.state.lights) and r.light.currentText() == "light 0"
+    problems = [why for w in _controls(r) if (why := _clipped(r.widget(), w))]
+    assert problems == [], problems
+    win.close()
+
+
+# --------------------------------------------------------------------------- the bundled teapot's note
+def test_the_bundled_teapots_repeated_vertices_read_as_a_note_about_the_data(qtbot, tmp_path):
+    from shading_lab.qt.settings import AppSettings
+    from shading_lab.qt.window import MainWindow
+    win = MainWindow(TEAPOT, settings=AppSettings(tmp_path / "first.ini"), restore_state=False)
+    qtbot.addWidget(win)
+    text = win.statusBar().currentMessage()
+    assert text.startswith(f"opened {TEAPOT}"), text
+    assert "note: Newell's teapot has 32 faces at its poles that repeat a vertex; kept" in text
+    assert "degenerate" not in text
+    # another file with such faces is still warned about
+    other = tmp_path / "mine.obj"
+    other.write_bytes(open(TEAPOT, "rb").read())
+    assert win.open_path(other)
+    assert "mine.obj: 32 face(s) repeat a vertex index (degenerate, kept)" in win.statusBar().currentMessage()
+    win.close()
+
+
+# --------------------------------------------------------------------------- where the light is
+def _light_pixels(img, color=(255, 255, 255), tol=20):
+    return np.all(np.abs(img.astype(int) - np.array(color)) <= tol, axis=2)
+
+
+def _corners(mask, k=48):
+    """How many marked pixels lie in each corner's k x k box: (upper left, upper right, lower left,
+    lower right) of the picture as it is on screen."""
+    return (int(mask[:k, :k].sum()), int(mask[:k, -k:].sum()), int(mask[-k:, :k].sum()), int(mask[-k:, -k:].sum()))
+
+
+@pytest.mark.parametrize("camera", ["course", "orbit"])
+def test_a_marker_at_the_views_edge_points_to_the_light_outside_it(window, qtbot, camera):
+    window.state.camera = camera
+    qtbot.wait(30)
+    view = window.view
+    q = np.asarray(window.state.lights[0].position)
+    assert tuple(q) == (2.0, 2.0, 4.0)                       # the lecture's light, up and to the right
+    img = view.image()
+    ul, ur, ll, lr = _corners(_light_pixels(img))
+    assert ur >= 15 and ul == ll == lr == 0, (ul, ur, ll, lr)     # its colour Ld (white), upper right
+    # the glyph's overlay off: no marker; a light in the view: its ball, no marker
+    window.panel.overlay_boxes["lights"].setChecked(False)
+    assert _corners(_light_pixels(view.image()))[1] == 0
+    window.panel.overlay_boxes["lights"].setChecked(True)
+    window.state.set_light(0, ld=(1.0, 0.2, 0.2))
+    ur_red = _corners(_light_pixels(view.image(), (255, 51, 51), 25))[1]
+    assert ur_red >= 15                                       # the marker takes the light's colour
+    assert view.overlay.markers.placed and view.overlay.markers.placed[0][0] == 0
+
+
+def test_no_marker_for_a_light_the_view_shows(window, qtbot):
+    window.state.set_light(0, position=(0.5, 0.6, 0.8))        # inside the course view's box
+    qtbot.wait(30)
+    assert window.view.overlay.markers.placed == []
+    assert sum(_corners(_light_pixels(window.view.image()))) == 0

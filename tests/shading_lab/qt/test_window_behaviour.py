@@ -130,6 +130,7 @@ def test_the_wheel_over_an_unfocused_control_scrolls_the_dock_not_the_value(wind
         _wheel(w, 1)
     assert window.state.to_dict() == before
     window.activateWindow()
+    window.panel.sections["surface"].set_open(True)
     window.panel.representation.setFocus()
     qtbot.waitUntil(window.panel.representation.hasFocus)
     _wheel(window.panel.representation, -1)           # focused but never clicked: it stays
