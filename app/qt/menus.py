@@ -21,19 +21,16 @@ __all__ = ["build_menus", "rebuild_recent", "recent_label", "EditKeys"]
 
 
 class EditKeys(QtCore.QObject):
-    """An application event filter: a focused text field of `window` (a spin box's line edit)
-    claims Undo and Redo for its own text only while an edit is under way there; otherwise the
-    window's Undo and Redo shortcuts take the keys."""
+    """An event filter on the window's number boxes (the fields that claim Ctrl+Z for their own
+    text): a focused one keeps Undo and Redo for its text only while an edit is under way there;
+    otherwise the window's Undo and Redo shortcuts take the keys."""
 
     def __init__(self, window: QtWidgets.QMainWindow, actions: list[QtGui.QAction]):
         super().__init__(window)
-        self.window = window
         self.keys = [k for a in actions for k in a.shortcuts()]
 
     def eventFilter(self, obj: QtCore.QObject, ev: QtCore.QEvent) -> bool:  # noqa: N802
         if ev.type() != QtCore.QEvent.Type.ShortcutOverride or not isinstance(obj, QtWidgets.QWidget):
-            return False
-        if obj.window() is not self.window:
             return False
         key = QtGui.QKeySequence(cast(QtGui.QKeyEvent, ev).keyCombination())
         if not any(key.matches(k) == QtGui.QKeySequence.SequenceMatch.ExactMatch for k in self.keys):
@@ -110,9 +107,9 @@ def build_menus(win: MainWindow) -> None:
     for a in win.findChildren(QtGui.QAction):
         a.setShortcutContext(QtCore.Qt.ShortcutContext.WindowShortcut)
     win.edit_keys = EditKeys(win, [win.act_undo, win.act_redo])
-    app = QtCore.QCoreApplication.instance()
-    if app is not None:
-        app.installEventFilter(win.edit_keys)
+    for box in win.findChildren(QtWidgets.QAbstractSpinBox):      # the fields that claim Ctrl+Z
+        box.installEventFilter(win.edit_keys)
+        box.lineEdit().installEventFilter(win.edit_keys)
 
 
 def rebuild_recent(win: WindowFiles) -> None:
