@@ -3,7 +3,7 @@
 A light's glyph sits at q (a directional light's arrow at 1.8 q/|q|), in scene coordinates; the
 lecture's q = (2, 2, 4) lies outside the course camera's view and behind the orbit camera's
 default eye.  For each light whose glyph is outside the view (or behind the eye), a triangle at
-the view's edge points toward it, coloured as its glyph (Ld, grey when off).  The markers are
+the view's edge points toward it, coloured as its glyph (Ld, grey when off), labelled "light i".  The markers are
 placed again before every frame (the renderer's StartEvent), from the active camera, so they
 follow an orbit, a resize and a change of the lights.  No Qt here.
 """
@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 from vtkmodules.vtkCommonCore import vtkCommand, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
-from vtkmodules.vtkRenderingCore import vtkActor2D, vtkPolyDataMapper2D, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor2D, vtkPolyDataMapper2D, vtkRenderer, vtkTextActor
 
 from ..core.light import Light
 
@@ -72,6 +72,7 @@ class LightMarkers:
         self.lights: tuple[Light, ...] = ()
         self.actors: list[vtkActor2D] = []
         self.shapes: list[vtkPolyData] = []       # each actor's triangle
+        self.labels: list[vtkTextActor] = []      # and its "light i"
         self.placed: list[tuple[int, np.ndarray, np.ndarray]] = []     # (light index, tip, direction)
         me = weakref.ref(self)          # the renderer's observer must not keep the markers alive
 
@@ -104,6 +105,11 @@ class LightMarkers:
             self.renderer.AddActor(actor)
             self.actors.append(actor)
             self.shapes.append(data)
+            label = vtkTextActor()
+            label.GetTextProperty().SetFontSize(12)
+            label.PickableOff()
+            self.renderer.AddActor(label)
+            self.labels.append(label)
         return self.actors[k]
 
     def place(self) -> None:
@@ -129,12 +135,23 @@ class LightMarkers:
             color = tuple(min(max(c, 0.0), 1.0) for c in light.ld) if light.on else OFF_COLOR
             actor.GetProperty().SetColor(*color)
             actor.VisibilityOn()
-        for actor in self.actors[len(self.placed):]:
+            label = self.labels[k]
+            label.SetInput(f"light {index}")
+            text = label.GetTextProperty()
+            text.SetColor(*color)
+            # beside the triangle's base, on the view's side of it
+            at = tip - (SIZE_PX + 3.0) * u
+            text.SetJustification(2 if u[0] > 0.3 else 0 if u[0] < -0.3 else 1)      # right, left, centred
+            text.SetVerticalJustification(2 if u[1] > 0.3 else 0 if u[1] < -0.3 else 1)
+            label.SetPosition(float(at[0]), float(at[1]))
+            label.VisibilityOn()
+        for actor in self.actors[len(self.placed):] + self.labels[len(self.placed):]:
             actor.VisibilityOff()
 
     def close(self) -> None:
         self.renderer.RemoveObserver(self._tag)
-        for actor in self.actors:
+        for actor in self.actors + self.labels:
             self.renderer.RemoveActor(actor)
         self.actors = []
+        self.labels = []
         self.shapes = []
