@@ -10,7 +10,8 @@ control's range, step, label and tooltip come from the option's declaration (`co
 Layout: the most used controls (ka, kd, ks, shininess, the specular model, interpolation, the
 camera, the selected light's q) stay in sight at the top; the rest is in sections that fold
 (`widgets.Section`: the lights, colours, surface, presets, overlays), folded at first.  The form
-is never wider than the dock's column: no horizontal scrolling, no scroll bar over a control.
+fits the dock's column from 1024x640 up (no horizontal scrolling, no scroll bar over a control);
+in a narrower dock its fields go under their labels before it scrolls sideways.
 """
 from __future__ import annotations
 
@@ -57,6 +58,7 @@ class LightingPanel(QtWidgets.QDockWidget):
         f = QtWidgets.QFormLayout(top)
         f.setContentsMargins(0, 0, 0, 4)
         f.setVerticalSpacing(4)
+        f.setRowWrapPolicy(QtWidgets.QFormLayout.RowWrapPolicy.WrapLongRows)   # a narrower dock: fields under labels
         self.sliders: dict[str, SliderSpin] = {name: slider_for(STATE_OPTIONS[name]) for name in SLIDERS}
         for name, w in self.sliders.items():
             w.setObjectName(f"slider_{name}")
@@ -91,6 +93,7 @@ class LightingPanel(QtWidgets.QDockWidget):
         colours = QtWidgets.QWidget()
         fc = QtWidgets.QFormLayout(colours)
         fc.setContentsMargins(8, 0, 0, 0)
+        fc.setRowWrapPolicy(QtWidgets.QFormLayout.RowWrapPolicy.WrapLongRows)
         self.colors: dict[str, ColorButton] = {}
         for name in COLORS:
             label = STATE_OPTIONS[name].label
@@ -104,6 +107,7 @@ class LightingPanel(QtWidgets.QDockWidget):
         surface = QtWidgets.QWidget()
         fs = QtWidgets.QFormLayout(surface)
         fs.setContentsMargins(8, 0, 0, 0)
+        fs.setRowWrapPolicy(QtWidgets.QFormLayout.RowWrapPolicy.WrapLongRows)
         self.normals_source = self.combos["normals_source"]
         self.representation = self.combos["representation"]
         self.terms = self.combos["terms"]
@@ -184,7 +188,6 @@ class LightingPanel(QtWidgets.QDockWidget):
 
         scroll = QtWidgets.QScrollArea()
         scroll.setWidgetResizable(True)
-        scroll.setHorizontalScrollBarPolicy(QtCore.Qt.ScrollBarPolicy.ScrollBarAlwaysOff)   # the form fits
         scroll.setWidget(body)
         self.setWidget(scroll)           # the dock may shrink: its form scrolls
 
