@@ -330,3 +330,14 @@ def test_no_marker_for_a_light_the_view_shows(window, qtbot):
     qtbot.wait(30)
     assert window.view.overlay.markers.placed == []
     assert sum(_corners(_light_pixels(window.view.image()))) == 0
+
+
+def test_the_q_row_at_the_top_edits_the_light_selected_in_the_lights_section(window, qtbot):
+    box = window.panel.lights
+    assert box.add_light()                                   # selects the new light
+    assert box.position_label.text() == "q, light 1"
+    box.position[1].setValue(-0.5)
+    assert window.state.lights[1].position[1] == -0.5 and window.state.lights[0].position == (2.0, 2.0, 4.0)
+    box.list.setCurrentRow(0)
+    assert box.position_label.text() == "q, light 0" and box.position[1].value() == 2.0
+    assert window.readout.light.count() == 2                  # the readout offers both before a click
