@@ -1,13 +1,14 @@
 """The widget kit the docks and dialogs are made of: combo boxes, spin boxes and sliders that leave
 the wheel to the dock unless they have focus, spin boxes that say when they refuse a value, a
 slider with a spin box, a colour button, and `slider_for` / `spin_for` / `combo_for`, which make
-the control of a declared option (`core/options.py`: range, step, decimals, scale, tooltip).
+the control of a declared option (`core/options.py`: range, step, decimals, scale, tooltip), and
+`Section`, a part of a dock that folds.
 
 Two rules.  Two-way binding: `setValue`/`setColor` move the widget WITHOUT emitting (the state
 is the source of that value already); only a user's edit emits `valueChanged`/`colorChanged`.
-The wheel: a control scrolls its value only once it has focus (a click or Tab gives it); over an
-unfocused control the wheel scrolls the dock, as in every Qt program that holds forms in a
-scroll area.
+The wheel: a control scrolls its value only once it was clicked, and while it stays where it was
+clicked with the focus; over any other control the wheel scrolls the dock, as in every Qt program
+that holds forms in a scroll area.
 """
 from __future__ import annotations
 
@@ -19,7 +20,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 from ..core.options import Option
 from .signals import signals_blocked
 
-__all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "spin", "file_dialog",
+__all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "Section", "spin", "file_dialog",
            "slider_for", "spin_for", "combo_for", "set_combo"]
 
 _STEPS = 1000
@@ -29,16 +30,48 @@ REFUSED_MS = 4000          # how long a refused field stays red
 
 class _WheelNeedsFocus:
     """Mixin for a control under the docks' scroll area: it takes focus on click or Tab only, and
-    the wheel changes it only when it has focus; otherwise the wheel scrolls the dock (Qt's idiom)."""
+    the wheel changes it only when it was clicked and has not moved since (the focus kept, the
+    pointer over it, no scrolling of the dock since); otherwise the wheel scrolls the dock.  A
+    control the dock scrolled under the pointer is not armed, so a turn of the wheel that began
+    scrolling the dock goes on scrolling it."""
+
+    _armed_at: QtCore.QPoint | None = None
 
     def _take_focus_on_click(self) -> None:
-        cast(QtWidgets.QWidget, self).setFocusPolicy(QtCore.Qt.FocusPolicy.StrongFocus)
+        w = cast(QtWidgets.QWidget, self)
+        w.setFocusPolicy(QtCore.Qt.FocusPolicy.StrongFocus)
+        if isinstance(w, QtWidgets.QAbstractSpinBox):       # a click in its text goes to its line edit
+            w.lineEdit().installEventFilter(_ArmOnPress(w))
+
+    def _where(self) -> QtCore.QPoint:
+        return cast(QtWidgets.QWidget, self).mapToGlobal(QtCore.QPoint(0, 0))
+
+    def arm(self) -> None:
+        self._armed_at = self._where()
+
+    def mousePressEvent(self, ev):  # noqa: N802
+        self.arm()
+        super().mousePressEvent(ev)
+
+    def wheel_armed(self) -> bool:
+        """Whether the wheel changes this control now (see the class docstring)."""
+        w = cast(QtWidgets.QWidget, self)
+        return w.hasFocus() and self._armed_at is not None and self._armed_at == self._where()
 
     def wheelEvent(self, ev):  # noqa: N802
-        if self.hasFocus():
+        if self.wheel_armed():
             super().wheelEvent(ev)
         else:
             ev.ignore()
+
+
+class _ArmOnPress(QtCore.QObject):
+    """Arms its parent control (`_WheelNeedsFocus.arm`) when a child of it is pressed."""
+
+    def eventFilter(self, obj: QtCore.QObject, ev: QtCore.QEvent) -> bool:  # noqa: N802
+        if ev.type() == QtCore.QEvent.Type.MouseButtonPress:
+            cast(_WheelNeedsFocus, self.parent()).arm()
+        return False
 
 
 class Combo(_WheelNeedsFocus, QtWidgets.QComboBox):
@@ -68,6 +101,7 @@ class DoubleSpin(_WheelNeedsFocus, QtWidgets.QDoubleSpinBox):
         self._take_focus_on_click()
         self.what = what
         self._tip = ""
+        self._revert_pending = False
         self._timer = QtCore.QTimer(self)
         self._timer.setSingleShot(True)
         self._timer.timeout.connect(self._clear_refusal)
@@ -104,11 +138,33 @@ class DoubleSpin(_WheelNeedsFocus, QtWidgets.QDoubleSpinBox):
         state = result[0] if isinstance(result, tuple) else result
         if state == QtGui.QValidator.State.Invalid and text.strip():
             value = self._number(text)
+            kept = f"{self.value():g}"
             if value is None:
-                self._refuse(f"{self.what}: {text.strip()!r} is not a number; it must be {self._range_text()}")
+                self._refuse(f"{self.what}: {text.strip()!r} is not a number; kept {kept}")
+            elif self.minimum() <= value <= self.maximum():
+                self._refuse(f"{self.what}: {text.strip()!r} cannot be typed here (digits, at most "
+                             f"{self.decimals()} decimals); kept {kept}")
             else:
-                self._refuse(f"{self.what}: {value:g} is outside {self._range_text()}; kept {self.value():g}")
+                self._refuse(f"{self.what}: {value:g} is outside {self._range_text()}; kept {kept}")
+            self._revert_pending = True
+            QtCore.QTimer.singleShot(0, self, self._revert)
         return result
+
+    def _revert(self) -> None:
+        """A refused keystroke puts the kept value back in the field (selected, to type over), so
+        that Enter applies what the status bar says was kept, not what was left of the typing."""
+        if self._revert_pending:
+            self._revert_pending = False
+            self.lineEdit().setText(self.prefix() + self.textFromValue(self.value()) + self.suffix())
+            self.lineEdit().selectAll()
+
+    def keyPressEvent(self, ev: QtGui.QKeyEvent) -> None:  # noqa: N802
+        self._revert()                  # before the next key: a refused keystroke is undone first
+        super().keyPressEvent(ev)
+
+    def focusOutEvent(self, ev: QtGui.QFocusEvent) -> None:  # noqa: N802
+        self._revert()
+        super().focusOutEvent(ev)
 
     def fixup(self, text: str) -> Any:  # noqa: D401
         """What was typed cannot stand (out of range, or half a number) when editing ends."""
@@ -296,6 +352,43 @@ class ColorButton(QtWidgets.QPushButton):
         rgb = (round(c.redF(), 4), round(c.greenF(), 4), round(c.blueF(), 4))
         self.setColor(rgb)
         self.colorChanged.emit(rgb)
+
+
+class Section(QtWidgets.QWidget):
+    """A titled part of a dock that folds: a header button with an arrow, and `body` under it."""
+
+    def __init__(self, title: str, body: QtWidgets.QWidget, tip: str, opened: bool = False,
+                 parent: QtWidgets.QWidget | None = None):
+        super().__init__(parent)
+        self.body = body
+        self.button = QtWidgets.QToolButton()
+        self.button.setObjectName("section_" + title.lower().replace(" ", "_"))
+        self.button.setText(title)
+        self.button.setToolTip(tip)
+        self.button.setCheckable(True)
+        self.button.setAutoRaise(True)
+        self.button.setToolButtonStyle(QtCore.Qt.ToolButtonStyle.ToolButtonTextBesideIcon)
+        self.button.setSizePolicy(QtWidgets.QSizePolicy.Policy.Expanding, QtWidgets.QSizePolicy.Policy.Fixed)
+        font = self.button.font()
+        font.setBold(True)
+        self.button.setFont(font)
+        lay = QtWidgets.QVBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(2)
+        lay.addWidget(self.button)
+        lay.addWidget(body)
+        self.button.toggled.connect(self.set_open)
+        self.set_open(opened)
+
+    def is_open(self) -> bool:
+        return self.button.isChecked()
+
+    def set_open(self, on: bool) -> None:
+        """Unfold (True) or fold the section."""
+        with signals_blocked(self.button):
+            self.button.setChecked(on)
+        self.button.setArrowType(QtCore.Qt.ArrowType.DownArrow if on else QtCore.Qt.ArrowType.RightArrow)
+        self.body.setVisible(on)
 
 
 def file_dialog(parent: QtWidgets.QWidget, title: str, folder: str, filters: str,

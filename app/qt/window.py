@@ -30,7 +30,7 @@ from ..render.lod import FrameBudget
 from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
 from .loading import MeshLoader
-from .menus import build_menus
+from .menus import EditKeys, build_menus
 from .panels.lighting_dock import LightingPanel
 from .panels.readout import PointReadout
 from .panels.surface_dock import SurfacePanel
@@ -43,7 +43,8 @@ from .window_files import WindowFiles
 
 __all__ = ["MainWindow", "start", "run", "DOCK_SHARE"]
 
-DOCK_SHARE = 0.36         # the docks' column takes at most this share of the window at first
+DOCK_SHARE = 0.38         # the docks' column takes at most this share of the window at first
+LIGHTING_SHARE = 0.64     # of the column's height, the Lighting dock's at first (the readout scrolls)
 
 
 class MainWindow(WindowFiles):
@@ -53,6 +54,8 @@ class MainWindow(WindowFiles):
     act_open: QtGui.QAction
     act_reload: QtGui.QAction
     act_export: QtGui.QAction
+    act_open_state: QtGui.QAction
+    act_save_state: QtGui.QAction
     act_quit: QtGui.QAction
     act_undo: QtGui.QAction
     act_redo: QtGui.QAction
@@ -63,6 +66,7 @@ class MainWindow(WindowFiles):
     act_docks: QtGui.QAction
     act_docs: QtGui.QAction
     act_shortcuts: QtGui.QAction
+    edit_keys: EditKeys
 
     def __init__(self, path: str | os.PathLike | None = None, state: ShadingState | None = None,
                  settings: AppSettings | None = None, restore_state: bool = True):
@@ -110,10 +114,12 @@ class MainWindow(WindowFiles):
         for dock in self.docks:
             dock.setFeatures(dock.features() | QtWidgets.QDockWidget.DockWidgetFeature.DockWidgetClosable)
         self.readout.light_chosen.connect(self.view.show_light_vectors)
+        self.readout.set_light_count(len(self.state.lights))
         self.panel.reset_camera_requested.connect(self.reset_camera)
         self.panel.quad_view_toggled.connect(self.set_quad_view)
         self.panel.overlays_changed.connect(self._overlays)
         self.panel.message.connect(lambda t: self.statusBar().showMessage(t, 6000))
+        self.panel.state_file.connect(self._state_file)
         self.panel.error.connect(self.show_error)
         self.panel.interacting.connect(self._interacting)
         self.surface.message.connect(lambda t: self.statusBar().showMessage(t, 10000))
@@ -165,6 +171,10 @@ class MainWindow(WindowFiles):
         want = form.sizeHint().width() + 30
         width = min(want, int(DOCK_SHARE * self.width())) if limit is None else limit
         self.resizeDocks([self.panel], [width], QtCore.Qt.Orientation.Horizontal)
+        if limit is None:       # the Lighting dock the larger share of the column: its top in sight
+            h = self.panel.height() + self.readout.height()
+            self.resizeDocks([self.panel, self.readout], [int(LIGHTING_SHARE * h), h - int(LIGHTING_SHARE * h)],
+                             QtCore.Qt.Orientation.Vertical)
 
     def resizeEvent(self, ev: QtGui.QResizeEvent) -> None:  # noqa: N802
         """A narrower window narrows the docks' column too, to DOCK_SHARE of it at most (Qt
@@ -185,9 +195,19 @@ class MainWindow(WindowFiles):
         self._status().show_frame(ms, self.view.stand_in_shown)
 
     # -- view ---------------------------------------------------------------------------------------------
+    def _state_file(self, path: str) -> None:
+        """The state was loaded from or saved to `path`: the title names it, unmodified."""
+        self.state_path = path
+        self.update_title()
+        self.setWindowModified(False)
+
     def _state_changed(self, changed: set[str]) -> None:
+        if self.state_path is not None:
+            self.setWindowModified(True)           # "[*]" in the title: the state is not the file's now
         if "normals_source" in changed:
             self._update_status()
+        if "lights" in changed:
+            self.readout.set_light_count(len(self.state.lights))
 
     def _interacting(self, flag: bool) -> None:
         """A slider is held (or let go): the stand-in draws a large mesh, and the drag is one
