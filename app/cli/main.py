@@ -17,7 +17,7 @@ from meshio_course.cli.args import quiet_broken_pipe
 __all__ = ["main", "console", "COMMANDS"]
 
 # a first argument that names a command -> the module of this package that runs it
-COMMANDS = {"render": "render", "paraview": "paraview"}
+COMMANDS = {"render": "render", "paraview": "paraview", "web": "web"}
 WINDOW = "window"
 
 
