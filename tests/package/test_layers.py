@@ -1,13 +1,13 @@
 """The layers run one way, checked over the source of every module (no imports executed).
 
-shading_lab: meshio_course <- core <- render <- qt <- cli, ParaView's module on the core and
-the one render module that holds VTK's lighting numbers without importing VTK
-(`render.vtk_lighting`).  meshio_course inside: the layers of MESHIO_LAYERS.  The format
-library never imports the application, nothing imports in a cycle, no private name crosses
-a package boundary, the test oracle is imported only by tests and benchmarks, and the
-imports a module makes inside functions are only of the heavy dependencies it says it
-defers.  Each rule is a function of a module's source, and tests at the end feed each one a
-bad snippet, so that every rule can fail.
+shading_lab: meshio_course <- core <- render <- qt, web (beside each other, neither importing
+the other) <- cli, ParaView's module on the core and the one render module that holds VTK's
+lighting numbers without importing VTK (`render.vtk_lighting`). meshio_course inside: the layers
+of MESHIO_LAYERS. The format library never imports the application, nothing imports in a cycle,
+no private name crosses a package boundary, the test oracle is imported only by tests and
+benchmarks, and the imports a module makes inside functions are only of the heavy dependencies
+it says it defers. Each rule is a function of a module's source, and tests at the end feed each
+one a bad snippet, so that every rule can fail.
 """
 from __future__ import annotations
 
@@ -21,7 +21,9 @@ ROOT = Path(__file__).resolve().parents[2]
 PACKAGES = {"meshio_course": ROOT / "meshio_course", "meshio_course.resources": ROOT / "resources",
             "shading_lab": ROOT / "app", "shading_lab.docs": ROOT / "docs"}
 # shading_lab's layers, lowest first; a module may import its own layer and those below
-LAYERS = {"docs": 0, "core": 0, "render": 1, "paraview": 1, "qt": 2, "cli": 3}
+LAYERS = {"docs": 0, "core": 0, "render": 1, "paraview": 1, "qt": 2, "web": 2, "cli": 3}
+# the two front-ends share a layer and never import each other
+FRONT_ENDS = ("qt", "web")
 # ParaView's module runs inside ParaView's Python, without this project's VTK scene: it may
 # import the core, itself, and the render module that holds VTK's numbers without VTK
 PARAVIEW_MAY_IMPORT = ("shading_lab.core", "shading_lab.paraview", "shading_lab.render.vtk_lighting")
@@ -47,7 +49,7 @@ MESHIO_LAYERS = {
 # load and that the module's docstring says it loads on first use
 DEFERRED = ("numba", "sympy", "pyvista", "PIL", "PySide6", "vtkmodules.vtkIO", "vtkmodules.vtkCommonCore",
             "meshio_course.normals._kernels", "meshio_course.course.compiled", "shading_lab.render._cull_kernels",
-            "shading_lab.qt.window", "concurrent.futures")
+            "shading_lab.qt.window", "shading_lab.web.launcher", "concurrent.futures")
 
 
 def _modules() -> dict[str, Path]:
@@ -211,6 +213,13 @@ def test_every_module_is_seen():
     assert "meshio_course.resources" in MODULES and len(MODULES) > 40
 
 
+def test_only_the_web_front_end_imports_trame():
+    bad = [(n, mod) for n in MODULES for mod, *_ in _imports(n)
+           if mod.split(".")[0] in ("trame", "trame_vtk", "trame_vuetify", "trame_server", "wslink", "aiohttp")
+           and not n.startswith("shading_lab.web")]
+    assert bad == []
+
+
 def test_only_the_paraview_modules_import_paraview():
     bad = [(n, mod) for n in MODULES for mod, *_ in _imports(n)
            if mod.split(".")[0] == "paraview" and ".paraview" not in n]
@@ -236,6 +245,9 @@ def _downward_violations(name: str, source: str | None = None) -> list[str]:
         theirs = _layer(target)
         if theirs is None or mine is None or theirs > mine:
             bad.append(f"{name}:{line} imports {target} from a higher layer")
+        ours, their_part = name.split(".")[1:2], target.split(".")[1:2]
+        if ours != their_part and set(ours + their_part) == set(FRONT_ENDS):
+            bad.append(f"{name}:{line}: the front-ends qt and web never import each other")
         if name.startswith("shading_lab.paraview") and not target.startswith(PARAVIEW_MAY_IMPORT):
             bad.append(f"{name}:{line}: ParaView's module uses the core and render.vtk_lighting alone")
     return bad
@@ -278,6 +290,7 @@ def test_the_library_layers_import_only_downwards(name):
 @pytest.mark.parametrize("layer, forbidden", [
     ("core", ("vtkmodules", "vtk", "pyvista", "PySide6", "pyvistaqt", "numba")),
     ("render", ("PySide6", "pyvistaqt", "pyvista")),
+    ("web", ("PySide6", "pyvistaqt")),
     ("paraview", ("PySide6", "pyvistaqt", "pyvista", "numba", "vtkmodules")),
     ("render.vtk_lighting", ("vtkmodules", "vtk", "pyvista", "PySide6", "pyvistaqt", "numba")),
 ])
@@ -363,6 +376,8 @@ def test_the_test_and_benchmark_trees_are_not_imported_by_the_packages():
     ("shading_lab.core.phong", "from ..render.scene import ShadingScene\n"),
     ("shading_lab.render.scene", "from shading_lab.qt.window import MainWindow\n"),
     ("shading_lab.paraview.state", "from ..render.scene import ShadingScene\n"),
+    ("shading_lab.web.session", "from ..qt.widgets import Combo\n"),
+    ("shading_lab.qt.window", "from ..web.panel import controls\n"),
 ])
 def test_the_application_layer_rule_catches_an_upward_import(name, source):
     assert _downward_violations(name, source)
