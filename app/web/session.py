@@ -1,0 +1,328 @@
+"""One browser tab's lab: a trame server around one ShadingState, one mesh and one ShadingScene.
+
+Owned here: the page (`build_page`: the remote 3-D view, the lighting panel made from the
+option declarations, the lights, the HW#21 report, the files) and the glue between the page's
+state keys and the ShadingState.  The scene is the render layer's `ShadingScene` in an
+offscreen window (EGL), and trame-vtk's remote view sends its frames to the browser: the
+project's own light loop draws every pixel.  `Session.start` serves it (a blocking call);
+`python -m shading_lab.web.session` is one session process of `shading-lab web` (launcher.py),
+which reads its settings from the environment variable SHADING_LAB_WEB_SESSION (JSON: mesh,
+host, idle), so that trame's own argument parser sees no option of ours.
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+from typing import Any
+
+from trame.app import get_server
+from trame.ui.vuetify3 import SinglePageWithDrawerLayout
+from trame.widgets import html
+from trame.widgets import vtk as vtk_widgets
+from trame.widgets import vuetify3 as v3
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera
+from vtkmodules.vtkRenderingCore import vtkRenderWindowInteractor
+
+from meshio_course.convert import load_any
+from meshio_course.mesh import CourseMesh
+from meshio_course.report import report_lines
+from meshio_course.resources import TEAPOT
+
+from ..core.light import Light
+from ..core.options import MAX_LIGHTS, STATE_OPTIONS
+from ..core.state import ShadingState, ShadingStateError
+from ..render.headless import HeadlessView
+from . import files
+from .panel import (
+    LOG_NOTCHES,
+    Control,
+    controls,
+    from_page,
+    light_controls,
+    log_position,
+    log_value,
+    to_page,
+)
+
+__all__ = ["Session", "main", "ENV"]
+
+ENV = "SHADING_LAB_WEB_SESSION"
+VIEW_SIZE = (800, 600)
+
+
+class Session:
+    """A trame server showing `mesh` under `state` (a new server of its own each time)."""
+
+    def __init__(self, mesh: CourseMesh | None = None, state: ShadingState | None = None,
+                 name: str | None = None, client_type: str = "vue3") -> None:
+        self.server = get_server(name, client_type=client_type)
+        self.state = state if state is not None else ShadingState()
+        self.mesh = mesh if mesh is not None else load_any(TEAPOT)
+        self.mesh_name = "teapot.obj" if mesh is None else "mesh"
+        self.view = HeadlessView(self.state, VIEW_SIZE, egl=True)
+        self.scene = self.view.scene
+        self.window = self.view.window
+        self.interactor = vtkRenderWindowInteractor()
+        self.interactor.SetRenderWindow(self.window)
+        self.interactor.SetInteractorStyle(vtkInteractorStyleTrackballCamera())
+        self.interactor.EnableRenderOff()
+        self.scene.renderer.AddObserver(vtkCommand.StartEvent, self._follow_size, 10.0)
+        self.scene.set_mesh(self.mesh)
+        self._echo = False          # True while the page is being set from the state
+        self._remote: Any = None
+        self._bind()
+        self.ui = self.build_page()
+        self.state.subscribe(lambda changed: self._show_state())
+        self._show_state()
+
+    # -- the state and the page --------------------------------------------------
+    @property
+    def page(self):
+        return self.server.state
+
+    def _follow_size(self, *_: object) -> None:
+        w, h = self.window.GetSize()
+        if (w, h) != self.scene.viewport_size and w > 0 and h > 0:
+            self.view.size = (w, h)
+            self.scene.set_viewport_size(w, h)
+
+    def _show_state(self) -> None:
+        """Every control shown as the state says (without echoing back into the state)."""
+        self._echo = True
+        try:
+            with self.page:
+                for c in controls():
+                    self._show(c, getattr(self.state, c.option.name))
+                self._show_light()
+                self.page.n_lights = len(self.state.lights)
+        finally:
+            self._echo = False
+        self.push()
+
+    def _show(self, c: Control, value: Any) -> None:
+        self.page[c.key] = to_page(c.option, value)
+        if c.widget == "log":
+            self.page[c.key + "_notch"] = log_position(c.option, value)
+
+    def _show_light(self) -> None:
+        lights = self.state.lights
+        index = min(int(self.page.light_index or 0), len(lights) - 1)
+        self.page.light_index = index
+        self.page.light_items = [{"title": f"light {i}", "value": i} for i in range(len(lights))]
+        for c in light_controls():
+            self._show(c, getattr(lights[index], c.option.name))
+
+    def _bind(self) -> None:
+        p = self.page
+        p.error = ""
+        p.report = "\n".join(report_lines(self.mesh))
+        p.light_index = 0
+        p.picture_width, p.picture_height = 800, 600
+        for c in controls():
+            self._bind_one(c, lambda name, value: self.state.update(**{name: value}))
+        for c in light_controls():
+            self._bind_one(c, lambda name, value: self.state.set_light(int(self.page.light_index), **{name: value}))
+        p.change("light_index")(lambda **_: None if self._echo else self._show_state())
+
+    def _bind_one(self, c: Control, apply) -> None:
+        def changed(**_: Any) -> None:
+            if self._echo:
+                return
+            self._set(c, apply, from_page(c.option, self.page[c.key]))
+
+        def notch_changed(**_: Any) -> None:
+            notch = self.page[c.key + "_notch"]
+            if self._echo or notch == log_position(c.option, getattr(self.state, c.option.name)):
+                return      # the slider already stands for the value (an exact one from the field)
+            self._set(c, apply, log_value(c.option, self.page[c.key + "_notch"]))
+        self.page.change(c.key)(changed)
+        if c.widget == "log":
+            self.page.change(c.key + "_notch")(notch_changed)
+
+    def _set(self, c: Control, apply, value: Any) -> None:
+        try:
+            apply(c.option.name, value)
+            self.page.error = ""
+        except ShadingStateError as e:
+            self.page.error = str(e)
+            if c.widget != "text":      # a text being typed stays; any other control goes back
+                self._show_state()
+
+    def push(self) -> None:
+        """Send a new frame of the scene to the browser."""
+        if self._remote is not None:
+            self._remote.update()
+
+    # -- actions ---------------------------------------------------------------
+    def add_light(self) -> None:
+        if len(self.state.lights) < MAX_LIGHTS:
+            self.state.update(lights=(*self.state.lights, Light()))
+            self.page.light_index = len(self.state.lights) - 1
+            self._show_state()
+
+    def remove_light(self) -> None:
+        lights = list(self.state.lights)
+        if len(lights) > 1:
+            del lights[int(self.page.light_index)]
+            self.page.light_index = max(0, int(self.page.light_index) - 1)
+            self.state.update(lights=lights)
+
+    def reset(self) -> None:
+        self.state.reset()
+
+    def set_mesh(self, mesh: CourseMesh, name: str) -> None:
+        """Show `mesh` (kept only if the scene can draw it: else the previous model stays)."""
+        self.scene.set_mesh(mesh)
+        self.mesh, self.mesh_name = mesh, name
+        self.page.report = "\n".join(report_lines(mesh))
+        self.page.mesh_name = name
+        self.push()
+
+    def upload_mesh(self, upload: Any) -> None:
+        name, content = _upload_parts(upload)
+        try:
+            self.set_mesh(files.read_upload(name, content), files.safe_name(name))
+            self.page.error = ""
+        except (files.UploadError, ValueError) as e:
+            self.page.error = " ".join(str(e).split())
+        self.page.mesh_upload = None
+
+    def upload_state(self, upload: Any) -> None:
+        name, content = _upload_parts(upload)
+        try:
+            new = files.state_from_upload(name, content)
+            self.state.update(**{k: getattr(new, k) for k in STATE_OPTIONS})
+            self.page.error = ""
+        except files.UploadError as e:
+            self.page.error = str(e)
+        self.page.state_upload = None
+
+    def picture(self) -> str:
+        """The URL of the PNG at the chosen size (a wslink attachment)."""
+        try:
+            png = files.picture_png(self.mesh, self.state, int(self.page.picture_width),
+                                    int(self.page.picture_height))
+        except (files.UploadError, ValueError) as e:
+            self.page.error = str(e)
+            png = b""
+        return self.server.protocol.addAttachment(png)
+
+    def state_file(self) -> str:
+        return self.server.protocol.addAttachment(files.state_json(self.state).encode())
+
+    # -- the page ----------------------------------------------------------------
+    def build_page(self):
+        server, ctrl = self.server, self.server.controller
+        server.trigger("picture")(self.picture)
+        server.trigger("state_file")(self.state_file)
+        server.state.change("mesh_upload")(lambda mesh_upload=None, **_: mesh_upload and self.upload_mesh(mesh_upload))
+        server.state.change("state_upload")(lambda state_upload=None, **_: state_upload
+                                            and self.upload_state(state_upload))
+        server.state.mesh_name = self.mesh_name
+        with SinglePageWithDrawerLayout(server) as layout:
+            layout.title.set_text("Shading Lab")
+            with layout.toolbar:
+                v3.VSpacer()
+                html.Span("{{ mesh_name }}", classes="mx-2")
+                v3.VBtn("Reset", click=self.reset, id="reset")
+            with layout.drawer as drawer:
+                drawer.width = 360
+                with v3.VContainer(classes="pa-2"):
+                    v3.VAlert(v_show="error", text=("error",), type="error", density="compact", id="error")
+                    for c in controls():
+                        _control(c)
+                    html.Div("Lights", classes="text-subtitle-1 mt-2")
+                    with v3.VRow(dense=True):
+                        v3.VSelect(v_model=("light_index", 0), items=("light_items", []), density="compact",
+                                   hide_details=True, id="light_index")
+                        v3.VBtn("+", click=self.add_light, id="add_light", disabled=("n_lights >= 8",))
+                        v3.VBtn("-", click=self.remove_light, id="remove_light", disabled=("n_lights <= 1",))
+                    for c in light_controls():
+                        _control(c)
+                    html.Div("Files", classes="text-subtitle-1 mt-2")
+                    v3.VFileInput(v_model=("mesh_upload", None), label="open a mesh", density="compact",
+                                  id="mesh_upload", hide_details=True)
+                    v3.VFileInput(v_model=("state_upload", None), label="load a state (JSON)", density="compact",
+                                  id="state_upload", accept=".json", hide_details=True)
+                    with v3.VRow(dense=True):
+                        v3.VTextField(v_model_number=("picture_width", 800), label="width", type="number",
+                                      density="compact", hide_details=True, id="picture_width")
+                        v3.VTextField(v_model_number=("picture_height", 600), label="height", type="number",
+                                      density="compact", hide_details=True, id="picture_height")
+                    v3.VBtn("Download PNG", id="download_png",
+                            click="utils.download('shading-lab.png', trigger('picture'), 'image/png')")
+                    v3.VBtn("Download state", id="download_state",
+                            click="utils.download('state.json', trigger('state_file'), 'application/json')")
+                    html.Div("HW#21 report", classes="text-subtitle-1 mt-2")
+                    html.Pre("{{ report }}", id="report", style="font-size: 11px; white-space: pre-wrap")
+            with layout.content:
+                with v3.VContainer(fluid=True, classes="pa-0 fill-height"):
+                    self._remote = vtk_widgets.VtkRemoteView(self.window, ref="view", interactive_ratio=1,
+                                                             still_quality=100, interactive_quality=80)
+                    ctrl.view_update = self._remote.update
+        return layout
+
+    def start(self, host: str = "127.0.0.1", port: int = 0, idle: int = 0, **kwargs: Any):
+        """Serve the page (blocking unless kwargs say otherwise); `idle` seconds without a
+        client stop it (0: never)."""
+        return self.server.start(host=host, port=port, open_browser=False, show_connection_info=False,
+                                 timeout=idle, **kwargs)
+
+    def close(self) -> None:
+        self.view.close()
+
+
+def _control(c: Control) -> None:
+    o = c.option
+    tip = o.tip()
+    if c.widget == "slider":
+        lo, hi = o.widget_range
+        v3.VSlider(v_model_number=(c.key, o.default), min=lo, max=hi, step=o.step or 0.01, label=c.label,
+                   density="compact", hide_details=True, thumb_label=True, id=c.key, title=tip)
+    elif c.widget == "log":
+        with v3.VRow(dense=True, classes="align-center"):
+            v3.VSlider(v_model_number=(c.key + "_notch", 0), min=0, max=LOG_NOTCHES, step=1, label=c.label,
+                       density="compact", hide_details=True, id=c.key + "_notch", title=tip)
+            v3.VTextField(v_model_number=(c.key, o.default), type="number", density="compact", hide_details=True,
+                          style="max-width: 90px", id=c.key, title=tip)
+    elif c.widget == "select":
+        v3.VSelect(v_model=(c.key, o.default), items=(c.key + "_items", c.items()), label=c.label, density="compact",
+                   hide_details=True, id=c.key, title=tip)
+    elif c.widget == "switch":
+        v3.VSwitch(v_model=(c.key, o.default), label=c.label, density="compact", hide_details=True, id=c.key,
+                   title=tip, color="primary")
+    else:
+        v3.VTextField(v_model=(c.key, to_page(o, o.default)), label=c.label, density="compact", hide_details=True,
+                      id=c.key, title=tip)
+
+
+def _upload_parts(upload: Any) -> tuple[str, bytes | None]:
+    """(name, bytes) of what a file input sent (trame's ClientFile layout)."""
+    if isinstance(upload, list):
+        upload = upload[0] if upload else {}
+    if not isinstance(upload, dict):
+        return "upload", None
+    content = upload.get("content")
+    if isinstance(content, list):
+        content = b"".join(content)
+    return str(upload.get("name") or "upload"), bytes(content) if isinstance(content, (bytes, bytearray)) else None
+
+
+def main() -> int:
+    """One session process: settings from the environment (see the docstring), the port on
+    stdout (`PORT n`) once it serves."""
+    settings = json.loads(os.environ.get(ENV, "{}"))
+    path = settings.get("mesh")
+    mesh = load_any(path) if path else None
+    session = Session(mesh)
+    if path:
+        session.mesh_name = session.page.mesh_name = os.path.basename(path)
+    session.server.controller.on_server_ready.add(lambda **_: print(f"PORT {session.server.port}", flush=True))
+    session.start(host=settings.get("host", "127.0.0.1"), port=0, idle=int(settings.get("idle", 30)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
