@@ -10,6 +10,8 @@ BIN     := $(VENV)/bin
 SYSPKGS := xvfb libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 \
            libxcb-xinerama0 libxcb-shape0 libxcb-randr0 libxcb-xkb1 libxkbcommon-x11-0 libxcb-cursor0 \
            xdotool openbox
+# Chromium and its WebDriver, for the tests that drive the web page (shading-lab web) with Selenium
+WEBPKGS := chromium chromium-driver
 
 # ParaView with MPI (its own Python 3 and NumPy) and the MPI launcher, for make test-paraview
 PVPKGS  := paraview openmpi-bin
@@ -20,7 +22,7 @@ venv:
 	@sh tools/venv.sh $(VENV) $(PY)
 
 sysdeps:
-	@sh tools/sysdeps.sh $(SYSPKGS)
+	@sh tools/sysdeps.sh $(SYSPKGS) $(WEBPKGS)
 
 # The window on the bundled teapot.  Without a display (or without Qt's libraries) shading-lab
 # says so, writes build/teapot.png and prints the HW#21 report.
