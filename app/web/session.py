@@ -11,6 +11,7 @@ host, idle), so that trame's own argument parser sees no option of ours.
 """
 from __future__ import annotations
 
+import asyncio
 import json
 import os
 import sys
@@ -18,7 +19,7 @@ from typing import Any
 
 from trame.app import get_server
 from trame.ui.vuetify3 import SinglePageWithDrawerLayout
-from trame.widgets import html
+from trame.widgets import client, html
 from trame.widgets import vtk as vtk_widgets
 from trame.widgets import vuetify3 as v3
 from vtkmodules.vtkCommonCore import vtkCommand
@@ -50,6 +51,7 @@ __all__ = ["Session", "main", "ENV"]
 
 ENV = "SHADING_LAB_WEB_SESSION"
 VIEW_SIZE = (800, 600)
+MOUNT_DELAY = 1.0       # seconds from the page's mounting to the remote view's
 
 
 class Session:
@@ -155,6 +157,16 @@ class Session:
         if self._remote is not None:
             self._remote.update()
 
+    def _mounted(self, **_: Any) -> None:
+        """The page is up: mount the remote view once its layout has settled.  A remote view
+        waits, as it mounts, for a frame of exactly its size then; had its box changed size
+        since (the drawer and the toolbar taking their places), it would wait for ever."""
+        asyncio.get_event_loop().call_later(MOUNT_DELAY, self._show_view)
+
+    def _show_view(self) -> None:
+        with self.page:
+            self.page.view_ready = True
+
     # -- actions ---------------------------------------------------------------
     def add_light(self) -> None:
         if len(self.state.lights) < MAX_LIGHTS:
@@ -223,6 +235,7 @@ class Session:
         server.state.mesh_name = self.mesh_name
         with SinglePageWithDrawerLayout(server) as layout:
             layout.title.set_text("Shading Lab")
+            layout.footer.hide()
             with layout.toolbar:
                 v3.VSpacer()
                 html.Span("{{ mesh_name }}", classes="mx-2")
@@ -260,8 +273,10 @@ class Session:
             with layout.content:
                 with v3.VContainer(fluid=True, classes="pa-0 fill-height"):
                     self._remote = vtk_widgets.VtkRemoteView(self.window, ref="view", interactive_ratio=1,
+                                                             v_if=("view_ready", False),
                                                              still_quality=100, interactive_quality=80)
                     ctrl.view_update = self._remote.update
+                    client.ClientTriggers(mounted=self._mounted)
         return layout
 
     def start(self, host: str = "127.0.0.1", port: int = 0, idle: int = 0, **kwargs: Any):

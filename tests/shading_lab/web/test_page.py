@@ -1,0 +1,111 @@
+"""The page in a real browser (headless Chromium through Selenium): the teapot drawn in the
+canvas's pixels, the ks slider changing the picture where the specular term lives, two tabs
+independent, the picture and state downloads equal to `shading-lab render --state`, uploads."""
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from meshio_course import read
+from meshio_course.resources import TEAPOT
+from shading_lab.core.state import ShadingState
+from shading_lab.render.headless import render_image
+
+from .conftest import ENV, canvas_pixels, drawn_canvas, new_frame, page_value, set_page_value, wait_for
+
+pytestmark = pytest.mark.slow
+
+
+def _open_tab(browser, url: str) -> str:
+    """A new tab on `url` (a new session); its window handle."""
+    browser.switch_to.new_window("tab")
+    browser.get(url)
+    return browser.current_window_handle
+
+
+def _silhouette(img: np.ndarray, background=(0.1, 0.1, 0.12)) -> np.ndarray:
+    bg = np.round(np.array(background) * 255)
+    return np.abs(img.astype(float) - bg).max(axis=2) > 12
+
+
+def _ks_thumb(browser):
+    return browser.find_element("xpath", "//label[@id='s_ks']/ancestor::div[contains(@class,'v-slider')][1]"
+                                         "//div[@role='slider']")
+
+
+def test_the_page_draws_the_teapot_as_shading_lab_render_does(browser, web_server):
+    _open_tab(browser, web_server.url)
+    img = drawn_canvas(browser)
+    h, w = img.shape[:2]
+    expected = render_image(read(TEAPOT), ShadingState(), (w, h))
+    shown, wanted = _silhouette(img), _silhouette(expected)
+    # the same silhouette (a few edge pixels may differ) and the same colours inside it
+    assert wanted.sum() > 0.1 * w * h
+    assert (shown != wanted).mean() < 0.01
+    both = shown & wanted
+    assert np.abs(img[both].astype(int) - expected[both]).mean() < 3.0
+
+
+def test_moving_ks_changes_the_canvas_where_the_specular_term_lives(browser, web_server):
+    from selenium.webdriver.common.keys import Keys
+    _open_tab(browser, web_server.url)
+    before = drawn_canvas(browser)
+    h, w = before.shape[:2]
+    _ks_thumb(browser).send_keys(Keys.HOME)          # ks: 0.5 -> 0
+    wait_for(lambda: page_value(browser, "s_ks") == 0, 30, what="ks = 0 in the page")
+    after = new_frame(browser, before)
+    # where the specular term lives: its picture alone, on black (it adds at most a few levels elsewhere)
+    alone = render_image(read(TEAPOT), ShadingState(terms="specular", background=(0, 0, 0)), (w, h))
+    specular = alone.max(axis=2) > 6
+    changed = np.abs(after.astype(int) - before).max(axis=2) > 8
+    assert specular.sum() > 50 and changed.sum() > 50
+    # what changed is the specular term: nearly all of it inside where the term is bright
+    assert (changed & specular).sum() >= 0.9 * changed.sum()
+    assert (changed & specular).sum() >= 0.5 * specular.sum()
+
+
+def test_two_tabs_keep_their_own_state(browser, web_server):
+    first = _open_tab(browser, web_server.url)
+    one = drawn_canvas(browser)
+    second = _open_tab(browser, web_server.url)
+    two = drawn_canvas(browser)
+    set_page_value(browser, "s_terms", "diffuse")
+    wait_for(lambda: page_value(browser, "s_terms") == "diffuse", 30)
+    changed = new_frame(browser, two)
+    browser.switch_to.window(first)
+    assert page_value(browser, "s_terms") == "all"
+    assert np.abs(canvas_pixels(browser).astype(int) - one).max() <= 8
+    browser.switch_to.window(second)
+    assert np.abs(canvas_pixels(browser).astype(int) - changed).max() <= 8
+
+
+def _downloaded(browser, name: str):
+    path = browser.download_dir / name
+    return wait_for(lambda: path if path.exists() and path.stat().st_size > 0 else None, 60,
+                    what=f"the download {name}")
+
+
+def test_the_downloaded_picture_is_shading_lab_render_of_the_downloaded_state(browser, web_server, tmp_path):
+    _open_tab(browser, web_server.url)
+    drawn_canvas(browser)
+    set_page_value(browser, "s_kd", 0.4)
+    set_page_value(browser, "s_specular", "blinn")
+    set_page_value(browser, "picture_width", 320)
+    set_page_value(browser, "picture_height", 200)
+    wait_for(lambda: page_value(browser, "s_specular") == "blinn", 30)
+    browser.find_element("id", "download_state").click()
+    state_file = _downloaded(browser, "state.json")
+    browser.find_element("id", "download_png").click()
+    picture = np.asarray(Image.open(_downloaded(browser, "shading-lab.png")).convert("RGB"))
+    assert ShadingState.load(state_file).kd == 0.4 and ShadingState.load(state_file).specular == "blinn"
+    out = tmp_path / "cli.png"
+    r = subprocess.run([sys.executable, "-m", "shading_lab", "render", "--state", str(state_file), "-o", str(out),
+                        "--size", "320x200"], env=ENV, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    cli = np.asarray(Image.open(out).convert("RGB"))
+    assert picture.shape == cli.shape == (200, 320, 3)
+    assert np.abs(picture.astype(int) - cli).max() <= 1
