@@ -26,7 +26,14 @@ INSTALL = "pip install 'shading-lab[web]'"
 
 def missing_extra() -> list[str]:
     """The modules of the `web` extra that cannot be imported here."""
-    return [name for name in NEEDS if importlib.util.find_spec(name) is None]
+    return [name for name in NEEDS if not _found(name)]
+
+
+def _found(name: str) -> bool:
+    try:
+        return importlib.util.find_spec(name) is not None
+    except (ImportError, ValueError):        # a broken or blocked installation: not usable either
+        return False
 
 
 def build_parser() -> OneLineParser:
@@ -39,6 +46,8 @@ def build_parser() -> OneLineParser:
     p.add_argument("--host", default="127.0.0.1",
                    help="address to bind (default 127.0.0.1, this machine only; 0.0.0.0: every interface)")
     p.add_argument("--max-sessions", type=int, default=16, help="tabs served at once (default 16)")
+    p.add_argument("--idle", type=int, default=20, metavar="SECONDS",
+                   help="a tab's session stops this long after its last client left (default 20)")
     return p
 
 
@@ -55,6 +64,9 @@ def main(argv: list[str] | None = None) -> int:
     if not 0 <= args.port <= 65535:
         print(f"shading-lab: error: --port: expected 0 to 65535, got {args.port}", file=sys.stderr)
         return 2
+    if args.idle < 1:
+        print(f"shading-lab: error: --idle: expected at least 1 second, got {args.idle}", file=sys.stderr)
+        return 2
     if args.max_sessions < 1:
         print(f"shading-lab: error: --max-sessions: expected at least 1, got {args.max_sessions}", file=sys.stderr)
         return 2
@@ -65,7 +77,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"shading-lab: error: {text}", file=sys.stderr)
         return 2
     from ..web.launcher import serve  # trame and aiohttp: only for this command
-    return serve(args.file, args.host, args.port, args.max_sessions)
+    return serve(args.file, args.host, args.port, args.max_sessions, args.idle)
 
 
 if __name__ == "__main__":

@@ -135,9 +135,9 @@ async def _serve(launcher: Launcher, port: int, ready: asyncio.Event | None = No
         await runner.cleanup()
 
 
-def serve(mesh: str, host: str = "127.0.0.1", port: int = 8080, max_sessions: int = 16) -> int:
+def serve(mesh: str, host: str = "127.0.0.1", port: int = 8080, max_sessions: int = 16, idle: int = IDLE) -> int:
     """Serve until Ctrl-C or SIGTERM; 130 then (2 when the address cannot be bound)."""
-    launcher = Launcher(os.path.abspath(mesh), host, max_sessions)
+    launcher = Launcher(os.path.abspath(mesh), host, max_sessions, idle)
     try:
         asyncio.run(_serve(launcher, port))
     except OSError as e:
