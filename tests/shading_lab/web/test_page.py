@@ -109,3 +109,23 @@ def test_the_downloaded_picture_is_shading_lab_render_of_the_downloaded_state(br
     cli = np.asarray(Image.open(out).convert("RGB"))
     assert picture.shape == cli.shape == (200, 320, 3)
     assert np.abs(picture.astype(int) - cli).max() <= 1
+
+
+def test_uploads_a_good_mesh_and_keeps_it_on_a_bad_one(browser, web_server, tmp_path):
+    _open_tab(browser, web_server.url)
+    before = drawn_canvas(browser)
+    assert "Box length in x-direction: 182.723" in browser.find_element("id", "report").text
+    good, bad = tmp_path / "tri.txt", tmp_path / "bad.obj"
+    good.write_bytes(b"3 1\n0 0 0\n2 0 0\n0 1 0\n0 1 2\n")
+    bad.write_bytes(b"v 0 0 0\nf 1 2 9\n")
+    browser.find_element("id", "mesh_upload").send_keys(str(good))
+    wait_for(lambda: page_value(browser, "mesh_name") == "tri.txt", 60, what="the uploaded mesh")
+    wait_for(lambda: "Box length in x-direction: 2" in browser.find_element("id", "report").text, 30)
+    triangle = new_frame(browser, before)
+    browser.find_element("id", "mesh_upload").send_keys(str(bad))
+    error = wait_for(lambda: page_value(browser, "error") or None, 60, what="the upload's error")
+    assert error.startswith("bad.obj") and "\n" not in error and str(tmp_path) not in error
+    assert wait_for(lambda: browser.find_element("id", "error").text or None, 30) == error
+    assert page_value(browser, "mesh_name") == "tri.txt"            # the previous model stays
+    assert "Box length in x-direction: 2" in browser.find_element("id", "report").text
+    assert np.abs(canvas_pixels(browser).astype(int) - triangle).max() <= 8
