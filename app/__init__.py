@@ -6,7 +6,16 @@ what is shaded, the Phong formula; NumPy only) <- `render` (the VTK scene, headl
 pictures, level of detail, tessellation, overlays, images) <- `qt` (the window and its
 panels) <- `cli` (the `shading-lab` command).  `oracle` is the NumPy reference renderer
 beside `render`: it builds on the core alone.  docs/architecture.md maps the files.
+`show()` is the lab in a Jupyter cell (`web.jupyter`, loaded on first use with trame).
 """
+from typing import Any
+
 from meshio_course import __version__
 
-__all__ = ["__version__"]
+__all__ = ["__version__", "show"]
+
+
+def show(mesh: Any = None, state: Any = None, **options: Any) -> Any:
+    """The lab in a Jupyter cell: a new, independent `web.jupyter.LabView` (docs/web.md)."""
+    from .web.jupyter import show as show_lab  # trame: only when a notebook asks for it
+    return show_lab(mesh, state, **options)

@@ -22,6 +22,8 @@ PACKAGES = {"meshio_course": ROOT / "meshio_course", "meshio_course.resources": 
             "shading_lab": ROOT / "app", "shading_lab.docs": ROOT / "docs"}
 # shading_lab's layers, lowest first; a module may import its own layer and those below
 LAYERS = {"docs": 0, "core": 0, "render": 1, "paraview": 1, "qt": 2, "web": 2, "cli": 3}
+# the package's one import from above: `shading_lab.show()` loads the notebook front-end on first use
+ROOT_MAY_DEFER = "shading_lab.web.jupyter"
 # the two front-ends share a layer and never import each other
 FRONT_ENDS = ("qt", "web")
 # ParaView's module runs inside ParaView's Python, without this project's VTK scene: it may
@@ -49,7 +51,8 @@ MESHIO_LAYERS = {
 # load and that the module's docstring says it loads on first use
 DEFERRED = ("numba", "sympy", "pyvista", "PIL", "PySide6", "vtkmodules.vtkIO", "vtkmodules.vtkCommonCore",
             "meshio_course.normals._kernels", "meshio_course.course.compiled", "shading_lab.render._cull_kernels",
-            "shading_lab.qt.window", "shading_lab.web.launcher", "concurrent.futures")
+            "shading_lab.qt.window", "shading_lab.web.launcher", "shading_lab.web.jupyter",
+            "concurrent.futures")
 
 
 def _modules() -> dict[str, Path]:
@@ -238,9 +241,11 @@ def _downward_violations(name: str, source: str | None = None) -> list[str]:
     """The imports of shading_lab module `name` that break its layers."""
     mine = _layer(name)
     bad = []
-    for mod, line, _, _ in _imports(name, source):
+    for mod, line, nested, _ in _imports(name, source):
         target = _project_target(mod)
         if target is None or not target.startswith("shading_lab"):
+            continue
+        if name == "shading_lab" and nested and target == ROOT_MAY_DEFER:
             continue
         theirs = _layer(target)
         if theirs is None or mine is None or theirs > mine:
