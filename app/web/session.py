@@ -46,6 +46,7 @@ from .panel import (
     log_value,
     to_page,
 )
+from .readout import HINT, probe_at, readout_lines
 
 __all__ = ["Session", "main", "ENV"]
 
@@ -119,6 +120,7 @@ class Session:
     def _bind(self) -> None:
         p = self.page
         p.error = ""
+        p.readout = HINT
         p.report = "\n".join(report_lines(self.mesh))
         p.light_index = 0
         p.picture_width, p.picture_height = 800, 600
@@ -168,6 +170,18 @@ class Session:
             self.page.view_ready = True
 
     # -- actions ---------------------------------------------------------------
+    def on_click(self, event: Any = None) -> None:
+        """A click on the view: the readout of the pixel clicked (the event's position counts
+        rows from the bottom, in the view's pixels)."""
+        if not isinstance(event, dict) or "position" not in event:
+            return
+        w, h = self.scene.viewport_size
+        size = event.get("size") or [w, h]
+        x = float(event["position"]["x"]) * w / max(float(size[0]), 1.0)
+        y_up = float(event["position"]["y"]) * h / max(float(size[1]), 1.0)
+        probe = probe_at(self.scene, x, h - 1 - y_up)
+        self.page.readout = "\n".join(readout_lines(probe, self.state))
+
     def add_light(self) -> None:
         if len(self.state.lights) < MAX_LIGHTS:
             self.state.update(lights=(*self.state.lights, Light()))
@@ -268,12 +282,16 @@ class Session:
                             click="utils.download('shading-lab.png', trigger('picture'), 'image/png')")
                     v3.VBtn("Download state", id="download_state",
                             click="utils.download('state.json', trigger('state_file'), 'application/json')")
+                    html.Div("Picked point", classes="text-subtitle-1 mt-2")
+                    html.Pre("{{ readout }}", id="readout", style="font-size: 11px; white-space: pre-wrap")
                     html.Div("HW#21 report", classes="text-subtitle-1 mt-2")
                     html.Pre("{{ report }}", id="report", style="font-size: 11px; white-space: pre-wrap")
             with layout.content:
                 with v3.VContainer(fluid=True, classes="pa-0 fill-height"):
                     self._remote = vtk_widgets.VtkRemoteView(self.window, ref="view", interactive_ratio=1,
                                                              v_if=("view_ready", False),
+                                                             enable_picking=True, picking_modes=("modes", ["click"]),
+                                                             click=(self.on_click, "[$event]"),
                                                              still_quality=100, interactive_quality=80)
                     ctrl.view_update = self._remote.update
                     client.ClientTriggers(mounted=self._mounted)

@@ -129,3 +129,16 @@ def test_uploads_a_good_mesh_and_keeps_it_on_a_bad_one(browser, web_server, tmp_
     assert page_value(browser, "mesh_name") == "tri.txt"            # the previous model stays
     assert "Box length in x-direction: 2" in browser.find_element("id", "report").text
     assert np.abs(canvas_pixels(browser).astype(int) - triangle).max() <= 8
+
+
+def test_a_click_on_the_teapot_shows_the_readout(browser, web_server):
+    from selenium.webdriver.common.action_chains import ActionChains
+    _open_tab(browser, web_server.url)
+    drawn_canvas(browser)
+    assert page_value(browser, "readout").startswith("Click the surface")
+    view = browser.find_element("css selector", ".v-main canvas")
+    ActionChains(browser).move_to_element(view).click().perform()        # the middle of the teapot
+    text = wait_for(lambda: (t := page_value(browser, "readout")) and t.startswith("p = (") and t, 60,
+                    what="the readout")
+    assert "light 0: l = (" in text and "\n  r = (" in text and "\nI = (" in text
+    assert "p = (" in browser.find_element("id", "readout").text
