@@ -82,7 +82,8 @@ class Session:
 
     # -- the state and the page --------------------------------------------------
     @property
-    def page(self):
+    def page(self) -> Any:
+        """The trame state of the page (its keys: the controls, error, report, readout, ...)."""
         return self.server.state
 
     def _follow_size(self, *_: object) -> None:
@@ -239,7 +240,7 @@ class Session:
         return self.server.protocol.addAttachment(files.state_json(self.state).encode())
 
     # -- the page ----------------------------------------------------------------
-    def build_page(self):
+    def build_page(self) -> Any:
         server, ctrl = self.server, self.server.controller
         server.trigger("picture")(self.picture)
         server.trigger("state_file")(self.state_file)
@@ -297,7 +298,7 @@ class Session:
                     client.ClientTriggers(mounted=self._mounted)
         return layout
 
-    def start(self, host: str = "127.0.0.1", port: int = 0, idle: int = 0, **kwargs: Any):
+    def start(self, host: str = "127.0.0.1", port: int = 0, idle: int = 0, **kwargs: Any) -> Any:
         """Serve the page (blocking unless kwargs say otherwise); `idle` seconds without a
         client stop it (0: never)."""
         return self.server.start(host=host, port=port, open_browser=False, show_connection_info=False,
