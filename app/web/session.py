@@ -207,6 +207,14 @@ class Session:
         self.page.mesh_name = name
         self.push()
 
+    def _mesh_uploaded(self, mesh_upload: Any = None, **_: Any) -> None:
+        if mesh_upload:
+            self.upload_mesh(mesh_upload)
+
+    def _state_uploaded(self, state_upload: Any = None, **_: Any) -> None:
+        if state_upload:
+            self.upload_state(state_upload)
+
     def upload_mesh(self, upload: Any) -> None:
         name, content = _upload_parts(upload)
         try:
@@ -244,9 +252,8 @@ class Session:
         server, ctrl = self.server, self.server.controller
         server.trigger("picture")(self.picture)
         server.trigger("state_file")(self.state_file)
-        server.state.change("mesh_upload")(lambda mesh_upload=None, **_: mesh_upload and self.upload_mesh(mesh_upload))
-        server.state.change("state_upload")(lambda state_upload=None, **_: state_upload
-                                            and self.upload_state(state_upload))
+        server.state.change("mesh_upload")(self._mesh_uploaded)
+        server.state.change("state_upload")(self._state_uploaded)
         server.state.mesh_name = self.mesh_name
         with SinglePageWithDrawerLayout(server) as layout:
             layout.title.set_text("Shading Lab")
