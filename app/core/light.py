@@ -57,6 +57,9 @@ def make_light(value: Any, where: str = "light") -> Light:
     light = Light(**clean)
     if light.spot and not light.positional:
         raise ShadingStateError(f"{where}.spot: a spotlight must be positional (a point at q)")
+    if not light.positional and not any(light.position):
+        raise ShadingStateError(f"{where}.position: a directional light shines from q toward the origin, "
+                                "so q must not be (0, 0, 0)")
     return light
 
 

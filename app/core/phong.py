@@ -8,7 +8,8 @@ over the lights that are on, with Ka, Kd, Ks the strengths times their tints
 (`ShadingState.coefficients`) and
 
 * l_i = (q_i - p)/|q_i - p| for a positional light (l = n when p sits on the light),
-  q_i/|q_i| for a directional one ("from q toward the origin"; +z when q = 0);
+  q_i/|q_i| for a directional one ("from q toward the origin"; `make_light`
+  refuses q = 0 there, +z when a Light is built around that check);
 * att_i = 1 / (a + b d + c d^2), d = |q_i - p|, for a positional light, 1 for a directional one;
 * spot_i = max(-l_i.s, 0)^e inside the cone (-l_i.s >= cos theta), 0 outside, s the unit axis;
   1 for a light that is not a spot;

@@ -68,6 +68,7 @@ def test_light_zero_aliases_change_light_zero_and_notify_both_names():
     ([{}, {}, {"spot_cutoff": 120}], "lights[2].spot_cutoff: expected a number in [0, 90]"),
     ([{"spot": True, "positional": False}], "lights[0].spot: a spotlight must be positional"),
     ([{"spot_direction": (0, 0, 0)}], "lights[0].spot_direction: expected a direction"),
+    ([{}, {"positional": False, "position": (0, 0, 0)}], "lights[1].position: a directional light shines"),
     ([{"colour": (1, 1, 1)}], "lights[0]: unknown field 'colour'"),
     ([{"ld": (1, 1)}], "lights[0].ld: expected three numbers"),
     ([{}] * (MAX_LIGHTS + 1), f"lights: expected 1 to {MAX_LIGHTS} lights, got {MAX_LIGHTS + 1}"),
@@ -91,6 +92,19 @@ def test_a_bad_light_in_a_state_file_names_the_file_light_and_field(tmp_path):
     with pytest.raises(ShadingStateError) as e:
         ShadingState.load(path)
     assert str(e.value).startswith(f"{path}: lights[1].spot_exponent: expected a number")
+
+
+def test_a_directional_light_at_the_origin_in_a_state_file_is_refused(tmp_path):
+    """l = q/|q| is undefined at q = (0, 0, 0): the file is refused, not drawn as if lit from +z."""
+    path = tmp_path / "zero.json"
+    path.write_text(json.dumps({"lights": [{"position": [0, 0, 0], "positional": False}]}))
+    with pytest.raises(ShadingStateError) as e:
+        ShadingState.load(path)
+    assert str(e.value).startswith(f"{path}: lights[0].position: a directional light")
+    path.write_text(json.dumps({"light_position": [0, 0, 0], "light_positional": False}))
+    with pytest.raises(ShadingStateError, match="lights.0..position: a directional light"):
+        ShadingState.load(path)
+    assert ShadingState(lights=[{"position": (0, 0, 0)}]).lights[0].positional     # a point light may sit there
 
 
 # --------------------------------------------------------------------------- the command
