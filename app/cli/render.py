@@ -14,6 +14,7 @@ come from the declarations in `core/options.py`.
 from __future__ import annotations
 
 import dataclasses
+import os
 import sys
 from typing import Any
 
@@ -36,6 +37,7 @@ _ALIASES = {"interpolation": ["--interp"], "normals_source": ["--normals"], "cam
 # the options of light 0 under their names from before --light was repeatable
 _LIGHT0_OPTIONS = ("la", "ld", "ls", "light_positional")
 _SPEC_KEYS = {o.spec_key: name for name, o in LIGHT_OPTIONS.items() if o.spec_key}
+_CONE = ("spot_cutoff", "spot_exponent")     # what only a spotlight uses
 _SPEC_WORDS = {"directional": ("positional", False), "positional": ("positional", True),
                "off": ("on", False), "on": ("on", True)}
 
@@ -94,14 +96,19 @@ def parse_light(text: str, base: Light, index: int) -> Light:
                 fields[name] = float(fields[name])
             except ValueError:
                 raise ShadingStateError(f"{where}: {name}: expected a number, got {fields[name]!r}") from None
-    return make_light({**dataclasses.asdict(base), **fields}, f"lights[{index}]")
+    light = make_light({**dataclasses.asdict(base), **fields}, f"lights[{index}]")
+    cone = [LIGHT_OPTIONS[n].spec_key + "=" for n in _CONE if n in fields]
+    if cone and not light.spot:
+        raise ShadingStateError(f"{where}: {' and '.join(cone)} shape a spotlight's cone, and this light is "
+                                "not one: add :spot=sx,sy,sz (the cone's axis)")
+    return light
 
 
 def build_parser() -> OneLineParser:
     p = OneLineParser(prog="shading-lab render", error_name="shading-lab",
                       description="Render a mesh offscreen with the Phong model and save PNG/JPEG/TIFF.")
     p.add_argument("--version", action="version", version=f"shading-lab {__version__}")
-    p.add_argument("file", metavar="FILE", nargs="?", default=str(TEAPOT),
+    p.add_argument("file", metavar="FILE", nargs="?", default=None,
                    help="mesh: course format, OBJ, PLY, STL, VTP, VTK (default: the bundled teapot)")
     p.add_argument("-o", "--output", required=True, help="picture to write (.png, .jpg, .tif)")
     p.add_argument("--size", default="800x600", help="WIDTHxHEIGHT in pixels (default 800x600)")
@@ -136,6 +143,13 @@ def main(argv: list[str] | None = None) -> int:
         if not (args.scale > 0 and args.scale * max(size) <= MAX_SIZE):
             raise UsageError(f"--scale: expected a positive number keeping the picture under {MAX_SIZE} px, "
                          f"got {args.scale:g}")
+        if args.surface and args.file is not None:
+            raise UsageError(f"--surface {args.surface} renders a built-in surface: it cannot be given with "
+                             f"the file {args.file}")
+        if args.level is not None and not args.surface:
+            raise UsageError("--level: the tessellation level of a built-in surface: use it with --surface NAME")
+        if os.path.isdir(args.output):
+            raise UsageError(f"{args.output}: is a folder, not a file name")
         if args.transparent and not format_for(args.output)[1]:
             raise UsageError(f"{args.output}: JPEG cannot store transparency; use .png or .tiff")
         state = ShadingState.load(args.state) if args.state else ShadingState()
@@ -156,9 +170,12 @@ def main(argv: list[str] | None = None) -> int:
         if args.surface:
             levels = LADDERS[args.surface][0]
             level = levels[-1] if args.level is None else args.level
-            mesh = mesher(args.surface)(level)
+            try:
+                mesh = mesher(args.surface)(level)
+            except ValueError as e:
+                raise UsageError(f"--level {level} for --surface {args.surface}: {_one_line(e)}") from None
         else:
-            mesh = load_any(args.file)
+            mesh = load_any(args.file or str(TEAPOT))
         image = render_image(mesh, state, size, args.scale, args.transparent, fxaa=args.fxaa)
         save_image(args.output, image)
     except (UsageError, ShadingStateError, ImageSaveError) as e:
