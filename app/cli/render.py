@@ -30,6 +30,7 @@ from ..render.headless import MAX_SIZE, render_image
 from ..render.images import ImageSaveError, format_for, save_image
 from ..render.tessellation import LADDERS, mesher
 from .args import UsageError, parse_size
+from .topics import add_help_topic
 
 __all__ = ["build_parser", "main", "parse_light", "shading_options"]
 
@@ -116,16 +117,28 @@ def build_parser() -> OneLineParser:
     p.add_argument("--transparent", action="store_true", help="transparent background (PNG/TIFF)")
     p.add_argument("--fxaa", action="store_true", help="smooth edges with FXAA")
     p.add_argument("--surface", choices=sorted(LADDERS), help="render this built-in exact surface, not FILE")
-    p.add_argument("--level", type=int, help="--surface: the tessellation level (see docs/lod.md)")
+    p.add_argument("--level", type=int, help="with --surface: the tessellation level (default: the finest of "
+                                             "the surface's automatic ladder; --help-topic lod)")
     p.add_argument("--state", help="a shading state JSON file (options below override it)")
     p.add_argument("--light", action="append", metavar="SPEC", default=[],
                    help=f"light 0, 1, ... (up to {MAX_LIGHTS}): x,y,z[:ld=r,g,b][:ls=..][:la=..][:att=a,b,c]"
                         "[:spot=sx,sy,sz][:cutoff=deg][:exponent=e][:directional][:off]")
     p.add_argument("--directional", action="store_true", help="light 0 is directional (from q)")
-    for name, (_, text) in shading_options().items():
+    for name, (option, text) in shading_options().items():
         flags = ["--" + name.replace("_", "-")] + _ALIASES.get(name, [])
-        p.add_argument(*flags, dest="f_" + name, metavar="V", default=None, help=text.replace("%", "%%"))
+        p.add_argument(*flags, dest="f_" + name, metavar=_metavar(option), default=None,
+                       help=text.replace("%", "%%"))
+    add_help_topic(p)
     return p
+
+
+def _metavar(option: Option) -> str:
+    """What the usage line shows for an option's value: its declared choices, else its kind."""
+    if option.kind == "choice":
+        return "{" + ",".join(map(str, option.choices)) + "}"
+    if option.kind == "flag":
+        return "{true,false}"
+    return {"number": "N", "color": "R,G,B"}.get(option.kind, "X,Y,Z")
 
 
 def _one_line(e: BaseException) -> str:

@@ -22,6 +22,7 @@ from ..core.state import ShadingState
 from ..qt.display import display_available, platform_problem
 from ..render.headless import render_image
 from ..render.images import save_image
+from .topics import add_help_topic
 
 __all__ = ["main", "build_parser", "headless"]
 
@@ -66,15 +67,25 @@ def headless(path: str, output: str | None, why: str) -> int:
     return 0
 
 
+# each command of COMMANDS (main.py): what its usage line shows after its name, and what it does
+SUBCOMMANDS = {"render": ("[FILE ...] -o OUT [options]", "an offscreen picture, no window"),
+               "paraview": ("[FILE] -o OUT.png [options]", "the same picture drawn by ParaView's pvbatch")}
+
+
 def build_parser() -> OneLineParser:
     p = OneLineParser(prog="shading-lab", description="Shading Lab: the Phong model on a mesh, live.",
-                      epilog="`shading-lab render FILE -o out.png ...` renders without a window; "
-                             "`shading-lab paraview FILE -o out.png ...` renders it with ParaView.")
+                      epilog="commands: " + "; ".join(f"`shading-lab {name}`: {what}" for name, (_, what)
+                                                       in SUBCOMMANDS.items())
+                             + " (`shading-lab COMMAND --help` for each).")
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
-    p.add_argument("file", nargs="?", default=str(TEAPOT),
+    p.add_argument("file", metavar="FILE", nargs="?", default=str(TEAPOT),
                    help="mesh to open (course format, OBJ, PLY, STL, VTP, VTK); default: the bundled teapot")
     p.add_argument("--settings", metavar="INI", help="settings file to use instead of the per-user one")
     p.add_argument("-o", "--output", metavar="PNG", help="where the no-window fallback writes its render")
+    add_help_topic(p)
+    usage = p.format_usage().removeprefix("usage: ").rstrip("\n")
+    p.usage = "\n       ".join([usage.replace("%", "%%")]
+                               + [f"%(prog)s {name} {args}" for name, (args, _) in SUBCOMMANDS.items()])
     return p
 
 
