@@ -13,12 +13,17 @@ come from the declarations in `core/options.py`.
 """
 from __future__ import annotations
 
+import argparse
 import dataclasses
+import functools
+import json
 import os
 import sys
+import time
+from pathlib import Path
 from typing import Any
 
-from meshio_course.cli.args import OneLineParser, glue_negative_values
+from meshio_course.cli.args import OneLineParser, glue_negative_values, quiet_broken_pipe
 from meshio_course.convert import load_any
 from meshio_course.resources import TEAPOT
 
@@ -26,10 +31,12 @@ from .. import __version__
 from ..core.light import Light, make_light
 from ..core.options import LIGHT_OPTIONS, STATE_OPTIONS, Option
 from ..core.state import LIGHT0_ALIASES, MAX_LIGHTS, ShadingState, ShadingStateError
-from ..render.headless import MAX_SIZE, render_image
+from ..render.contact_sheet import contact_sheet, thumbnail
+from ..render.headless import MAX_SIZE
 from ..render.images import ImageSaveError, format_for, save_image
 from ..render.tessellation import LADDERS, mesher
 from .args import UsageError, parse_size
+from .render_batch import Input, Picture, check_output, combinations, draw, output_names, parse_sweep, swept_label
 from .topics import add_help_topic
 
 __all__ = ["build_parser", "main", "parse_light", "shading_options"]
@@ -109,9 +116,18 @@ def build_parser() -> OneLineParser:
     p = OneLineParser(prog="shading-lab render", error_name="shading-lab",
                       description="Render a mesh offscreen with the Phong model and save PNG/JPEG/TIFF.")
     p.add_argument("--version", action="version", version=f"shading-lab {__version__}")
-    p.add_argument("file", metavar="FILE", nargs="?", default=None,
-                   help="mesh: course format, OBJ, PLY, STL, VTP, VTK (default: the bundled teapot)")
-    p.add_argument("-o", "--output", required=True, help="picture to write (.png, .jpg, .tif)")
+    p.add_argument("file", metavar="FILE", nargs="*",
+                   help="mesh: course format, OBJ, PLY, STL, VTP, VTK (default: the bundled teapot); several "
+                        "render one after the other in one window")
+    p.add_argument("-o", "--output", metavar="OUT", required=True,
+                   help="picture to write (.png, .jpg, .tif); for several pictures a pattern with the fields "
+                        "{stem}, {name}, {index} and each swept option, such as 'out/{stem}-{shininess}.png'")
+    p.add_argument("--sweep", action="append", metavar="NAME=V1,V2,...", default=[],
+                   help="one picture per value of the option NAME (any shading option, or light); values "
+                        "of colours, points and lights are separated by ';'; several sweeps: their product")
+    p.add_argument("--contact-sheet", metavar="FILE", help="also write every picture, captioned, on one sheet")
+    p.add_argument("--json", action="store_true",
+                   help="print what was read and written, with sizes and seconds, as JSON on stdout")
     p.add_argument("--size", default="800x600", help="WIDTHxHEIGHT in pixels (default 800x600)")
     p.add_argument("--scale", type=float, default=1.0, help="multiply the size (default 1)")
     p.add_argument("--transparent", action="store_true", help="transparent background (PNG/TIFF)")
@@ -145,52 +161,148 @@ def _one_line(e: BaseException) -> str:
     return " ".join(str(e).split("\n")[0].split()) or type(e).__name__
 
 
+def _base_state(args: argparse.Namespace) -> tuple[ShadingState, dict[str, Any]]:
+    """The state of --state (or the default) and the updates the options make to it."""
+    state = ShadingState.load(args.state) if args.state else ShadingState()
+    if len(args.light) > MAX_LIGHTS:
+        raise UsageError(f"--light: at most {MAX_LIGHTS} lights, got {len(args.light)}")
+    lights = list(state.lights)
+    for i, spec in enumerate(args.light):
+        base = lights[i] if i < len(lights) else Light()
+        lights[i:i + 1] = [parse_light(spec, base, i)]
+    updates: dict[str, Any] = {"lights": lights}
+    for name, (option, _) in shading_options().items():
+        text = getattr(args, "f_" + name, None)
+        if text is not None:
+            updates[name] = _option_value(name, option, text)
+    if args.directional:
+        updates["light_positional"] = False
+    return state, updates
+
+
+def _swept_state(state: ShadingState, updates: dict[str, Any], combo: dict[str, str]) -> ShadingState:
+    """The state of one picture: `state` with the options' `updates`, then the sweeps' `combo`
+    (a bad value names its sweep)."""
+    out = state.copy()
+    out.update(**updates)
+    options = shading_options()
+    for name, text in combo.items():
+        try:
+            if name == "light":
+                out.update(lights=[parse_light(text, out.lights[0], 0), *out.lights[1:]])
+            else:
+                out.update(**{name: _option_value(name, options[name][0], text)})
+        except ShadingStateError as e:
+            raise UsageError(f"--sweep {name}={text}: {e}") from None
+    return out
+
+
+def _sweep_names() -> tuple[dict[str, str], set[str]]:
+    """(every name --sweep accepts -> its field, the fields whose values are lists of numbers)."""
+    known = {"light": "light"}
+    for name in shading_options():
+        for flag in ["--" + name.replace("_", "-"), *_ALIASES.get(name, [])]:
+            known[flag[2:]] = name
+    lists = {"light"} | {n for n, (o, _) in shading_options().items()
+                         if o.kind not in ("number", "choice", "flag")}
+    return known, lists
+
+
+def _inputs(args: argparse.Namespace) -> list[Input]:
+    if args.surface:
+        if args.file:
+            raise UsageError(f"--surface {args.surface} renders a built-in surface: it cannot be given with "
+                             f"the file {args.file[0]}")
+        name = args.surface
+        level = LADDERS[name][0][-1] if args.level is None else args.level
+
+        def surface() -> Any:
+            try:
+                return mesher(name)(level)
+            except ValueError as e:
+                raise UsageError(f"--level {level} for --surface {name}: {_one_line(e)}") from None
+        return [Input(f"--surface {name}", name, name, surface)]
+    if args.level is not None:
+        raise UsageError("--level: the tessellation level of a built-in surface: use it with --surface NAME")
+    out = []
+    for path in args.file or [str(TEAPOT)]:
+        os.stat(path)                   # a missing input is an error before any picture is drawn
+        out.append(Input(path, Path(path).stem, Path(path).name, functools.partial(load_any, path), path))
+    return out
+
+
+def plan(args: argparse.Namespace) -> tuple[list[Input], list[Picture], tuple[int, int]]:
+    """(the inputs, every picture, the pixel size) of the command `args`; every check that can be
+    made before drawing is made here (UsageError, ShadingStateError, OSError)."""
+    size = parse_size(args.size)
+    if not (args.scale > 0 and args.scale * max(size) <= MAX_SIZE):
+        raise UsageError(f"--scale: expected a positive number keeping the picture under {MAX_SIZE} px, "
+                         f"got {args.scale:g}")
+    pixels = (int(round(size[0] * args.scale)), int(round(size[1] * args.scale)))
+    inputs = _inputs(args)
+    state, updates = _base_state(args)
+    known, lists = _sweep_names()
+    sweeps = [parse_sweep(text, known, lists) for text in args.sweep]
+    for sweep in sweeps:
+        given = bool(args.light) if sweep.name == "light" else getattr(args, "f_" + sweep.name) is not None
+        if given:
+            raise UsageError(f"--sweep {sweep.name}: the option is also given on its own; give only the sweep")
+    combos = combinations(sweeps)
+    states = [_swept_state(state, updates, combo) for combo in combos]
+    names = output_names(args.output, inputs, combos)
+    if args.transparent:
+        for n in names + ([args.contact_sheet] if args.contact_sheet else []):
+            if not format_for(n)[1]:
+                raise UsageError(f"{n}: JPEG cannot store transparency; use .png or .tiff")
+    if args.contact_sheet:
+        check_output(args.contact_sheet, {os.path.realpath(i.path) for i in inputs if i.path})
+        if os.path.realpath(args.contact_sheet) in {os.path.realpath(n) for n in names}:
+            raise UsageError(f"--contact-sheet {args.contact_sheet}: is also a picture's name")
+    pictures = [Picture(i, names[i * len(combos) + k], states[k], combos[k])
+                for i in range(len(inputs)) for k in range(len(combos))]
+    return inputs, pictures, pixels
+
+
+def run(args: argparse.Namespace) -> dict[str, Any]:
+    """Draw and write every picture of `args` (and the contact sheet); what was read and written
+    (the --json record, documented in the shading page)."""
+    started = time.perf_counter()
+    inputs, pictures, pixels = plan(args)
+    read: list[dict[str, Any]] = []
+
+    def on_input(i: int, mesh: Any, seconds: float) -> None:
+        inp = inputs[i]
+        read.append({"path": inp.path, "surface": None if inp.path else inp.stem,
+                     "bytes": os.path.getsize(inp.path) if inp.path else None,
+                     "points": len(mesh.points), "faces": len(mesh.faces), "read_s": round(seconds, 6)})
+
+    written, thumbs = [], []
+    for d in draw(inputs, pictures, pixels, transparent=args.transparent, fxaa=args.fxaa, on_input=on_input):
+        h, w = d.image.shape[:2]
+        written.append({"path": d.picture.output, "input": d.picture.input, "width": w, "height": h,
+                        "bytes": os.path.getsize(d.picture.output), "swept": d.picture.swept,
+                        "render_s": round(d.render_s, 6), "write_s": round(d.write_s, 6)})
+        if args.contact_sheet:
+            thumbs.append(thumbnail(d.image))
+    sheet = None
+    if args.contact_sheet:
+        t = time.perf_counter()
+        image = contact_sheet(thumbs, [swept_label(p, inputs) for p in pictures])
+        save_image(args.contact_sheet, image)
+        sheet = {"path": args.contact_sheet, "width": image.shape[1], "height": image.shape[0],
+                 "bytes": os.path.getsize(args.contact_sheet), "write_s": round(time.perf_counter() - t, 6)}
+    return {"command": "shading-lab render", "version": __version__, "inputs": read, "pictures": written,
+            "contact_sheet": sheet, "seconds": round(time.perf_counter() - started, 6)}
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
-        args = build_parser().parse_args(glue_negative_values(argv))
+        args = build_parser().parse_intermixed_args(glue_negative_values(argv))
     except SystemExit as e:      # a usage error (already printed on one line), --help or --version
         return int(e.code or 0)
     try:
-        size = parse_size(args.size)
-        if not (args.scale > 0 and args.scale * max(size) <= MAX_SIZE):
-            raise UsageError(f"--scale: expected a positive number keeping the picture under {MAX_SIZE} px, "
-                         f"got {args.scale:g}")
-        if args.surface and args.file is not None:
-            raise UsageError(f"--surface {args.surface} renders a built-in surface: it cannot be given with "
-                             f"the file {args.file}")
-        if args.level is not None and not args.surface:
-            raise UsageError("--level: the tessellation level of a built-in surface: use it with --surface NAME")
-        if os.path.isdir(args.output):
-            raise UsageError(f"{args.output}: is a folder, not a file name")
-        if args.transparent and not format_for(args.output)[1]:
-            raise UsageError(f"{args.output}: JPEG cannot store transparency; use .png or .tiff")
-        state = ShadingState.load(args.state) if args.state else ShadingState()
-        if len(args.light) > MAX_LIGHTS:
-            raise UsageError(f"--light: at most {MAX_LIGHTS} lights, got {len(args.light)}")
-        lights = list(state.lights)
-        for i, spec in enumerate(args.light):
-            base = lights[i] if i < len(lights) else Light()
-            lights[i:i + 1] = [parse_light(spec, base, i)]
-        updates: dict[str, Any] = {"lights": lights}
-        for name, (option, _) in shading_options().items():
-            text = getattr(args, "f_" + name, None)
-            if text is not None:
-                updates[name] = _option_value(name, option, text)
-        if args.directional:
-            updates["light_positional"] = False
-        state.update(**updates)
-        if args.surface:
-            levels = LADDERS[args.surface][0]
-            level = levels[-1] if args.level is None else args.level
-            try:
-                mesh = mesher(args.surface)(level)
-            except ValueError as e:
-                raise UsageError(f"--level {level} for --surface {args.surface}: {_one_line(e)}") from None
-        else:
-            mesh = load_any(args.file or str(TEAPOT))
-        image = render_image(mesh, state, size, args.scale, args.transparent, fxaa=args.fxaa)
-        save_image(args.output, image)
+        record = run(args)
     except (UsageError, ShadingStateError, ImageSaveError) as e:
         print(f"shading-lab: error: {e}", file=sys.stderr)
         return 2
@@ -201,6 +313,12 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as e:  # MeshFileError is a ValueError; so are empty meshes
         print(f"shading-lab: error: {_one_line(e)}", file=sys.stderr)
         return 2
+    if args.json:
+        try:
+            print(json.dumps(record, indent=2))
+            sys.stdout.flush()
+        except BrokenPipeError:         # `... --json | head`: the reader left
+            return quiet_broken_pipe()
     return 0
 
 

@@ -1,0 +1,175 @@
+"""The pictures of one `shading-lab render` run: its inputs times its sweeps, each picture's file name,
+and drawing them all in one offscreen window.
+
+`--sweep NAME=V1,V2,...` renders one picture per value of the option NAME (any shading option, or
+`light`, light 0's SPEC); values of an option that is itself a list of numbers (`color`, `light`)
+are separated by `;`.  Several sweeps render their product.  `-o` names each picture through the
+fields `{stem}` (the input's name without its extension), `{name}`, `{index}` (1, 2, ...) and one
+per swept option (`{shininess}`, the value as given).  Every name is checked, and every state
+built, before the first picture is drawn.  One window draws them all; each picture is the same,
+to the last bit, as `shading-lab render` draws it alone.
+"""
+from __future__ import annotations
+
+import itertools
+import os
+import string
+import time
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from meshio_course.mesh import CourseMesh
+
+from ..core.state import ShadingState
+from ..render.headless import HeadlessView
+from ..render.images import format_for, save_image
+from .args import UsageError
+
+__all__ = ["Sweep", "Input", "Picture", "Drawn", "parse_sweep", "combinations", "output_names", "check_output", "draw",
+           "swept_label"]
+
+FIELDS = ("stem", "name", "index")
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """One `--sweep`: the state field (or `light`) it varies and its values as given."""
+
+    name: str
+    values: tuple[str, ...]
+
+
+@dataclass
+class Input:
+    """One mesh to draw: a file, or a built-in surface at a level (`load` makes the mesh)."""
+
+    label: str                    # the file as given, or `--surface NAME`
+    stem: str
+    name: str
+    load: Callable[[], CourseMesh]
+    path: str | None = None
+
+
+@dataclass
+class Picture:
+    """One picture: which input, under which state, to which file, and what the sweeps chose."""
+
+    input: int
+    output: str
+    state: ShadingState
+    swept: dict[str, str] = field(default_factory=dict)
+
+
+def parse_sweep(text: str, known: dict[str, str], lists: set[str]) -> Sweep:
+    """A Sweep from `NAME=V1,V2,...`; `known` maps each accepted name (`crease-angle`, `interp`)
+    to its field, `lists` are the fields whose values are separated by `;`."""
+    name, eq, values = text.partition("=")
+    key = known.get(name.strip().lower().replace("_", "-"))
+    if not eq or key is None:
+        raise UsageError(f"--sweep {text!r}: expected NAME=V1,V2,... with NAME one of "
+                         f"{', '.join(sorted(set(known)))}")
+    parts = tuple(v.strip() for v in values.split(";" if key in lists else ","))
+    if not all(parts):
+        sep = ";" if key in lists else ","
+        raise UsageError(f"--sweep {text!r}: expected values separated by {sep!r}, got an empty one")
+    return Sweep(key, parts)
+
+
+def combinations(sweeps: Sequence[Sweep]) -> list[dict[str, str]]:
+    """Every choice of one value per sweep (their product, the first sweep varying slowest)."""
+    names = [s.name for s in sweeps]
+    for n in names:
+        if names.count(n) > 1:
+            raise UsageError(f"--sweep {n}: swept twice; give its values in one --sweep")
+    return [dict(zip(names, values)) for values in itertools.product(*(s.values for s in sweeps))]
+
+
+def _fields(template: str) -> list[str]:
+    try:
+        return [f for _, f, _, _ in string.Formatter().parse(template) if f is not None]
+    except ValueError as e:
+        raise UsageError(f"-o {template!r}: {e} (write {{{{ and }}}} for a brace)") from None
+
+
+def output_names(template: str, inputs: Sequence[Input], combos: Sequence[dict[str, str]]) -> list[str]:
+    """The file of each picture, inputs in order and for each the combinations in order; a
+    UsageError when a field is unknown, two pictures would share a file, or a file cannot be one."""
+    fields = _fields(template)
+    known = [*FIELDS, *(combos[0] if combos else {})]
+    for f in fields:
+        if f not in known:
+            raise UsageError(f"-o {template!r}: unknown field {{{f}}}; known: "
+                             + ", ".join("{" + k + "}" for k in known))
+    names = []
+    for i, (inp, combo) in enumerate(itertools.product(inputs, combos)):
+        names.append(template.format(stem=inp.stem, name=inp.name, index=i + 1, **combo))
+    if len(set(names)) < len(names):
+        twice = next(n for n in names if names.count(n) > 1)
+        raise UsageError(f"-o {template!r}: {len(names)} pictures, but several would be written to {twice}; "
+                         f"name them with fields such as {{stem}}, {{index}} or a swept option")
+    inputs_paths = {os.path.realpath(i.path) for i in inputs if i.path}
+    for n in names:
+        check_output(n, inputs_paths)
+    return names
+
+
+def check_output(path: str, inputs: set[str]) -> None:
+    """A UsageError unless a picture can be written to `path` (an image type, a folder that
+    exists, not a folder itself, not one of the inputs)."""
+    if os.path.isdir(path):
+        raise UsageError(f"{path}: is a folder, not a file name")
+    if os.path.realpath(path) in inputs:
+        raise UsageError(f"{path}: is one of the inputs; the pictures never write over an input")
+    format_for(path)
+    folder = os.path.dirname(path) or "."
+    if not os.path.isdir(folder):
+        raise UsageError(f"{path}: cannot write: the folder {folder} does not exist")
+
+
+@dataclass
+class Drawn:
+    """One picture drawn and written: the picture, its pixels, and the seconds each took."""
+
+    picture: Picture
+    image: np.ndarray
+    render_s: float
+    write_s: float
+
+
+def draw(inputs: Sequence[Input], pictures: Sequence[Picture], size: tuple[int, int], *,
+         transparent: bool = False, fxaa: bool = False,
+         on_input: Callable[[int, CourseMesh, float], None] | None = None) -> Iterator[Drawn]:
+    """Draw and write every picture, in one offscreen window, each input read once (when its
+    first picture is due); yields each picture once written.  `on_input(i, mesh, seconds)`
+    hears of each input read."""
+    state = ShadingState()
+    view = HeadlessView(state, size, transparent=transparent, fxaa=fxaa)
+    try:
+        current = -1
+        for pic in pictures:
+            if pic.input != current:
+                current = pic.input
+                t = time.perf_counter()
+                mesh = inputs[current].load()
+                if on_input is not None:
+                    on_input(current, mesh, time.perf_counter() - t)
+                state.update(**pic.state.to_dict())
+                view.scene.set_orbit_eye(None)
+                view.scene.set_mesh(mesh)
+                del mesh
+            t0 = time.perf_counter()
+            state.update(**pic.state.to_dict())
+            image = view.grab()
+            t1 = time.perf_counter()
+            save_image(pic.output, image)
+            yield Drawn(pic, image, t1 - t0, time.perf_counter() - t1)
+    finally:
+        view.close()
+
+
+def swept_label(pic: Picture, inputs: Sequence[Input]) -> str:
+    """The picture's caption: its input's stem and what the sweeps chose (`teapot shininess=8`)."""
+    return " ".join([inputs[pic.input].stem, *(f"{k}={v}" for k, v in pic.swept.items())])
+
