@@ -43,8 +43,11 @@ def _pyvista():
     return pyvista
 
 
-def to_polydata(mesh: CourseMesh) -> pv.PolyData:
-    """A pyvista.PolyData of the mesh whose active point normals are `mesh.normals`."""
+def to_polydata(mesh: CourseMesh | str | os.PathLike[str]) -> pv.PolyData:
+    """A pyvista.PolyData of the mesh whose active point normals are `mesh.normals`; `mesh` may
+    also be a path, read by `load_any` (any supported format)."""
+    if not isinstance(mesh, CourseMesh):
+        mesh = load_any(mesh)
     pv = _pyvista()
     poly = pv.PolyData.from_regular_faces(np.asarray(mesh.points), np.asarray(mesh.faces))
     poly.point_data["Normals"] = np.asarray(mesh.normals)

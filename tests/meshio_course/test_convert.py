@@ -37,6 +37,21 @@ def test_polydata_has_the_mesh_normals_active(teapot):
     np.testing.assert_allclose(back.normals, teapot.normals, atol=1e-12)
 
 
+@pytest.mark.slow
+def test_polydata_from_a_path_is_the_polydata_of_its_mesh(tmp_path):
+    from meshio_course.resources import TEAPOT
+    mesh = convert.load_any(TEAPOT)
+    for path in (TEAPOT, str(TEAPOT)):
+        poly = convert.to_polydata(path)
+        np.testing.assert_array_equal(poly.points, mesh.points)
+        np.testing.assert_array_equal(poly.regular_faces, mesh.faces)
+        np.testing.assert_array_equal(poly.point_data["Normals"], mesh.normals)
+    bad = tmp_path / "bad.obj"
+    bad.write_text("3 1\n0 0 0\n")
+    with pytest.raises(convert.MeshFileError, match="bad.obj"):
+        convert.to_polydata(bad)
+
+
 def test_from_polydata_repairs_given_normals_as_every_reader_does():
     """One broken normal is recomputed alone, a huge one is normalised without overflow, and the
     rest are kept as given (mesh.settle_given, the rule of the readers)."""
