@@ -3,7 +3,8 @@
 `shading-lab render ...` is `render.py` (offscreen, no Qt), `shading-lab paraview ...` is
 `paraview.py` (through ParaView), and anything else is `window.py` (the window, or its
 headless fallback).  The console script is `console()`: the command loaded with the cycle
-collector off, then `main()`'s exit code.
+collector off, then its exit code, the whole run under the kit's `run_command` (Ctrl-C at
+any moment, loading included: one line `interrupted`, exit 130, no partial file).
 """
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ import importlib
 import sys
 from types import ModuleType
 
-from meshio_course.cli.args import quiet_broken_pipe
+from meshio_course.cli.interrupt import run_command
 
 __all__ = ["main", "console", "COMMANDS"]
 
@@ -35,23 +36,22 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def console() -> int:
-    """`shading-lab` and `python -m shading_lab`: `main()`'s exit code.
+    """`shading-lab` and `python -m shading_lab`: the command's exit code (130 after Ctrl-C).
 
     The command's modules (NumPy's and VTK's among them, some 300,000 objects) load with the
     cycle collector off, which would otherwise walk them again and again as they load; they
     are then frozen (`gc.freeze`), so that no later collection walks them, and the collector
     runs as usual for the command's own work.  This is a fifth of a headless render's time
     (docs/benchmarks.md).  The window does the same for Qt's modules."""
+    return run_command(_console)
+
+
+def _console(argv: list[str]) -> int:
     gc.disable()
-    module, args = _command(sys.argv[1:])
+    module, args = _command(argv)
     gc.freeze()
     gc.enable()
-    code = module.main(args)
-    try:
-        sys.stdout.flush()
-    except BrokenPipeError:      # the reader of stdout left (`shading-lab | head -2`): not an error
-        quiet_broken_pipe()
-    return code
+    return module.main(args)
 
 
 if __name__ == "__main__":
