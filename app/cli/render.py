@@ -14,16 +14,19 @@ come from the declarations in `core/options.py`.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import functools
-import json
 import os
 import sys
-import time
+import threading
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
 from meshio_course.cli.args import OneLineParser, glue_negative_values, quiet_broken_pipe
+from meshio_course.cli.interrupt import defer_interrupts
+from meshio_course.cli.output import Output, add_output_options
 from meshio_course.convert import load_any
 from meshio_course.resources import TEAPOT
 
@@ -126,8 +129,8 @@ def build_parser() -> OneLineParser:
                    help="one picture per value of the option NAME (any shading option, or light); values "
                         "of colours, points and lights are separated by ';'; several sweeps: their product")
     p.add_argument("--contact-sheet", metavar="FILE", help="also write every picture, captioned, on one sheet")
-    p.add_argument("--json", action="store_true",
-                   help="print what was read and written, with sizes and seconds, as JSON on stdout")
+    add_output_options(p, json_help="print what was read and written, with sizes and seconds, as one JSON "
+                                    "document on stdout")
     p.add_argument("--size", default="800x600", help="WIDTHxHEIGHT in pixels (default 800x600)")
     p.add_argument("--scale", type=float, default=1.0, help="multiply the size (default 1)")
     p.add_argument("--transparent", action="store_true", help="transparent background (PNG/TIFF)")
@@ -216,7 +219,7 @@ def _inputs(args: argparse.Namespace) -> list[Input]:
         name = args.surface
         level = LADDERS[name][0][-1] if args.level is None else args.level
 
-        def surface() -> Any:
+        def surface(progress: object = None) -> Any:
             try:
                 return mesher(name)(level)
             except ValueError as e:
@@ -263,46 +266,92 @@ def plan(args: argparse.Namespace) -> tuple[list[Input], list[Picture], tuple[in
     return inputs, pictures, pixels
 
 
-def run(args: argparse.Namespace) -> dict[str, Any]:
+def run(args: argparse.Namespace, out: Output) -> dict[str, Any]:
     """Draw and write every picture of `args` (and the contact sheet); what was read and written
-    (the --json record, documented in the shading page)."""
-    started = time.perf_counter()
+    (the fields of the --json document, documented in the shading page)."""
     inputs, pictures, pixels = plan(args)
     read: list[dict[str, Any]] = []
+    written: list[dict[str, Any]] = []
+    thumbs = []
+    for key in ("read", "draw", "write"):
+        out.timings[key] = 0.0
 
     def on_input(i: int, mesh: Any, seconds: float) -> None:
         inp = inputs[i]
         read.append({"path": inp.path, "surface": None if inp.path else inp.stem,
                      "bytes": os.path.getsize(inp.path) if inp.path else None,
                      "points": len(mesh.points), "faces": len(mesh.faces), "read_s": round(seconds, 6)})
+        out.timings["read"] += seconds
+        out.detail(f"read {inp.label}: {len(mesh.points)} points, {len(mesh.faces)} faces, {seconds:.3f} s")
 
-    written, thumbs = [], []
-    for d in draw(inputs, pictures, pixels, transparent=args.transparent, fxaa=args.fxaa, on_input=on_input):
-        h, w = d.image.shape[:2]
-        written.append({"path": d.picture.output, "input": d.picture.input, "width": w, "height": h,
-                        "bytes": os.path.getsize(d.picture.output), "swept": d.picture.swept,
-                        "render_s": round(d.render_s, 6), "write_s": round(d.write_s, 6)})
-        if args.contact_sheet:
-            thumbs.append(thumbnail(d.image))
+    what = f"{len(pictures)} pictures" if len(pictures) > 1 else f"a {pixels[0]}x{pixels[1]} picture"
+    with out.progress(f"rendering {what}", unit="picture") as tick, _heartbeat(tick, len(pictures)) as done:
+        for d in draw(inputs, pictures, pixels, transparent=args.transparent, fxaa=args.fxaa,
+                      on_input=on_input, reading=lambda label: out.progress(f"reading {label}")):
+            h, w = d.image.shape[:2]
+            size = os.path.getsize(d.picture.output)
+            written.append({"path": d.picture.output, "input": d.picture.input, "width": w, "height": h,
+                            "bytes": size, "swept": d.picture.swept,
+                            "render_s": round(d.render_s, 6), "write_s": round(d.write_s, 6)})
+            out.timings["draw"] += d.render_s
+            out.timings["write"] += d.write_s
+            out.detail(f"wrote {d.picture.output} ({w}x{h}, {size} bytes; drawn in {d.render_s:.3f} s, "
+                       f"written in {d.write_s:.3f} s)")
+            if args.contact_sheet:
+                thumbs.append(thumbnail(d.image))
+            done(len(written))
     sheet = None
     if args.contact_sheet:
-        t = time.perf_counter()
-        image = contact_sheet(thumbs, [swept_label(p, inputs) for p in pictures])
-        save_image(args.contact_sheet, image)
+        with out.step("contact_sheet"):
+            image = contact_sheet(thumbs, [swept_label(p, inputs) for p in pictures])
+            save_image(args.contact_sheet, image)
         sheet = {"path": args.contact_sheet, "width": image.shape[1], "height": image.shape[0],
-                 "bytes": os.path.getsize(args.contact_sheet), "write_s": round(time.perf_counter() - t, 6)}
-    return {"command": "shading-lab render", "version": __version__, "inputs": read, "pictures": written,
-            "contact_sheet": sheet, "seconds": round(time.perf_counter() - started, 6)}
+                 "bytes": os.path.getsize(args.contact_sheet)}
+        out.detail(f"wrote {args.contact_sheet} ({image.shape[1]}x{image.shape[0]})")
+    return {"version": __version__, "inputs": read, "pictures": written, "contact_sheet": sheet}
+
+
+@contextlib.contextmanager
+def _heartbeat(tick: Callable[[int, int], None] | None, total: int) -> Iterator[Callable[[int], None]]:
+    """`done(n)` moves the bar to n of `total`; between two calls a thread redraws it every
+    half second, so that its clock runs while one long picture is drawn (VTK lets go of the
+    interpreter while it renders)."""
+    if tick is None:
+        yield lambda n: None
+        return
+    count = [0]
+    stop = threading.Event()
+
+    def beat() -> None:
+        while not stop.wait(0.5):
+            tick(count[0], total)
+    tick(0, total)
+    thread = threading.Thread(target=beat, name="progress", daemon=True)
+    thread.start()
+
+    def done(n: int) -> None:
+        count[0] = n
+        tick(n, total)
+    try:
+        yield done
+    finally:
+        stop.set()
+        thread.join()
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
-        args = build_parser().parse_intermixed_args(glue_negative_values(argv))
+        # argparse's intermixed parsing cannot be unwound half-way (its clean-up then fails on
+        # attributes it has not yet set): Ctrl-C comes once it has ended
+        with defer_interrupts():
+            args = build_parser().parse_intermixed_args(glue_negative_values(argv))
     except SystemExit as e:      # a usage error (already printed on one line), --help or --version
         return int(e.code or 0)
+    out = Output.from_args(args, prog="shading-lab")
     try:
-        record = run(args)
+        with out.step("total"):
+            fields = run(args, out)
     except (UsageError, ShadingStateError, ImageSaveError) as e:
         print(f"shading-lab: error: {e}", file=sys.stderr)
         return 2
@@ -315,7 +364,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     if args.json:
         try:
-            print(json.dumps(record, indent=2))
+            out.json("render", fields)
             sys.stdout.flush()
         except BrokenPipeError:         # `... --json | head`: the reader left
             return quiet_broken_pipe()

@@ -11,15 +11,18 @@ to the last bit, as `shading-lab render` draws it alone.
 """
 from __future__ import annotations
 
+import contextlib
 import itertools
 import os
 import string
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
+from typing import ContextManager
 
 import numpy as np
 
+from meshio_course.cli.interrupt import defer_interrupts
 from meshio_course.mesh import CourseMesh
 
 from ..core.state import ShadingState
@@ -31,6 +34,7 @@ __all__ = ["Sweep", "Input", "Picture", "Drawn", "parse_sweep", "combinations", 
            "swept_label"]
 
 FIELDS = ("stem", "name", "index")
+Tick = Callable[[int, int], None]
 
 
 @dataclass(frozen=True)
@@ -48,7 +52,7 @@ class Input:
     label: str                    # the file as given, or `--surface NAME`
     stem: str
     name: str
-    load: Callable[[], CourseMesh]
+    load: Callable[..., CourseMesh]     # load(progress=tick or None)
     path: str | None = None
 
 
@@ -140,10 +144,13 @@ class Drawn:
 
 def draw(inputs: Sequence[Input], pictures: Sequence[Picture], size: tuple[int, int], *,
          transparent: bool = False, fxaa: bool = False,
-         on_input: Callable[[int, CourseMesh, float], None] | None = None) -> Iterator[Drawn]:
+         on_input: Callable[[int, CourseMesh, float], None] | None = None,
+         reading: Callable[[str], ContextManager[Tick | None]] | None = None) -> Iterator[Drawn]:
     """Draw and write every picture, in one offscreen window, each input read once (when its
     first picture is due); yields each picture once written.  `on_input(i, mesh, seconds)`
-    hears of each input read."""
+    hears of each input read; `reading(label)` gives the progress callback of a read.  Ctrl-C
+    waits for VTK to finish a call into it (see `defer_interrupts`) and never leaves part of
+    a file."""
     state = ShadingState()
     view = HeadlessView(state, size, transparent=transparent, fxaa=fxaa)
     try:
@@ -152,16 +159,19 @@ def draw(inputs: Sequence[Input], pictures: Sequence[Picture], size: tuple[int, 
             if pic.input != current:
                 current = pic.input
                 t = time.perf_counter()
-                mesh = inputs[current].load()
+                with reading(inputs[current].label) if reading else contextlib.nullcontext() as tick:
+                    mesh = inputs[current].load(progress=tick)
                 if on_input is not None:
                     on_input(current, mesh, time.perf_counter() - t)
-                state.update(**pic.state.to_dict())
-                view.scene.set_orbit_eye(None)
-                view.scene.set_mesh(mesh)
+                with defer_interrupts():
+                    state.update(**pic.state.to_dict())
+                    view.scene.set_orbit_eye(None)
+                    view.scene.set_mesh(mesh)
                 del mesh
             t0 = time.perf_counter()
-            state.update(**pic.state.to_dict())
-            image = view.grab()
+            with defer_interrupts():
+                state.update(**pic.state.to_dict())
+                image = view.grab()
             t1 = time.perf_counter()
             save_image(pic.output, image)
             yield Drawn(pic, image, t1 - t0, time.perf_counter() - t1)

@@ -146,7 +146,9 @@ def test_json_says_what_was_read_and_written(tmp_path, capsys, three):
                          "--contact-sheet", tmp_path / "sheet.png", "--json"], capsys)
     assert rc == 0 and err == ""
     record = json.loads(out)
-    assert set(record) == {"command", "version", "inputs", "pictures", "contact_sheet", "seconds"}
+    assert list(record)[:2] == ["command", "schema_version"] and record["command"] == "shading-lab render"
+    assert set(record) == {"command", "schema_version", "version", "inputs", "pictures", "contact_sheet",
+                           "timings_s"}
     assert [i["path"] for i in record["inputs"]] == [str(three[0]), str(three[1])]
     teapot = meshio_course.read(TEAPOT)
     first = record["inputs"][0]
@@ -158,4 +160,7 @@ def test_json_says_what_was_read_and_written(tmp_path, capsys, three):
         assert p["bytes"] == (tmp_path / p["path"]).stat().st_size and (p["width"], p["height"]) == SIZE
         assert p["render_s"] >= 0 and p["write_s"] >= 0
     assert record["contact_sheet"]["bytes"] == (tmp_path / "sheet.png").stat().st_size
-    assert record["seconds"] >= sum(i["read_s"] for i in record["inputs"])
+    timings = record["timings_s"]
+    assert set(timings) == {"read", "draw", "write", "contact_sheet", "total"}
+    assert timings["total"] >= timings["read"] + timings["draw"] + timings["write"] + timings["contact_sheet"]
+    assert timings["draw"] == pytest.approx(sum(p["render_s"] for p in record["pictures"]), abs=1e-5)
