@@ -75,6 +75,7 @@ bench: sysdeps venv
 	$(BIN)/python -m benchmarks.bench_reader
 	$(BIN)/python -m benchmarks.bench_normals --md benchmarks/results/normals_benchmark.md
 	$(BIN)/python -m benchmarks.bench_screenshot
+	$(BIN)/python -m benchmarks.bench_batch
 	$(BIN)/python -m benchmarks.bench_gui
 	$(BIN)/python -m benchmarks.bench_lod
 	$(BIN)/python -m benchmarks.bench_lights
