@@ -5,6 +5,10 @@ WxH` in ParaView's own Python (not this one), serially or on N MPI ranks, each r
 drawing a piece; `--print` prints that command line instead.  The state file is checked
 here first; what ParaView cannot express of it is the script's one warning.  Run as root,
 Open MPI is allowed to (OMPI_ALLOW_RUN_AS_ROOT) unless the environment says otherwise.
+pvbatch runs in a session of its own, so that Ctrl-C reaches this command alone, which stops
+pvbatch (and the MPI ranks) before it ends with the kit's one line `interrupted`, exit 130; the
+script writes its picture atomically, so none is left half-written.  `-v` prints the command line
+it runs, `-q` nothing but errors.
 """
 from __future__ import annotations
 
@@ -12,17 +16,22 @@ import argparse
 import os
 import shlex
 import shutil
+import signal
 import subprocess
 import sys
 
 from meshio_course.cli.args import OneLineParser
+from meshio_course.cli.interrupt import defer_interrupts
+from meshio_course.cli.output import Output, add_output_options
 from meshio_course.resources import TEAPOT
 
 from ..core.state import ShadingState, ShadingStateError
 from ..paraview import SCRIPT
 from .args import UsageError, parse_size
 
-__all__ = ["build_parser", "command", "main"]
+__all__ = ["build_parser", "command", "main", "STOP_S"]
+
+STOP_S = 0.5      # how long pvbatch has to end on SIGTERM after Ctrl-C before it is killed
 
 
 def build_parser() -> OneLineParser:
@@ -40,7 +49,34 @@ def build_parser() -> OneLineParser:
     p.add_argument("--mpiexec", default="mpiexec", help="MPI's launcher (default: mpiexec on PATH)")
     p.add_argument("--print", dest="print_only", action="store_true",
                    help="print the command line instead of running it")
+    add_output_options(p)
     return p
+
+
+def _run(cmd: list[str], env: dict[str, str]) -> int:
+    """pvbatch's exit status; on Ctrl-C its process group is stopped (SIGTERM, then SIGKILL
+    after STOP_S) and the interrupt goes on."""
+    proc = None
+    try:
+        with defer_interrupts():        # Ctrl-C once pvbatch is started, so that it can be stopped
+            proc = subprocess.Popen(cmd, env=env, start_new_session=True)
+        return proc.wait()
+    except KeyboardInterrupt:
+        if proc is not None:
+            _stop(proc)
+        raise
+
+
+def _stop(proc: subprocess.Popen) -> None:
+    for sig in (signal.SIGTERM, signal.SIGKILL):
+        try:
+            os.killpg(proc.pid, sig)
+            proc.wait(STOP_S)
+            return
+        except subprocess.TimeoutExpired:
+            continue
+        except ProcessLookupError:
+            return
 
 
 def command(args: argparse.Namespace) -> list[str]:
@@ -71,6 +107,7 @@ def main(argv: list[str] | None = None) -> int:
     except (UsageError, ShadingStateError) as e:
         print(f"shading-lab: error: {e}", file=sys.stderr)
         return 2
+    out = Output.from_args(args, prog="shading-lab")
     cmd = command(args)
     if args.print_only:
         print(shlex.join(cmd))
@@ -83,7 +120,8 @@ def main(argv: list[str] | None = None) -> int:
     if os.geteuid() == 0:
         env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
         env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-    status = subprocess.run(cmd, env=env).returncode
+    out.detail(f"running: {shlex.join(cmd)}")
+    status = _run(cmd, env)
     if status not in (0, 2) and not env.get("DISPLAY"):
         print("shading-lab: pvbatch failed and no DISPLAY is set: a ParaView built for X only "
               "(Debian's) needs one (xvfb-run, or DISPLAY)", file=sys.stderr)
