@@ -3,7 +3,8 @@
 `shading-lab [FILE]` opens the window on FILE (default: the bundled teapot).  Where no
 window can open (no display, or a Qt platform plugin that cannot load) it says why in
 one line on stderr, writes the headless render (`-o PATH`, else `./<name>.png`, then
-`<name>-1.png` ... so as not to overwrite) and prints the HW#21 report on stdout.
+`<name>-1.png` ... so as not to overwrite) and prints the HW#21 report on stdout (`-q`: only
+errors; `-v`: each step and its time).
 The window's modules (PySide6, PyVista) load only once a display is known to work.
 """
 from __future__ import annotations
@@ -13,6 +14,8 @@ import sys
 from pathlib import Path
 
 from meshio_course.cli.args import OneLineParser, glue_negative_values, quiet_broken_pipe
+from meshio_course.cli.interrupt import defer_interrupts
+from meshio_course.cli.output import Output, add_output_options
 from meshio_course.convert import load_any
 from meshio_course.report import report_lines
 from meshio_course.resources import TEAPOT
@@ -41,26 +44,34 @@ def _first_line(e: BaseException) -> str:
     return str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
 
 
-def headless(path: str, output: str | None, why: str) -> int:
-    """No window: say so (stderr), write the headless render, print the HW#21 report (stdout)."""
-    print(f"shading-lab: {why}; writing the headless render instead of opening the window",
-          file=sys.stderr)
+def headless(path: str, output: str | None, why: str, out: Output | None = None) -> int:
+    """No window: say so (stderr), write the headless render, print the HW#21 report (stdout);
+    `out` (-q: errors only; -v: the steps and their times)."""
+    out = out or Output("shading-lab")
+    if not out.quiet:
+        print(f"shading-lab: {why}; writing the headless render instead of opening the window",
+              file=sys.stderr)
     try:
-        mesh = load_any(path)
+        with out.step("read"):
+            mesh = load_any(path)
     except (ValueError, OSError) as e:
         print(f"shading-lab: error: {_first_line(e)}", file=sys.stderr)
         return 2
-    out = Path(output) if output else _free_name(Path.cwd() / (Path(path).stem + ".png"))
+    target = Path(output) if output else _free_name(Path.cwd() / (Path(path).stem + ".png"))
     try:
-        save_image(str(out), render_image(mesh, ShadingState(), (800, 600)))
+        with out.step("render"), defer_interrupts():
+            image = render_image(mesh, ShadingState(), (800, 600))
+        with out.step("write"):
+            save_image(str(target), image)
     except (OSError, ValueError, RuntimeError) as e:
         text = _first_line(e)
-        print(f"shading-lab: error: {text if str(out) in text else f'{out}: {text}'}", file=sys.stderr)
+        print(f"shading-lab: error: {text if str(target) in text else f'{target}: {text}'}", file=sys.stderr)
         return 2
-    print(f"shading-lab: wrote {out}", file=sys.stderr)
+    if not out.quiet:
+        print(f"shading-lab: wrote {target}", file=sys.stderr)
     try:
         for line in report_lines(mesh):
-            print(line)
+            out.result(line)
         sys.stdout.flush()
     except BrokenPipeError:       # `shading-lab | head -2`: the reader left; not an error
         return quiet_broken_pipe()
@@ -82,6 +93,7 @@ def build_parser() -> OneLineParser:
                    help="mesh to open (course format, OBJ, PLY, STL, VTP, VTK); default: the bundled teapot")
     p.add_argument("--settings", metavar="INI", help="settings file to use instead of the per-user one")
     p.add_argument("-o", "--output", metavar="PNG", help="where the no-window fallback writes its render")
+    add_output_options(p)
     add_help_topic(p)
     usage = p.format_usage().removeprefix("usage: ").rstrip("\n")
     p.usage = "\n       ".join([usage.replace("%", "%%")]
@@ -96,7 +108,7 @@ def main(argv: list[str] | None = None) -> int:
     ok, why = display_available()
     problem = platform_problem() if ok else why
     if problem is not None:
-        return headless(args.file, args.output, problem)
+        return headless(args.file, args.output, problem, Output.from_args(args, prog="shading-lab"))
     gc.disable()     # until the window is up, then frozen (qt.window.start; docs/benchmarks.md)
     from ..qt.window import run  # PySide6 and PyVista are slow to load: only for the window
     return run(args.file, args.settings)

@@ -33,3 +33,18 @@ def test_the_command_ends_with_its_output_whole_and_its_exit_code(tmp_path):
                        capture_output=True, text=True, env=env, timeout=120)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and str(bad) in r.stderr
     assert not (tmp_path / "b.png").exists()
+
+
+def test_quiet_and_verbose_in_the_headless_fallback(tmp_path, capsys):
+    from meshio_course.cli.output import Output
+    from shading_lab.cli import window
+    assert window.build_parser().parse_args(["-q"]).verbosity == -1
+    assert window.build_parser().parse_args(["-v"]).verbosity == 1
+    assert window.headless(str(TEAPOT), str(tmp_path / "q.png"), "no display", Output("shading-lab", -1)) == 0
+    assert capsys.readouterr() == ("", "") and (tmp_path / "q.png").stat().st_size > 1000
+    assert window.headless(str(TEAPOT), str(tmp_path / "v.png"), "no display", Output("shading-lab", 1)) == 0
+    out, err = capsys.readouterr()
+    assert out.splitlines() == report_lines(mc.read(TEAPOT))
+    steps = [line.split(":")[1].strip() for line in err.splitlines() if line.endswith(" s")]
+    assert steps == ["read", "render", "write"], err
+    assert err.splitlines()[0] == "shading-lab: no display; writing the headless render instead of opening the window"
