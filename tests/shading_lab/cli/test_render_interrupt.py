@@ -10,6 +10,7 @@ from __future__ import annotations
 import fcntl
 import os
 import pty
+import re
 import select
 import signal
 import struct
@@ -128,3 +129,11 @@ def test_a_bar_shows_on_a_terminal_and_not_with_quiet(tmp_path):
     assert rc == 0 and "rendering 60 pictures" in shown and "/60" in shown, shown
     rc, shown = _on_a_terminal(argv + ["-q"], tmp_path)
     assert rc == 0 and shown == ""
+
+
+@pytest.mark.slow
+def test_one_large_picture_shows_its_bar_with_its_clock_running(tmp_path):
+    rc, shown = _on_a_terminal(["-o", "big.png", "--size", "5000x4000"], tmp_path)
+    assert rc == 0 and "rendering a 5000x4000 picture" in shown and "0/1" in shown, shown
+    clocks = set(re.findall(r"0/1 \[(\d\d:\d\d)<", shown))
+    assert len(clocks) >= 2, shown            # redrawn while the one picture was drawn
