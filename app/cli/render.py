@@ -27,7 +27,7 @@ from typing import Any
 from meshio_course.cli.args import OneLineParser, glue_negative_values, quiet_broken_pipe
 from meshio_course.cli.interrupt import defer_interrupts
 from meshio_course.cli.output import Output, add_output_options
-from meshio_course.convert import load_any
+from meshio_course.convert import load_any, sniff
 from meshio_course.resources import TEAPOT
 
 from .. import __version__
@@ -278,9 +278,10 @@ def run(args: argparse.Namespace, out: Output) -> dict[str, Any]:
 
     def on_input(i: int, mesh: Any, seconds: float) -> None:
         inp = inputs[i]
-        read.append({"path": inp.path, "surface": None if inp.path else inp.stem,
+        read.append({"file": inp.path, "surface": None if inp.path else inp.stem,
+                     "format": sniff(inp.path) if inp.path else None,
                      "bytes": os.path.getsize(inp.path) if inp.path else None,
-                     "points": len(mesh.points), "faces": len(mesh.faces), "read_s": round(seconds, 6)})
+                     "n_points": len(mesh.points), "n_faces": len(mesh.faces), "read_s": round(seconds, 6)})
         out.timings["read"] += seconds
         out.detail(f"read {inp.label}: {len(mesh.points)} points, {len(mesh.faces)} faces, {seconds:.3f} s")
 
@@ -290,7 +291,7 @@ def run(args: argparse.Namespace, out: Output) -> dict[str, Any]:
                       on_input=on_input, reading=lambda label: out.progress(f"reading {label}")):
             h, w = d.image.shape[:2]
             size = os.path.getsize(d.picture.output)
-            written.append({"path": d.picture.output, "input": d.picture.input, "width": w, "height": h,
+            written.append({"file": d.picture.output, "input": d.picture.input, "width": w, "height": h,
                             "bytes": size, "swept": d.picture.swept,
                             "render_s": round(d.render_s, 6), "write_s": round(d.write_s, 6)})
             out.timings["draw"] += d.render_s
@@ -305,7 +306,7 @@ def run(args: argparse.Namespace, out: Output) -> dict[str, Any]:
         with out.step("contact_sheet"):
             image = contact_sheet(thumbs, [swept_label(p, inputs) for p in pictures])
             save_image(args.contact_sheet, image)
-        sheet = {"path": args.contact_sheet, "width": image.shape[1], "height": image.shape[0],
+        sheet = {"file": args.contact_sheet, "width": image.shape[1], "height": image.shape[0],
                  "bytes": os.path.getsize(args.contact_sheet)}
         out.detail(f"wrote {args.contact_sheet} ({image.shape[1]}x{image.shape[0]})")
     return {"version": __version__, "inputs": read, "pictures": written, "contact_sheet": sheet}

@@ -149,15 +149,16 @@ def test_json_says_what_was_read_and_written(tmp_path, capsys, three):
     assert list(record)[:2] == ["command", "schema_version"] and record["command"] == "shading-lab render"
     assert set(record) == {"command", "schema_version", "version", "inputs", "pictures", "contact_sheet",
                            "timings_s"}
-    assert [i["path"] for i in record["inputs"]] == [str(three[0]), str(three[1])]
+    assert [i["file"] for i in record["inputs"]] == [str(three[0]), str(three[1])]
+    assert [i["format"] for i in record["inputs"]] == ["course", "ply"]
     teapot = meshio_course.read(TEAPOT)
     first = record["inputs"][0]
-    assert (first["points"], first["faces"], first["bytes"]) == (len(teapot.points), len(teapot.faces),
+    assert (first["n_points"], first["n_faces"], first["bytes"]) == (len(teapot.points), len(teapot.faces),
                                                                  three[0].stat().st_size)
     assert [p["input"] for p in record["pictures"]] == [0, 0, 1, 1]
     assert [p["swept"] for p in record["pictures"]] == [{"ks": "0"}, {"ks": "0.9"}] * 2
     for p in record["pictures"]:
-        assert p["bytes"] == (tmp_path / p["path"]).stat().st_size and (p["width"], p["height"]) == SIZE
+        assert p["bytes"] == (tmp_path / p["file"]).stat().st_size and (p["width"], p["height"]) == SIZE
         assert p["render_s"] >= 0 and p["write_s"] >= 0
     assert record["contact_sheet"]["bytes"] == (tmp_path / "sheet.png").stat().st_size
     timings = record["timings_s"]
