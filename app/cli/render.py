@@ -1,4 +1,4 @@
-"""`shading-lab render [FILE] -o out.png`: an offscreen picture of a mesh, no Qt imported.
+"""`shading-lab render [FILE ...] -o OUT`: offscreen pictures of meshes, no Qt imported.
 
 Every shading-state field is an option (`--ka 0.1 --interp phong --specular blinn ...`),
 applied over `--state FILE.json` when given.  `--light SPEC` (repeatable) sets light 0,
@@ -7,20 +7,20 @@ applied over `--state FILE.json` when given.  `--light SPEC` (repeatable) sets l
 (degrees), `exponent=`, and the words `directional`, `positional`, `off`, `on`; a light
 the state already has keeps what the SPEC does not name.  `--surface NAME` renders a
 built-in exact surface (`--level N`, default its automatic ladder's finest candidate)
-instead of FILE.  The picture is PNG, JPEG or TIFF by extension, written atomically.
-Bad input exits 2 with one line on stderr.  The shading options, their help and their ranges
-come from the declarations in `core/options.py`.
+instead of FILE (with no FILE given; `--level` only with it).  The picture is PNG, JPEG or
+TIFF by extension, written atomically.  Several FILEs and `--sweep` render a batch in one
+window (`render_batch.py`); `--json`, `-q`, `-v` and progress are the kit's (`Output`).  Bad
+input exits 2 with one line on stderr; options that would be ignored are errors.  The
+shading options, their help, choices and ranges come from the declarations in
+`core/options.py`.
 """
 from __future__ import annotations
 
 import argparse
-import contextlib
 import dataclasses
 import functools
 import os
 import sys
-import threading
-from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -39,7 +39,17 @@ from ..render.headless import MAX_SIZE
 from ..render.images import ImageSaveError, format_for, save_image
 from ..render.tessellation import LADDERS, mesher
 from .args import UsageError, parse_size
-from .render_batch import Input, Picture, check_output, combinations, draw, output_names, parse_sweep, swept_label
+from .render_batch import (
+    Input,
+    Picture,
+    check_output,
+    combinations,
+    draw,
+    heartbeat,
+    output_names,
+    parse_sweep,
+    swept_label,
+)
 from .topics import add_help_topic
 
 __all__ = ["build_parser", "main", "parse_light", "shading_options"]
@@ -286,7 +296,7 @@ def run(args: argparse.Namespace, out: Output) -> dict[str, Any]:
         out.detail(f"read {inp.label}: {len(mesh.points)} points, {len(mesh.faces)} faces, {seconds:.3f} s")
 
     what = f"{len(pictures)} pictures" if len(pictures) > 1 else f"a {pixels[0]}x{pixels[1]} picture"
-    with out.progress(f"rendering {what}", unit="picture") as tick, _heartbeat(tick, len(pictures)) as done:
+    with out.progress(f"rendering {what}", unit="picture") as tick, heartbeat(tick, len(pictures)) as done:
         for d in draw(inputs, pictures, pixels, transparent=args.transparent, fxaa=args.fxaa,
                       on_input=on_input, reading=lambda label: out.progress(f"reading {label}")):
             h, w = d.image.shape[:2]
@@ -310,34 +320,6 @@ def run(args: argparse.Namespace, out: Output) -> dict[str, Any]:
                  "bytes": os.path.getsize(args.contact_sheet)}
         out.detail(f"wrote {args.contact_sheet} ({image.shape[1]}x{image.shape[0]})")
     return {"version": __version__, "inputs": read, "pictures": written, "contact_sheet": sheet}
-
-
-@contextlib.contextmanager
-def _heartbeat(tick: Callable[[int, int], None] | None, total: int) -> Iterator[Callable[[int], None]]:
-    """`done(n)` moves the bar to n of `total`; between two calls a thread redraws it every
-    half second, so that its clock runs while one long picture is drawn (VTK lets go of the
-    interpreter while it renders)."""
-    if tick is None:
-        yield lambda n: None
-        return
-    count = [0]
-    stop = threading.Event()
-
-    def beat() -> None:
-        while not stop.wait(0.5):
-            tick(count[0], total)
-    tick(0, total)
-    thread = threading.Thread(target=beat, name="progress", daemon=True)
-    thread.start()
-
-    def done(n: int) -> None:
-        count[0] = n
-        tick(n, total)
-    try:
-        yield done
-    finally:
-        stop.set()
-        thread.join()
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -15,6 +15,7 @@ import contextlib
 import itertools
 import os
 import string
+import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
@@ -31,7 +32,7 @@ from ..render.images import format_for, save_image
 from .args import UsageError
 
 __all__ = ["Sweep", "Input", "Picture", "Drawn", "parse_sweep", "combinations", "output_names", "check_output", "draw",
-           "swept_label"]
+           "heartbeat", "swept_label"]
 
 FIELDS = ("stem", "name", "index")
 Tick = Callable[[int, int], None]
@@ -183,3 +184,30 @@ def swept_label(pic: Picture, inputs: Sequence[Input]) -> str:
     """The picture's caption: its input's stem and what the sweeps chose (`teapot shininess=8`)."""
     return " ".join([inputs[pic.input].stem, *(f"{k}={v}" for k, v in pic.swept.items())])
 
+
+@contextlib.contextmanager
+def heartbeat(tick: Tick | None, total: int) -> Iterator[Callable[[int], None]]:
+    """`done(n)` moves the bar to n of `total`; between two calls a thread redraws it every
+    half second, so that its clock runs while one long picture is drawn (VTK lets go of the
+    interpreter while it renders)."""
+    if tick is None:
+        yield lambda n: None
+        return
+    count = [0]
+    stop = threading.Event()
+
+    def beat() -> None:
+        while not stop.wait(0.5):
+            tick(count[0], total)
+    tick(0, total)
+    thread = threading.Thread(target=beat, name="progress", daemon=True)
+    thread.start()
+
+    def done(n: int) -> None:
+        count[0] = n
+        tick(n, total)
+    try:
+        yield done
+    finally:
+        stop.set()
+        thread.join()
