@@ -58,7 +58,7 @@ def _interrupt_at(args: list[str], after: float, cwd) -> tuple[int, str, bool]:
 @pytest.mark.parametrize("after", [0.3, 1.0, 3.5])
 def test_ctrl_c_during_a_render_prints_one_line_and_leaves_no_picture(tmp_path, after):
     out = tmp_path / "big.png"
-    rc, err, running = _interrupt_at(["-m", "shading_lab", "render", "-o", str(out), "--size", "6000x4500"],
+    rc, err, running = _interrupt_at(["-m", "shading_lab", "render", "-o", str(out), "--size", "14000x10500"],
                                      after, tmp_path)
     assert running, "the render ended before Ctrl-C: make it larger"
     assert (rc, err) == (130, "interrupted\n")
