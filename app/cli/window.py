@@ -80,7 +80,8 @@ def headless(path: str, output: str | None, why: str, out: Output | None = None)
 
 # each command of COMMANDS (main.py): what its usage line shows after its name, and what it does
 SUBCOMMANDS = {"render": ("[FILE ...] -o OUT [options]", "an offscreen picture, no window"),
-               "paraview": ("[FILE] -o OUT.png [options]", "the same picture drawn by ParaView's pvbatch")}
+               "paraview": ("[FILE] -o OUT.png [options]", "the same picture drawn by ParaView's pvbatch"),
+               "web": ("[FILE] [--port N] [--host ADDR]", "the lab as a web page, one session per browser tab")}
 
 
 def build_parser() -> OneLineParser:
