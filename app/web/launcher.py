@@ -143,5 +143,5 @@ def serve(mesh: str, host: str = "127.0.0.1", port: int = 8080, max_sessions: in
     except OSError as e:
         print(f"shading-lab: error: cannot serve on {host}:{port}: {e.strerror or e}", file=sys.stderr)
         return 2
-    print("shading-lab: stopped", file=sys.stderr)
+    print("interrupted", file=sys.stderr)
     return 130

@@ -72,4 +72,4 @@ def test_it_serves_on_the_loopback_address_and_ctrl_c_stops_it_in_one_line():
         p.send_signal(signal.SIGINT)
         out, err = p.communicate(timeout=60)
     assert p.returncode == 130
-    assert err.strip() == "shading-lab: stopped" and out == ""
+    assert err.strip() == "interrupted" and out == ""

@@ -61,4 +61,4 @@ def test_concurrent_tabs_get_their_own_sessions_bounded_and_none_is_left_after()
         assert server.process.poll() is None
     finally:
         code, err = server.stop()
-    assert code == 130 and err.strip() == "shading-lab: stopped"
+    assert code == 130 and err.strip() == "interrupted"
