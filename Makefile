@@ -6,10 +6,12 @@ PY      ?= python3
 VENV    := .venv
 BIN     := $(VENV)/bin
 # Qt's xcb platform plugin and its libraries, Xvfb for the suite's display, and xdotool with a
-# small window manager (openbox) for the end-to-end test of the window
+# small window manager (openbox) for the end-to-end test of the window; a font with Hangul
+# (fonts-nanum: Korean only, 10 MB to download, where fonts-noto-cjk is 57 MB) for Korean file
+# names and the Korean window
 SYSPKGS := xvfb libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 \
            libxcb-xinerama0 libxcb-shape0 libxcb-randr0 libxcb-xkb1 libxkbcommon-x11-0 libxcb-cursor0 \
-           xdotool openbox
+           xdotool openbox fonts-nanum
 
 # ParaView with MPI (its own Python 3 and NumPy) and the MPI launcher, for make test-paraview
 PVPKGS  := paraview openmpi-bin
