@@ -16,6 +16,7 @@ from PySide6 import QtCore, QtWidgets
 
 from ..render.headless import render_image
 from ..render.images import FORMATS, dialog_filter, extension_for, save_image
+from .language import tr
 from .signals import signals_blocked
 from .widgets import file_dialog
 
@@ -28,6 +29,7 @@ if TYPE_CHECKING:
 
 __all__ = ["ExportDialog", "export_screenshot", "ExportError"]
 
+_C = "ExportDialog"
 _NAMES = list(dict.fromkeys(name for name, _ in FORMATS.values()))     # PNG, JPEG, TIFF
 
 
@@ -52,16 +54,18 @@ def export_screenshot(mesh: CourseMesh, state: ShadingState, path: str, size: tu
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
     if ext not in FORMATS:
-        raise ExportError(f"{path}: unknown image type '{ext}'; use {', '.join(FORMATS)}")
+        raise ExportError(tr(_C, "{path}: unknown image type '{ext}'; use {known}", path=path, ext=ext,
+                             known=", ".join(FORMATS)))
     if os.path.exists(path) and not overwrite:
-        raise ExportError(f"{path} exists; tick 'Replace an existing file' to overwrite it")
+        raise ExportError(tr(_C, "{path} exists; tick 'Replace an existing file' to overwrite it", path=path))
     folder = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(folder):
-        raise ExportError(f"{path}: folder {folder} does not exist")
+        raise ExportError(tr(_C, "{path}: folder {folder} does not exist", path=path, folder=folder))
     if transparent and not FORMATS[ext][1]:
-        raise ExportError(f"{path}: {FORMATS[ext][0]} has no transparency; choose PNG or TIFF")
+        raise ExportError(tr(_C, "{path}: {format} has no transparency; choose PNG or TIFF", path=path,
+                             format=FORMATS[ext][0]))
     if mesh is None:
-        raise ExportError("no model is loaded")
+        raise ExportError(tr(_C, "no model is loaded"))
     try:
         width, height = size
         image = render_image(mesh, state, (int(width), int(height)), scale=int(scale), transparent=transparent,
@@ -81,22 +85,22 @@ class ExportDialog(QtWidgets.QDialog):
     def __init__(self, mesh: CourseMesh, state: ShadingState, size: tuple[int, int], folder: str,
                  parent: QtWidgets.QWidget | None = None, orbit_eye: Sequence[float] | np.ndarray | None = None):
         super().__init__(parent)
-        self.setWindowTitle("Export Screenshot")
+        self.setWindowTitle(tr(_C, "Export Screenshot"))
         self.mesh, self.state, self.orbit_eye = mesh, state, orbit_eye
         self.file_dialog: QtWidgets.QFileDialog | None = None
         form = QtWidgets.QFormLayout(self)
         self.path = QtWidgets.QLineEdit(os.path.join(folder, "shading-lab.png"))
-        browse = QtWidgets.QPushButton("Browse...")
+        browse = QtWidgets.QPushButton(tr(_C, "Browse..."))
         browse.clicked.connect(self.browse)
         row = QtWidgets.QHBoxLayout()
         row.addWidget(self.path, 1)
         row.addWidget(browse)
-        form.addRow("file", row)
+        form.addRow(tr(_C, "file"), row)
         self.format = QtWidgets.QComboBox()
         self.format.addItems(_NAMES)
         self.format.currentTextChanged.connect(self._format_chosen)
         self.path.textChanged.connect(self._path_edited)
-        form.addRow("format", self.format)
+        form.addRow(tr(_C, "format"), self.format)
         self.width_spin, self.height_spin = QtWidgets.QSpinBox(), QtWidgets.QSpinBox()
         for s, v in ((self.width_spin, size[0]), (self.height_spin, size[1])):
             s.setRange(16, 8192)
@@ -105,14 +109,14 @@ class ExportDialog(QtWidgets.QDialog):
         size_row.addWidget(self.width_spin)
         size_row.addWidget(QtWidgets.QLabel("x"))
         size_row.addWidget(self.height_spin)
-        form.addRow("size (pixels)", size_row)
+        form.addRow(tr(_C, "size (pixels)"), size_row)
         self.scale = QtWidgets.QSpinBox()
         self.scale.setRange(1, 8)
         self.scale.setSuffix(" x")
-        form.addRow("scale", self.scale)
-        self.transparent = QtWidgets.QCheckBox("transparent background")
+        form.addRow(tr(_C, "scale"), self.scale)
+        self.transparent = QtWidgets.QCheckBox(tr(_C, "transparent background"))
         form.addRow("", self.transparent)
-        self.overwrite = QtWidgets.QCheckBox("Replace an existing file")
+        self.overwrite = QtWidgets.QCheckBox(tr(_C, "Replace an existing file"))
         form.addRow("", self.overwrite)
         self.error_label = QtWidgets.QLabel("")
         self.error_label.setStyleSheet("color: #d33;")
@@ -142,7 +146,7 @@ class ExportDialog(QtWidgets.QDialog):
             self.transparent.setEnabled(_keeps_alpha(name))
 
     def browse(self) -> QtWidgets.QFileDialog:
-        return file_dialog(self, "Export Screenshot", self.path.text(), dialog_filter(), self._browsed,
+        return file_dialog(self, tr(_C, "Export Screenshot"), self.path.text(), dialog_filter(), self._browsed,
                            save=True)
 
     def _browsed(self, path: str) -> None:

@@ -3,6 +3,7 @@ shortcuts, and the documentation pages (docs/*.md, installed with the program)."
 from __future__ import annotations
 
 import platform
+import re
 from collections.abc import Iterable
 
 import vtkmodules
@@ -11,14 +12,20 @@ from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
 from .. import __version__
 from ..docs import FOLDER, PAGES
+from .language import mark, tr
 
 __all__ = ["about_text", "AboutDialog", "ShortcutsDialog", "DocsWindow", "GESTURES"]
 
+_C = "help"
 # what the 3-D view does with the mouse (its keys are the menus' shortcuts)
-GESTURES = (("left click", "probe the point: p, n, l, v, r and the terms in the readout"),
-            ("left drag (orbit camera)", "turn the model"),
-            ("wheel (orbit camera)", "nearer or farther"),
-            ("drop a file on the window", "open it"))
+GESTURES = ((mark(_C, "left click"), mark(_C, "probe the point: p, n, l, v, r and the terms in the readout")),
+            (mark(_C, "left drag (orbit camera)"), mark(_C, "turn the model")),
+            (mark(_C, "wheel (orbit camera)"), mark(_C, "nearer or farther")),
+            (mark(_C, "drop a file on the window"), mark(_C, "open it")))
+# the documentation pages' titles (docs.PAGES)
+_TITLES = (mark(_C, "The window"), mark(_C, "The course format"), mark(_C, "Vertex normals"),
+           mark(_C, "Shading and the cameras"), mark(_C, "Lighting"), mark(_C, "Level of detail"),
+           mark(_C, "ParaView"), mark(_C, "Benchmarks"), mark(_C, "Architecture"))
 
 
 def gl_renderer(render_window: vtkRenderWindow | None) -> str:
@@ -27,7 +34,7 @@ def gl_renderer(render_window: vtkRenderWindow | None) -> str:
     for line in (report or "").splitlines():
         if line.lower().startswith("opengl renderer string"):
             return line.split(":", 1)[1].strip()
-    return "unknown"
+    return tr(_C, "unknown")
 
 
 def about_text(render_window: vtkRenderWindow | None) -> str:
@@ -40,9 +47,11 @@ def about_text(render_window: vtkRenderWindow | None) -> str:
 
 class AboutDialog(QtWidgets.QMessageBox):
     def __init__(self, render_window: vtkRenderWindow | None, parent: QtWidgets.QWidget | None = None) -> None:
-        super().__init__(QtWidgets.QMessageBox.Icon.Information, "About Shading Lab", about_text(render_window),
+        super().__init__(QtWidgets.QMessageBox.Icon.Information, tr(_C, "About Shading Lab"),
+                         about_text(render_window),
                          QtWidgets.QMessageBox.StandardButton.Ok, parent)
-        self.setInformativeText("The lecture's Phong shading of a triangle mesh, live and offscreen. MIT licence.")
+        self.setInformativeText(tr(_C, "The lecture's Phong shading of a triangle mesh, live and offscreen. "
+                                       "MIT licence."))
         self.setTextInteractionFlags(QtCore.Qt.TextInteractionFlag.TextSelectableByMouse)
 
 
@@ -51,11 +60,12 @@ class ShortcutsDialog(QtWidgets.QDialog):
 
     def __init__(self, actions: Iterable[QtGui.QAction], parent: QtWidgets.QWidget | None = None) -> None:
         super().__init__(parent)
-        self.setWindowTitle("Keyboard and mouse")
-        rows = [(a.text().replace("&", ""), a.shortcut().toString(QtGui.QKeySequence.SequenceFormat.NativeText))
-                for a in actions if not a.shortcut().isEmpty()] + list(GESTURES)
+        self.setWindowTitle(tr(_C, "Keyboard and mouse"))
+        native = QtGui.QKeySequence.SequenceFormat.NativeText
+        rows = [(re.sub(r"\(&\w\)|&", "", a.text()), a.shortcut().toString(native))
+                for a in actions if not a.shortcut().isEmpty()] + [(tr(_C, g), tr(_C, w)) for g, w in GESTURES]
         self.table = QtWidgets.QTableWidget(len(rows), 2)
-        self.table.setHorizontalHeaderLabels(["what", "key or gesture"])
+        self.table.setHorizontalHeaderLabels([tr(_C, "what"), tr(_C, "key or gesture")])
         for i, (what, key) in enumerate(rows):
             self.table.setItem(i, 0, QtWidgets.QTableWidgetItem(what))
             self.table.setItem(i, 1, QtWidgets.QTableWidgetItem(key))
@@ -75,9 +85,9 @@ class DocsWindow(QtWidgets.QDialog):
 
     def __init__(self, parent: QtWidgets.QWidget | None = None) -> None:
         super().__init__(parent)
-        self.setWindowTitle("Shading Lab documentation")
+        self.setWindowTitle(tr(_C, "Shading Lab documentation"))
         self.pages = QtWidgets.QListWidget()
-        self.pages.addItems(list(PAGES.values()))
+        self.pages.addItems([tr(_C, title) for title in PAGES.values()])
         self.pages.setMaximumWidth(200)
         self.browser = QtWidgets.QTextBrowser()
         self.browser.setSearchPaths([str(FOLDER)])

@@ -31,11 +31,13 @@ from meshio_course.convert import load_any
 from meshio_course.mesh import CourseMesh
 
 from ..render.threads import lower_this_thread
+from .language import tr
 
 __all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
 
 DIALOG_THRESHOLD = 2_000_000   # bytes: above this a progress dialog shows
 READ_SHARE = 800               # of 1000 steps: the reading; `prepare` has the rest
+_C = "MeshLoader"
 
 
 _warm_up_started = threading.Event()
@@ -88,7 +90,8 @@ class _Worker(QtCore.QObject):
 
     def _progress(self, done: int, total: int) -> bool:
         if total > 0:
-            self.progressed.emit(int(READ_SHARE * min(done, total) / total), f"Reading {self._name}...")
+            self.progressed.emit(int(READ_SHARE * min(done, total) / total),
+                                 tr(_C, "Reading {name}...", name=self._name))
         return not self.cancel_flag.is_set()
 
     @QtCore.Slot()
@@ -103,7 +106,7 @@ class _Worker(QtCore.QObject):
                 raise ReadCancelled("cancelled")
             extra = None
             if self.prepare is not None:
-                self.progressed.emit(READ_SHARE, f"Preparing {self._name} for the screen...")
+                self.progressed.emit(READ_SHARE, tr(_C, "Preparing {name} for the screen...", name=self._name))
                 try:
                     extra = self.prepare(mesh, self.cancel_flag.is_set)
                 except ValueError as e:
@@ -155,9 +158,10 @@ class MeshLoader(QtCore.QObject):
             size = 0
         if size > self.threshold_bytes:
             # busy (no range) until the reader's first measure of its progress arrives
-            dlg = QtWidgets.QProgressDialog(f"Loading {os.path.basename(path)}...", "Cancel", 0, 0,
+            dlg = QtWidgets.QProgressDialog(tr(_C, "Loading {name}...", name=os.path.basename(path)),
+                                            tr(_C, "Cancel"), 0, 0,
                                             self.parent_widget)
-            dlg.setWindowTitle("Shading Lab")
+            dlg.setWindowTitle(tr("MainWindow", "Shading Lab"))
             dlg.setWindowModality(QtCore.Qt.WindowModality.WindowModal)
             dlg.setMinimumDuration(0)
             dlg.setAutoClose(False)

@@ -11,11 +11,15 @@ from typing import TYPE_CHECKING
 
 from PySide6 import QtCore, QtGui
 
+from .language import LANGUAGES, tr
+
 if TYPE_CHECKING:
     from .window import MainWindow
     from .window_files import WindowFiles
 
 __all__ = ["build_menus", "rebuild_recent", "recent_label"]
+
+_C = "menus"
 
 
 def recent_label(index: int, path: str) -> str:
@@ -26,49 +30,59 @@ def recent_label(index: int, path: str) -> str:
 def build_menus(win: MainWindow) -> None:
     """The window's menus, wired to its methods."""
     K = QtGui.QKeySequence
-    m = win.menuBar().addMenu("&File")
-    win.act_open = m.addAction("&Open...", win.open_dialog)
+    m = win.menuBar().addMenu(tr(_C, "&File"))
+    win.act_open = m.addAction(tr(_C, "&Open..."), win.open_dialog)
     win.act_open.setShortcut(K(K.StandardKey.Open))
-    win.recent_menu = m.addMenu("Open &Recent")
-    win.act_reload = m.addAction("&Reload", win.reload)
+    win.recent_menu = m.addMenu(tr(_C, "Open &Recent"))
+    win.act_reload = m.addAction(tr(_C, "&Reload"), win.reload)
     win.act_reload.setShortcut(K("F5"))
-    win.act_export = m.addAction("&Export Screenshot...", win.export_dialog_open)
+    win.act_export = m.addAction(tr(_C, "&Export Screenshot..."), win.export_dialog_open)
     win.act_export.setShortcut(K("Ctrl+Shift+S"))
     m.addSeparator()
-    win.act_quit = m.addAction("&Quit", win.close)
+    win.act_quit = m.addAction(tr(_C, "&Quit"), win.close)
     win.act_quit.setShortcut(K("Ctrl+Q"))
     rebuild_recent(win)
-    e = win.menuBar().addMenu("&Edit")
-    win.act_undo = e.addAction("&Undo", win.history.undo)
+    e = win.menuBar().addMenu(tr(_C, "&Edit"))
+    win.act_undo = e.addAction(tr(_C, "&Undo"), win.history.undo)
     win.act_undo.setShortcuts([K(K.StandardKey.Undo)])
-    win.act_redo = e.addAction("&Redo", win.history.redo)
+    win.act_redo = e.addAction(tr(_C, "&Redo"), win.history.redo)
     win.act_redo.setShortcuts([K("Ctrl+Shift+Z"), K("Ctrl+Y")])
     e.addSeparator()
-    win.act_defaults = e.addAction("Reset to the &lecture's defaults", win.reset_to_defaults)
+    win.act_defaults = e.addAction(tr(_C, "Reset to the &lecture's defaults"), win.reset_to_defaults)
 
     def history_changed() -> None:
         win.act_undo.setEnabled(win.history.can_undo())
         win.act_redo.setEnabled(win.history.can_redo())
     win.history.changed.connect(history_changed)
     history_changed()
-    v = win.menuBar().addMenu("&View")
-    win.act_quad = v.addAction("2x2 terms view")
+    v = win.menuBar().addMenu(tr(_C, "&View"))
+    win.act_quad = v.addAction(tr(_C, "2x2 terms view"))
     win.act_quad.setCheckable(True)
     win.act_quad.toggled.connect(win.panel.quad.setChecked)
-    win.act_reset = v.addAction("Reset camera", win.reset_camera)
+    win.act_reset = v.addAction(tr(_C, "Reset camera"), win.reset_camera)
     win.act_reset.setShortcut(K("R"))
-    win.act_home = v.addAction("Fit the view (orbit)", win.fit_view)
+    win.act_home = v.addAction(tr(_C, "Fit the view (orbit)"), win.fit_view)
     win.act_home.setShortcut(K("F"))
     v.addSeparator()
     for dock in win.docks:
         v.addAction(dock.toggleViewAction())
-    win.act_docks = v.addAction("Hide all docks", win.toggle_docks)
+    win.act_docks = v.addAction(tr(_C, "Hide all docks"), win.toggle_docks)
     win.act_docks.setShortcut(K("Ctrl+D"))
-    h = win.menuBar().addMenu("&Help")
-    win.act_docs = h.addAction("&Documentation", win.show_docs)
+    lm = v.addMenu(tr(_C, "&Language"))
+    group = QtGui.QActionGroup(lm)
+    win.language_actions = {}
+    for code, name in LANGUAGES.items():
+        a = lm.addAction(name)               # each language named in its own: never translated
+        a.setCheckable(True)
+        a.setData(code)
+        group.addAction(a)
+        a.triggered.connect(lambda _=False, code=code: win.set_language(code))
+        win.language_actions[code] = a
+    h = win.menuBar().addMenu(tr(_C, "&Help"))
+    win.act_docs = h.addAction(tr(_C, "&Documentation"), win.show_docs)
     win.act_docs.setShortcut(K(K.StandardKey.HelpContents))
-    win.act_shortcuts = h.addAction("&Keyboard and mouse", win.show_shortcuts)
-    h.addAction("&About Shading Lab", win.show_about)
+    win.act_shortcuts = h.addAction(tr(_C, "&Keyboard and mouse"), win.show_shortcuts)
+    h.addAction(tr(_C, "&About Shading Lab"), win.show_about)
     for a in win.findChildren(QtGui.QAction):
         a.setShortcutContext(QtCore.Qt.ShortcutContext.WindowShortcut)
 

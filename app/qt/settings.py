@@ -174,6 +174,14 @@ class AppSettings:
         self._qs.setValue("view/orbit_eye", "" if eye is None else json.dumps([float(x) for x in eye]))
 
     # -- shading state ----------------------------------------------------------------
+    def language(self) -> str | None:
+        """The language chosen last in View > Language ("en", "ko"), or None (the system's then)."""
+        value = self._get("window/language")
+        return value if isinstance(value, str) and value else None
+
+    def set_language(self, code: str) -> None:
+        self._qs.setValue("window/language", code)
+
     def state(self) -> ShadingState | None:
         v = self._get("shading/state")
         if v is None or v == "":

@@ -10,10 +10,17 @@ from typing import TYPE_CHECKING
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
+from .language import again, mark, tr
+
 if TYPE_CHECKING:
     from meshio_course.mesh import CourseMesh
 
 __all__ = ["StatusBar"]
+
+_C = "StatusBar"
+# the normals sources (core.options.NORMALS_SOURCES) as the counter names them
+_SOURCES = {name: name for name in (mark(_C, "file"), mark(_C, "constant"), mark(_C, "area"), mark(_C, "angle"),
+                                    mark(_C, "max"))}
 
 
 class StatusBar(QtWidgets.QStatusBar):
@@ -24,7 +31,7 @@ class StatusBar(QtWidgets.QStatusBar):
         self.message_label.setSizePolicy(QtWidgets.QSizePolicy.Policy.Ignored,
                                          QtWidgets.QSizePolicy.Policy.Preferred)
         self.addWidget(self.message_label, 1)
-        self.counts = QtWidgets.QLabel("no model")
+        self.counts = QtWidgets.QLabel(tr(_C, "no model"))
         self.normals = QtWidgets.QLabel("")
         self.frame = QtWidgets.QLabel("")
         for w in (self.counts, self.normals, self.frame):
@@ -62,18 +69,24 @@ class StatusBar(QtWidgets.QStatusBar):
 
     def show_mesh(self, mesh: CourseMesh | None) -> None:
         if mesh is None:
-            self.counts.setText("no model")
+            self.counts.setText(tr(_C, "no model"))
             self.counts.setToolTip("")
             return
         c, lengths = mesh.bounding_box()
-        self.counts.setText(f"{mesh.n_points:,} vertices, {mesh.n_faces:,} faces")
-        self.counts.setToolTip("centre ({:.6g}, {:.6g}, {:.6g}), box {:.6g} x {:.6g} x {:.6g}".format(*c, *lengths))
+        self.counts.setText(tr(_C, "{points:,} vertices, {faces:,} faces", points=mesh.n_points, faces=mesh.n_faces))
+        self.counts.setToolTip(tr(_C, "centre ({x:.6g}, {y:.6g}, {z:.6g}), box {lx:.6g} x {ly:.6g} x {lz:.6g}",
+                                  x=c[0], y=c[1], z=c[2], lx=lengths[0], ly=lengths[1], lz=lengths[2]))
 
     def show_normals(self, source: str) -> None:
-        self.normals.setText(f"normals: {source}")
-        self.normals.setToolTip("where the shaded normals come from (Lighting > normals)")
+        self.normals.setText(tr(_C, "normals: {source}", source=tr(_C, _SOURCES.get(source, source))))
+        self.normals.setToolTip(tr(_C, "where the shaded normals come from (Lighting > normals)"))
 
     def show_frame(self, ms: float, stand_in: bool) -> None:
         self.frame.setText(f"{ms:.0f} ms" + (" LOD" if stand_in else ""))
-        self.frame.setToolTip("the last frame's time" + (", drawn with the level-of-detail stand-in"
-                                                          if stand_in else ""))
+        self.frame.setToolTip(tr(_C, "the last frame's time, drawn with the level-of-detail stand-in") if stand_in
+                              else tr(_C, "the last frame's time"))
+
+    def retranslate(self) -> None:
+        """The message shown, in the language installed now (language.retranslate calls this)."""
+        if self.full_text:
+            self.show_text(again(self.full_text), self._timer.remainingTime() if self._timer.isActive() else 0)

@@ -17,6 +17,7 @@ from typing import Any, Callable, cast
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ..core.options import Option
+from .language import composed, option_label, option_tip, tr
 from .signals import signals_blocked
 
 __all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "spin", "file_dialog",
@@ -25,6 +26,7 @@ __all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "spin",
 _STEPS = 1000
 _REFUSED_STYLE = "border: 2px solid #d33;"
 REFUSED_MS = 4000          # how long a refused field stays red
+_C = "widgets"
 
 
 class _WheelNeedsFocus:
@@ -77,7 +79,7 @@ class DoubleSpin(_WheelNeedsFocus, QtWidgets.QDoubleSpinBox):
         super().setToolTip(text)
 
     def _range_text(self) -> str:
-        return f"{self.minimum():g} to {self.maximum():g}"
+        return tr(_C, "{lo} to {hi}", lo=f"{self.minimum():g}", hi=f"{self.maximum():g}")
 
     def _refuse(self, why: str) -> None:
         super().setToolTip(why if not self._tip else f"{why}\n{self._tip}")
@@ -105,19 +107,23 @@ class DoubleSpin(_WheelNeedsFocus, QtWidgets.QDoubleSpinBox):
         if state == QtGui.QValidator.State.Invalid and text.strip():
             value = self._number(text)
             if value is None:
-                self._refuse(f"{self.what}: {text.strip()!r} is not a number; it must be {self._range_text()}")
+                self._refuse(tr(_C, "{what}: {text} is not a number; it must be {range}", what=self.what,
+                                text=repr(text.strip()), range=self._range_text()))
             else:
-                self._refuse(f"{self.what}: {value:g} is outside {self._range_text()}; kept {self.value():g}")
+                self._refuse(tr(_C, "{what}: {value} is outside {range}; kept {kept}", what=self.what,
+                                value=f"{value:g}", range=self._range_text(), kept=f"{self.value():g}"))
         return result
 
     def fixup(self, text: str) -> Any:  # noqa: D401
         """What was typed cannot stand (out of range, or half a number) when editing ends."""
         value = self._number(text)
         if value is None:
-            self._refuse(f"{self.what}: {text.strip()!r} is not a number; kept {self.value():g}")
+            self._refuse(tr(_C, "{what}: {text} is not a number; kept {kept}", what=self.what,
+                            text=repr(text.strip()), kept=f"{self.value():g}"))
         elif value < self.minimum() or value > self.maximum():
             kept = min(max(value, self.minimum()), self.maximum())
-            self._refuse(f"{self.what}: {value:g} is outside {self._range_text()}; set to {kept:g}")
+            self._refuse(tr(_C, "{what}: {value} is outside {range}; set to {kept}", what=self.what,
+                            value=f"{value:g}", range=self._range_text(), kept=f"{kept:g}"))
             return self.textFromValue(kept)
         return super().fixup(text)
 
@@ -222,8 +228,8 @@ def slider_for(option: Option) -> SliderSpin:
     """A SliderSpin for a declared number: its range, step, decimals, scale and tooltip."""
     lo, hi = option.widget_range
     w = SliderSpin(lo, hi, log_from=option.log_from if option.scale == "log" else None,
-                   decimals=option.decimals, step=option.step, what=option.name)
-    w.setToolTip(option.tip())
+                   decimals=option.decimals, step=option.step, what=option_label(option.name, option.label))
+    w.setToolTip(option_tip(option))
     return w
 
 
@@ -231,8 +237,9 @@ def spin_for(option: Option, prefix: str = "", what: str | None = None) -> Doubl
     """A spin box for a declared number (or one component of a declared vector: `prefix` "x ")."""
     lo, hi = option.widget_range
     s = spin(lo, hi, option.decimals, option.step if option.step is not None else 0.1, prefix=prefix,
-             suffix=f" {option.unit}" if option.unit else "", what=what or option.label or option.name)
-    s.setToolTip(option.tip())
+             suffix=composed(lambda: " " + tr("options", option.unit)) if option.unit else "",
+             what=what or option_label(option.name, option.label))
+    s.setToolTip(option_tip(option))
     return s
 
 
@@ -240,8 +247,8 @@ def combo_for(option: Option) -> Combo:
     """A combo box offering a declared option's choices under their labels (data: the value)."""
     c = Combo()
     for value, label in option.labels().items():
-        c.addItem(label, value)
-    c.setToolTip(option.tip())
+        c.addItem(tr("options", label), value)
+    c.setToolTip(option_tip(option))
     return c
 
 
@@ -256,9 +263,9 @@ class ColorButton(QtWidgets.QPushButton):
 
     colorChanged = QtCore.Signal(tuple)
 
-    def __init__(self, title: str = "Choose a colour", parent: QtWidgets.QWidget | None = None):
+    def __init__(self, title: str = "", parent: QtWidgets.QWidget | None = None):
         super().__init__(parent)
-        self.title = title
+        self.title = title or tr(_C, "Choose a colour")
         self._rgb: tuple[float, ...] = (1.0, 1.0, 1.0)
         self.dialog: QtWidgets.QColorDialog | None = None
         self.setMinimumWidth(70)

@@ -29,6 +29,7 @@ from ..core.state import ShadingState
 from ..render.lod import FrameBudget
 from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
+from .language import current_language, initial_language, mark, retranslate, set_language, tr, use_hangul_font
 from .loading import MeshLoader
 from .menus import build_menus
 from .panels.lighting_dock import LightingPanel
@@ -44,6 +45,10 @@ from .window_files import WindowFiles
 __all__ = ["MainWindow", "start", "run", "DOCK_SHARE"]
 
 DOCK_SHARE = 0.36         # the docks' column takes at most this share of the window at first
+_C = "MainWindow"
+# what the error heat map says of the surface it compares with (render.overlays, meshio_course.surfaces)
+_SURFACES = (mark("surfaces", "sphere"), mark("surfaces", "Bezier teapot"),
+             mark("surfaces", "no analytic surface is known for this mesh"))
 
 
 class MainWindow(WindowFiles):
@@ -67,9 +72,11 @@ class MainWindow(WindowFiles):
     def __init__(self, path: str | os.PathLike | None = None, state: ShadingState | None = None,
                  settings: AppSettings | None = None, restore_state: bool = True):
         super().__init__()
-        self.setWindowTitle("Shading Lab")
-        self.setAcceptDrops(True)
         self.settings = settings if settings is not None else AppSettings()
+        set_language(initial_language(self.settings.language()))
+        use_hangul_font(cast(QtWidgets.QApplication, QtWidgets.QApplication.instance()))
+        self.setWindowTitle(tr(_C, "Shading Lab"))
+        self.setAcceptDrops(True)
         if state is None:
             state = (self.settings.state() if restore_state else None) or ShadingState()
         self.state = state
@@ -123,18 +130,21 @@ class MainWindow(WindowFiles):
         self.loader = MeshLoader(self, prepare=self._prepare)
         self.loader.loaded.connect(self._loaded)
         self.loader.failed.connect(lambda msg, p: self.show_error(msg))
-        self.loader.cancelled.connect(lambda p: self.statusBar().showMessage(f"loading {p} cancelled", 5000))
+        self.loader.cancelled.connect(
+            lambda p: self.statusBar().showMessage(tr(_C, "loading {path} cancelled", path=p), 5000))
         self.view.plotter.frameSwapped.connect(self._first_frame)
 
         self.setStatusBar(StatusBar(self))
         build_menus(self)
+        self._check_language()
         self._unsubscribe = self.state.subscribe(self._state_changed)
         self._update_status()
 
         geometry = self.settings.geometry()
         if geometry is None or not self.restoreGeometry(geometry):
             if geometry is not None:
-                self.settings.notices.append("settings: the saved window geometry is invalid; using the default")
+                self.settings.notices.append(
+                    tr(_C, "settings: the saved window geometry is invalid; using the default"))
             self.resize(1200, 760)
         eye = self.settings.orbit_eye()
         if eye is not None:
@@ -200,7 +210,7 @@ class MainWindow(WindowFiles):
     def _picked(self, probe) -> None:
         self.readout.show_probe(probe)
         if probe is None:
-            self.statusBar().showMessage("no surface under the pointer", 3000)
+            self.statusBar().showMessage(tr(_C, "no surface under the pointer"), 3000)
 
     def _overlays(self, flags: dict) -> None:
         self.view.set_overlays(flags)
@@ -209,11 +219,12 @@ class MainWindow(WindowFiles):
         stats = self.view.overlay.error_stats
         if flags.get("error") and stats:
             if stats.get("surface") is None:
-                self.notice(f"normal error: {stats['why']}")
+                self.notice(tr(_C, "normal error: {why}", why=tr("surfaces", stats["why"])))
             else:
                 self.statusBar().showMessage(
-                    f"normal error against the exact {stats['surface']}: max {stats['max_deg']:.2f} deg, "
-                    f"mean {stats['mean_deg']:.2f} deg", 10000)
+                    tr(_C, "normal error against the exact {surface}: max {max:.2f} deg, mean {mean:.2f} deg",
+                       surface=tr("surfaces", stats["surface"]), max=stats["max_deg"], mean=stats["mean_deg"]),
+                    10000)
 
     def reset_camera(self) -> None:
         """Orbit: back to the fitted view.  Course: the viewer c back at the lecture's."""
@@ -226,7 +237,7 @@ class MainWindow(WindowFiles):
     def fit_view(self) -> None:
         """The orbit camera where the model fits the view (the course camera has nothing to fit)."""
         if self.state.camera != "orbit":
-            self.statusBar().showMessage("the course camera is fixed: switch to orbit to move the view", 4000)
+            self.statusBar().showMessage(tr(_C, "the course camera is fixed: switch to orbit to move the view"), 4000)
             return
         self.view.home()
         if self.quad is not None:
@@ -235,7 +246,7 @@ class MainWindow(WindowFiles):
     def reset_to_defaults(self) -> None:
         """Every shading setting back to the lecture's (undoable)."""
         self.state.reset()
-        self.statusBar().showMessage("every shading setting is the lecture's again (Ctrl+Z undoes)", 5000)
+        self.statusBar().showMessage(tr(_C, "every shading setting is the lecture's again (Ctrl+Z undoes)"), 5000)
 
     def toggle_docks(self) -> None:
         """Hide every dock, or show again the ones that were shown."""
@@ -244,11 +255,11 @@ class MainWindow(WindowFiles):
             self._hidden_docks = shown
             for d in shown:
                 d.hide()
-            self.act_docks.setText("Show the docks")
+            self.act_docks.setText(tr("menus", "Show the docks"))
         else:
             for d in self._hidden_docks or self.docks:
                 d.show()
-            self.act_docks.setText("Hide all docks")
+            self.act_docks.setText(tr("menus", "Hide all docks"))
 
     def show_about(self) -> QtWidgets.QMessageBox:
         box = AboutDialog(self.view.plotter.render_window, self)
@@ -290,6 +301,25 @@ class MainWindow(WindowFiles):
             quad.setParent(None)
             quad.deleteLater()
             self.view.render()
+
+    # -- language ----------------------------------------------------------------------------------------
+    def set_language(self, code: str) -> None:
+        """View > Language: the window in `code` from now on (and at the next start)."""
+        if set_language(code):
+            self.settings.set_language(code)
+        self._check_language()
+
+    def _check_language(self) -> None:
+        for code, a in getattr(self, "language_actions", {}).items():
+            with signals_blocked(a):
+                a.setChecked(code == current_language())
+
+    def changeEvent(self, ev: QtCore.QEvent) -> None:  # noqa: N802
+        """A translator came or went: every text on the window in the language installed now."""
+        if ev.type() == QtCore.QEvent.Type.LanguageChange:
+            retranslate(self)
+            self._check_language()
+        super().changeEvent(ev)
 
     # -- closing ------------------------------------------------------------------------------------------
     def save_settings(self) -> None:

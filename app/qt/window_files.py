@@ -20,6 +20,7 @@ from ..core.state import ShadingState
 from ..render.lod import FrameBudget, Stopped
 from ..render.mesh_plan import MeshPlan, plan_mesh
 from .export_dialog import ExportDialog
+from .language import composed, from_templates, mark, tr
 from .loading import LoadError, MeshLoader, read_mesh
 from .menus import rebuild_recent
 from .panels.readout import PointReadout
@@ -33,6 +34,26 @@ MESH_PATTERNS = "*.obj *.txt *.mesh *.course *.ply *.stl *.vtp *.vtk"
 OPEN_FILTERS = (f"All supported meshes ({MESH_PATTERNS});;Course meshes (*.obj *.txt *.mesh *.course);;"
                 "Wavefront OBJ (*.obj);;PLY (*.ply);;STL (*.stl);;VTK PolyData (*.vtp);;Legacy VTK (*.vtk);;"
                 "All files (*)")
+_C = "WindowFiles"
+# the mesh readers' notes on a file they read (meshio_course), as the status bar shows them
+_WARNINGS = (mark(_C, "{n} face(s) repeat a vertex index (degenerate, kept)"),
+             mark(_C, "{n} normal(s) were not unit length (normalised)"),
+             mark(_C, "{n} point(s) were split where their faces give them different normals"),
+             mark(_C, "some corners name no normal: normals computed with angle weights"))
+
+
+def open_filters() -> str:
+    """OPEN_FILTERS in the window's language (the patterns stay)."""
+    return ";;".join(tr(_C, f.split(" (")[0]) + " (" + f.split(" (", 1)[1] for f in OPEN_FILTERS.split(";;"))
+
+
+_FILTER_NAMES = (mark(_C, "All supported meshes"), mark(_C, "Course meshes"), mark(_C, "Legacy VTK"),
+                 mark(_C, "All files"))
+
+
+def warning_text(text: str) -> str:
+    """A reader's note in the window's language, where it is one of _WARNINGS (else as it is)."""
+    return from_templates(_C, _WARNINGS, text)
 
 
 class WindowFiles(QtWidgets.QMainWindow):
@@ -62,7 +83,7 @@ class WindowFiles(QtWidgets.QMainWindow):
 
     def show_error(self, text: str) -> QtWidgets.QMessageBox:
         """A one-line error in a window-modal, non-blocking message box (kept in `last_message`)."""
-        box = QtWidgets.QMessageBox(QtWidgets.QMessageBox.Icon.Critical, "Shading Lab", text,
+        box = QtWidgets.QMessageBox(QtWidgets.QMessageBox.Icon.Critical, tr("MainWindow", "Shading Lab"), text,
                                     QtWidgets.QMessageBox.StandardButton.Ok, self)
         box.setAttribute(QtCore.Qt.WidgetAttribute.WA_DeleteOnClose, False)
         box.open()
@@ -76,20 +97,20 @@ class WindowFiles(QtWidgets.QMainWindow):
         """The status bar's mesh and normals fields (MainWindow's)."""
 
     def open_dialog(self) -> QtWidgets.QFileDialog:
-        return file_dialog(self, "Open mesh", self.settings.last_folder(), OPEN_FILTERS, self.open_path)
+        return file_dialog(self, tr(_C, "Open mesh"), self.settings.last_folder(), open_filters(), self.open_path)
 
     def open_path(self, path: str | os.PathLike) -> bool:
         """Open `path`: at once when small, else in the background. False if it failed at once."""
         path = os.path.abspath(os.fspath(path))
         if self.loader.busy:
-            self.notice("a file is loading already; wait or cancel it first")
+            self.notice(tr(_C, "a file is loading already; wait or cancel it first"))
             return False
         try:
             big = os.path.getsize(path) > self.loader.threshold_bytes
         except OSError:
             big = False
         if big:
-            self.statusBar().showMessage(f"loading {path}...")
+            self.statusBar().showMessage(tr(_C, "loading {path}...", path=path))
             return self.loader.start(path)
         try:
             mesh = read_mesh(path)
@@ -121,7 +142,7 @@ class WindowFiles(QtWidgets.QMainWindow):
             if self.quad is not None and previous is not None:
                 self.quad.set_mesh(previous)
             raise
-        self.setWindowTitle(f"Shading Lab - {title}")
+        self.setWindowTitle(tr(_C, "Shading Lab - {title}", title=title))
         self.readout.show_probe(None)
         self._update_status()
         self.mesh_changed.emit(mesh)
@@ -138,25 +159,26 @@ class WindowFiles(QtWidgets.QMainWindow):
         self.settings.set_last_folder(os.path.dirname(path))
         self.settings.add_recent_file(path)
         rebuild_recent(self)
-        warnings = [f"{os.path.basename(path)}: {w}" for w in mesh.warnings]
-        self.statusBar().showMessage("; ".join(warnings) if warnings else
-                                     f"opened {path} ({1000 * (time.perf_counter() - t0):.0f} ms to show)", 8000)
+        name, notes, ms = os.path.basename(path), list(mesh.warnings), 1000 * (time.perf_counter() - t0)
+        self.statusBar().showMessage(composed(
+            lambda: "; ".join(f"{name}: {warning_text(w)}" for w in notes) if notes else
+            tr(_C, "opened {path} ({ms:.0f} ms to show)", path=path, ms=ms)), 8000)
         return True
 
     def reload(self) -> bool:
         if self.current_path is None:
-            self.notice("nothing to reload")
+            self.notice(tr(_C, "nothing to reload"))
             return False
         return self.open_path(self.current_path)
 
     def export_dialog_open(self) -> ExportDialog | None:
         if self.view.mesh is None:
-            self.show_error("no model is loaded: open one before exporting")
+            self.show_error(tr(_C, "no model is loaded: open one before exporting"))
             return None
         eye = self.view.orbit_eye if self.state.camera == "orbit" else None
         dlg = ExportDialog(self.view.mesh, self.state, self.view.viewport_size(), self.settings.last_folder(), self,
                            orbit_eye=eye)
-        dlg.exported.connect(lambda p: self.statusBar().showMessage(f"wrote {p}", 5000))
+        dlg.exported.connect(lambda p: self.statusBar().showMessage(tr(_C, "wrote {path}", path=p), 5000))
         dlg.finished.connect(dlg.deleteLater)
         self.export_dialog = dlg
         dlg.open()

@@ -16,6 +16,7 @@ from PySide6 import QtCore, QtWidgets
 
 from ...core.options import STATE_OPTIONS
 from ...core.state import PRESETS, ShadingState, ShadingStateError
+from ..language import option_label, option_tip, tr
 from ..signals import signals_blocked
 from ..widgets import ColorButton, Combo, SliderSpin, combo_for, file_dialog, set_combo, slider_for, spin_for
 from .lights_box import LightsBox
@@ -25,6 +26,7 @@ __all__ = ["LightingPanel", "SLIDERS", "COMBOS", "COLORS"]
 SLIDERS = ("ka", "kd", "ks", "shininess")        # the state's fields each control edits
 COMBOS = ("specular", "interpolation", "normals_source", "representation", "terms", "camera")
 COLORS = ("color", "background")
+_C = "LightingPanel"
 
 
 class LightingPanel(QtWidgets.QDockWidget):
@@ -38,7 +40,7 @@ class LightingPanel(QtWidgets.QDockWidget):
     interacting = QtCore.Signal(bool)     # a slider is being dragged (level of detail may stand in)
 
     def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None):
-        super().__init__("Lighting", parent)
+        super().__init__(tr(_C, "Lighting"), parent)
         self.setObjectName("LightingPanel")
         self.state = state
         self.file_dialog: QtWidgets.QFileDialog | None = None
@@ -46,7 +48,7 @@ class LightingPanel(QtWidgets.QDockWidget):
         outer = QtWidgets.QVBoxLayout(body)
 
         # -- material ---------------------------------------------------------------
-        g = QtWidgets.QGroupBox("Material (Phong)")
+        g = QtWidgets.QGroupBox(tr(_C, "Material (Phong)"))
         f = QtWidgets.QFormLayout(g)
         self.sliders: dict[str, SliderSpin] = {name: slider_for(STATE_OPTIONS[name]) for name in SLIDERS}
         for name, w in self.sliders.items():
@@ -54,15 +56,15 @@ class LightingPanel(QtWidgets.QDockWidget):
             w.valueChanged.connect(lambda v, n=name: self._edit(**{n: v}))
             w.dragging.connect(self.interacting.emit)
             w.refused.connect(self.message)
-            f.addRow(name, w)
+            f.addRow(option_label(name, STATE_OPTIONS[name].label), w)
         self.combos: dict[str, Combo] = {name: combo_for(STATE_OPTIONS[name]) for name in COMBOS}
         self.specular = self.combos["specular"]
-        f.addRow("specular", self.specular)
+        f.addRow(tr(_C, "specular"), self.specular)
         self.colors: dict[str, ColorButton] = {}
         for name in COLORS:
-            label = STATE_OPTIONS[name].label
-            b = ColorButton(f"Choose {label}")
-            b.setToolTip(STATE_OPTIONS[name].tip())
+            label = option_label(name, STATE_OPTIONS[name].label)
+            b = ColorButton(tr(_C, "Choose {what}", what=label))
+            b.setToolTip(option_tip(STATE_OPTIONS[name]))
             b.setObjectName(f"color_{name}")
             b.colorChanged.connect(lambda rgb, n=name: self._edit(**{n: rgb}))
             self.colors[name] = b
@@ -76,32 +78,32 @@ class LightingPanel(QtWidgets.QDockWidget):
         outer.addWidget(self.lights)
 
         # -- surface -----------------------------------------------------------------------
-        gs = QtWidgets.QGroupBox("Surface")
+        gs = QtWidgets.QGroupBox(tr(_C, "Surface"))
         fs = QtWidgets.QFormLayout(gs)
         self.interpolation = self.combos["interpolation"]
         self.normals_source = self.combos["normals_source"]
         self.representation = self.combos["representation"]
         self.terms = self.combos["terms"]
         self.crease = spin_for(STATE_OPTIONS["crease_angle"])
-        self.crease.setSpecialValueText("off")
+        self.crease.setSpecialValueText(tr(_C, "off"))
         self.crease.refused.connect(self.message)
         self.crease.valueChanged.connect(lambda v: self._edit(crease_angle=float(v)))
-        self.quad = QtWidgets.QCheckBox("2x2: ambient, diffuse, specular, sum")
-        self.quad.setToolTip("four views side by side: each term of the formula alone, and their sum")
+        self.quad = QtWidgets.QCheckBox(tr(_C, "2x2: ambient, diffuse, specular, sum"))
+        self.quad.setToolTip(tr(_C, "four views side by side: each term of the formula alone, and their sum"))
         self.quad.toggled.connect(self.quad_view_toggled)
         for name in ("interpolation", "normals_source", "crease_angle", "representation", "terms"):
             o = STATE_OPTIONS[name]
-            fs.addRow(o.label or name, self.crease if name == "crease_angle" else self.combos[name])
+            fs.addRow(option_label(name, o.label), self.crease if name == "crease_angle" else self.combos[name])
         fs.addRow("", self.quad)
         outer.addWidget(gs)
 
         # -- camera --------------------------------------------------------------------------
-        gc = QtWidgets.QGroupBox("Camera")
+        gc = QtWidgets.QGroupBox(tr(_C, "Camera"))
         hc = QtWidgets.QHBoxLayout(gc)
         self.camera = self.combos["camera"]
-        self.reset_button = QtWidgets.QPushButton("Reset")
-        self.reset_button.setToolTip("orbit: back to the view where the model fits; course: the viewer c back "
-                                     "at the lecture's (0, 0, 5)")
+        self.reset_button = QtWidgets.QPushButton(tr(_C, "Reset"))
+        self.reset_button.setToolTip(tr(_C, "orbit: back to the view where the model fits; course: the viewer c "
+                                        "back at the lecture's (0, 0, 5)"))
         self.reset_button.clicked.connect(self.reset_camera_requested)
         hc.addWidget(self.camera, 1)
         hc.addWidget(self.reset_button)
@@ -111,21 +113,22 @@ class LightingPanel(QtWidgets.QDockWidget):
             c.currentIndexChanged.connect(lambda _, n=name, c=c: self._edit(**{n: c.currentData()}))
 
         # -- presets ----------------------------------------------------------------------------
-        gp = QtWidgets.QGroupBox("Presets")
+        gp = QtWidgets.QGroupBox(tr(_C, "Presets"))
         vp = QtWidgets.QGridLayout(gp)
         self.preset = Combo()
-        self.preset.addItems(list(PRESETS))
-        self.apply_preset_button = QtWidgets.QPushButton("Apply")
-        self.apply_preset_button.clicked.connect(lambda: self.apply_preset(self.preset.currentText()))
-        self.save_button = QtWidgets.QPushButton("Save...")
+        for preset in PRESETS:                  # the presets' names: tools/translations.py reads them
+            self.preset.addItem(tr("presets", preset), preset)
+        self.apply_preset_button = QtWidgets.QPushButton(tr(_C, "Apply"))
+        self.apply_preset_button.clicked.connect(lambda: self.apply_preset(self.preset.currentData()))
+        self.save_button = QtWidgets.QPushButton(tr(_C, "Save..."))
         self.save_button.clicked.connect(self.save_state_dialog)
-        self.load_button = QtWidgets.QPushButton("Load...")
+        self.load_button = QtWidgets.QPushButton(tr(_C, "Load..."))
         self.load_button.clicked.connect(self.load_state_dialog)
-        self.preset.setToolTip("a built-in material and light")
-        self.apply_preset_button.setToolTip("replace the material and the lights with the preset's "
-                                            "(the camera and the surface settings stay)")
-        self.save_button.setToolTip("save every shading setting as a JSON file")
-        self.load_button.setToolTip("load the shading settings from a JSON file")
+        self.preset.setToolTip(tr(_C, "a built-in material and light"))
+        self.apply_preset_button.setToolTip(tr(_C, "replace the material and the lights with the preset's "
+                                               "(the camera and the surface settings stay)"))
+        self.save_button.setToolTip(tr(_C, "save every shading setting as a JSON file"))
+        self.load_button.setToolTip(tr(_C, "load the shading settings from a JSON file"))
         vp.addWidget(self.preset, 0, 0, 1, 2)
         vp.addWidget(self.apply_preset_button, 0, 2)
         vp.addWidget(self.save_button, 1, 1)
@@ -133,21 +136,21 @@ class LightingPanel(QtWidgets.QDockWidget):
         outer.addWidget(gp)
 
         # -- overlays -----------------------------------------------------------------------------
-        go = QtWidgets.QGroupBox("Overlays")
+        go = QtWidgets.QGroupBox(tr(_C, "Overlays"))
         vo = QtWidgets.QVBoxLayout(go)
         self.overlay_boxes = {
-            "normals": QtWidgets.QCheckBox("vertex normals"),
-            "box": QtWidgets.QCheckBox("bounding box"),
-            "error": QtWidgets.QCheckBox("normal error heat map (analytic surfaces)"),
-            "lights": QtWidgets.QCheckBox("light glyphs (a ball at q, an arrow for a direction or a cone)"),
+            "normals": QtWidgets.QCheckBox(tr(_C, "vertex normals")),
+            "box": QtWidgets.QCheckBox(tr(_C, "bounding box")),
+            "error": QtWidgets.QCheckBox(tr(_C, "normal error heat map (analytic surfaces)")),
+            "lights": QtWidgets.QCheckBox(tr(_C, "light glyphs (a ball at q, an arrow for a direction or a cone)")),
         }
         self.overlay_boxes["lights"].setChecked(True)
-        overlay_tips = {"normals": "a short line along each vertex normal",
-                        "box": "the model's bounding box (the HW#21 report's box)",
-                        "error": "the surface coloured by the angle between its normals and the exact ones, "
-                                 "0-10 degrees, where the surface is known",
-                        "lights": "where the lights are: a ball at q (coloured Ld, grey when off), an arrow "
-                                  "along a spot's axis or toward the origin for a directional light"}
+        overlay_tips = {"normals": tr(_C, "a short line along each vertex normal"),
+                        "box": tr(_C, "the model's bounding box (the HW#21 report's box)"),
+                        "error": tr(_C, "the surface coloured by the angle between its normals and the exact "
+                                        "ones, 0-10 degrees, where the surface is known"),
+                        "lights": tr(_C, "where the lights are: a ball at q (coloured Ld, grey when off), an "
+                                         "arrow along a spot's axis or toward the origin for a directional light")}
         for k, box in self.overlay_boxes.items():
             box.setToolTip(overlay_tips[k])
             box.setObjectName(f"overlay_{k}")
@@ -168,7 +171,7 @@ class LightingPanel(QtWidgets.QDockWidget):
     def _state_changed(self, changed: set[str]) -> None:
         self.sync_from_state(changed)
         if "shininess" in changed and self.state.shininess == 0:
-            self.message.emit("shininess 0: 0^0 = 1, so the specular term fills the whole lit side")
+            self.message.emit(tr(_C, "shininess 0: 0^0 = 1, so the specular term fills the whole lit side"))
 
     def sync_from_state(self, changed: set[str] | None = None) -> None:
         """Move every widget to the state's value (without emitting edits)."""
@@ -204,7 +207,7 @@ class LightingPanel(QtWidgets.QDockWidget):
         except ShadingStateError as e:
             self.error.emit(str(e))
             return
-        self.message.emit(f"preset '{name}' applied")
+        self.message.emit(tr(_C, "preset '{name}' applied", name=tr("presets", name)))
 
     def load_state_file(self, path: str) -> bool:
         """Load a state JSON file into the one state (all fields); False and an error on failure."""
@@ -214,21 +217,21 @@ class LightingPanel(QtWidgets.QDockWidget):
             self.error.emit(str(e))
             return False
         self.state.update(**loaded.to_dict())
-        self.message.emit(f"state loaded from {path}")
+        self.message.emit(tr(_C, "state loaded from {path}", path=path))
         return True
 
     def save_state_file(self, path: str) -> bool:
         try:
             self.state.save(path)
         except OSError as e:
-            self.error.emit(f"{path}: cannot write: {e.strerror or e}")
+            self.error.emit(tr(_C, "{path}: cannot write: {why}", path=path, why=e.strerror or e))
             return False
-        self.message.emit(f"state saved to {path}")
+        self.message.emit(tr(_C, "state saved to {path}", path=path))
         return True
 
     def _json_dialog(self, save: bool) -> QtWidgets.QFileDialog:
-        return file_dialog(self, "Save shading state" if save else "Load shading state", os.getcwd(),
-                           "Shading state (*.json);;All files (*)",
+        return file_dialog(self, tr(_C, "Save shading state") if save else tr(_C, "Load shading state"),
+                           os.getcwd(), tr(_C, "Shading state (*.json);;All files (*)"),
                            self.save_state_file if save else self.load_state_file,
                            save=save, suffix="json")
 

@@ -14,17 +14,20 @@ from PySide6 import QtCore, QtWidgets
 from ...core.light import Light
 from ...core.options import LIGHT_OPTIONS
 from ...core.state import MAX_LIGHTS, ShadingState, ShadingStateError
+from ..language import option_label, option_tip, tr
 from ..signals import signals_blocked
 from ..widgets import ColorButton, combo_for, set_combo, spin_for
 
 __all__ = ["LightsBox", "light_label"]
 
 _O = LIGHT_OPTIONS
+_C = "LightsBox"
 
 
 def light_label(index: int, light: Light) -> str:
-    kind = "spot" if light.spot else "positional" if light.positional else "directional"
-    return f"light {index}: {kind}" + ("" if light.on else " (off)")
+    kind = tr(_C, "spot") if light.spot else tr(_C, "positional") if light.positional else tr(_C, "directional")
+    return tr(_C, "light {index}: {kind}", index=index, kind=kind) if light.on else \
+        tr(_C, "light {index}: {kind} (off)", index=index, kind=kind)
 
 
 def _row(widgets) -> QtWidgets.QWidget:
@@ -44,47 +47,47 @@ class LightsBox(QtWidgets.QGroupBox):
     selected = QtCore.Signal(int)       # the light whose controls are shown
 
     def __init__(self, state: ShadingState, parent: QtWidgets.QWidget | None = None):
-        super().__init__("Lights", parent)
+        super().__init__(tr(_C, "Lights"), parent)
         self.state = state
         form = QtWidgets.QFormLayout(self)
         self.list = QtWidgets.QListWidget()
         self.list.setObjectName("lights_list")
         self.list.setMaximumHeight(80)
-        self.list.setToolTip(f"up to {MAX_LIGHTS} lights; the controls below edit the one selected")
-        self.add_button = QtWidgets.QPushButton("Add")
-        self.add_button.setToolTip("add a light (a dimmer one, mirrored left of the selected light)")
-        self.remove_button = QtWidgets.QPushButton("Remove")
-        self.remove_button.setToolTip("remove the selected light (one light always stays)")
+        self.list.setToolTip(tr(_C, "up to {n} lights; the controls below edit the one selected", n=MAX_LIGHTS))
+        self.add_button = QtWidgets.QPushButton(tr(_C, "Add"))
+        self.add_button.setToolTip(tr(_C, "add a light (a dimmer one, mirrored left of the selected light)"))
+        self.remove_button = QtWidgets.QPushButton(tr(_C, "Remove"))
+        self.remove_button.setToolTip(tr(_C, "remove the selected light (one light always stays)"))
         form.addRow(self.list)
         form.addRow(_row([self.add_button, self.remove_button]))
 
-        self.on = QtWidgets.QCheckBox(_O["on"].label)
+        self.on = QtWidgets.QCheckBox(option_label("on", _O["on"].label))
         self.on.setObjectName("light_on")
-        self.on.setToolTip(_O["on"].tip())
+        self.on.setToolTip(option_tip(_O["on"]))
         self.kind = combo_for(_O["positional"])
         self.kind.setObjectName("light_kind")
         form.addRow(_row([self.on, self.kind]))
         self.position = [spin_for(_O["position"], f"{a} ", what=f"q {a}") for a in "xyz"]
         for a, s in zip("xyz", self.position):
             s.setObjectName(f"light_{a}")
-        form.addRow(_O["position"].label, _row(self.position))
+        form.addRow(option_label("position", _O["position"].label), _row(self.position))
         self.colors: dict[str, ColorButton] = {}
         for name in ("la", "ld", "ls"):
-            label = _O[name].label
-            b = ColorButton(f"Choose {label}")
+            label = option_label(name, _O[name].label)
+            b = ColorButton(tr("LightingPanel", "Choose {what}", what=label))
             b.setObjectName(f"color_{name}")
-            b.setToolTip(_O[name].tip())
+            b.setToolTip(option_tip(_O[name]))
             b.colorChanged.connect(lambda rgb, n=name: self._edit_light(**{n: rgb}))
             self.colors[name] = b
             form.addRow(label, b)
-        self.attenuation = [spin_for(_O["attenuation"], f"{k} ", what=f"attenuation {k}") for k in "abc"]
+        self.attenuation = [spin_for(_O["attenuation"], f"{k} ", what=tr(_C, "attenuation {k}", k=k)) for k in "abc"]
         for k, s in zip("abc", self.attenuation):
             s.setObjectName(f"attenuation_{k}")
-        form.addRow("attenuation", _row(self.attenuation))
-        self.spot = QtWidgets.QCheckBox(_O["spot"].label)
+        form.addRow(tr(_C, "attenuation"), _row(self.attenuation))
+        self.spot = QtWidgets.QCheckBox(option_label("spot", _O["spot"].label))
         self.spot.setObjectName("light_spot")
-        self.spot.setToolTip(_O["spot"].tip())
-        self.spot_axis = [spin_for(_O["spot_direction"], f"{a} ", what=f"spot axis {a}") for a in "xyz"]
+        self.spot.setToolTip(option_tip(_O["spot"]))
+        self.spot_axis = [spin_for(_O["spot_direction"], f"{a} ", what=tr(_C, "spot axis {a}", a=a)) for a in "xyz"]
         for a, s in zip("xyz", self.spot_axis):
             s.setObjectName(f"spot_{a}")
         self.cutoff = spin_for(_O["spot_cutoff"])
@@ -92,8 +95,8 @@ class LightsBox(QtWidgets.QGroupBox):
         self.exponent = spin_for(_O["spot_exponent"])
         self.exponent.setObjectName("spot_exponent")
         form.addRow(self.spot)
-        form.addRow(_O["spot_direction"].label, _row(self.spot_axis))
-        form.addRow("cutoff, exponent", _row([self.cutoff, self.exponent]))
+        form.addRow(option_label("spot_direction", _O["spot_direction"].label), _row(self.spot_axis))
+        form.addRow(tr(_C, "cutoff, exponent"), _row([self.cutoff, self.exponent]))
 
         for s in self.position + self.attenuation + self.spot_axis + [self.cutoff, self.exponent]:
             s.refused.connect(self.message)
@@ -130,7 +133,7 @@ class LightsBox(QtWidgets.QGroupBox):
     def add_light(self) -> bool:
         lights = self.state.lights
         if len(lights) >= MAX_LIGHTS:
-            self.error.emit(f"at most {MAX_LIGHTS} lights")
+            self.error.emit(tr(_C, "at most {n} lights", n=MAX_LIGHTS))
             return False
         q = lights[self.index].position
         self._update(lights=lights + (Light(position=(-q[0], q[1], q[2]), la=(0.0, 0.0, 0.0),
@@ -141,7 +144,7 @@ class LightsBox(QtWidgets.QGroupBox):
     def remove_light(self) -> bool:
         lights = list(self.state.lights)
         if len(lights) <= 1:
-            self.error.emit("the last light cannot be removed (switch it off instead)")
+            self.error.emit(tr(_C, "the last light cannot be removed (switch it off instead)"))
             return False
         i = self.index
         del lights[i]

@@ -11,31 +11,36 @@ import numpy as np
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...render.overlays import VECTOR_COLORS
+from ..language import mark, tr
 from ..signals import signals_blocked
 from ..widgets import Combo
 
 __all__ = ["PointReadout", "format_probe"]
 
+_C = "PointReadout"
+_HINT = mark(_C, "Click the surface to see p and the vectors l, v, n, r there.")
+
 # (key, label, where: "point" for the probe, "light" for the chosen light's entry)
 ROWS = (("p", "p", "point"), ("n", "n", "point"), ("v", "v", "point"),
-        ("l", "l", "light"), ("r", "r", "light"), ("h", "h", "light"), ("factors", "att, spot", "light"),
-        ("light_ambient", "its ambient", "light"), ("light_diffuse", "its diffuse", "light"),
-        ("light_specular", "its specular", "light"),
-        ("ambient", "ambient", "point"), ("diffuse", "diffuse", "point"), ("specular", "specular", "point"),
+        ("l", "l", "light"), ("r", "r", "light"), ("h", "h", "light"), ("factors", mark(_C, "att, spot"), "light"),
+        ("light_ambient", mark(_C, "its ambient"), "light"), ("light_diffuse", mark(_C, "its diffuse"), "light"),
+        ("light_specular", mark(_C, "its specular"), "light"),
+        ("ambient", mark(_C, "ambient"), "point"), ("diffuse", mark(_C, "diffuse"), "point"),
+        ("specular", mark(_C, "specular"), "point"),
         ("color", "I", "point"))
-TIPS = {"p": "the surface point (scene coordinates)", "n": "the unit normal at p",
-        "v": "unit vector from p toward the viewer c",
-        "l": "unit vector from p toward the chosen light (q - p normalised, or q for a directional light)",
-        "r": "the perfect reflector r = 2(l.n)n - l (the Phong specular term uses r.v)",
-        "h": "the halfway vector h = (l + v)/|l + v| (the Blinn-Phong specular term uses n.h)",
-        "factors": "the chosen light's distance attenuation 1/(a + b d + c d^2) and spotlight factor",
-        "light_ambient": "Ka La of the chosen light (RGB)",
-        "light_diffuse": "att spot Kd Ld max(l.n, 0) of the chosen light (RGB)",
-        "light_specular": "att spot Ks Ls S of the chosen light (RGB; 0 where l.n <= 0)",
-        "ambient": "Ka La summed over the lights that are on (RGB)",
-        "diffuse": "the diffuse terms summed over the lights (RGB)",
-        "specular": "the specular terms summed over the lights (RGB)",
-        "color": "I = ambient + diffuse + specular, clamped to [0, 1]"}
+TIPS = {"p": mark(_C, "the surface point (scene coordinates)"), "n": mark(_C, "the unit normal at p"),
+        "v": mark(_C, "unit vector from p toward the viewer c"),
+        "l": mark(_C, "unit vector from p toward the chosen light (q - p normalised, or q for a directional light)"),
+        "r": mark(_C, "the perfect reflector r = 2(l.n)n - l (the Phong specular term uses r.v)"),
+        "h": mark(_C, "the halfway vector h = (l + v)/|l + v| (the Blinn-Phong specular term uses n.h)"),
+        "factors": mark(_C, "the chosen light's distance attenuation 1/(a + b d + c d^2) and spotlight factor"),
+        "light_ambient": mark(_C, "Ka La of the chosen light (RGB)"),
+        "light_diffuse": mark(_C, "att spot Kd Ld max(l.n, 0) of the chosen light (RGB)"),
+        "light_specular": mark(_C, "att spot Ks Ls S of the chosen light (RGB; 0 where l.n <= 0)"),
+        "ambient": mark(_C, "Ka La summed over the lights that are on (RGB)"),
+        "diffuse": mark(_C, "the diffuse terms summed over the lights (RGB)"),
+        "specular": mark(_C, "the specular terms summed over the lights (RGB)"),
+        "color": mark(_C, "I = ambient + diffuse + specular, clamped to [0, 1]")}
 
 
 def _fmt(v) -> str:
@@ -55,7 +60,7 @@ def format_probe(probe: dict | None, light: int | None = None) -> dict[str, str]
         if where == "point":
             out[key] = _fmt(probe[key]) if probe.get(key) is not None else "-"
         elif chosen is None:
-            out[key] = "- (no light is on)"
+            out[key] = tr(_C, "- (no light is on)")
         elif key == "factors":
             out[key] = f"{chosen['att']:.3f}, {chosen['spot']:.3f}"
         else:
@@ -67,18 +72,18 @@ class PointReadout(QtWidgets.QDockWidget):
     light_chosen = QtCore.Signal(int)
 
     def __init__(self, parent: QtWidgets.QWidget | None = None):
-        super().__init__("Picked point", parent)
+        super().__init__(tr(_C, "Picked point"), parent)
         self.setObjectName("PointReadout")
         body = QtWidgets.QWidget()
         form = QtWidgets.QFormLayout(body)
-        self.hint = QtWidgets.QLabel("Click the surface to see p and the vectors l, v, n, r there.")
+        self.hint = QtWidgets.QLabel(tr(_C, _HINT))
         self.hint.setWordWrap(True)
         form.addRow(self.hint)
         self.light = Combo()
         self.light.setObjectName("readout_light")
-        self.light.setToolTip("the light whose vectors, factors and terms the rows below show")
+        self.light.setToolTip(tr(_C, "the light whose vectors, factors and terms the rows below show"))
         self.light.currentIndexChanged.connect(self._light_changed)
-        form.addRow("light", self.light)
+        form.addRow(tr(_C, "light"), self.light)
         self.labels: dict[str, QtWidgets.QLabel] = {}
         # fixed widths: a click must not resize the dock (and with it the view and its picture)
         mono = QtGui.QFontDatabase.systemFont(QtGui.QFontDatabase.SystemFont.FixedFont)
@@ -89,9 +94,9 @@ class PointReadout(QtWidgets.QDockWidget):
             value.setTextInteractionFlags(QtCore.Qt.TextInteractionFlag.TextSelectableByMouse)
             value.setFont(mono)
             value.setFixedWidth(width)
-            value.setToolTip(TIPS[key])
-            name = QtWidgets.QLabel(text)
-            name.setToolTip(TIPS[key])
+            value.setToolTip(tr(_C, TIPS[key]))
+            name = QtWidgets.QLabel(tr(_C, text))
+            name.setToolTip(tr(_C, TIPS[key]))
             if key in VECTOR_COLORS:
                 r, g, b = (int(255 * c) for c in VECTOR_COLORS[key])
                 name.setText(f'<span style="color: rgb({r},{g},{b})">&#9632;</span> {text}')
@@ -123,7 +128,7 @@ class PointReadout(QtWidgets.QDockWidget):
         with signals_blocked(self.light):
             self.light.clear()
             for entry in (probe or {}).get("lights", []):
-                self.light.addItem(f"light {entry['index']}", entry["index"])
+                self.light.addItem(tr(_C, "light {index}", index=entry["index"]), entry["index"])
             self.light.setCurrentIndex(max(self.light.findData(keep), 0))
         self._fill()
 
@@ -132,11 +137,11 @@ class PointReadout(QtWidgets.QDockWidget):
         for key, text in format_probe(probe, self.chosen_light).items():
             self.labels[key].setText(text)
         if probe is None:
-            self.hint.setText("Click the surface to see p and the vectors l, v, n, r there.")
+            self.hint.setText(tr(_C, _HINT))
             self.swatch.setStyleSheet("")
             return
         px = probe.get("pixel")
-        self.hint.setText(f"pixel {px[0]}, {px[1]}" if px is not None else "picked point")
+        self.hint.setText(tr(_C, "pixel {x}, {y}", x=px[0], y=px[1]) if px is not None else tr(_C, "picked point"))
         c = np.clip(np.asarray(probe.get("color", (0, 0, 0)), dtype=float), 0, 1)
         r, g, b = (int(round(255 * x)) for x in c[:3])
         self.swatch.setStyleSheet(f"background-color: rgb({r},{g},{b});")

@@ -26,34 +26,62 @@ from typing import Any
 from PySide6 import QtCore, QtWidgets
 
 from ...render.tessellation import LADDERS, DetailChoice, choose_level, fixed_levels, mesher
+from ..language import from_templates, mark, tr
 from ..signals import signals_blocked
 from ..widgets import Combo
 
 __all__ = ["SurfacePanel", "SURFACE_LABELS", "AUTOMATIC"]
 
 AUTOMATIC = "automatic"
+_C = "SurfacePanel"
 
 SURFACE_LABELS = {
-    "teapot": "teapot (Bezier)",
-    "sphere-uv": "sphere (u, v)",
-    "torus-uv": "torus (u, v)",
-    "ellipsoid-uv": "ellipsoid (u, v)",
-    "sphere": "sphere (implicit)",
-    "torus": "torus (implicit)",
-    "ellipsoid": "ellipsoid (implicit)",
-    "sphere-tetra": "sphere (subdivided tetrahedron)",
+    "teapot": mark(_C, "teapot (Bezier)"),
+    "sphere-uv": mark(_C, "sphere (u, v)"),
+    "torus-uv": mark(_C, "torus (u, v)"),
+    "ellipsoid-uv": mark(_C, "ellipsoid (u, v)"),
+    "sphere": mark(_C, "sphere (implicit)"),
+    "torus": mark(_C, "torus (implicit)"),
+    "ellipsoid": mark(_C, "ellipsoid (implicit)"),
+    "sphere-tetra": mark(_C, "sphere (subdivided tetrahedron)"),
 }
 
 
 def level_label(name: str, level: int) -> str:
     """What a level means for surface `name` (the ladders' units)."""
     if name == "teapot":
-        return f"level {level} ({level} x {level} cells per patch)"
+        return tr(_C, "level {level} ({level} x {level} cells per patch)", level=level)
     if name.endswith("-uv"):
-        return f"level {level} ({level} x {2 * level} samples in u, v)"
+        return tr(_C, "level {level} ({level} x {twice} samples in u, v)", level=level, twice=2 * level)
     if name == "sphere-tetra":
-        return f"level {level} ({4 * 4 ** level} triangles)"
-    return f"level {level} ({level} grid samples per axis)"
+        return tr(_C, "level {level} ({n} triangles)", level=level, n=4 * 4 ** level)
+    return tr(_C, "level {level} ({level} grid samples per axis)", level=level)
+
+
+_SHORT = (mark(_C, "teapot"), mark(_C, "sphere-uv"), mark(_C, "torus-uv"), mark(_C, "ellipsoid-uv"),
+          mark(_C, "sphere"), mark(_C, "torus"), mark(_C, "ellipsoid"), mark(_C, "sphere-tetra"))
+
+
+# the reasons render.tessellation.choose_level gives for its choice
+_REASONS = (mark(_C, "level {level} ({n} triangles) is the coarsest whose interior pixels differ from level "
+                     "{reference} by mean {mean}/255 <= {mean_tol}/255 and max {worst}/255 <= {max_tol}/255 at {size}"),
+            mark(_C, "no level up to {level} meets the bound (finest: mean {mean}/255, max {worst}/255): "
+                     "using level {last}"))
+
+
+def reason_text(reason: str) -> str:
+    """The automatic detail's reason in the window's language."""
+    return from_templates(_C, _REASONS, reason)
+
+
+def short_name(name: str) -> str:
+    """A built-in surface's key (teapot, sphere-uv, ...) as messages name it, in the window's language."""
+    return tr(_C, name)
+
+
+def surface_label(name: str) -> str:
+    """A built-in surface's name on screen, in the window's language."""
+    return tr(_C, SURFACE_LABELS[name]) if name in SURFACE_LABELS else name
 
 
 class _Cancelled(Exception):
@@ -68,7 +96,7 @@ class SurfacePanel(QtWidgets.QDockWidget):
     error = QtCore.Signal(str)          # one line for a message box
 
     def __init__(self, window: Any, parent: QtWidgets.QWidget | None = None):
-        super().__init__("Surface", parent if parent is not None else window)
+        super().__init__(tr(_C, "Surface"), parent if parent is not None else window)
         self.setObjectName("SurfacePanel")
         self.main: Any = window             # the MainWindow (QWidget.window() keeps its meaning)
         self.busy = False
@@ -84,32 +112,32 @@ class SurfacePanel(QtWidgets.QDockWidget):
         self.surface = Combo()
         self.surface.setObjectName("surface_name")
         for name in LADDERS:
-            self.surface.addItem(SURFACE_LABELS.get(name, name), name)
+            self.surface.addItem(surface_label(name), name)
         self.detail = Combo()
         self.detail.setObjectName("surface_detail")
         for combo in (self.surface, self.detail):   # long item texts must not widen the dock
             combo.setSizeAdjustPolicy(QtWidgets.QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
             combo.setMinimumContentsLength(12)
-        self.surface.setToolTip("an exact surface: Newell's Bezier teapot, or a parametric (u, v) or "
-                                "implicit sphere, torus or ellipsoid 1:2:3")
-        self.detail.setToolTip("automatic: the coarsest level whose picture at this window size and view "
-                               "differs from a much finer one by at most 1/255 mean and 8/255 max")
+        self.surface.setToolTip(tr(_C, "an exact surface: Newell's Bezier teapot, or a parametric (u, v) or "
+                                   "implicit sphere, torus or ellipsoid 1:2:3"))
+        self.detail.setToolTip(tr(_C, "automatic: the coarsest level whose picture at this window size and view "
+                                  "differs from a much finer one by at most 1/255 mean and 8/255 max"))
         buttons = QtWidgets.QWidget()
         hb = QtWidgets.QHBoxLayout(buttons)
         hb.setContentsMargins(0, 0, 0, 0)
-        self.show_button = QtWidgets.QPushButton("Show")
-        self.show_button.setToolTip("show the surface at the chosen detail instead of the mesh file")
-        self.rechoose_button = QtWidgets.QPushButton("Re-choose")
-        self.rechoose_button.setToolTip("choose the level again for the current view and window size")
+        self.show_button = QtWidgets.QPushButton(tr(_C, "Show"))
+        self.show_button.setToolTip(tr(_C, "show the surface at the chosen detail instead of the mesh file"))
+        self.rechoose_button = QtWidgets.QPushButton(tr(_C, "Re-choose"))
+        self.rechoose_button.setToolTip(tr(_C, "choose the level again for the current view and window size"))
         hb.addWidget(self.show_button)
         hb.addWidget(self.rechoose_button)
-        self.info = QtWidgets.QLabel("showing the mesh file; press Show for an exact surface")
+        self.info = QtWidgets.QLabel(tr(_C, "showing the mesh file; press Show for an exact surface"))
         self.info.setObjectName("surface_info")
         self.info.setWordWrap(True)
         self.info.setSizePolicy(QtWidgets.QSizePolicy.Policy.Ignored, QtWidgets.QSizePolicy.Policy.Preferred)
         self.info.setTextInteractionFlags(QtCore.Qt.TextInteractionFlag.TextSelectableByMouse)
-        form.addRow("surface", self.surface)
-        form.addRow("detail", self.detail)
+        form.addRow(tr(_C, "surface"), self.surface)
+        form.addRow(tr(_C, "detail"), self.detail)
         form.addRow("", buttons)
         form.addRow(self.info)
         scroll = QtWidgets.QScrollArea()        # the dock may shrink: its form scrolls
@@ -140,7 +168,7 @@ class SurfacePanel(QtWidgets.QDockWidget):
             keep = min(ladder, key=lambda lv: abs(lv - int(keep)))
         with signals_blocked(self.detail):
             self.detail.clear()
-            self.detail.addItem("automatic", AUTOMATIC)
+            self.detail.addItem(tr(_C, "automatic"), AUTOMATIC)
             for lv in ladder:
                 self.detail.addItem(level_label(name, lv), lv)
             self.detail.setCurrentIndex(max(self.detail.findData(keep), 0))
@@ -185,7 +213,8 @@ class SurfacePanel(QtWidgets.QDockWidget):
         if not self._show(mesh, name, level):
             return False
         self.choice = None
-        text = f"{name}: fixed {level_label(name, level)}, {mesh.n_faces} triangles"
+        text = tr(_C, "{name}: fixed {level}, {n} triangles", name=short_name(name), level=level_label(name, level),
+                  n=mesh.n_faces)
         self.info.setText(text)
         self.message.emit(text)
         return True
@@ -198,10 +227,11 @@ class SurfacePanel(QtWidgets.QDockWidget):
         ladder = LADDERS[name][0]
         size = self.main.view.viewport_size()
         state = self.main.state.copy()    # the choice sees one state, whatever happens meanwhile
-        dlg = QtWidgets.QProgressDialog(f"Choosing the detail of {name} at {size[0]}x{size[1]}: "
-                                        f"rendering the reference (level {LADDERS[name][1]})...",
-                                        "Cancel", 0, len(ladder), self.main)
-        dlg.setWindowTitle("Shading Lab: detail")
+        dlg = QtWidgets.QProgressDialog(tr(_C, "Choosing the detail of {name} at {w}x{h}: rendering the reference "
+                                           "(level {level})...", name=short_name(name), w=size[0], h=size[1],
+                                           level=LADDERS[name][1]),
+                                        tr(_C, "Cancel"), 0, len(ladder), self.main)
+        dlg.setWindowTitle(tr(_C, "Shading Lab: detail"))
         dlg.setWindowModality(QtCore.Qt.WindowModality.WindowModal)
         dlg.setMinimumDuration(0)
         dlg.setAutoClose(False)
@@ -213,7 +243,8 @@ class SurfacePanel(QtWidgets.QDockWidget):
         def progress(done: int, total: int) -> None:
             dlg.setMaximum(total)
             dlg.setValue(done)
-            dlg.setLabelText(f"Choosing the detail of {name}: tried {done} of {total} levels...")
+            dlg.setLabelText(tr(_C, "Choosing the detail of {name}: tried {done} of {total} levels...",
+                                name=short_name(name), done=done, total=total))
             QtWidgets.QApplication.processEvents()
             if dlg.wasCanceled():
                 raise _Cancelled
@@ -242,9 +273,11 @@ class SurfacePanel(QtWidgets.QDockWidget):
             return False
         self.choice = choice
         tried = ", ".join(str(r["level"]) for r in choice.rows)
-        self.info.setText(f"{name}: automatic chose level {choice.level} ({mesh.n_faces} triangles) "
-                          f"in {seconds:.1f} s (tried {tried}): {choice.reason}")
-        self.message.emit(f"{name}: automatic detail: {choice.reason}")
+        self.info.setText(tr(_C, "{name}: automatic chose level {level} ({n} triangles) in {seconds:.1f} s "
+                             "(tried {tried}): {reason}", name=short_name(name), level=choice.level,
+                             n=mesh.n_faces, seconds=seconds, tried=tried, reason=reason_text(choice.reason)))
+        self.message.emit(tr(_C, "{name}: automatic detail: {reason}", name=short_name(name),
+                             reason=reason_text(choice.reason)))
         return True
 
     # -- helpers ---------------------------------------------------------------------------------
@@ -257,7 +290,7 @@ class SurfacePanel(QtWidgets.QDockWidget):
         """Put `mesh` in the main view (and the 2x2 view); on refusal keep the previous model."""
         shown_level = int(level if level is not None else what)
         try:
-            self.main.show_mesh(mesh, f"{name} (level {shown_level})")
+            self.main.show_mesh(mesh, tr(_C, "{name} (level {level})", name=short_name(name), level=shown_level))
         except Exception as e:  # noqa: BLE001 -- the scene refused it
             return self._failed(name, e)
         self.shown_mesh = mesh
@@ -273,14 +306,15 @@ class SurfacePanel(QtWidgets.QDockWidget):
 
     def _cancelled(self, name: str) -> None:
         self._restore_controls()
-        text = f"{name}: choosing the detail was cancelled; the model on screen stays"
+        text = tr(_C, "{name}: choosing the detail was cancelled; the model on screen stays",
+                  name=short_name(name))
         self.info.setText(text)
         self.message.emit(text)
 
     def _failed(self, name: str, e: Exception) -> bool:
         self._restore_controls()
         first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
-        text = f"{name}: cannot show the surface: {first}"
+        text = tr(_C, "{name}: cannot show the surface: {why}", name=short_name(name), why=first)
         self.info.setText(text)
         self.error.emit(text)
         return False

@@ -39,6 +39,7 @@ from ...render.lod import FrameBudget
 from ...render.mesh_plan import MeshPlan, plan_mesh
 from ...render.overlays import Overlay
 from ...render.scene import ShadingScene
+from ..language import tr
 from ..still_frames import StillFrames
 from .interactor import LIVE_INTERACTORS, make_interactor
 from .view_input import ViewInput
@@ -232,7 +233,7 @@ class SceneView(QtWidgets.QWidget):
 
     def _still_failed(self, key, token, message: str) -> None:
         if (key is None or key is self._key) and not self._closed:
-            self.hint.emit(f"the full frame could not be drawn: {message}")
+            self.hint.emit(tr("SceneView", "the full frame could not be drawn: {why}", why=message))
 
     def reset_camera(self) -> None:
         """The orbit camera back home; the course camera as the state says."""

@@ -14,6 +14,8 @@ from typing import TYPE_CHECKING, cast
 
 from PySide6 import QtCore, QtGui
 
+from ..language import mark, tr
+
 if TYPE_CHECKING:
     from .scene_view import SceneView
 
@@ -22,7 +24,7 @@ __all__ = ["ViewInput", "CLICK_SLOP", "TURN_DEGREES_PER_PIXEL", "ZOOM_PER_NOTCH"
 CLICK_SLOP = 4  # pixels a click may move and still count as a click
 TURN_DEGREES_PER_PIXEL = 0.4
 ZOOM_PER_NOTCH = 1.1
-COURSE_HINT = "the course camera is fixed: switch to orbit to turn the model"
+COURSE_HINT = mark("ViewInput", "the course camera is fixed: switch to orbit to turn the model")
 _INPUT_EVENTS = {QtCore.QEvent.Type.KeyPress, QtCore.QEvent.Type.KeyRelease, QtCore.QEvent.Type.MouseButtonPress,
                  QtCore.QEvent.Type.MouseButtonRelease, QtCore.QEvent.Type.MouseButtonDblClick,
                  QtCore.QEvent.Type.MouseMove, QtCore.QEvent.Type.Wheel}
@@ -68,7 +70,7 @@ class ViewInput(QtCore.QObject):
                 notches = cast(QtGui.QWheelEvent, ev).angleDelta().y() / 120.0
                 view.zoom(ZOOM_PER_NOTCH ** -notches)
             else:
-                view.hint.emit(COURSE_HINT)
+                view.hint.emit(tr("ViewInput", COURSE_HINT))
         return True
 
     def _drag(self, pos: QtCore.QPointF) -> None:
@@ -79,7 +81,7 @@ class ViewInput(QtCore.QObject):
             return
         if view.state.camera != "orbit":
             if not self._dragging:
-                view.hint.emit(COURSE_HINT)
+                view.hint.emit(tr("ViewInput", COURSE_HINT))
             self._dragging = True
             return
         if not self._dragging:
