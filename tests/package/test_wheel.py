@@ -98,7 +98,8 @@ def test_the_wheel_holds_the_packages_their_data_and_the_licence(built):
     for name in DATA + ("meshio_course/py.typed", "shading_lab/py.typed", "shading_lab/core/phong.py",
                         "shading_lab/qt/view/scene_view.py", "meshio_course/normals/_kernels.py",
                         "meshio_course/paraview/plugin/CourseFormat.py", "meshio_course/paraview/loader.py",
-                        "shading_lab/paraview/pvrender.py", "meshio_course/course/numpy_engine.py"):
+                        "shading_lab/paraview/pvrender.py", "meshio_course/course/numpy_engine.py",
+                        "shading_lab/qt/i18n/shading_lab_ko.qm"):
         assert name in names, name
     assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
     tops = {n.split("/")[0] for n in names}
@@ -128,7 +129,8 @@ def test_the_sdist_holds_the_data_tests_and_docs(built):
     with tarfile.open(built[0]) as tar:
         names = {n.split("/", 1)[1] for n in tar.getnames() if "/" in n}
     for name in ("resources/teapot.obj", "resources/newell_teapot.txt", "LICENSE", "CHANGELOG.md",
-                 "README.md", "tests/package/test_wheel.py", "docs/architecture.md", "pyproject.toml"):
+                 "README.md", "tests/package/test_wheel.py", "docs/architecture.md", "pyproject.toml",
+                 "app/qt/i18n/shading_lab_ko.ts", "app/qt/i18n/shading_lab_ko.qm"):
         assert name in names, name
 
 
