@@ -1,0 +1,211 @@
+"""The window in English and Korean (language.py): no English left on a Korean window, the switch
+in View > Language (live, remembered), the system locale, and a font with Hangul."""
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+
+import pytest
+from PySide6 import QtCore, QtGui, QtWidgets
+
+from shading_lab.qt import language
+
+# Latin words a Korean window keeps: the course's letters and names (ka, kd, ks, La, Ld, Ls,
+# shininess, att, spot, max and theta as the formulas write them), people's names the lecture
+# uses, units, file formats, the program's and its parts' names, key names, and "English", the
+# language menu's entry that names English in its own language
+ALLOWED = {
+    "ka", "kd", "ks", "Ka", "Kd", "Ks", "La", "Ld", "Ls", "shininess", "att", "spot", "max", "theta",
+    "Phong", "Blinn", "Gouraud", "Bezier", "Newell", "Max",
+    "RGB", "HW", "ms", "LOD", "JSON", "PNG", "JPEG", "TIFF", "PLY", "STL", "OBJ", "VTK", "VTP", "PolyData",
+    "Wavefront", "Shading", "Lab", "Python", "Qt", "PySide6", "OpenGL", "MIT", "ParaView",
+    "Ctrl", "Shift", "Alt", "Del", "Esc", "English",
+}
+_TAGS = re.compile(r"<[^>]+>|&#\d+;")
+_NOT_WORDS = re.compile(r"\d+x\d+|#[0-9a-fA-F]{6}\b|\S*[/\\]\S*|[\w-]+\.\w+|\*\.\w+|\bF\d+\b")
+
+
+def latin_words(text: str) -> list[str]:
+    """The Latin words of `text` that are not allowed on a Korean window (single letters are the
+    course's vectors and axes: p, n, l, v, r, h, q, c, s, x, y, z)."""
+    words = re.findall(r"[A-Za-z][A-Za-z0-9]*", _NOT_WORDS.sub(" ", _TAGS.sub(" ", text)))
+    return [w for w in words if len(w) > 1 and w not in ALLOWED]
+
+
+def untranslated(texts: list[tuple[str, str]]) -> list[str]:
+    return [f"{where}: {text!r} ({', '.join(latin_words(text))})" for where, text in texts if latin_words(text)]
+
+
+def test_the_checker_finds_english():
+    assert latin_words("조명 (Phong), ka 0.1, teapot.obj, /tmp/x y, #aabbcc, F5, Ctrl+Z") == []
+    assert latin_words("재질 colour") == ["colour"]
+    assert latin_words("<b>Lighting</b>") == ["Lighting"]
+
+
+@pytest.fixture
+def english():
+    yield
+    language.set_language("en")
+
+
+def make_window(qtbot, path, tmp_path, code: str | None):
+    from shading_lab.qt.settings import AppSettings
+    from shading_lab.qt.window import MainWindow
+    settings = AppSettings(tmp_path / "window.ini")
+    if code is not None:
+        settings.set_language(code)
+    w = MainWindow(path, settings=settings, restore_state=False)
+    w.resize(1000, 640)
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitExposed(w)
+    return w
+
+
+def steady_texts(win) -> list[tuple[str, str]]:
+    """The window's texts less the last frame's time, which changes with every frame."""
+    return [(w, t) for w, t in language.visible_texts(win) if not re.fullmatch(r"\d+ ms( LOD)?", t)]
+
+
+def status(win) -> str:
+    return win.statusBar().currentMessage()
+
+
+def test_no_visible_text_is_left_in_english_on_the_korean_window(qtbot, teapot_path, tmp_path, english):
+    win = make_window(qtbot, teapot_path, tmp_path, "ko")
+    assert language.current_language() == "ko"
+    seen: list[tuple[str, str]] = [("status", status(win))]
+    try:
+        # the menus, docks, labels, combos, lists and tooltips, as they start
+        seen += language.visible_texts(win)
+        # status messages the window and its docks give
+        for act in (win.reset_to_defaults, win.fit_view, lambda: win._picked(None), win.toggle_docks,
+                    win.toggle_docks, lambda: win.panel.apply_preset("metal"),
+                    lambda: win.panel.overlay_boxes["error"].setChecked(True),
+                    lambda: win.panel.save_state_file(str(tmp_path / "state.json")),
+                    lambda: win.panel.load_state_file(str(tmp_path / "state.json")),
+                    lambda: win.state.update(shininess=0.0), lambda: win.panel.sliders["ks"].spin.validate("7", 1),
+                    lambda: win.panel.crease.fixup("500")):
+            act()
+            seen.append(("status", status(win)))
+        # the lights box: its list, and its refusal
+        while win.panel.lights.add_light():
+            pass
+        seen += language.visible_texts(win.panel.lights)
+        seen.append(("error", win.last_message.text()))
+        win.last_message.close()
+        # the exact surfaces (a fixed level) and the picked point's readout
+        win.surface.detail.setCurrentIndex(1)
+        assert win.surface.apply()
+        seen += [("surface", win.surface.info.text()), ("status", status(win)), ("title", win.windowTitle())]
+        seen += language.visible_texts(win.surface)
+        assert win.view.pick(win.view.width() / 2, win.view.height() / 2) is not None
+        seen += language.visible_texts(win.readout)
+        # the dialogs: About (less its renderer string, which is the driver's), keys, pages, export, files
+        about = win.show_about()
+        renderer = language.tr("help", "unknown") if "OpenGL:" not in about.text() else \
+            about.text().split("OpenGL:", 1)[1].strip()
+        seen += [(w, t.replace(renderer, "")) for w, t in language.visible_texts(about)]
+        about.close()
+        for dialog in (win.show_shortcuts(), win.show_docs(), win.export_dialog_open(), win.open_dialog(),
+                       win.panel.load_state_dialog()):
+            seen += language.visible_texts(dialog)
+            dialog.close()
+    finally:
+        win.close()
+    assert len(seen) > 300, len(seen)
+    missed = untranslated(seen)
+    assert not missed, "English left on the Korean window:\n" + "\n".join(dict.fromkeys(missed))
+
+
+def test_the_english_window_is_caught_by_the_same_check(qtbot, teapot_path, tmp_path, english):
+    win = make_window(qtbot, teapot_path, tmp_path, "en")
+    try:
+        missed = untranslated(language.visible_texts(win))
+    finally:
+        win.close()
+    assert len(missed) > 100, missed
+
+
+def test_view_language_switches_live_and_is_remembered(qtbot, teapot_path, tmp_path, english):
+    win = make_window(qtbot, teapot_path, tmp_path, "en")
+    try:
+        win.fit_view()               # a status message, in English
+        before = steady_texts(win)
+        message = status(win)
+        assert win.language_actions["en"].isChecked()
+        win.language_actions["ko"].trigger()
+        qtbot.wait(10)
+        assert language.current_language() == "ko" and win.language_actions["ko"].isChecked()
+        assert win.panel.windowTitle() == "조명" and win.menuBar().actions()[0].text() == "파일(&F)"
+        assert status(win) == "강의 카메라는 고정되어 있습니다. 시점을 움직이려면 궤도 카메라로 바꾸세요"
+        assert win.statusBar().normals.text() == "법선: 파일"
+        missed = untranslated(language.visible_texts(win))
+        assert not missed, "\n".join(missed)
+        assert win.settings.language() == "ko"
+        win.language_actions["en"].trigger()
+        qtbot.wait(10)
+        assert steady_texts(win) == before
+        assert status(win) == message
+    finally:
+        win.close()
+    # the next start is in the language chosen last
+    again = make_window(qtbot, teapot_path, tmp_path, None)
+    try:
+        assert language.current_language() == "en"
+        again.language_actions["ko"].trigger()
+    finally:
+        again.close()
+    third = make_window(qtbot, teapot_path, tmp_path, None)
+    try:
+        assert language.current_language() == "ko" and third.panel.windowTitle() == "조명"
+    finally:
+        third.close()
+
+
+@pytest.mark.parametrize(("env", "expected"), [({"LC_ALL": "ko_KR.UTF-8"}, "ko"), ({"LANG": "ko_KR.UTF-8"}, "ko"),
+                                               ({"LANG": "en_GB.UTF-8"}, "en"), ({"LANG": "fr_FR.UTF-8"}, "en")])
+def test_the_language_follows_the_system_locale(env, expected):
+    clean = {k: v for k, v in os.environ.items() if not k.startswith(("LC_", "LANG"))}
+    code = ("from PySide6 import QtCore; app = QtCore.QCoreApplication([]); "
+            "from shading_lab.qt.language import initial_language; print(initial_language(None))")
+    r = subprocess.run([sys.executable, "-c", code], env={**clean, **env}, capture_output=True, text=True,
+                       timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == expected
+    assert language.initial_language("en") == "en" and language.initial_language("xx") in language.LANGUAGES
+
+
+KOREAN_NAME = "찻주전자_한글_파일.obj"
+
+
+def test_a_font_with_hangul_draws_a_korean_file_name(qtbot, teapot_path, tmp_path, english):
+    family = language.hangul_family()
+    if family is None:
+        if os.environ.get("CI"):
+            pytest.fail("no font with Hangul: make sysdeps installs fonts-nanum")
+        pytest.skip("no font with Hangul installed (make sysdeps installs fonts-nanum)")
+    raw = QtGui.QRawFont.fromFont(QtGui.QFont(family))
+    assert all(raw.supportsCharacter(ord(ch)) for ch in KOREAN_NAME), family
+    app = QtWidgets.QApplication.instance()
+    latin = app.font().families()[0] if app.font().families() else app.font().family()
+    path = tmp_path / KOREAN_NAME
+    with open(teapot_path, "rb") as f:
+        path.write_bytes(f.read())
+    win = make_window(qtbot, path, tmp_path, "ko")
+    try:
+        assert KOREAN_NAME in win.windowTitle() and KOREAN_NAME in status(win)
+        font = win.statusBar().message_label.font()
+        assert family in font.families() and font.families()[0] == latin     # Latin text keeps its font
+        metrics = QtGui.QFontMetrics(font)
+        assert all(metrics.inFontUcs4(ord(ch)) for ch in KOREAN_NAME)
+    finally:
+        win.close()
+
+
+def test_an_unknown_language_is_refused_and_english_needs_no_file(qtbot, english):
+    assert not language.set_language("xx")
+    assert language.set_language("en") and language.current_language() == "en"
+    assert QtCore.QCoreApplication.translate("menus", "&File") == "&File"
