@@ -113,9 +113,13 @@ def option_tip(option: Any) -> str:
 
 # -- which language --------------------------------------------------------------------------------------
 def system_language() -> str:
-    """The system locale's language, when it is one of LANGUAGES, else English."""
-    code = QtCore.QLocale.system().name().split("_")[0]
-    return code if code in LANGUAGES else "en"
+    """The first of the system's interface languages (LANGUAGE, LC_ALL, LC_MESSAGES, LANG) that is
+    one of LANGUAGES, else English."""
+    for name in QtCore.QLocale.system().uiLanguages():
+        code = name.replace("_", "-").split("-")[0].lower()
+        if code in LANGUAGES:
+            return code
+    return "en"
 
 
 def initial_language(saved: str | None) -> str:

@@ -165,8 +165,10 @@ def test_view_language_switches_live_and_is_remembered(qtbot, teapot_path, tmp_p
         third.close()
 
 
-@pytest.mark.parametrize(("env", "expected"), [({"LC_ALL": "ko_KR.UTF-8"}, "ko"), ({"LANG": "ko_KR.UTF-8"}, "ko"),
-                                               ({"LANG": "en_GB.UTF-8"}, "en"), ({"LANG": "fr_FR.UTF-8"}, "en")])
+@pytest.mark.parametrize(("env", "expected"), [
+    ({"LC_ALL": "ko_KR.UTF-8"}, "ko"), ({"LANG": "ko_KR.UTF-8"}, "ko"),
+    ({"LANG": "C", "LC_MESSAGES": "ko_KR.UTF-8"}, "ko"), ({"LANG": "en_GB.UTF-8"}, "en"),
+    ({"LANG": "fr_FR.UTF-8"}, "en"), ({"LANG": "ko_KR.UTF-8", "LC_ALL": "C"}, "en")])
 def test_the_language_follows_the_system_locale(env, expected):
     clean = {k: v for k, v in os.environ.items() if not k.startswith(("LC_", "LANG"))}
     code = ("from PySide6 import QtCore; app = QtCore.QCoreApplication([]); "
