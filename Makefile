@@ -58,9 +58,10 @@ teapot: venv
 baselines: venv
 	$(BIN)/python -m tools.make_baselines
 
-# The README's screenshot of the window, taken under Xvfb.
+# The README's screenshot of the window, and of the Korean window, taken under Xvfb.
 screenshot: sysdeps venv
 	$(BIN)/python -m tools.snapshot docs/window.png
+	$(BIN)/python -m tools.snapshot --language ko docs/window_ko.png
 
 # The measured charts and their tables under benchmarks/results/ (the normals study, with the
 # installed peers; the render cost), and the lighting pictures of docs/lighting.md (each made by

@@ -1,4 +1,5 @@
-"""The README's picture of the window: `python -m tools.snapshot docs/window.png` (`make screenshot`).
+"""The README's picture of the window: `python -m tools.snapshot docs/window.png` (`make screenshot`);
+`--language ko` for the Korean window (docs/window_ko.png).
 
 Opens the real window on the bundled teapot (default state, a private settings
 file so the user's are untouched), clicks the middle of the surface so the
@@ -38,6 +39,7 @@ def main(argv=None) -> int:
     ap.add_argument("output", help="PNG to write")
     ap.add_argument("--size", default="1280x760", help="window size WxH (default 1280x760)")
     ap.add_argument("--file", default=None, help="mesh to show (default: the bundled teapot)")
+    ap.add_argument("--language", default="en", help="the window's language: en (default) or ko")
     args = ap.parse_args(argv)
     w, h = (int(v) for v in args.size.lower().split("x"))
     try:
@@ -51,8 +53,9 @@ def main(argv=None) -> int:
     from shading_lab.qt.window import MainWindow
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     with tempfile.TemporaryDirectory() as tmp:
-        win = MainWindow(args.file or TEAPOT, settings=AppSettings(os.path.join(tmp, "s.ini")),
-                         restore_state=False)
+        settings = AppSettings(os.path.join(tmp, "s.ini"))
+        settings.set_language(args.language)
+        win = MainWindow(args.file or TEAPOT, settings=settings, restore_state=False)
         win.resize(w, h)
         win.show()
         wait_first_frame(app, win.view)
