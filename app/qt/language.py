@@ -40,7 +40,7 @@ _translators: list[QtCore.QTranslator] = []
 _language = "en"
 
 
-def tr(context: str, text: str, **args: Any) -> str:
+def tr(context: str, text: str, /, **args: Any) -> str:
     """`text` in the installed language (`context`: the class or module that shows it), with
     `{name}` fields filled from `args`."""
     out = QtCore.QCoreApplication.translate(context, text)

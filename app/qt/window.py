@@ -68,10 +68,12 @@ class MainWindow(WindowFiles):
     act_docks: QtGui.QAction
     act_docs: QtGui.QAction
     act_shortcuts: QtGui.QAction
+    language_actions: dict[str, QtGui.QAction]      # View > Language, by language code
 
     def __init__(self, path: str | os.PathLike | None = None, state: ShadingState | None = None,
                  settings: AppSettings | None = None, restore_state: bool = True):
         super().__init__()
+        self.language_actions = {}
         self.settings = settings if settings is not None else AppSettings()
         set_language(initial_language(self.settings.language()))
         use_hangul_font(cast(QtWidgets.QApplication, QtWidgets.QApplication.instance()))
@@ -310,7 +312,7 @@ class MainWindow(WindowFiles):
         self._check_language()
 
     def _check_language(self) -> None:
-        for code, a in getattr(self, "language_actions", {}).items():
+        for code, a in self.language_actions.items():
             with signals_blocked(a):
                 a.setChecked(code == current_language())
 

@@ -87,7 +87,8 @@ def test_no_visible_text_is_left_in_english_on_the_korean_window(qtbot, teapot_p
                     lambda: win.panel.save_state_file(str(tmp_path / "state.json")),
                     lambda: win.panel.load_state_file(str(tmp_path / "state.json")),
                     lambda: win.state.update(shininess=0.0), lambda: win.panel.sliders["ks"].spin.validate("7", 1),
-                    lambda: win.panel.crease.fixup("500")):
+                    lambda: win.panel.crease.fixup("500"), lambda: win.panel.sliders["kd"].spin.fixup("1..2"),
+                    lambda: win.panel.sliders["kd"].spin.validate("1..2", 1)):
             act()
             seen.append(("status", status(win)))
         # the lights box: its list, and its refusal
