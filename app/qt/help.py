@@ -17,11 +17,11 @@ from .language import mark, tr
 __all__ = ["about_text", "AboutDialog", "ShortcutsDialog", "DocsWindow", "GESTURES"]
 
 _C = "help"
-# what the 3-D view does with the mouse (its keys are the menus' shortcuts)
-GESTURES = ((mark(_C, "left click"), mark(_C, "probe the point: p, n, l, v, r and the terms in the readout")),
-            (mark(_C, "left drag (orbit camera)"), mark(_C, "turn the model")),
-            (mark(_C, "wheel (orbit camera)"), mark(_C, "nearer or farther")),
-            (mark(_C, "drop a file on the window"), mark(_C, "open it")))
+# what the 3-D view does with the mouse (its keys are the menus' shortcuts): (what, gesture)
+GESTURES = ((mark(_C, "probe the point: p, n, l, v, r and the terms in the readout"), mark(_C, "left click")),
+            (mark(_C, "turn the model (orbit camera)"), mark(_C, "left drag")),
+            (mark(_C, "nearer or farther (orbit camera)"), mark(_C, "wheel")),
+            (mark(_C, "open a mesh file"), mark(_C, "drop it on the window")))
 # the documentation pages' titles (docs.PAGES)
 _TITLES = (mark(_C, "The window"), mark(_C, "The course format"), mark(_C, "Vertex normals"),
            mark(_C, "Shading and the cameras"), mark(_C, "Lighting"), mark(_C, "Level of detail"),
@@ -62,8 +62,8 @@ class ShortcutsDialog(QtWidgets.QDialog):
         super().__init__(parent)
         self.setWindowTitle(tr(_C, "Keyboard and mouse"))
         native = QtGui.QKeySequence.SequenceFormat.NativeText
-        rows = [(re.sub(r"\(&\w\)|&", "", a.text()), a.shortcut().toString(native))
-                for a in actions if not a.shortcut().isEmpty()] + [(tr(_C, g), tr(_C, w)) for g, w in GESTURES]
+        rows = [(re.sub(r"\(&\w\)|&", "", a.text()), tr(_C, " or ").join(k.toString(native) for k in a.shortcuts()))
+                for a in actions if a.shortcuts()] + [(tr(_C, w), tr(_C, g)) for w, g in GESTURES]
         self.table = QtWidgets.QTableWidget(len(rows), 2)
         self.table.setHorizontalHeaderLabels([tr(_C, "what"), tr(_C, "key or gesture")])
         for i, (what, key) in enumerate(rows):
@@ -71,13 +71,18 @@ class ShortcutsDialog(QtWidgets.QDialog):
             self.table.setItem(i, 1, QtWidgets.QTableWidgetItem(key))
         self.table.resizeColumnsToContents()
         self.table.horizontalHeader().setStretchLastSection(True)
+        self.table.setHorizontalScrollBarPolicy(QtCore.Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
         self.table.setEditTriggers(QtWidgets.QAbstractItemView.EditTrigger.NoEditTriggers)
         lay = QtWidgets.QVBoxLayout(self)
         lay.addWidget(self.table)
         buttons = QtWidgets.QDialogButtonBox(QtWidgets.QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.reject)
         lay.addWidget(buttons)
-        self.resize(520, 420)
+        # as wide as both columns: nothing of a key or a gesture is cut
+        frame = 2 * self.table.frameWidth() + self.table.verticalHeader().width() + 24
+        columns = self.table.columnWidth(0) + self.table.columnWidth(1)
+        self.resize(max(520, columns + frame + lay.contentsMargins().left() + lay.contentsMargins().right()),
+                    420)
 
 
 class DocsWindow(QtWidgets.QDialog):

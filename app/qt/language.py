@@ -17,6 +17,7 @@ that Latin text keeps its font and Korean file names get glyphs instead of empty
 from __future__ import annotations
 
 import re
+import threading
 from pathlib import Path
 from typing import Any, Callable
 
@@ -36,6 +37,7 @@ _SHOWN_LIMIT = 4000                  # how many returned texts `retranslate` can
 # a text returned -> {context: how to make it again}: one text may come from several contexts
 # ("광원" is both the Lights box and the readout's light), and each makes its own English again
 _shown: dict[str, dict[str, Callable[[], str]]] = {}
+_lock = threading.Lock()
 _translators: list[QtCore.QTranslator] = []
 _language = "en"
 
@@ -52,11 +54,12 @@ def tr(context: str, text: str, /, **args: Any) -> str:
 
 
 def _remember(out: str, context: str, make: Callable[[], str]) -> str:
-    if out not in _shown:
-        if len(_shown) >= _SHOWN_LIMIT:
-            del _shown[next(iter(_shown))]
-        _shown[out] = {}
-    _shown[out].setdefault(context, make)
+    with _lock:                      # the loader's thread makes its progress labels too
+        if out not in _shown:
+            if len(_shown) >= _SHOWN_LIMIT:
+                del _shown[next(iter(_shown))]
+            _shown[out] = {}
+        _shown[out].setdefault(context, make)
     return out
 
 

@@ -9,8 +9,9 @@ through when `progress` returned False.
 the window needs before the mesh can go on screen, such as the stand-in of a large mesh:
 the GUI thread only swaps it in; `stop()` turns True once the load is cancelled, and
 `prepare` should then leave soon).  For a file larger than `threshold_bytes` it shows a
-QProgressDialog (busy at first, then reading the first 80%, preparing the rest) whose Cancel
-button stops the work at its next chunk or stage; smaller files load without a dialog (they
+QProgressDialog (busy at first, then reading the first 80%, preparing the rest; one size
+throughout, so Cancel stays where it was) whose Cancel button stops the work at its next chunk
+or stage; smaller files load without a dialog (they
 take a few milliseconds).  It emits `loaded(mesh, extra, path)` (extra: what `prepare` returned),
 `failed(message, path)` or `cancelled(path)`, always on the GUI thread, and exactly one of
 them per `start`.  `warm_up()` loads the reader's compiled tokenizer in a background
@@ -31,13 +32,14 @@ from meshio_course.convert import load_any
 from meshio_course.mesh import CourseMesh
 
 from ..render.threads import lower_this_thread
-from .language import tr
+from .language import again, composed, tr
 
 __all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
 
 DIALOG_THRESHOLD = 2_000_000   # bytes: above this a progress dialog shows
 READ_SHARE = 800               # of 1000 steps: the reading; `prepare` has the rest
 _C = "MeshLoader"
+NAME_CHARS = 48                # a longer file name is cut in the middle in the progress dialog
 
 
 _warm_up_started = threading.Event()
@@ -50,6 +52,14 @@ def _warm_up() -> None:
     except Exception:  # noqa: BLE001 -- the same failure comes again, as one line, when a file is read
         return
     gc.freeze()          # numba's objects live as long as the program, as start-up's (window.start)
+
+
+def _label(template: str, name: str) -> str:
+    """The progress dialog's label: `template` ("Reading {name}...", translated) with a long name cut
+    in the middle."""
+    if len(name) > NAME_CHARS:
+        name = name[:NAME_CHARS // 2 - 1] + "…" + name[-(NAME_CHARS // 2):]
+    return composed(lambda: again(template).format(name=name))
 
 
 class LoadError(Exception):
@@ -91,7 +101,7 @@ class _Worker(QtCore.QObject):
     def _progress(self, done: int, total: int) -> bool:
         if total > 0:
             self.progressed.emit(int(READ_SHARE * min(done, total) / total),
-                                 tr(_C, "Reading {name}...", name=self._name))
+                                 _label(tr(_C, "Reading {name}..."), self._name))
         return not self.cancel_flag.is_set()
 
     @QtCore.Slot()
@@ -106,7 +116,7 @@ class _Worker(QtCore.QObject):
                 raise ReadCancelled("cancelled")
             extra = None
             if self.prepare is not None:
-                self.progressed.emit(READ_SHARE, tr(_C, "Preparing {name} for the screen...", name=self._name))
+                self.progressed.emit(READ_SHARE, _label(tr(_C, "Preparing {name} for the screen..."), self._name))
                 try:
                     extra = self.prepare(mesh, self.cancel_flag.is_set)
                 except ValueError as e:
@@ -158,9 +168,12 @@ class MeshLoader(QtCore.QObject):
             size = 0
         if size > self.threshold_bytes:
             # busy (no range) until the reader's first measure of its progress arrives
-            dlg = QtWidgets.QProgressDialog(tr(_C, "Loading {name}...", name=os.path.basename(path)),
-                                            tr(_C, "Cancel"), 0, 0,
-                                            self.parent_widget)
+            name = os.path.basename(path)
+            dlg = QtWidgets.QProgressDialog(_label(tr(_C, "Preparing {name} for the screen..."), name),
+                                            tr(_C, "Cancel"), 0, 0, self.parent_widget)
+            # one size while it is shown, the widest of its labels': Cancel stays under the pointer
+            dlg.setFixedSize(dlg.sizeHint())
+            dlg.setLabelText(_label(tr(_C, "Loading {name}..."), name))
             dlg.setWindowTitle(tr("MainWindow", "Shading Lab"))
             dlg.setWindowModality(QtCore.Qt.WindowModality.WindowModal)
             dlg.setMinimumDuration(0)

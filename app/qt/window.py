@@ -31,7 +31,7 @@ from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
 from .language import current_language, initial_language, mark, retranslate, set_language, tr, use_hangul_font
 from .loading import MeshLoader
-from .menus import build_menus
+from .menus import EditKeys, build_menus
 from .panels.lighting_dock import LightingPanel
 from .panels.readout import PointReadout
 from .panels.surface_dock import SurfacePanel
@@ -69,6 +69,7 @@ class MainWindow(WindowFiles):
     act_docs: QtGui.QAction
     act_shortcuts: QtGui.QAction
     language_actions: dict[str, QtGui.QAction]      # View > Language, by language code
+    edit_keys: EditKeys
 
     def __init__(self, path: str | os.PathLike | None = None, state: ShadingState | None = None,
                  settings: AppSettings | None = None, restore_state: bool = True):

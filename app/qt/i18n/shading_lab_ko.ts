@@ -768,6 +768,10 @@
   <context>
     <name>help</name>
     <message>
+      <source> or </source>
+      <translation> 또는 </translation>
+    </message>
+    <message>
       <source>About Shading Lab</source>
       <translation>Shading Lab 정보</translation>
     </message>
@@ -820,8 +824,8 @@
       <translation>정점 법선</translation>
     </message>
     <message>
-      <source>drop a file on the window</source>
-      <translation>창에 파일 끌어 놓기</translation>
+      <source>drop it on the window</source>
+      <translation>창에 끌어 놓기</translation>
     </message>
     <message>
       <source>key or gesture</source>
@@ -832,24 +836,24 @@
       <translation>왼쪽 클릭</translation>
     </message>
     <message>
-      <source>left drag (orbit camera)</source>
-      <translation>왼쪽 끌기 (궤도 카메라)</translation>
+      <source>left drag</source>
+      <translation>왼쪽 끌기</translation>
     </message>
     <message>
-      <source>nearer or farther</source>
-      <translation>가까이 또는 멀리</translation>
+      <source>nearer or farther (orbit camera)</source>
+      <translation>가까이 또는 멀리 (궤도 카메라)</translation>
     </message>
     <message>
-      <source>open it</source>
-      <translation>그 파일 열기</translation>
+      <source>open a mesh file</source>
+      <translation>메시 파일 열기</translation>
     </message>
     <message>
       <source>probe the point: p, n, l, v, r and the terms in the readout</source>
       <translation>그 점 살펴보기: 선택한 점 창에 p, n, l, v, r과 각 항</translation>
     </message>
     <message>
-      <source>turn the model</source>
-      <translation>모델 돌리기</translation>
+      <source>turn the model (orbit camera)</source>
+      <translation>모델 돌리기 (궤도 카메라)</translation>
     </message>
     <message>
       <source>unknown</source>
@@ -860,8 +864,8 @@
       <translation>기능</translation>
     </message>
     <message>
-      <source>wheel (orbit camera)</source>
-      <translation>휠 (궤도 카메라)</translation>
+      <source>wheel</source>
+      <translation>휠</translation>
     </message>
   </context>
   <context>
@@ -1327,8 +1331,8 @@
       <translation>{lo}~{hi}</translation>
     </message>
     <message>
-      <source>{what}: {text} is not a number; it must be {range}</source>
-      <translation>{what}: {text}은(는) 숫자가 아닙니다. {range} 사이여야 합니다</translation>
+      <source>{what}: {text} cannot be typed here (digits, at most {decimals} decimals); kept {kept}</source>
+      <translation>{what}: 여기에는 {text}을(를) 입력할 수 없습니다 (숫자, 소수점 아래 최대 {decimals}자리). {kept}을(를) 유지합니다</translation>
     </message>
     <message>
       <source>{what}: {text} is not a number; kept {kept}</source>
