@@ -187,7 +187,7 @@ class MeshLoader(QtCore.QObject):
         worker = _Worker(path, self._cancel, self.prepare)
         worker.moveToThread(thread)
         thread.started.connect(worker.run)
-        worker.progressed.connect(self._on_progress)
+        worker.progressed.connect(self._progressed)
         worker.done.connect(self._on_done)
         worker.failed.connect(self._on_failed)
         worker.cancelled.connect(self._on_cancelled)
@@ -213,6 +213,13 @@ class MeshLoader(QtCore.QObject):
         return self._thread.wait(ms)
 
     # -- worker results (GUI thread) ------------------------------------------------
+    @QtCore.Slot(int, str)
+    def _progressed(self, steps: int, label: str) -> None:
+        """The worker's progress, on the GUI thread: a slot of this object, so that Qt queues it
+        across the threads whatever `_on_progress` is (a plain function put in its place would be
+        called in the worker's thread, touching the dialog there)."""
+        self._on_progress(steps, label)
+
     def _on_progress(self, steps: int, label: str) -> None:
         if self.dialog is not None:
             if self.dialog.maximum() == 0:
