@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING
 from PySide6 import QtCore
 
 from ..core.state import ShadingState, ShadingStateError
+from .language import mark
 
 if TYPE_CHECKING:
     import numpy as np
@@ -32,6 +33,17 @@ ENV_VAR = "SHADING_LAB_SETTINGS"
 ORGANIZATION = "ShadingLab"
 APPLICATION = "shading-lab"
 SETTINGS_VERSION = 1
+# the notices, in English: they are made before the window's language is known (it is a setting),
+# and the window shows them translated (`language.from_templates`)
+NOTICES = (mark("AppSettings", "settings file {path} is not a valid settings file; using defaults"),
+           mark("AppSettings", "settings file {path} cannot be read; using defaults"),
+           mark("AppSettings", "settings file {path} is not a Shading Lab settings file; using defaults"),
+           mark("AppSettings", "settings: {key} is unreadable; using the default"),
+           mark("AppSettings", "settings: window/geometry is malformed; using the default size"),
+           mark("AppSettings", "settings: files/last_folder is not a folder; using the current folder"),
+           mark("AppSettings", "settings: files/recent is malformed; starting an empty list"),
+           mark("AppSettings", "settings: view/orbit_eye is malformed; the orbit camera starts at its fitted view"),
+           mark("AppSettings", "settings: the saved shading state is invalid ({why}); using the lecture's defaults"))
 
 
 def default_path() -> str:

@@ -29,13 +29,22 @@ from ..core.state import ShadingState
 from ..render.lod import FrameBudget
 from .help import AboutDialog, DocsWindow, ShortcutsDialog
 from .history import StateHistory
-from .language import current_language, initial_language, mark, retranslate, set_language, tr, use_hangul_font
+from .language import (
+    current_language,
+    from_templates,
+    initial_language,
+    mark,
+    retranslate,
+    set_language,
+    tr,
+    use_hangul_font,
+)
 from .loading import MeshLoader
 from .menus import EditKeys, build_menus
 from .panels.lighting_dock import LightingPanel
 from .panels.readout import PointReadout
 from .panels.surface_dock import SurfacePanel
-from .settings import AppSettings
+from .settings import NOTICES, AppSettings
 from .signals import signals_blocked
 from .status import StatusBar
 from .still_frames import StillFrames
@@ -153,7 +162,7 @@ class MainWindow(WindowFiles):
         if eye is not None:
             self.view.set_orbit_eye(eye)
         for n in self.settings.notices:
-            self.notice(n)
+            self.notice(from_templates("AppSettings", NOTICES, n))
         if path is not None:
             self.open_path(path)
 

@@ -2,6 +2,45 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ko_KR" sourcelanguage="en">
   <context>
+    <name>AppSettings</name>
+    <message>
+      <source>settings file {path} cannot be read; using defaults</source>
+      <translation>설정 파일 {path}을(를) 읽을 수 없어 기본값을 씁니다</translation>
+    </message>
+    <message>
+      <source>settings file {path} is not a Shading Lab settings file; using defaults</source>
+      <translation>설정 파일 {path}은(는) Shading Lab의 설정 파일이 아니어서 기본값을 씁니다</translation>
+    </message>
+    <message>
+      <source>settings file {path} is not a valid settings file; using defaults</source>
+      <translation>설정 파일 {path}이(가) 올바른 설정 파일이 아니어서 기본값을 씁니다</translation>
+    </message>
+    <message>
+      <source>settings: files/last_folder is not a folder; using the current folder</source>
+      <translation>설정: files/last_folder가 폴더가 아니어서 현재 폴더를 씁니다</translation>
+    </message>
+    <message>
+      <source>settings: files/recent is malformed; starting an empty list</source>
+      <translation>설정: files/recent가 잘못되어 빈 목록으로 시작합니다</translation>
+    </message>
+    <message>
+      <source>settings: the saved shading state is invalid ({why}); using the lecture's defaults</source>
+      <translation>설정: 저장된 셰이딩 상태가 잘못되어 ({why}) 강의 기본값을 씁니다</translation>
+    </message>
+    <message>
+      <source>settings: view/orbit_eye is malformed; the orbit camera starts at its fitted view</source>
+      <translation>설정: view/orbit_eye가 잘못되어 궤도 카메라가 맞춘 시점에서 시작합니다</translation>
+    </message>
+    <message>
+      <source>settings: window/geometry is malformed; using the default size</source>
+      <translation>설정: window/geometry가 잘못되어 기본 크기를 씁니다</translation>
+    </message>
+    <message>
+      <source>settings: {key} is unreadable; using the default</source>
+      <translation>설정: {key}을(를) 읽을 수 없어 기본값을 씁니다</translation>
+    </message>
+  </context>
+  <context>
     <name>ExportDialog</name>
     <message>
       <source>Browse...</source>

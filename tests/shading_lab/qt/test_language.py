@@ -212,3 +212,19 @@ def test_an_unknown_language_is_refused_and_english_needs_no_file(qtbot, english
     assert not language.set_language("xx")
     assert language.set_language("en") and language.current_language() == "en"
     assert QtCore.QCoreApplication.translate("menus", "&File") == "&File"
+
+
+def test_the_settings_notices_are_shown_in_korean(qtbot, teapot_path, tmp_path, english):
+    from shading_lab.qt.settings import AppSettings
+    from shading_lab.qt.window import MainWindow
+    settings = AppSettings(tmp_path / "window.ini")
+    settings.set_language("ko")
+    settings._qs.setValue("view/orbit_eye", "not a vector")
+    settings.sync()
+    win = MainWindow(teapot_path, settings=AppSettings(tmp_path / "window.ini"), restore_state=False)
+    qtbot.addWidget(win)
+    try:
+        assert "설정: view/orbit_eye가 잘못되어 궤도 카메라가 맞춘 시점에서 시작합니다" in win.notices
+        assert not untranslated([("notice", n) for n in win.notices])
+    finally:
+        win.close()
