@@ -7,10 +7,13 @@ every text on screen (titles, labels, buttons, menus, combo items, list and tabl
 tooltips, spin-box affixes) into the language now installed, without each widget keeping its
 own retranslation code: the window calls it from `changeEvent(LanguageChange)`.  An object with
 a `retranslate()` method (the status bar, with its message elided to fit) is asked to redo its own.
+`mark(context, text)` marks a text that `tr` gets later from a variable; `from_templates` puts a
+message made elsewhere (a reader's note) into the language through its template.  The texts, and
+how the `.ts` and `.qm` are kept in step, are in docs/window.md ("English and Korean").
 
 `set_language(code)` installs the translators (ours and Qt's own `qtbase_ko.qm`, for the
-standard buttons and dialogs); `initial_language(saved)` is the saved choice, else the system
-locale (`QLocale.system()`, which follows LC_ALL / LANG).  `use_hangul_font(app)` adds a family
+standard buttons and dialogs); `initial_language(saved)` is the saved choice, else the system's
+(`QLocale.system().uiLanguages()`: LANGUAGE, LC_ALL, LC_MESSAGES, LANG).  `use_hangul_font(app)` adds a family
 with Hangul (`QFontDatabase`: the Korean writing system) after the application font's own, so
 that Latin text keeps its font and Korean file names get glyphs instead of empty boxes.
 """

@@ -10,7 +10,8 @@ Export Screenshot (Ctrl+Shift+S), Quit (Ctrl+Q), or drop a file on the window: t
 is `window_files.WindowFiles`, the window's base; the menus are `menus.py`.  A bad file shows
 its one-line error in a (non-blocking) message box, kept in `last_message`, and the model on
 screen stays.  Geometry, last folder,
-recent files, the state and the orbit camera's view persist through `AppSettings`.
+recent files, the state and the orbit camera's view persist through `AppSettings`.  View >
+Language switches between English and Korean live (`language.py`; remembered).
 
 `run(path, settings_path)` starts the Qt application with one window (what
 `shading-lab FILE` does once a display is known to work).
