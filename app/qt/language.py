@@ -155,14 +155,12 @@ def set_language(code: str) -> bool:
     _translators.clear()
     _language = "en"
     if code == "en":
-        QtCore.QLocale.setDefault(QtCore.QLocale(QtCore.QLocale.Language.English))
         return True
     ours = QtCore.QTranslator(app)
     if not ours.load(str(FOLDER / f"shading_lab_{code}.qm")):
         return False
     qt = QtCore.QTranslator(app)
     found = [ours] + ([qt] if qt.load(f"qtbase_{code}", _qt_translations()) else [])
-    QtCore.QLocale.setDefault(QtCore.QLocale(code))
     _language = code
     for t in found:
         app.installTranslator(t)
