@@ -211,7 +211,7 @@
     </message>
     <message>
       <source>specular</source>
-      <translation>정반사 모형</translation>
+      <translation>정반사 모델</translation>
     </message>
     <message>
       <source>state loaded from {path}</source>
@@ -1226,7 +1226,7 @@
     </message>
     <message>
       <source>representation</source>
-      <translation>표현</translation>
+      <translation>표시 방식</translation>
     </message>
     <message>
       <source>shininess</source>
@@ -1238,7 +1238,7 @@
     </message>
     <message>
       <source>specular</source>
-      <translation>정반사 모형</translation>
+      <translation>정반사 모델</translation>
     </message>
     <message>
       <source>specular only</source>
@@ -1262,7 +1262,7 @@
     </message>
     <message>
       <source>terms</source>
-      <translation>항</translation>
+      <translation>표시할 항</translation>
     </message>
     <message>
       <source>the background colour behind the model</source>
