@@ -9,18 +9,20 @@ stand-in made).  A bad file shows its one-line error and the model on screen sta
 from __future__ import annotations
 
 import os
+import re
 import sys
 import time
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from meshio_course.mesh import CourseMesh
+from meshio_course.resources import TEAPOT
 
 from ..core.state import ShadingState
 from ..render.lod import FrameBudget, Stopped
 from ..render.mesh_plan import MeshPlan, plan_mesh
 from .export_dialog import ExportDialog
-from .language import composed, from_templates, mark, tr
+from .language import again, composed, from_templates, mark, tr
 from .loading import LoadError, MeshLoader, read_mesh
 from .menus import rebuild_recent
 from .panels.readout import PointReadout
@@ -28,7 +30,7 @@ from .settings import AppSettings
 from .view import QuadView, SceneView
 from .widgets import file_dialog
 
-__all__ = ["WindowFiles", "OPEN_FILTERS", "MESH_PATTERNS"]
+__all__ = ["WindowFiles", "OPEN_FILTERS", "MESH_PATTERNS", "sort_warnings"]
 
 MESH_PATTERNS = "*.obj *.txt *.mesh *.course *.ply *.stl *.vtp *.vtk"
 OPEN_FILTERS = (f"All supported meshes ({MESH_PATTERNS});;Course meshes (*.obj *.txt *.mesh *.course);;"
@@ -56,6 +58,31 @@ def warning_text(text: str) -> str:
     return from_templates(_C, _WARNINGS, text)
 
 
+_REPEATED = re.compile(r"(\d+) face\(s\) repeat a vertex index \(degenerate, kept\)")
+
+
+def _same_file(a: str | os.PathLike, b: str | os.PathLike) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return False
+
+
+def sort_warnings(path: str, warnings: list[str]) -> tuple[list[str], list[str]]:
+    """(notes, warnings) of what the reader said of `path`: of the bundled teapot, the faces at its
+    poles that repeat a vertex are a fact of Newell's data, told as a note, not a fault."""
+    notes: list[str] = []
+    rest: list[str] = []
+    teapot = _same_file(path, TEAPOT)
+    for w in warnings:
+        m = _REPEATED.fullmatch(w)
+        if teapot and m:
+            notes.append(tr(_C, "Newell's teapot has {n} faces at its poles that repeat a vertex; kept", n=m.group(1)))
+        else:
+            rest.append(w)
+    return notes, rest
+
+
 class WindowFiles(QtWidgets.QMainWindow):
     """Opening, reloading, dropping and exporting, and the messages they show: the base of
     `MainWindow`, which makes the attributes declared here."""
@@ -71,6 +98,8 @@ class WindowFiles(QtWidgets.QMainWindow):
     readout: PointReadout
     recent_menu: QtWidgets.QMenu
     current_path: str | None
+    state_path: str | None = None        # the shading state file last opened or saved
+    mesh_title = ""
     export_dialog: ExportDialog | None
     last_message: QtWidgets.QMessageBox | None
     notices: list[str]
@@ -92,6 +121,16 @@ class WindowFiles(QtWidgets.QMainWindow):
         self.last_message = box
         self.statusBar().showMessage(text, 10000)
         return box
+
+    def update_title(self) -> None:
+        """"Shading Lab - teapot.obj - lecture.json*": the model, and the state file when one was
+        opened or saved (a star once the state has changed since)."""
+        def title() -> str:
+            parts = [tr("MainWindow", "Shading Lab")] + [again(t) for t in (self.mesh_title,) if t]
+            if self.state_path is not None:
+                parts.append(os.path.basename(self.state_path) + "[*]")
+            return " - ".join(parts)
+        self.setWindowTitle(composed(title))
 
     def _update_status(self) -> None:
         """The status bar's mesh and normals fields (MainWindow's)."""
@@ -142,7 +181,8 @@ class WindowFiles(QtWidgets.QMainWindow):
             if self.quad is not None and previous is not None:
                 self.quad.set_mesh(previous)
             raise
-        self.setWindowTitle(tr(_C, "Shading Lab - {title}", title=title))
+        self.mesh_title = title
+        self.update_title()
         self.readout.show_probe(None)
         self._update_status()
         self.mesh_changed.emit(mesh)
@@ -159,10 +199,16 @@ class WindowFiles(QtWidgets.QMainWindow):
         self.settings.set_last_folder(os.path.dirname(path))
         self.settings.add_recent_file(path)
         rebuild_recent(self)
-        name, notes, ms = os.path.basename(path), list(mesh.warnings), 1000 * (time.perf_counter() - t0)
-        self.statusBar().showMessage(composed(
-            lambda: "; ".join(f"{name}: {warning_text(w)}" for w in notes) if notes else
-            tr(_C, "opened {path} ({ms:.0f} ms to show)", path=path, ms=ms)), 8000)
+        name, ms = os.path.basename(path), 1000 * (time.perf_counter() - t0)
+        notes, warnings = sort_warnings(path, list(mesh.warnings))
+
+        def message() -> str:
+            if warnings:
+                return "; ".join([f"{name}: {warning_text(w)}" for w in warnings]
+                                 + [f"{name}: {again(n)}" for n in notes])
+            return "; ".join([tr(_C, "opened {path} ({ms:.0f} ms to show)", path=path, ms=ms)]
+                             + [tr(_C, "note: {note}", note=again(n)) for n in notes])
+        self.statusBar().showMessage(composed(message), 8000)
         return True
 
     def reload(self) -> bool:

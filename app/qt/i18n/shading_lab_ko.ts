@@ -106,28 +106,28 @@
       <translation>적용</translation>
     </message>
     <message>
-      <source>Camera</source>
-      <translation>카메라</translation>
-    </message>
-    <message>
       <source>Choose {what}</source>
       <translation>{what} 고르기</translation>
+    </message>
+    <message>
+      <source>Colours</source>
+      <translation>색</translation>
     </message>
     <message>
       <source>Lighting</source>
       <translation>조명</translation>
     </message>
     <message>
-      <source>Load shading state</source>
-      <translation>셰이딩 상태 불러오기</translation>
+      <source>Lights</source>
+      <translation>광원</translation>
     </message>
     <message>
       <source>Load...</source>
       <translation>불러오기...</translation>
     </message>
     <message>
-      <source>Material (Phong)</source>
-      <translation>재질 (Phong)</translation>
+      <source>Open shading state</source>
+      <translation>셰이딩 상태 열기</translation>
     </message>
     <message>
       <source>Overlays</source>
@@ -166,24 +166,40 @@
       <translation>정점 법선마다 그 방향으로 짧은 선</translation>
     </message>
     <message>
+      <source>add, remove and choose the lights; the chosen one's kind, colours, attenuation and spotlight</source>
+      <translation>광원을 추가, 삭제, 선택. 선택한 광원의 종류, 색, 감쇠, 스포트라이트</translation>
+    </message>
+    <message>
       <source>bounding box</source>
       <translation>경계 상자</translation>
+    </message>
+    <message>
+      <source>built-in materials and lights; save or load every shading setting as JSON</source>
+      <translation>미리 정해 둔 재질과 조명. 모든 셰이딩 설정을 JSON으로 저장하거나 불러오기</translation>
     </message>
     <message>
       <source>four views side by side: each term of the formula alone, and their sum</source>
       <translation>네 화면을 나란히: 식의 각 항만 따로, 그리고 그 합</translation>
     </message>
     <message>
-      <source>light glyphs (a ball at q, an arrow for a direction or a cone)</source>
-      <translation>광원 표시 (q에 공, 방향이나 원뿔은 화살표)</translation>
+      <source>light glyphs (q, a direction, a cone)</source>
+      <translation>광원 표시 (q, 방향, 원뿔)</translation>
+    </message>
+    <message>
+      <source>light glyphs, vertex normals, the box, the error map</source>
+      <translation>광원 표시, 정점 법선, 경계 상자, 오차 지도</translation>
     </message>
     <message>
       <source>load the shading settings from a JSON file</source>
       <translation>JSON 파일에서 셰이딩 설정 불러오기</translation>
     </message>
     <message>
-      <source>normal error heat map (analytic surfaces)</source>
-      <translation>법선 오차 히트맵 (해석적 곡면)</translation>
+      <source>normal error heat map</source>
+      <translation>법선 오차 히트맵</translation>
+    </message>
+    <message>
+      <source>normals, crease angle, representation, terms, the 2x2 view</source>
+      <translation>법선, 모서리 각도, 표시 방식, 표시할 항, 2x2 보기</translation>
     </message>
     <message>
       <source>off</source>
@@ -218,24 +234,28 @@
       <translation>{path}에서 상태를 불러왔습니다</translation>
     </message>
     <message>
-      <source>state saved to {path}</source>
-      <translation>{path}에 상태를 저장했습니다</translation>
+      <source>state saved to {path} (shading-lab render MESH --state {name} -o PICTURE draws the same)</source>
+      <translation>{path}에 상태를 저장했습니다 (shading-lab render 메시 --state {name} -o 그림 으로 같은 그림을 그립니다)</translation>
+    </message>
+    <message>
+      <source>the material's colour and the background</source>
+      <translation>재질의 색과 배경</translation>
     </message>
     <message>
       <source>the model's bounding box (the HW#21 report's box)</source>
       <translation>모델의 경계 상자 (HW#21 보고서의 상자)</translation>
     </message>
     <message>
-      <source>the surface coloured by the angle between its normals and the exact ones, 0-10 degrees, where the surface is known</source>
-      <translation>곡면을 아는 곳에서, 법선과 정확한 법선 사이의 각도(0-10도)로 표면을 칠함</translation>
+      <source>the surface coloured by the angle between its normals and the exact ones, 0-10 degrees, where the surface is known (analytic surfaces)</source>
+      <translation>곡면을 아는 곳에서 (해석적 곡면), 법선과 정확한 법선 사이의 각도(0-10도)로 표면을 칠함</translation>
     </message>
     <message>
       <source>vertex normals</source>
       <translation>정점 법선</translation>
     </message>
     <message>
-      <source>where the lights are: a ball at q (coloured Ld, grey when off), an arrow along a spot's axis or toward the origin for a directional light</source>
-      <translation>광원의 위치: q에 공 (색은 Ld, 꺼지면 회색), 스포트라이트는 축을 따라, 방향광은 원점을 향해 화살표</translation>
+      <source>where the lights are: a ball at q (coloured Ld, grey when off), an arrow along a spot's axis or toward the origin for a directional light, and a marker at the view's edge toward a light outside it</source>
+      <translation>광원의 위치: q에 공 (색은 Ld, 꺼지면 회색), 스포트라이트는 축을 따라, 방향광은 원점을 향해 화살표, 화면 밖의 광원은 그쪽 화면 가장자리에 표시</translation>
     </message>
     <message>
       <source>{path}: cannot write: {why}</source>
@@ -291,6 +311,10 @@
     <message>
       <source>positional</source>
       <translation>점광원</translation>
+    </message>
+    <message>
+      <source>q, light {index}</source>
+      <translation>q, 광원 {index}</translation>
     </message>
     <message>
       <source>remove the selected light (one light always stays)</source>
@@ -756,12 +780,12 @@
       <translation>레거시 VTK</translation>
     </message>
     <message>
-      <source>Open mesh</source>
-      <translation>메시 열기</translation>
+      <source>Newell's teapot has {n} faces at its poles that repeat a vertex; kept</source>
+      <translation>Newell의 찻주전자는 극점에 같은 정점을 되풀이하는 면이 {n}개 있습니다 (그대로 둠)</translation>
     </message>
     <message>
-      <source>Shading Lab - {title}</source>
-      <translation>Shading Lab - {title}</translation>
+      <source>Open mesh</source>
+      <translation>메시 열기</translation>
     </message>
     <message>
       <source>a file is loading already; wait or cancel it first</source>
@@ -774,6 +798,10 @@
     <message>
       <source>no model is loaded: open one before exporting</source>
       <translation>불러온 모델이 없습니다. 내보내기 전에 모델을 여세요</translation>
+    </message>
+    <message>
+      <source>note: {note}</source>
+      <translation>참고: {note}</translation>
     </message>
     <message>
       <source>nothing to reload</source>
@@ -982,12 +1010,20 @@
       <translation>최근 파일 열기(&amp;R)</translation>
     </message>
     <message>
+      <source>Open shading &amp;state...</source>
+      <translation>셰이딩 상태 열기(&amp;S)...</translation>
+    </message>
+    <message>
       <source>Reset camera</source>
       <translation>카메라 초기화</translation>
     </message>
     <message>
       <source>Reset to the &amp;lecture's defaults</source>
       <translation>강의 기본값으로 되돌리기(&amp;L)</translation>
+    </message>
+    <message>
+      <source>Save shading st&amp;ate...</source>
+      <translation>셰이딩 상태 저장(&amp;A)...</translation>
     </message>
     <message>
       <source>Show the docks</source>

@@ -6,6 +6,11 @@ widget) moves the widgets here through the panel's own subscription, without
 echoing back.  The panel never touches VTK.  Things that are not part of the
 state (reset the camera, the 2x2 view, overlays) go out as signals for the window.  Each
 control's range, step, label and tooltip come from the option's declaration (`core/options.py`).
+
+Layout: the most used controls (ka, kd, ks, shininess, the specular model, interpolation, the
+camera, the selected light's q) stay in sight at the top; the rest is in sections that fold
+(`widgets.Section`: the lights, colours, surface, presets, overlays), folded at first.  The form
+is never wider than the dock's column: no horizontal scrolling, no scroll bar over a control.
 """
 from __future__ import annotations
 
@@ -18,7 +23,7 @@ from ...core.options import STATE_OPTIONS
 from ...core.state import PRESETS, ShadingState, ShadingStateError
 from ..language import option_label, option_tip, tr
 from ..signals import signals_blocked
-from ..widgets import ColorButton, Combo, SliderSpin, combo_for, file_dialog, set_combo, slider_for, spin_for
+from ..widgets import ColorButton, Combo, Section, SliderSpin, combo_for, file_dialog, set_combo, slider_for, spin_for
 from .lights_box import LightsBox
 
 __all__ = ["LightingPanel", "SLIDERS", "COMBOS", "COLORS"]
@@ -36,6 +41,7 @@ class LightingPanel(QtWidgets.QDockWidget):
     quad_view_toggled = QtCore.Signal(bool)
     overlays_changed = QtCore.Signal(dict)
     message = QtCore.Signal(str)          # one-line notices for the status bar / a message box
+    state_file = QtCore.Signal(str)       # the state was loaded from, or saved to, this JSON file
     error = QtCore.Signal(str)
     interacting = QtCore.Signal(bool)     # a slider is being dragged (level of detail may stand in)
 
@@ -46,10 +52,13 @@ class LightingPanel(QtWidgets.QDockWidget):
         self.file_dialog: QtWidgets.QFileDialog | None = None
         body = QtWidgets.QWidget()
         outer = QtWidgets.QVBoxLayout(body)
+        outer.setSpacing(4)
 
-        # -- material ---------------------------------------------------------------
-        g = QtWidgets.QGroupBox(tr(_C, "Material (Phong)"))
-        f = QtWidgets.QFormLayout(g)
+        # -- the most used, always in sight: ka, kd, ks, shininess, the models, camera, q ------
+        top = QtWidgets.QWidget()
+        f = QtWidgets.QFormLayout(top)
+        f.setContentsMargins(0, 0, 0, 4)
+        f.setVerticalSpacing(4)
         self.sliders: dict[str, SliderSpin] = {name: slider_for(STATE_OPTIONS[name]) for name in SLIDERS}
         for name, w in self.sliders.items():
             w.setObjectName(f"slider_{name}")
@@ -59,7 +68,31 @@ class LightingPanel(QtWidgets.QDockWidget):
             f.addRow(option_label(name, STATE_OPTIONS[name].label), w)
         self.combos: dict[str, Combo] = {name: combo_for(STATE_OPTIONS[name]) for name in COMBOS}
         self.specular = self.combos["specular"]
+        self.interpolation = self.combos["interpolation"]
         f.addRow(tr(_C, "specular"), self.specular)
+        f.addRow(option_label("interpolation", STATE_OPTIONS["interpolation"].label), self.interpolation)
+        self.camera = self.combos["camera"]
+        self.reset_button = QtWidgets.QToolButton()
+        self.reset_button.setText(tr(_C, "Reset"))
+        self.reset_button.setToolTip(tr(_C, "orbit: back to the view where the model fits; course: the viewer c "
+                                        "back at the lecture's (0, 0, 5)"))
+        self.reset_button.clicked.connect(self.reset_camera_requested)
+        camera_row = QtWidgets.QWidget()
+        hc = QtWidgets.QHBoxLayout(camera_row)
+        hc.setContentsMargins(0, 0, 0, 0)
+        hc.addWidget(self.camera, 1)
+        hc.addWidget(self.reset_button)
+        f.addRow(option_label("camera", STATE_OPTIONS["camera"].label), camera_row)
+        self.lights = LightsBox(state, q_elsewhere=True)
+        self.lights.error.connect(self.error)
+        self.lights.message.connect(self.message)
+        f.addRow(self.lights.position_label, self.lights.position_row)
+        outer.addWidget(top)
+
+        # -- the rest, in sections that fold ---------------------------------------------------------
+        colours = QtWidgets.QWidget()
+        fc = QtWidgets.QFormLayout(colours)
+        fc.setContentsMargins(8, 0, 0, 0)
         self.colors: dict[str, ColorButton] = {}
         for name in COLORS:
             label = option_label(name, STATE_OPTIONS[name].label)
@@ -68,19 +101,11 @@ class LightingPanel(QtWidgets.QDockWidget):
             b.setObjectName(f"color_{name}")
             b.colorChanged.connect(lambda rgb, n=name: self._edit(**{n: rgb}))
             self.colors[name] = b
-            f.addRow(label, b)
-        outer.addWidget(g)
+            fc.addRow(label, b)
 
-        # -- lights -------------------------------------------------------------------
-        self.lights = LightsBox(state)
-        self.lights.error.connect(self.error)
-        self.lights.message.connect(self.message)
-        outer.addWidget(self.lights)
-
-        # -- surface -----------------------------------------------------------------------
-        gs = QtWidgets.QGroupBox(tr(_C, "Surface"))
-        fs = QtWidgets.QFormLayout(gs)
-        self.interpolation = self.combos["interpolation"]
+        surface = QtWidgets.QWidget()
+        fs = QtWidgets.QFormLayout(surface)
+        fs.setContentsMargins(8, 0, 0, 0)
         self.normals_source = self.combos["normals_source"]
         self.representation = self.combos["representation"]
         self.terms = self.combos["terms"]
@@ -91,30 +116,20 @@ class LightingPanel(QtWidgets.QDockWidget):
         self.quad = QtWidgets.QCheckBox(tr(_C, "2x2: ambient, diffuse, specular, sum"))
         self.quad.setToolTip(tr(_C, "four views side by side: each term of the formula alone, and their sum"))
         self.quad.toggled.connect(self.quad_view_toggled)
-        for name in ("interpolation", "normals_source", "crease_angle", "representation", "terms"):
+        for name in ("normals_source", "crease_angle", "representation", "terms"):
             o = STATE_OPTIONS[name]
             fs.addRow(option_label(name, o.label), self.crease if name == "crease_angle" else self.combos[name])
-        fs.addRow("", self.quad)
-        outer.addWidget(gs)
-
-        # -- camera --------------------------------------------------------------------------
-        gc = QtWidgets.QGroupBox(tr(_C, "Camera"))
-        hc = QtWidgets.QHBoxLayout(gc)
-        self.camera = self.combos["camera"]
-        self.reset_button = QtWidgets.QPushButton(tr(_C, "Reset"))
-        self.reset_button.setToolTip(tr(_C, "orbit: back to the view where the model fits; course: the viewer c "
-                                        "back at the lecture's (0, 0, 5)"))
-        self.reset_button.clicked.connect(self.reset_camera_requested)
-        hc.addWidget(self.camera, 1)
-        hc.addWidget(self.reset_button)
-        outer.addWidget(gc)
+        fs.addRow(self.quad)
         for name, c in self.combos.items():
+            # as narrow as the column: a label too long for it is cut with "...", never the combo
+            c.setSizeAdjustPolicy(QtWidgets.QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+            c.setMinimumContentsLength(12)
             c.setObjectName(f"combo_{name}")
             c.currentIndexChanged.connect(lambda _, n=name, c=c: self._edit(**{n: c.currentData()}))
 
-        # -- presets ----------------------------------------------------------------------------
-        gp = QtWidgets.QGroupBox(tr(_C, "Presets"))
-        vp = QtWidgets.QGridLayout(gp)
+        presets = QtWidgets.QWidget()
+        vp = QtWidgets.QGridLayout(presets)
+        vp.setContentsMargins(8, 0, 0, 0)
         self.preset = Combo()
         for preset in PRESETS:                  # the presets' names: tools/translations.py reads them
             self.preset.addItem(tr("presets", preset), preset)
@@ -133,34 +148,49 @@ class LightingPanel(QtWidgets.QDockWidget):
         vp.addWidget(self.apply_preset_button, 0, 2)
         vp.addWidget(self.save_button, 1, 1)
         vp.addWidget(self.load_button, 1, 2)
-        outer.addWidget(gp)
 
-        # -- overlays -----------------------------------------------------------------------------
-        go = QtWidgets.QGroupBox(tr(_C, "Overlays"))
-        vo = QtWidgets.QVBoxLayout(go)
+        overlays = QtWidgets.QWidget()
+        vo = QtWidgets.QVBoxLayout(overlays)
+        vo.setContentsMargins(8, 0, 0, 0)
         self.overlay_boxes = {
             "normals": QtWidgets.QCheckBox(tr(_C, "vertex normals")),
             "box": QtWidgets.QCheckBox(tr(_C, "bounding box")),
-            "error": QtWidgets.QCheckBox(tr(_C, "normal error heat map (analytic surfaces)")),
-            "lights": QtWidgets.QCheckBox(tr(_C, "light glyphs (a ball at q, an arrow for a direction or a cone)")),
+            "error": QtWidgets.QCheckBox(tr(_C, "normal error heat map")),
+            "lights": QtWidgets.QCheckBox(tr(_C, "light glyphs (q, a direction, a cone)")),
         }
         self.overlay_boxes["lights"].setChecked(True)
         overlay_tips = {"normals": tr(_C, "a short line along each vertex normal"),
                         "box": tr(_C, "the model's bounding box (the HW#21 report's box)"),
                         "error": tr(_C, "the surface coloured by the angle between its normals and the exact "
-                                        "ones, 0-10 degrees, where the surface is known"),
+                                        "ones, 0-10 degrees, where the surface is known (analytic surfaces)"),
                         "lights": tr(_C, "where the lights are: a ball at q (coloured Ld, grey when off), an "
-                                         "arrow along a spot's axis or toward the origin for a directional light")}
+                                         "arrow along a spot's axis or toward the origin for a directional "
+                                         "light, and a marker at the view's edge toward a light outside it")}
         for k, box in self.overlay_boxes.items():
             box.setToolTip(overlay_tips[k])
             box.setObjectName(f"overlay_{k}")
             box.toggled.connect(lambda _=None: self.overlays_changed.emit(self.overlays()))
             vo.addWidget(box)
-        outer.addWidget(go)
+
+        self.sections: dict[str, Section] = {
+            "lights": Section(tr(_C, "Lights"), self.lights, tr(_C, "add, remove and choose the lights; the "
+                              "chosen one's kind, colours, attenuation and spotlight"), name="Lights"),
+            "colours": Section(tr(_C, "Colours"), colours, tr(_C, "the material's colour and the background"),
+                               name="Colours"),
+            "surface": Section(tr(_C, "Surface"), surface, tr(_C, "normals, crease angle, representation, terms, "
+                               "the 2x2 view"), name="Surface"),
+            "presets": Section(tr(_C, "Presets"), presets, tr(_C, "built-in materials and lights; save or load "
+                               "every shading setting as JSON"), name="Presets"),
+            "overlays": Section(tr(_C, "Overlays"), overlays, tr(_C, "light glyphs, vertex normals, the box, the "
+                                "error map"), name="Overlays"),
+        }
+        for section in self.sections.values():
+            outer.addWidget(section)
         outer.addStretch(1)
 
         scroll = QtWidgets.QScrollArea()
         scroll.setWidgetResizable(True)
+        scroll.setHorizontalScrollBarPolicy(QtCore.Qt.ScrollBarPolicy.ScrollBarAlwaysOff)   # the form fits
         scroll.setWidget(body)
         self.setWidget(scroll)           # the dock may shrink: its form scrolls
 
@@ -218,6 +248,7 @@ class LightingPanel(QtWidgets.QDockWidget):
             return False
         self.state.update(**loaded.to_dict())
         self.message.emit(tr(_C, "state loaded from {path}", path=path))
+        self.state_file.emit(path)
         return True
 
     def save_state_file(self, path: str) -> bool:
@@ -226,11 +257,13 @@ class LightingPanel(QtWidgets.QDockWidget):
         except OSError as e:
             self.error.emit(tr(_C, "{path}: cannot write: {why}", path=path, why=e.strerror or e))
             return False
-        self.message.emit(tr(_C, "state saved to {path}", path=path))
+        self.message.emit(tr(_C, "state saved to {path} (shading-lab render MESH --state {name} -o PICTURE draws "
+                             "the same)", path=path, name=os.path.basename(path)))
+        self.state_file.emit(path)
         return True
 
     def _json_dialog(self, save: bool) -> QtWidgets.QFileDialog:
-        return file_dialog(self, tr(_C, "Save shading state") if save else tr(_C, "Load shading state"),
+        return file_dialog(self, tr(_C, "Save shading state") if save else tr(_C, "Open shading state"),
                            os.getcwd(), tr(_C, "Shading state (*.json);;All files (*)"),
                            self.save_state_file if save else self.load_state_file,
                            save=save, suffix="json")

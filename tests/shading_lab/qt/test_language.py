@@ -24,7 +24,7 @@ ALLOWED = {
     "Ctrl", "Shift", "Alt", "Del", "Esc", "English",
 }
 _TAGS = re.compile(r"<[^>]+>|&#\d+;")
-_NOT_WORDS = re.compile(r"\d+x\d+|#[0-9a-fA-F]{6}\b|\S*[/\\]\S*|[\w-]+\.\w+|\*\.\w+|\bF\d+\b")
+_NOT_WORDS = re.compile(r"shading-lab [^()]*|\d+x\d+|#[0-9a-fA-F]{6}\b|\S*[/\\]\S*|[\w-]+\.\w+|\*\.\w+|\bF\d+\b")
 
 
 def latin_words(text: str) -> list[str]:
