@@ -67,7 +67,8 @@ def _remember(out: str, context: str, make: Callable[[], str]) -> str:
 
 
 def composed(make: Callable[[], str]) -> str:
-    """`make()`, a text made of several `tr` texts, remembered so that `retranslate` can make it again."""
+    """`make()`, a text made of several `tr` texts, remembered so that `retranslate` can make it again.
+    `make` must read only values fixed when it was made (another window may show the same text)."""
     return _remember(make(), "", lambda: composed(make))
 
 

@@ -125,11 +125,11 @@ class WindowFiles(QtWidgets.QMainWindow):
     def update_title(self) -> None:
         """"Shading Lab - teapot.obj - lecture.json*": the model, and the state file when one was
         opened or saved (a star once the state has changed since)."""
-        def title() -> str:
-            parts = [tr("MainWindow", "Shading Lab")] + [again(t) for t in (self.mesh_title,) if t]
-            if self.state_path is not None:
-                parts.append(os.path.basename(self.state_path) + "[*]")
-            return " - ".join(parts)
+        mesh = self.mesh_title
+        state = os.path.basename(self.state_path) + "[*]" if self.state_path is not None else ""
+
+        def title() -> str:             # of the values now (language.composed makes it again later)
+            return " - ".join([tr("MainWindow", "Shading Lab")] + [again(t) for t in (mesh, state) if t])
         self.setWindowTitle(composed(title))
 
     def _update_status(self) -> None:

@@ -117,7 +117,8 @@ def test_no_visible_text_is_left_in_english_on_the_korean_window(qtbot, teapot_p
     finally:
         win.close()
     assert len(seen) > 300, len(seen)
-    missed = untranslated(seen)
+    # the status bar's label shows the message elided (cut mid-word) to fit: its whole text is checked
+    missed = untranslated([(w, t) for w, t in seen if w != "QLabel status_message"])
     assert not missed, "English left on the Korean window:\n" + "\n".join(dict.fromkeys(missed))
 
 
