@@ -73,6 +73,7 @@ class LightMarkers:
         self.actors: list[vtkActor2D] = []
         self.shapes: list[vtkPolyData] = []       # each actor's triangle
         self.labels: list[vtkTextActor] = []      # and its "light i"
+        self.label = "light {index}"              # what a marker says (the window gives its language's)
         self.placed: list[tuple[int, np.ndarray, np.ndarray]] = []     # (light index, tip, direction)
         me = weakref.ref(self)          # the renderer's observer must not keep the markers alive
 
@@ -136,7 +137,7 @@ class LightMarkers:
             actor.GetProperty().SetColor(*color)
             actor.VisibilityOn()
             label = self.labels[k]
-            label.SetInput(f"light {index}")
+            label.SetInput(self.label.format(index=index))
             text = label.GetTextProperty()
             text.SetColor(*color)
             # beside the triangle's base, on the view's side of it

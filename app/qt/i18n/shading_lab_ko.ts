@@ -524,6 +524,10 @@
   <context>
     <name>SceneView</name>
     <message>
+      <source>light {index}</source>
+      <translation>q{index}</translation>
+    </message>
+    <message>
       <source>the full frame could not be drawn: {why}</source>
       <translation>전체 프레임을 그리지 못했습니다: {why}</translation>
     </message>

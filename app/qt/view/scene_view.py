@@ -85,6 +85,8 @@ class SceneView(QtWidgets.QWidget):
         self.scene.lod_budget = self.budget
         self.plotter.renderer.camera_set = True      # PyVista must not reset the scene's camera
         self.overlay = Overlay(self.plotter.renderer)
+        # VTK's own fonts have no Hangul: the Korean marker says q0, the light's position and number
+        self.overlay.markers.label = tr("SceneView", "light {index}")
         self.overlay_flags = {"normals": False, "box": False, "error": False, "lights": True}
         self.vector_light: int | None = None      # whose l, r, h the picked point's arrows show
         self._pick_cache = None       # ((mesh, normals source, crease angle), shading geometry)
@@ -375,6 +377,12 @@ class SceneView(QtWidgets.QWidget):
             self._ask_still()
 
     # -- life ------------------------------------------------------------------------------------
+    def retranslate(self) -> None:
+        """The light markers' label in the language installed now (`language.retranslate` calls this)."""
+        self.overlay.markers.label = tr("SceneView", "light {index}")
+        if self.mesh is not None:
+            self.render()
+
     def close_view(self) -> None:
         """Release the scene, the overlay and the interactor (idempotent)."""
         if self._closed:

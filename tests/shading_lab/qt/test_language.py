@@ -144,12 +144,14 @@ def test_view_language_switches_live_and_is_remembered(qtbot, teapot_path, tmp_p
         assert win.panel.windowTitle() == "조명" and win.menuBar().actions()[0].text() == "파일(&F)"
         assert status(win) == "강의 카메라는 고정되어 있습니다. 시점을 움직이려면 궤도 카메라로 바꾸세요"
         assert win.statusBar().normals.text() == "법선: 파일"
+        assert win.view.overlay.markers.label == "q{index}"      # VTK draws it, with no Hangul font
         missed = untranslated(language.visible_texts(win))
         assert not missed, "\n".join(missed)
         assert win.settings.language() == "ko"
         win.language_actions["en"].trigger()
         qtbot.wait(10)
         assert steady_texts(win) == before
+        assert win.view.overlay.markers.label == "light {index}"
         assert status(win) == message
     finally:
         win.close()
