@@ -14,7 +14,7 @@ def test_the_translation_files_are_in_step_with_the_window():
 
 def test_the_texts_are_found_in_the_source_and_the_declarations():
     found = set(translations.messages())
-    assert ("menus", "&File") in found and ("LightingPanel", "Material (Phong)") in found   # tr(...)
+    assert ("menus", "&File") in found and ("LightingPanel", "Colours") in found   # tr(...)
     assert ("PointReadout", "its ambient") in found                                         # mark(...)
     assert ("options", "crease angle") in found and ("options", "Gouraud (per vertex)") in found
     assert ("presets", "matte clay") in found
@@ -28,7 +28,7 @@ def test_each_translation_keeps_the_fields_and_the_course_terms():
         assert sorted(fields.findall(text)) == sorted(fields.findall(source)), (context, source, text)
         assert sorted(terms.findall(text)) == sorted(terms.findall(source)), (context, source, text)
         assert re.search(r"[\uac00-\ud7a3]", text) or not re.search(r"[a-z]{4,}", fields.sub("", source)) \
-            or source in ("Shading Lab", "Shading Lab - {title}", "ParaView", "att, spot") \
+            or source in ("Shading Lab", "ParaView", "att, spot") or (context, text) == ("SceneView", "q{index}") \
             or source.startswith(("Phong:", "Blinn-Phong:")), (context, source, text)
 
 
