@@ -6,10 +6,12 @@ PY      ?= python3
 VENV    := .venv
 BIN     := $(VENV)/bin
 # Qt's xcb platform plugin and its libraries, Xvfb for the suite's display, and xdotool with a
-# small window manager (openbox) for the end-to-end test of the window
+# small window manager (openbox) for the end-to-end test of the window; a font with Hangul
+# (fonts-nanum: Korean only, 10 MB to download, where fonts-noto-cjk is 57 MB) for Korean file
+# names and the Korean window
 SYSPKGS := xvfb libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 \
            libxcb-xinerama0 libxcb-shape0 libxcb-randr0 libxcb-xkb1 libxkbcommon-x11-0 libxcb-cursor0 \
-           xdotool openbox
+           xdotool openbox fonts-nanum
 # Chromium and its WebDriver, for the tests that drive the web page (shading-lab web) with Selenium
 WEBPKGS := chromium chromium-driver
 
@@ -60,9 +62,10 @@ teapot: venv
 baselines: venv
 	$(BIN)/python -m tools.make_baselines
 
-# The README's screenshot of the window, taken under Xvfb.
+# The README's screenshot of the window, and of the Korean window, taken under Xvfb.
 screenshot: sysdeps venv
 	$(BIN)/python -m tools.snapshot docs/window.png
+	$(BIN)/python -m tools.snapshot --language ko docs/window_ko.png
 
 # The measured charts and their tables under benchmarks/results/ (the normals study, with the
 # installed peers; the render cost), and the lighting pictures of docs/lighting.md (each made by

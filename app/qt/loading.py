@@ -32,11 +32,13 @@ from meshio_course.convert import load_any
 from meshio_course.mesh import CourseMesh
 
 from ..render.threads import lower_this_thread
+from .language import again, composed, tr
 
 __all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
 
 DIALOG_THRESHOLD = 2_000_000   # bytes: above this a progress dialog shows
 READ_SHARE = 800               # of 1000 steps: the reading; `prepare` has the rest
+_C = "MeshLoader"
 NAME_CHARS = 48                # a longer file name is cut in the middle in the progress dialog
 
 
@@ -52,11 +54,12 @@ def _warm_up() -> None:
     gc.freeze()          # numba's objects live as long as the program, as start-up's (window.start)
 
 
-def _label(doing: str, name: str, tail: str = "...") -> str:
-    """The progress dialog's label: "Reading NAME...", a long name cut in the middle."""
+def _label(template: str, name: str) -> str:
+    """The progress dialog's label: `template` ("Reading {name}...", translated) with a long name cut
+    in the middle."""
     if len(name) > NAME_CHARS:
         name = name[:NAME_CHARS // 2 - 1] + "…" + name[-(NAME_CHARS // 2):]
-    return f"{doing} {name}{tail}"
+    return composed(lambda: again(template).format(name=name))
 
 
 class LoadError(Exception):
@@ -97,7 +100,8 @@ class _Worker(QtCore.QObject):
 
     def _progress(self, done: int, total: int) -> bool:
         if total > 0:
-            self.progressed.emit(int(READ_SHARE * min(done, total) / total), _label("Reading", self._name))
+            self.progressed.emit(int(READ_SHARE * min(done, total) / total),
+                                 _label(tr(_C, "Reading {name}..."), self._name))
         return not self.cancel_flag.is_set()
 
     @QtCore.Slot()
@@ -112,7 +116,7 @@ class _Worker(QtCore.QObject):
                 raise ReadCancelled("cancelled")
             extra = None
             if self.prepare is not None:
-                self.progressed.emit(READ_SHARE, _label("Preparing", self._name, " for the screen..."))
+                self.progressed.emit(READ_SHARE, _label(tr(_C, "Preparing {name} for the screen..."), self._name))
                 try:
                     extra = self.prepare(mesh, self.cancel_flag.is_set)
                 except ValueError as e:
@@ -165,12 +169,12 @@ class MeshLoader(QtCore.QObject):
         if size > self.threshold_bytes:
             # busy (no range) until the reader's first measure of its progress arrives
             name = os.path.basename(path)
-            dlg = QtWidgets.QProgressDialog(_label("Preparing", name, " for the screen..."), "Cancel", 0, 0,
-                                            self.parent_widget)
+            dlg = QtWidgets.QProgressDialog(_label(tr(_C, "Preparing {name} for the screen..."), name),
+                                            tr(_C, "Cancel"), 0, 0, self.parent_widget)
             # one size while it is shown, the widest of its labels': Cancel stays under the pointer
             dlg.setFixedSize(dlg.sizeHint())
-            dlg.setLabelText(_label("Loading", name))
-            dlg.setWindowTitle("Shading Lab")
+            dlg.setLabelText(_label(tr(_C, "Loading {name}..."), name))
+            dlg.setWindowTitle(tr("MainWindow", "Shading Lab"))
             dlg.setWindowModality(QtCore.Qt.WindowModality.WindowModal)
             dlg.setMinimumDuration(0)
             dlg.setAutoClose(False)
@@ -183,7 +187,7 @@ class MeshLoader(QtCore.QObject):
         worker = _Worker(path, self._cancel, self.prepare)
         worker.moveToThread(thread)
         thread.started.connect(worker.run)
-        worker.progressed.connect(self._on_progress)
+        worker.progressed.connect(self._progressed)
         worker.done.connect(self._on_done)
         worker.failed.connect(self._on_failed)
         worker.cancelled.connect(self._on_cancelled)
@@ -209,6 +213,13 @@ class MeshLoader(QtCore.QObject):
         return self._thread.wait(ms)
 
     # -- worker results (GUI thread) ------------------------------------------------
+    @QtCore.Slot(int, str)
+    def _progressed(self, steps: int, label: str) -> None:
+        """The worker's progress, on the GUI thread: a slot of this object, so that Qt queues it
+        across the threads whatever `_on_progress` is (a plain function put in its place would be
+        called in the worker's thread, touching the dialog there)."""
+        self._on_progress(steps, label)
+
     def _on_progress(self, steps: int, label: str) -> None:
         if self.dialog is not None:
             if self.dialog.maximum() == 0:

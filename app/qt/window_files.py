@@ -22,6 +22,7 @@ from ..core.state import ShadingState
 from ..render.lod import FrameBudget, Stopped
 from ..render.mesh_plan import MeshPlan, plan_mesh
 from .export_dialog import ExportDialog
+from .language import again, composed, from_templates, mark, tr
 from .loading import LoadError, MeshLoader, read_mesh
 from .menus import rebuild_recent
 from .panels.readout import PointReadout
@@ -35,6 +36,26 @@ MESH_PATTERNS = "*.obj *.txt *.mesh *.course *.ply *.stl *.vtp *.vtk"
 OPEN_FILTERS = (f"All supported meshes ({MESH_PATTERNS});;Course meshes (*.obj *.txt *.mesh *.course);;"
                 "Wavefront OBJ (*.obj);;PLY (*.ply);;STL (*.stl);;VTK PolyData (*.vtp);;Legacy VTK (*.vtk);;"
                 "All files (*)")
+_C = "WindowFiles"
+# the mesh readers' notes on a file they read (meshio_course), as the status bar shows them
+_WARNINGS = (mark(_C, "{n} face(s) repeat a vertex index (degenerate, kept)"),
+             mark(_C, "{n} normal(s) were not unit length (normalised)"),
+             mark(_C, "{n} point(s) were split where their faces give them different normals"),
+             mark(_C, "some corners name no normal: normals computed with angle weights"))
+
+
+def open_filters() -> str:
+    """OPEN_FILTERS in the window's language (the patterns stay)."""
+    return ";;".join(tr(_C, f.split(" (")[0]) + " (" + f.split(" (", 1)[1] for f in OPEN_FILTERS.split(";;"))
+
+
+_FILTER_NAMES = (mark(_C, "All supported meshes"), mark(_C, "Course meshes"), mark(_C, "Legacy VTK"),
+                 mark(_C, "All files"))
+
+
+def warning_text(text: str) -> str:
+    """A reader's note in the window's language, where it is one of _WARNINGS (else as it is)."""
+    return from_templates(_C, _WARNINGS, text)
 
 
 _REPEATED = re.compile(r"(\d+) face\(s\) repeat a vertex index \(degenerate, kept\)")
@@ -56,7 +77,7 @@ def sort_warnings(path: str, warnings: list[str]) -> tuple[list[str], list[str]]
     for w in warnings:
         m = _REPEATED.fullmatch(w)
         if teapot and m:
-            notes.append(f"Newell's teapot has {m.group(1)} faces at its poles that repeat a vertex; kept")
+            notes.append(tr(_C, "Newell's teapot has {n} faces at its poles that repeat a vertex; kept", n=m.group(1)))
         else:
             rest.append(w)
     return notes, rest
@@ -91,7 +112,7 @@ class WindowFiles(QtWidgets.QMainWindow):
 
     def show_error(self, text: str) -> QtWidgets.QMessageBox:
         """A one-line error in a window-modal, non-blocking message box (kept in `last_message`)."""
-        box = QtWidgets.QMessageBox(QtWidgets.QMessageBox.Icon.Critical, "Shading Lab", text,
+        box = QtWidgets.QMessageBox(QtWidgets.QMessageBox.Icon.Critical, tr("MainWindow", "Shading Lab"), text,
                                     QtWidgets.QMessageBox.StandardButton.Ok, self)
         box.setAttribute(QtCore.Qt.WidgetAttribute.WA_DeleteOnClose, False)
         box.open()
@@ -104,29 +125,31 @@ class WindowFiles(QtWidgets.QMainWindow):
     def update_title(self) -> None:
         """"Shading Lab - teapot.obj - lecture.json*": the model, and the state file when one was
         opened or saved (a star once the state has changed since)."""
-        parts = ["Shading Lab"] + [t for t in (self.mesh_title,) if t]
-        if self.state_path is not None:
-            parts.append(os.path.basename(self.state_path) + "[*]")
-        self.setWindowTitle(" - ".join(parts))
+        mesh = self.mesh_title
+        state = os.path.basename(self.state_path) + "[*]" if self.state_path is not None else ""
+
+        def title() -> str:             # of the values now (language.composed makes it again later)
+            return " - ".join([tr("MainWindow", "Shading Lab")] + [again(t) for t in (mesh, state) if t])
+        self.setWindowTitle(composed(title))
 
     def _update_status(self) -> None:
         """The status bar's mesh and normals fields (MainWindow's)."""
 
     def open_dialog(self) -> QtWidgets.QFileDialog:
-        return file_dialog(self, "Open mesh", self.settings.last_folder(), OPEN_FILTERS, self.open_path)
+        return file_dialog(self, tr(_C, "Open mesh"), self.settings.last_folder(), open_filters(), self.open_path)
 
     def open_path(self, path: str | os.PathLike) -> bool:
         """Open `path`: at once when small, else in the background. False if it failed at once."""
         path = os.path.abspath(os.fspath(path))
         if self.loader.busy:
-            self.notice("a file is loading already; wait or cancel it first")
+            self.notice(tr(_C, "a file is loading already; wait or cancel it first"))
             return False
         try:
             big = os.path.getsize(path) > self.loader.threshold_bytes
         except OSError:
             big = False
         if big:
-            self.statusBar().showMessage(f"loading {path}...")
+            self.statusBar().showMessage(tr(_C, "loading {path}...", path=path))
             return self.loader.start(path)
         try:
             mesh = read_mesh(path)
@@ -176,29 +199,32 @@ class WindowFiles(QtWidgets.QMainWindow):
         self.settings.set_last_folder(os.path.dirname(path))
         self.settings.add_recent_file(path)
         rebuild_recent(self)
+        name, ms = os.path.basename(path), 1000 * (time.perf_counter() - t0)
         notes, warnings = sort_warnings(path, list(mesh.warnings))
-        opened = f"opened {path} ({1000 * (time.perf_counter() - t0):.0f} ms to show)"
-        if warnings:
-            text = "; ".join(f"{os.path.basename(path)}: {w}" for w in warnings + notes)
-        else:
-            text = "; ".join([opened] + [f"note: {n}" for n in notes])
-        self.statusBar().showMessage(text, 8000)
+
+        def message() -> str:
+            if warnings:
+                return "; ".join([f"{name}: {warning_text(w)}" for w in warnings]
+                                 + [f"{name}: {again(n)}" for n in notes])
+            return "; ".join([tr(_C, "opened {path} ({ms:.0f} ms to show)", path=path, ms=ms)]
+                             + [tr(_C, "note: {note}", note=again(n)) for n in notes])
+        self.statusBar().showMessage(composed(message), 8000)
         return True
 
     def reload(self) -> bool:
         if self.current_path is None:
-            self.notice("nothing to reload")
+            self.notice(tr(_C, "nothing to reload"))
             return False
         return self.open_path(self.current_path)
 
     def export_dialog_open(self) -> ExportDialog | None:
         if self.view.mesh is None:
-            self.show_error("no model is loaded: open one before exporting")
+            self.show_error(tr(_C, "no model is loaded: open one before exporting"))
             return None
         eye = self.view.orbit_eye if self.state.camera == "orbit" else None
         dlg = ExportDialog(self.view.mesh, self.state, self.view.viewport_size(), self.settings.last_folder(), self,
                            orbit_eye=eye)
-        dlg.exported.connect(lambda p: self.statusBar().showMessage(f"wrote {p}", 5000))
+        dlg.exported.connect(lambda p: self.statusBar().showMessage(tr(_C, "wrote {path}", path=p), 5000))
         dlg.finished.connect(dlg.deleteLater)
         self.export_dialog = dlg
         dlg.open()

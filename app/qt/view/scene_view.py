@@ -39,6 +39,7 @@ from ...render.lod import FrameBudget
 from ...render.mesh_plan import MeshPlan, plan_mesh
 from ...render.overlays import Overlay
 from ...render.scene import ShadingScene
+from ..language import tr
 from ..still_frames import StillFrames
 from .interactor import LIVE_INTERACTORS, make_interactor
 from .view_input import ViewInput
@@ -84,6 +85,8 @@ class SceneView(QtWidgets.QWidget):
         self.scene.lod_budget = self.budget
         self.plotter.renderer.camera_set = True      # PyVista must not reset the scene's camera
         self.overlay = Overlay(self.plotter.renderer)
+        # VTK's own fonts have no Hangul: the Korean marker says q0, the light's position and number
+        self.overlay.markers.label = tr("SceneView", "light {index}")
         self.overlay_flags = {"normals": False, "box": False, "error": False, "lights": True}
         self.vector_light: int | None = None      # whose l, r, h the picked point's arrows show
         self._pick_cache = None       # ((mesh, normals source, crease angle), shading geometry)
@@ -232,7 +235,7 @@ class SceneView(QtWidgets.QWidget):
 
     def _still_failed(self, key, token, message: str) -> None:
         if (key is None or key is self._key) and not self._closed:
-            self.hint.emit(f"the full frame could not be drawn: {message}")
+            self.hint.emit(tr("SceneView", "the full frame could not be drawn: {why}", why=message))
 
     def reset_camera(self) -> None:
         """The orbit camera back home; the course camera as the state says."""
@@ -374,6 +377,12 @@ class SceneView(QtWidgets.QWidget):
             self._ask_still()
 
     # -- life ------------------------------------------------------------------------------------
+    def retranslate(self) -> None:
+        """The light markers' label in the language installed now (`language.retranslate` calls this)."""
+        self.overlay.markers.label = tr("SceneView", "light {index}")
+        if self.mesh is not None:
+            self.render()
+
     def close_view(self) -> None:
         """Release the scene, the overlay and the interactor (idempotent)."""
         if self._closed:
