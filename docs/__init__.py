@@ -11,5 +11,6 @@ FOLDER = Path(str(files(__name__)))
 # file -> title, in reading order
 PAGES = {"window.md": "The window", "format.md": "The course format", "normals.md": "Vertex normals",
          "shading.md": "Shading and the cameras", "lighting.md": "Lighting", "lod.md": "Level of detail",
-         "paraview.md": "ParaView", "command_line.md": "The command line", "benchmarks.md": "Benchmarks",
+         "paraview.md": "ParaView", "web.md": "The web page and Jupyter", "command_line.md": "The command line",
+         "benchmarks.md": "Benchmarks",
          "architecture.md": "Architecture"}

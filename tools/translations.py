@@ -5,9 +5,10 @@
 
 The texts are the string arguments of `tr(context, text)` and `mark(context, text)` in app/qt
 (`language.py`), found in the source (`ast`), and the declared options' labels, tooltips,
-choice labels and units (`core/options.py`, context "options") and the presets' names
-(context "presets"), which the window translates from variables.  A text already in the `.ts`
-keeps its translation; a new one is added unfinished; one the window no longer shows is dropped.
+choice labels and units (`core/options.py`, context "options"), the presets' names (context
+"presets") and the documentation pages' titles (`docs.PAGES`, context "help"), which the window
+translates from variables.  A text already in the `.ts` keeps its translation; a new one is added
+unfinished; one the window no longer shows is dropped.
 The `.qm` is what `pyside6-lrelease` (PySide6's own Qt tool) makes of the `.ts`; it is shipped
 in the package, so that a build needs no Qt tool.
 """
@@ -25,6 +26,7 @@ from pathlib import Path
 
 from shading_lab.core.options import LIGHT_OPTIONS, STATE_OPTIONS
 from shading_lab.core.state import PRESETS
+from shading_lab.docs import PAGES
 from shading_lab.qt.language import FOLDER
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -61,7 +63,8 @@ def source_messages(folder: Path = SOURCES) -> list[Message]:
 
 
 def option_messages() -> list[Message]:
-    """The declared options' texts on screen (language.option_tip / option_label / combo_for)."""
+    """The declared options' texts on screen (language.option_tip / option_label / combo_for), the
+    presets' names and the documentation pages' titles: texts the window translates from variables."""
     out: list[Message] = []
     for option in [*STATE_OPTIONS.values(), *LIGHT_OPTIONS.values()]:
         if option.kind == "lights":
@@ -71,7 +74,7 @@ def option_messages() -> list[Message]:
         if option.kind == "choice" or option.choice_labels:
             texts += list(option.labels().values())
         out += [("options", t) for t in texts if t]
-    return out + [("presets", name) for name in PRESETS]
+    return out + [("presets", name) for name in PRESETS] + [("help", title) for title in PAGES.values()]
 
 
 def messages() -> list[Message]:

@@ -22,10 +22,6 @@ GESTURES = ((mark(_C, "probe the point: p, n, l, v, r and the terms in the reado
             (mark(_C, "turn the model (orbit camera)"), mark(_C, "left drag")),
             (mark(_C, "nearer or farther (orbit camera)"), mark(_C, "wheel")),
             (mark(_C, "open a mesh file"), mark(_C, "drop it on the window")))
-# the documentation pages' titles (docs.PAGES)
-_TITLES = (mark(_C, "The window"), mark(_C, "The course format"), mark(_C, "Vertex normals"),
-           mark(_C, "Shading and the cameras"), mark(_C, "Lighting"), mark(_C, "Level of detail"),
-           mark(_C, "ParaView"), mark(_C, "Benchmarks"), mark(_C, "Architecture"))
 
 
 def gl_renderer(render_window: vtkRenderWindow | None) -> str:

@@ -879,12 +879,20 @@
       <translation>셰이딩과 카메라</translation>
     </message>
     <message>
+      <source>The command line</source>
+      <translation>명령줄</translation>
+    </message>
+    <message>
       <source>The course format</source>
       <translation>강의 파일 형식</translation>
     </message>
     <message>
       <source>The lecture's Phong shading of a triangle mesh, live and offscreen. MIT licence.</source>
       <translation>강의의 삼각형 메시 Phong 셰이딩을 실시간으로, 그리고 화면 밖에서. MIT 라이선스.</translation>
+    </message>
+    <message>
+      <source>The web page and Jupyter</source>
+      <translation>웹 페이지와 Jupyter</translation>
     </message>
     <message>
       <source>The window</source>

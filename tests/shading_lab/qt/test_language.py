@@ -20,7 +20,7 @@ ALLOWED = {
     "ka", "kd", "ks", "Ka", "Kd", "Ks", "La", "Ld", "Ls", "shininess", "att", "spot", "max", "theta",
     "Phong", "Blinn", "Gouraud", "Bezier", "Newell", "Max",
     "RGB", "HW", "ms", "LOD", "JSON", "PNG", "JPEG", "TIFF", "PLY", "STL", "OBJ", "VTK", "VTP", "PolyData",
-    "Wavefront", "Shading", "Lab", "Python", "Qt", "PySide6", "OpenGL", "MIT", "ParaView",
+    "Wavefront", "Shading", "Lab", "Python", "Qt", "PySide6", "OpenGL", "MIT", "ParaView", "Jupyter",
     "Ctrl", "Shift", "Alt", "Del", "Esc", "English",
 }
 _TAGS = re.compile(r"<[^>]+>|&#\d+;")
