@@ -17,12 +17,30 @@ from numpy.typing import ArrayLike
 
 from .reports import WEIGHTINGS
 
-__all__ = ["vertex_normals", "sums", "corner_terms", "add_in_order", "from_sums", "scale_of", "radial",
-           "DEGENERATE_TOL", "CANCEL_TOL"]
+__all__ = ["vertex_normals", "sums", "corner_terms", "add_in_order", "from_sums", "scale_of",
+           "scale_of_box", "sample", "radial", "DEGENERATE_TOL", "CANCEL_TOL"]
 
 DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (|e1|^2 + |e2|^2): zero area
 CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
 _BLOCK = 1 << 20         # faces per step
+
+
+def sample(n: int) -> int:
+    """The step of the sample of a mesh's n points that fixes the frame's scale: every
+    `sample(n)`-th point, from the first."""
+    return max(1, n // 4096)
+
+
+def scale_of_box(lo: ArrayLike, hi: ArrayLike) -> float:
+    """The frame's scale (an exact power of two, as `scale_of` of the points) from the box
+    [lo, hi] of the sampled points (all infinite: no points)."""
+    if not np.isfinite(lo).all():
+        return 1.0
+    with np.errstate(invalid="ignore"):
+        half = float(np.max(np.asarray(hi) * 0.5 - np.asarray(lo) * 0.5))
+    if not (half > 0 and math.isfinite(half)):
+        return 1.0
+    return math.ldexp(1.0, min(1023, max(-1022, -math.frexp(half)[1] - 1)))
 
 
 def scale_of(p: np.ndarray) -> float:
@@ -32,12 +50,10 @@ def scale_of(p: np.ndarray) -> float:
     own, so a sample will do."""
     if p.shape[0] == 0:
         return 1.0
-    q = p[:: max(1, p.shape[0] // 4096)]
-    with np.errstate(invalid="ignore"):
-        half = float(np.max(q.max(axis=0) * 0.5 - q.min(axis=0) * 0.5))
-    if not (half > 0 and math.isfinite(half)):
-        return 1.0
-    return math.ldexp(1.0, min(1023, max(-1022, -math.frexp(half)[1] - 1)))
+    # the sample as three rows: NumPy reduces an (n, 3) array along its first axis in n
+    # calls of a 3-long inner loop, twenty times slower than along rows
+    q = p[:: sample(p.shape[0])].T.copy()
+    return scale_of_box(q.min(axis=1), q.max(axis=1))
 
 
 def radial(points: np.ndarray, centre: ArrayLike) -> np.ndarray:
