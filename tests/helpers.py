@@ -136,13 +136,14 @@ def reader_gone(args: list[str], **kw) -> tuple[int, str]:
 
 
 def interrupted_run(args: list[str], *, after: float | str | None = None, when_stderr_has: str | None = None,
-                    timeout: float = 120, **kw) -> tuple[int, str, float | None]:
+                    not_before: float = 0.0, timeout: float = 120, **kw) -> tuple[int, str, float | None]:
     """Run `python *args` with SIGINT's default handler (a non-interactive shell's background
     job ignores SIGINT, and a child inherits that) and send it SIGINT `after` seconds, or once
     its stderr shows `when_stderr_has`, or with after="started" as soon as it runs a second
     thread (Linux: `meshio_course.cli.interrupt`'s watchdog is the first, started once the
-    command has taken over Ctrl-C); returns (exit code, stderr, seconds from the signal to
-    the exit, None when the child ended before the signal)."""
+    command has taken over Ctrl-C), and in any case no sooner than `not_before` seconds after
+    the start; returns (exit code, stderr, seconds from the signal to the exit, None when the
+    child ended before the signal)."""
     import signal
     import threading
     import time
@@ -175,6 +176,7 @@ def interrupted_run(args: list[str], *, after: float | str | None = None, when_s
             time.sleep(0.001)
     else:
         time.sleep(float(after or 0.0))
+    time.sleep(max(0.0, not_before - (time.monotonic() - start)))
     sent = None
     if p.poll() is None:
         p.send_signal(signal.SIGINT)

@@ -12,12 +12,10 @@ import os
 import pty
 import re
 import select
-import signal
 import struct
 import subprocess
 import sys
 import termios
-import time
 
 import pytest
 from PIL import Image
@@ -32,35 +30,13 @@ def _leftovers(folder) -> list[str]:
     return sorted(p.name for p in folder.iterdir())
 
 
-def _interrupt_at(args: list[str], after: float, cwd) -> tuple[int, str, bool]:
-    """Run `python *args`, SIGINT with its default handler, and send it SIGINT `after` seconds
-    after its start, or once its command has started if that is later; (exit code, stderr,
-    whether it was still running when the signal went)."""
-    p = subprocess.Popen([sys.executable, *args], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                         env=ENV, cwd=cwd, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    start = time.monotonic()
-    while p.poll() is None and time.monotonic() - start < 60:
-        try:
-            if len(os.listdir(f"/proc/{p.pid}/task")) > 1:
-                break
-        except FileNotFoundError:
-            break
-        time.sleep(0.001)
-    time.sleep(max(0.0, after - (time.monotonic() - start)))
-    running = p.poll() is None
-    if running:
-        p.send_signal(signal.SIGINT)
-    _, err = p.communicate(timeout=120)
-    return p.returncode, err, running
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("after", [0.3, 1.0, 3.5])
 def test_ctrl_c_during_a_render_prints_one_line_and_leaves_no_picture(tmp_path, after):
     out = tmp_path / "big.png"
-    rc, err, running = _interrupt_at(["-m", "shading_lab", "render", "-o", str(out), "--size", "14000x10500"],
-                                     after, tmp_path)
-    assert running, "the render ended before Ctrl-C: make it larger"
+    rc, err, took = interrupted_run(["-m", "shading_lab", "render", "-o", str(out), "--size", "14000x10500"],
+                                    after="started", not_before=after, env=ENV, cwd=tmp_path)
+    assert took is not None, "the render ended before Ctrl-C: make it larger"
     assert (rc, err) == (130, "interrupted\n")
     assert _leftovers(tmp_path) == []
 
