@@ -126,7 +126,7 @@ def load_any(path: str | os.PathLike[str], *, progress: Callable[[int, int], obj
     try:
         return _load(path, progress, index_base)
     except MemoryError:
-        raise MeshFileError(path, None, None, "not enough memory to load this file") from None
+        raise MeshFileError(path, None, None, "not enough memory to load this file", "memory") from None
     except RecursionError:
         raise MeshFileError(path, None, None, "the file is nested too deeply to read") from None
 

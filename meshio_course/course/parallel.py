@@ -88,7 +88,7 @@ def _agree(group: Group, path: str, work: Callable[[], Any]) -> list[Any]:
     try:
         value = work()
     except CourseFormatError as e:
-        status = ("error", (e.path, e.line, e.col, e.message))
+        status = ("error", (e.path, e.line, e.col, e.message, e.kind))
     except ReadCancelled:
         status = ("cancel",)
     except _Refused:
@@ -134,7 +134,7 @@ def _ask_read(path: str, group: Group, index_base: int | None) -> Piece:
         try:
             whole = read(path, index_base=index_base)
         except CourseFormatError as e:
-            error = (e.path, e.line, e.col, e.message)
+            error = (e.path, e.line, e.col, e.message, e.kind)
     said = group.allgather(error)[0]
     if said is not None:
         raise CourseFormatError(*said)

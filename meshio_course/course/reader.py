@@ -37,18 +37,18 @@ def open_mesh(path: str | os.PathLike[str]) -> BinaryIO:
     try:
         fd = os.open(path, flags)
     except FileNotFoundError:
-        raise CourseFormatError(path, None, None, "no such file") from None
+        raise CourseFormatError(path, None, None, "no such file", "missing") from None
     except IsADirectoryError:
-        raise CourseFormatError(path, None, None, "is a folder, not a mesh file") from None
+        raise CourseFormatError(path, None, None, "is a folder, not a mesh file", "folder") from None
     except OSError as e:
-        raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}") from None
+        raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}", "unreadable") from None
     mode = os.fstat(fd).st_mode
     if not stat.S_ISREG(mode):
         os.close(fd)
         if stat.S_ISDIR(mode):
-            raise CourseFormatError(path, None, None, "is a folder, not a mesh file")
+            raise CourseFormatError(path, None, None, "is a folder, not a mesh file", "folder")
         raise CourseFormatError(path, None, None, "not a regular file (a device, pipe or socket): "
-                                "expected a mesh file")
+                                "expected a mesh file", "unreadable")
     return os.fdopen(fd, "rb")
 
 
@@ -116,23 +116,23 @@ class _Reader:
             data = b"   " + data[3:]
         return data
 
-    def error_at_token(self, body_index: int, message: str, show: bool = True) -> CourseFormatError:
+    def error_at_token(self, body_index: int, message: str, kind: str, show: bool = True) -> CourseFormatError:
         """The error at token `body_index` of the body (-2, -1: the header's), with its text."""
         data = self._whole()
         start, _ = self.engine.locate_token(np.frombuffer(data, np.uint8), body_index + 2)
         line, col = line_col(data, int(start))
         if show:
             message = f"{message}, found '{token_text(data, int(start))}'"
-        return CourseFormatError(self.path, line, col, message)
+        return CourseFormatError(self.path, line, col, message, kind)
 
-    def error_at_offset(self, data: bytes, offset: int, message: str) -> CourseFormatError:
+    def error_at_offset(self, data: bytes, offset: int, message: str, kind: str) -> CourseFormatError:
         line, col = line_col(data, offset)
-        return CourseFormatError(self.path, line, col, message)
+        return CourseFormatError(self.path, line, col, message, kind)
 
-    def error_at_end(self, message: str) -> CourseFormatError:
+    def error_at_end(self, message: str, kind: str) -> CourseFormatError:
         data = self._whole()
         line, _ = line_col(data, len(data))
-        return CourseFormatError(self.path, line, None, message)
+        return CourseFormatError(self.path, line, None, message, kind)
 
     def not_a_number(self, piece: np.ndarray, bad: stream.TokenError, base_index: int,
                      describe: Callable[[int], str]) -> CourseFormatError:
@@ -140,7 +140,8 @@ class _Reader:
         k = bad.count + base_index
         what = describe(k) if k >= 0 else "header"
         text = token_text(piece[bad.offset:bad.offset + 25].tobytes(), 0)
-        return self.error_at_token(k, f"{what}: expected a number, found '{text}'", show=False)
+        return self.error_at_token(k, f"{what}: expected a number, found '{text}'", "header" if k < 0 else "number",
+                                   show=False)
 
     # -- streaming ------------------------------------------------------------
     def read(self, index_base: int | None) -> CourseMesh:
@@ -161,14 +162,14 @@ class _Reader:
             if count < short:
                 msg = (f"not enough numbers for {n} vertices and {m} faces: expected {full} "
                        f"(with normals) or {short} (without) after the header, found {count}")
-                raise self.error_at_end(msg)
+                raise self.error_at_end(msg, "count")
             if count > full:
                 raise self.error_at_token(full, f"extra data after the {m} faces: expected "
-                                          f"{full} numbers after the header, found {count}")
+                                          f"{full} numbers after the header, found {count}", "count")
             raise self.error_at_token(short, f"expected {full} numbers after the header (with "
                                       f"normals) or {short} (without) for {n} vertices and {m} "
                                       f"faces, found {count}: number {short + 1}, here, is the first "
-                                      "beyond the count without normals", show=False)
+                                      "beyond the count without normals", "count", show=False)
         return self.build(out, n, m, with_normals, nonint, index_base)
 
     def check_head(self, head_bytes: bytes) -> None:
@@ -178,16 +179,16 @@ class _Reader:
             head_bytes = b"   " + head_bytes[3:]
         if not head_bytes.strip():
             raise CourseFormatError(path, 1, 1, "empty file: expected a header line 'n m' "
-                                    "(number of vertices and faces)")
+                                    "(number of vertices and faces)", "empty")
         bad = _looks_binary(head_bytes)
         if bad >= 0:
             raise self.error_at_offset(head_bytes, bad, "binary data: expected a course mesh text "
-                                       "file (a line 'n m' followed by numbers)")
+                                       "file (a line 'n m' followed by numbers)", "binary")
         if sniff_wavefront(head_bytes):
             raise CourseFormatError(path, None, None,
                                     "this is a Wavefront OBJ file (v/vn/f lines), not the course "
                                     "format ('n m' then numbers); convert it with "
-                                    "'course-mesh convert' or read it with meshio_course.load_any")
+                                    "'course-mesh convert' or read it with meshio_course.load_any", "format")
 
     def header(self, head: np.ndarray, head_nonint: Callable[[int], bool]) -> tuple[int, int]:
         """(n, m) from the two header values, or the error that names the bad one."""
@@ -195,12 +196,12 @@ class _Reader:
             v = head[k]
             if head_nonint(k) or not (np.isfinite(v) and 0 <= v <= 2.0 ** 53 and v == int(v)):
                 what = "number of vertices n" if k == 0 else "number of faces m"
-                raise self.error_at_token(k - 2, f"header: expected a non-negative integer ({what})")
+                raise self.error_at_token(k - 2, f"header: expected a non-negative integer ({what})", "header")
         return int(head[0]), int(head[1])
 
     def no_header(self, count: int) -> CourseFormatError:
         return CourseFormatError(self.path, 1, 1, "expected a header line 'n m' (number of "
-                                 f"vertices and faces), found {count} number(s)")
+                                 f"vertices and faces), found {count} number(s)", "header")
 
     def run(self, tokens: stream.Tokens, piece: np.ndarray, pos: int, base_index: int,
             describe: Callable[[int], str]) -> int:
@@ -252,17 +253,17 @@ class _Reader:
             k = int(np.argmax(bad.ravel()))
             kind = "NaN" if np.isnan(points.ravel()[k]) else "infinite"
             raise self.error_at_token(k, f"{kind} {_describe(k, n, m, with_normals)}: "
-                                      "expected a finite number")
+                                      "expected a finite number", "finite")
         fstart = 6 * n if with_normals else 3 * n
         bad = nonint(fstart)
         if bad >= 0:
             raise self.error_at_token(bad, f"{_describe(bad, n, m, with_normals)}: "
-                                      "expected an integer vertex index")
+                                      "expected an integer vertex index", "index")
         fvals = out[fstart:fstart + 3 * m]
         badpos, lo, hi = self.engine.index_stats(fvals)
         if badpos >= 0:
             raise self.error_at_token(fstart + int(badpos), f"{_describe(fstart + int(badpos), n, m, with_normals)}: "
-                                      "expected an integer vertex index")
+                                      "expected an integer vertex index", "index")
         if index_base is None:
             if m == 0 or lo == 0:
                 base = 0
@@ -282,7 +283,7 @@ class _Reader:
             expect = (f"expected {base}..{n - 1 + base} ({base}-based)" if n
                       else "the file has no vertices")
             raise self.error_at_token(fstart + k, f"face {k // 3}: vertex index out of range: "
-                                      + expect)
+                                      + expect, "index")
         self.engine.to_indices_inplace(fvals, base)       # in the float64 buffer's own memory
         faces = fvals.view(np.int64).reshape(m, 3)
         normals, said = settle_given(points, faces, out[3 * n:6 * n].reshape(n, 3) if with_normals else None)

@@ -20,22 +20,22 @@ Where = Callable[[int], tuple[int, int | None] | str] | None
 
 
 def fail(error: type[MeshFileError], path: str, message: str, data: bytes | None = None,
-         offset: int | None = None) -> MeshFileError:
-    """The `error` (the format's class) for `message`; with `data` and `offset`, at that byte's
-    line and column."""
+         offset: int | None = None, kind: str = "invalid") -> MeshFileError:
+    """The `error` (the format's class) for `message`, of `kind` (errors.KINDS); with `data` and
+    `offset`, at that byte's line and column."""
     if data is None or offset is None:
-        return error(path, None, None, message)
+        return error(path, None, None, message, kind)
     line, col = line_col(data, offset)
-    return error(path, line, col, message)
+    return error(path, line, col, message, kind)
 
 
-def _refuse(error: type[MeshFileError], path: str, what: str, k: int, message: str, where):
+def _refuse(error: type[MeshFileError], path: str, what: str, k: int, message: str, where, kind: str):
     """`what k: message` at record k's place: `where(k)` gives (line, column) in a text file
     (column None when unknown) or words for the message, such as ' (byte 205)'."""
     spot = None if where is None else where(k)
     if isinstance(spot, tuple):
-        return error(path, spot[0], spot[1], f"{what} {k}: {message}")
-    return fail(error, path, f"{what} {k}{spot or ''}: {message}")
+        return error(path, spot[0], spot[1], f"{what} {k}: {message}", kind)
+    return fail(error, path, f"{what} {k}{spot or ''}: {message}", kind=kind)
 
 
 def _checked(error, path, conn, offsets, n, name, noun, where):
@@ -46,14 +46,16 @@ def _checked(error, path, conn, offsets, n, name, noun, where):
     short = np.flatnonzero(counts < 3)
     if short.size:
         k = int(short[0])
-        raise _refuse(error, path, name, k, f"{int(counts[k])} {noun}(s): expected at least 3", where)
+        raise _refuse(error, path, name, k, f"{int(counts[k])} {noun}(s): expected at least 3", where,
+                      "corners")
     if conn.size:
         bad = (conn < 0) | (conn >= n)
         if bad.any():
             at = int(np.argmax(bad))
             k = int(np.searchsorted(offsets, at, side="right")) - 1
             expect = f"expected 0..{n - 1}" if n else "the file has no vertices"
-            raise _refuse(error, path, name, k, f"vertex index {int(conn[at])} out of range: {expect}", where)
+            raise _refuse(error, path, name, k, f"vertex index {int(conn[at])} out of range: {expect}", where,
+                          "index")
     return conn.astype(np.int64, copy=False), counts
 
 
@@ -94,7 +96,8 @@ def finish(error: type[MeshFileError], path: str, points: np.ndarray, faces: np.
     if bad.any():
         k = int(np.argmax(bad.any(axis=1)))
         kind = "NaN" if np.isnan(points[k]).any() else "infinite"
-        raise _refuse(error, path, "vertex", k, f"{kind} coordinate: expected a finite number", where)
+        raise _refuse(error, path, "vertex", k, f"{kind} coordinate: expected a finite number", where,
+                      "finite")
     given = None if normals is None else np.asarray(normals, dtype=np.float64).reshape(-1, 3)
     normals, said = settle_given(points, faces, given)
     return CourseMesh(points, faces, normals, normals_given=normals is not None,

@@ -169,7 +169,7 @@ def _numbers(path, obj, key, least, most):
         k = text.count(b"\n", 0, t.offset)
         found = text.split(b"\n")[k].decode("utf-8", "replace").strip()[:40]
         raise ObjError(path, int(obj.lines[key][k]), None,
-                                f"OBJ: '{key.decode()}': expected numbers, found '{found}'") from None
+                                f"OBJ: '{key.decode()}': expected numbers, found '{found}'", "number") from None
     if (counts == least).all():
         return values.reshape(-1, least)
     starts = np.cumsum(counts) - counts
@@ -241,7 +241,7 @@ def _bad_corner(path, obj, per_face, k):
     found = obj.text[b"f"].split(b"\n")[face].split()[corner].decode("utf-8", "replace")[:30]
     raise ObjError(path, int(obj.lines[b"f"][face]), None,
                             f"OBJ: face {face}, corner {corner + 1}: expected 'v', 'v/vt', 'v/vt/vn' or "
-                            f"'v//vn' with integer indices, found '{found}'")
+                            f"'v//vn' with integer indices, found '{found}'", "index")
 
 
 def _resolve(path, obj, fields, per_face, column, kind, word, total):
@@ -257,7 +257,7 @@ def _resolve(path, obj, fields, per_face, column, kind, word, total):
         expect = (f"expected 1..{total}, or a negative index counting back" if total
                   else f"the file has no '{word}' lines")
         raise ObjError(path, int(obj.lines[b"f"][face]), None,
-                                f"OBJ: face {face}: {kind} index {int(idx[k])} out of range: {expect}")
+                                f"OBJ: face {face}: {kind} index {int(idx[k])} out of range: {expect}", "index")
     return out, given
 
 

@@ -32,7 +32,7 @@ _COUNT = re.compile(r"[0-9]+")
 
 
 def _at(path: str, line: int, message: str) -> PlyError:
-    return PlyError(path, line, None, f"PLY header: {message}")
+    return PlyError(path, line, None, f"PLY header: {message}", "header")
 
 
 class _Element:
@@ -48,10 +48,10 @@ def _header(path: str, data: bytes):
     """(format byte order or None, [elements], body offset)."""
     found = _END.search(data, 0, min(len(data), _HEADER_LIMIT))
     if found is None:
-        raise fail(PlyError, path, "PLY header without an 'end_header' line in its first 1 MiB")
+        raise fail(PlyError, path, "PLY header without an 'end_header' line in its first 1 MiB", kind="header")
     lines = data[:found.start()].decode("ascii", "replace").splitlines()
     if not lines or lines[0].strip() != "ply":
-        raise fail(PlyError, path, "PLY header: the first line must be 'ply'")
+        raise fail(PlyError, path, "PLY header: the first line must be 'ply'", kind="header")
     order, seen_format, elements = None, False, []
     for no, line in enumerate(lines[1:], start=2):
         w = line.split()
@@ -83,7 +83,7 @@ def _header(path: str, data: bytes):
         else:
             raise _at(path, no, f"unknown PLY header line '{line.strip()[:40]}'")
     if not seen_format:
-        raise fail(PlyError, path, "PLY header without a 'format' line")
+        raise fail(PlyError, path, "PLY header without a 'format' line", kind="header")
     for e in elements:
         if e.count and not e.props:
             raise _at(path, e.line, f"element '{e.name}' has {e.count} records but no properties")
@@ -94,19 +94,20 @@ def _roles(path: str, elements):
     """(vertex element, face element or None, face list property name or None)."""
     vertex = next((e for e in elements if e.name == "vertex"), None)
     if vertex is None:
-        raise fail(PlyError, path, "PLY header without a 'vertex' element")
+        raise fail(PlyError, path, "PLY header without a 'vertex' element", kind="header")
     names = {p[0] for p in vertex.props if len(p) == 2}
     missing = [c for c in "xyz" if c not in names]
     if missing:
         raise fail(PlyError, path, f"PLY 'vertex' element without the propert{'y' if len(missing) == 1 else 'ies'} "
-                         f"{', '.join(missing)}")
+                         f"{', '.join(missing)}", kind="header")
     face = next((e for e in elements if e.name == "face"), None)
     if face is None:
         return vertex, None, None
     lists = [p[0] for p in face.props if len(p) == 3]
     key = next((k for k in ("vertex_indices", "vertex_index") if k in lists), None)
     if key is None:
-        raise fail(PlyError, path, "PLY 'face' element without a 'vertex_indices' list property")
+        raise fail(PlyError, path, "PLY 'face' element without a 'vertex_indices' list property",
+                   kind="header")
     return vertex, face, key
 
 
@@ -123,7 +124,7 @@ def _binary(path: str, data: bytes, order: str, elements, pos: int):
     rest = data[pos:]
     if rest.strip():
         raise fail(PlyError, path, f"PLY: {len(rest)} bytes after the last element ('{elements[-1].name}'): "
-                         "expected the end of the file")
+                         "expected the end of the file", kind="count")
     return tables, places
 
 
@@ -148,7 +149,7 @@ def _binary_element(path, data, order, e, pos):
 
 def _truncated(path, e, need, have):
     return fail(PlyError, path, f"truncated PLY: element '{e.name}' ({e.count} records) needs at least {need} "
-                      f"bytes, the file has {have} left")
+                      f"bytes, the file has {have} left", kind="count")
 
 
 def _uniform_lists(data, order, e, pos):
@@ -205,7 +206,7 @@ def _walk_lists(path, data, order, e, pos):
             width = count_types[i].itemsize
             if pos + width > size:
                 raise fail(PlyError, path, f"truncated PLY: record {r} of element '{e.name}' ends past the "
-                                 f"end of the file (byte {size})")
+                                 f"end of the file (byte {size})", kind="count")
             if len(p) == 2:
                 scalar_at[i][r] = pos
                 pos += width
@@ -218,7 +219,7 @@ def _walk_lists(path, data, order, e, pos):
             pos += width
             if pos + c * item_sizes[i] > size:
                 raise fail(PlyError, path, f"truncated PLY: record {r} of element '{e.name}': list '{p[0]}' of "
-                                 f"{c} items ends past the end of the file (byte {size})")
+                                 f"{c} items ends past the end of the file (byte {size})", kind="count")
             starts[i][r], lengths[i][r] = pos, c
             pos += c * item_sizes[i]
     buf = np.frombuffer(data, np.uint8)

@@ -22,7 +22,7 @@ def read_body(path: str, data: bytes, elements: list, pos: int) -> tuple[dict, d
         if count > guess + 1:
             values, count, _ = take(data, pos, cap=count)
     except TokenError as t:
-        raise fail(PlyError, path, "PLY: expected a number", data, t.offset) from None
+        raise fail(PlyError, path, "PLY: expected a number", data, t.offset, "number") from None
     tables: dict = {}
     places: dict = {}
     k = 0
@@ -34,14 +34,14 @@ def read_body(path: str, data: bytes, elements: list, pos: int) -> tuple[dict, d
     if k < count:
         at = token_offset(data, pos, k)
         raise fail(PlyError, path, f"PLY: extra data after the last element ('{elements[-1].name}'): the elements "
-                         f"take {k} numbers, the file has {count}", data, at)
+                         f"take {k} numbers, the file has {count}", data, at, "count")
     return tables, places
 
 
 def _short(path, data, e, count):
     line, _ = line_col(data, len(data))
     return PlyError(path, line, None, f"truncated PLY: element '{e.name}' ({e.count} records) "
-                                               f"needs more numbers than the {count} the file has")
+                                               f"needs more numbers than the {count} the file has", "count")
 
 
 def _ascii_element(path, data, pos, values, count, e, k):

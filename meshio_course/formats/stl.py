@@ -121,12 +121,12 @@ def read(path: str, data: bytes) -> CourseMesh:
     else:
         size = 84 + 50 * int.from_bytes(data[80:84], "little") if len(data) >= 84 else 84
         raise fail(StlError, path, f"binary STL of the wrong size: its count announces {size} bytes, the file "
-                         f"has {len(data)}")
+                         f"has {len(data)}", kind="count")
     flat = corners.reshape(-1, 3)
     bad = ~np.isfinite(flat).all(axis=1)
     if bad.any():
         k = int(np.argmax(bad)) // 3
         raise fail(StlError, path, f"STL triangle {k}{'' if where is None else where(k)}: a NaN or infinite "
-                         "coordinate: expected finite numbers")
+                         "coordinate: expected finite numbers", kind="finite")
     first, ids = weld(flat, rel_tol=0)
     return finish(StlError, path, flat[first], ids.reshape(-1, 3))

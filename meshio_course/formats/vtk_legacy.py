@@ -34,9 +34,9 @@ class _Cursor:
     def __init__(self, path: str, data: bytes, binary: bool, pos: int):
         self.path, self.data, self.binary, self.pos = path, data, binary, pos
 
-    def error(self, message: str, offset: int | None = None) -> VtkError:
+    def error(self, message: str, offset: int | None = None, kind: str = "invalid") -> VtkError:
         line, col = line_col(self.data, self.pos if offset is None else offset)
-        return VtkError(self.path, line, col, f"legacy VTK: {message}")
+        return VtkError(self.path, line, col, f"legacy VTK: {message}", kind)
 
     def words(self):
         """The next non-blank line's words (as text), or None at the end of the file."""
@@ -59,7 +59,7 @@ class _Cursor:
             size = count * np.dtype(dtype).itemsize
             if len(self.data) - self.pos < size:
                 raise self.error(f"{what}: {count} values need {size} bytes, the file has "
-                                 f"{len(self.data) - self.pos} left", self.start)
+                                 f"{len(self.data) - self.pos} left", self.start, "count")
             out = np.frombuffer(self.data, ">" + dtype, count=count, offset=self.pos)
             self.pos += size
             if self.data[self.pos:self.pos + 1] == b"\n":
@@ -67,13 +67,15 @@ class _Cursor:
             return out
         if count > (len(self.data) - self.pos) // 2 + 1:
             raise self.error(f"{what}: {count} numbers cannot fit in the {len(self.data) - self.pos} "
-                             "bytes left", self.start)
+                             "bytes left", self.start, "count")
         try:
             values, found, self.pos = take(self.data, self.pos, cap=count, stop=True)
         except TokenError as t:
-            raise self.error(f"{what}: expected {count} numbers, found something else", t.offset) from None
+            raise self.error(f"{what}: expected {count} numbers, found something else", t.offset,
+                             "number") from None
         if found < count:
-            raise self.error(f"{what}: expected {count} numbers, the file has {found}", len(self.data))
+            raise self.error(f"{what}: expected {count} numbers, the file has {found}", len(self.data),
+                             "count")
         return values
 
     def count(self, text: str, what: str) -> int:
@@ -95,16 +97,16 @@ def _header(path: str, data: bytes):
         pos = end + 1
     if len(lines) < 4 or not lines[0].startswith(b"# vtk DataFile Version"):
         raise fail(VtkError, path, "legacy VTK: expected the header '# vtk DataFile Version', a title, "
-                         "ASCII or BINARY, and 'DATASET POLYDATA'")
+                         "ASCII or BINARY, and 'DATASET POLYDATA'", kind="header")
     kind = lines[2].upper()
     if kind not in (b"ASCII", b"BINARY"):
         raise fail(VtkError, path, f"legacy VTK: line 3 must be ASCII or BINARY, found "
-                         f"'{lines[2].decode('ascii', 'replace')[:20]}'")
+                         f"'{lines[2].decode('ascii', 'replace')[:20]}'", kind="header")
     dataset = lines[3].split()
     if dataset[:1] != [b"DATASET"] or dataset[1:] != [b"POLYDATA"]:
         found = lines[3].decode("ascii", "replace")[:40]
         raise fail(VtkError, path, f"legacy VTK: expected 'DATASET POLYDATA' (only polygonal data is read), "
-                         f"found '{found}'")
+                         f"found '{found}'", kind="header")
     return kind == b"BINARY", pos
 
 

@@ -177,9 +177,9 @@ class _Decoder:
             try:
                 values, found, _ = take(text, 0, cap=count + 1)
             except TokenError:
-                raise fail(VtpError, self.path, f"VTP {what}: expected numbers") from None
+                raise fail(VtpError, self.path, f"VTP {what}: expected numbers", kind="number") from None
             if found != count:
-                raise fail(VtpError, self.path, f"VTP {what}: expected {count} values, found {found}")
+                raise fail(VtpError, self.path, f"VTP {what}: expected {count} values, found {found}", kind="count")
             return values
         if form == "binary":
             raw = self._base64("".join(array.text).encode("ascii", "replace"), count, dtype, what)
@@ -205,7 +205,8 @@ class _Decoder:
             size = int(np.frombuffer(blob, self.header, 1, at)[0])
             self._check_size(size, count, dtype, what)
             if at + h + size > len(blob):
-                raise fail(VtpError, self.path, f"VTP {what}: {size} bytes announced, {len(blob) - at - h} there")
+                raise fail(VtpError, self.path, f"VTP {what}: {size} bytes announced, {len(blob) - at - h} there",
+                           kind="count")
             return blob[at + h:at + h + size]
         head = self._block_header(blob[at:], what)
         start = at + h * (3 + len(head[3]))
@@ -227,7 +228,8 @@ class _Decoder:
                 size = int(np.frombuffer(head, self.header, 1)[0])
                 self._check_size(size, count, dtype, what)
                 if size > len(body):
-                    raise fail(VtpError, self.path, f"VTP {what}: {size} bytes announced, {len(body)} there")
+                    raise fail(VtpError, self.path, f"VTP {what}: {size} bytes announced, {len(body)} there",
+                               kind="count")
                 return body[:size]
             lead = base64.b64decode(text[:_chars(h)])[:h]
             n_blocks = np.frombuffer(lead, self.header, 1) if len(lead) == h else np.zeros(0)
