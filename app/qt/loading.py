@@ -1,8 +1,9 @@
 """Loading a mesh file for the window: off the GUI thread, with progress and cancel.
 
 `read_mesh(path, progress=None)` is `meshio_course.load_any` (any format, recognised
-by content) with every failure, expected or not, as `LoadError`: one line naming the
-file, never a traceback in front of the user.  `meshio_course.ReadCancelled` passes
+by content) with every failure, expected or not, as `file_errors.LoadError`: one line naming
+the file (with what sort of problem it is, for the window's own words), never a traceback in
+front of the user.  `meshio_course.ReadCancelled` passes
 through when `progress` returned False.
 
 `MeshLoader` runs `read_mesh` in a QThread, then `prepare(mesh, stop)` when given (what
@@ -13,7 +14,7 @@ QProgressDialog (busy at first, then reading the first 80%, preparing the rest; 
 throughout, so Cancel stays where it was) whose Cancel button stops the work at its next chunk
 or stage; smaller files load without a dialog (they
 take a few milliseconds).  It emits `loaded(mesh, extra, path)` (extra: what `prepare` returned),
-`failed(message, path)` or `cancelled(path)`, always on the GUI thread, and exactly one of
+`failed(error, path)` (error: the LoadError) or `cancelled(path)`, always on the GUI thread, and exactly one of
 them per `start`.  `warm_up()` loads the reader's compiled tokenizer in a background
 thread beforehand (the window does once its first frame is on screen), so that the first large
 file's progress moves at once.
@@ -32,9 +33,10 @@ from meshio_course.convert import load_any
 from meshio_course.mesh import CourseMesh
 
 from ..render.threads import lower_this_thread
+from .file_errors import LoadError
 from .language import again, composed, tr
 
-__all__ = ["LoadError", "read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
+__all__ = ["read_mesh", "MeshLoader", "DIALOG_THRESHOLD"]
 
 DIALOG_THRESHOLD = 2_000_000   # bytes: above this a progress dialog shows
 READ_SHARE = 800               # of 1000 steps: the reading; `prepare` has the rest
@@ -62,18 +64,6 @@ def _label(template: str, name: str) -> str:
     return composed(lambda: again(template).format(name=name))
 
 
-class LoadError(Exception):
-    """A file could not be loaded; str() is the one-line message for the user."""
-
-
-def _one_line(path: str, exc: BaseException) -> str:
-    text = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-    name = os.path.basename(path)
-    if path not in text and name not in text:
-        text = f"{path}: {text}"
-    return text
-
-
 def read_mesh(path: str | os.PathLike, progress: Callable[[int, int], bool] | None = None) -> CourseMesh:
     """Read any supported mesh file into a CourseMesh; LoadError on failure."""
     path = os.fspath(path)
@@ -82,13 +72,13 @@ def read_mesh(path: str | os.PathLike, progress: Callable[[int, int], bool] | No
     except ReadCancelled:
         raise
     except Exception as e:  # noqa: BLE001 -- the user sees one line, never a traceback
-        raise LoadError(_one_line(path, e)) from None
+        raise LoadError.of(path, e) from None
 
 
 class _Worker(QtCore.QObject):
     progressed = QtCore.Signal(int, str)      # steps of 1000, what is being done
     done = QtCore.Signal(object, object)
-    failed = QtCore.Signal(str)
+    failed = QtCore.Signal(object)
     cancelled = QtCore.Signal()
 
     def __init__(self, path: str, cancel_flag: threading.Event, prepare=None):
@@ -120,15 +110,15 @@ class _Worker(QtCore.QObject):
                 try:
                     extra = self.prepare(mesh, self.cancel_flag.is_set)
                 except ValueError as e:
-                    raise LoadError(_one_line(self.path, e)) from None
+                    raise LoadError.of(self.path, e, "display") from None
                 if self.cancel_flag.is_set():
                     raise ReadCancelled("cancelled")
         except ReadCancelled:
             self.cancelled.emit()
         except LoadError as e:
-            self.failed.emit(str(e))
+            self.failed.emit(e)
         except BaseException as e:  # noqa: BLE001
-            self.failed.emit(_one_line(self.path, e))
+            self.failed.emit(LoadError.of(self.path, e))
         else:
             self.done.emit(mesh, extra)
 
@@ -137,7 +127,7 @@ class MeshLoader(QtCore.QObject):
     """Loads one file at a time in a background thread; see the module docstring."""
 
     loaded = QtCore.Signal(object, object, str)
-    failed = QtCore.Signal(str, str)
+    failed = QtCore.Signal(object, str)
     cancelled = QtCore.Signal(str)
 
     def __init__(self, parent: QtWidgets.QWidget | None = None, threshold_bytes: int = DIALOG_THRESHOLD,
@@ -251,9 +241,9 @@ class MeshLoader(QtCore.QObject):
         path = self._path
         QtCore.QTimer.singleShot(1, self, lambda: self.loaded.emit(mesh, extra, path))
 
-    def _on_failed(self, message: str) -> None:
+    def _on_failed(self, error: LoadError) -> None:
         self._finish()
-        self.failed.emit(message, self._path)
+        self.failed.emit(error, self._path)
 
     def _on_cancelled(self) -> None:
         self._finish()

@@ -6,7 +6,7 @@ long form (the box centre and lengths) in their tooltips.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Callable
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
@@ -37,6 +37,7 @@ class StatusBar(QtWidgets.QStatusBar):
         for w in (self.counts, self.normals, self.frame):
             self.addPermanentWidget(w)
         self.full_text = ""
+        self._make: Callable[[], str] | None = None     # how the message is made again in another language
         self._timer = QtCore.QTimer(self)
         self._timer.setSingleShot(True)
         self._timer.timeout.connect(lambda: self.show_text(""))
@@ -44,6 +45,16 @@ class StatusBar(QtWidgets.QStatusBar):
     def show_text(self, text: str, ms: int = 0) -> None:
         """Show `text` (for `ms` milliseconds; 0: until the next one), elided to fit, whole in
         the tooltip."""
+        self._make = None
+        self._show(text, ms)
+
+    def show_made(self, make: Callable[[], str], ms: int = 0) -> None:
+        """Show `make()`, and `make()` again when the language changes: for a message whose words
+        alone do not say how it was made (two files of one name and one error read the same)."""
+        self._show(make(), ms)
+        self._make = make
+
+    def _show(self, text: str, ms: int) -> None:
         self.full_text = text
         self._fit()
         if ms:
@@ -88,5 +99,8 @@ class StatusBar(QtWidgets.QStatusBar):
 
     def retranslate(self) -> None:
         """The message shown, in the language installed now (language.retranslate calls this)."""
-        if self.full_text:
-            self.show_text(again(self.full_text), self._timer.remainingTime() if self._timer.isActive() else 0)
+        ms = self._timer.remainingTime() if self._timer.isActive() else 0
+        if self._make is not None:
+            self._show(self._make(), ms)
+        elif self.full_text:
+            self.show_text(again(self.full_text), ms)

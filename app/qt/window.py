@@ -8,8 +8,8 @@ follows it, and `StateHistory` makes every change undoable (Edit > Undo, Ctrl+Z;
 drag is one step).  Files: File > Open (Ctrl+O), Open Recent (last 10), Reload (F5),
 Export Screenshot (Ctrl+Shift+S), Quit (Ctrl+Q), or drop a file on the window: the files part
 is `window_files.WindowFiles`, the window's base; the menus are `menus.py`.  A bad file shows
-its one-line error in a (non-blocking) message box, kept in `last_message`, and the model on
-screen stays.  Geometry, last folder,
+in a (non-blocking) message box, kept in `last_message`, that it could not be opened and why,
+in the window's language, with the reader's one line as the detail; the model on screen stays.  Geometry, last folder,
 recent files, the state and the orbit camera's view persist through `AppSettings`.  View >
 Language switches between English and Korean live (`language.py`; remembered).
 
@@ -147,7 +147,7 @@ class MainWindow(WindowFiles):
         # -- loading ---------------------------------------------------------------------------
         self.loader = MeshLoader(self, prepare=self._prepare)
         self.loader.loaded.connect(self._loaded)
-        self.loader.failed.connect(lambda msg, p: self.show_error(msg))
+        self.loader.failed.connect(lambda error, p: self.show_file_error(error))
         self.loader.cancelled.connect(
             lambda p: self.statusBar().showMessage(tr(_C, "loading {path} cancelled", path=p), 5000))
         self.view.plotter.frameSwapped.connect(self._first_frame)

@@ -4,7 +4,8 @@ File > Open (a non-blocking dialog), Open Recent, Reload, a file dropped on the 
 Export Screenshot.  Small files are read at once; a file above `loader.threshold_bytes` is
 read in a background thread behind a progress dialog that can cancel (`loading.MeshLoader`),
 which also plans it there (`render.mesh_plan.plan_mesh`: checked, and a heavy mesh's
-stand-in made).  A bad file shows its one-line error and the model on screen stays.
+stand-in made).  A bad file shows a message box in the window's language (`file_errors`: could
+not open it, where and what), the reader's one line as its detail, and the model on screen stays.
 """
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ import os
 import re
 import sys
 import time
+from typing import cast
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
@@ -22,11 +24,13 @@ from ..core.state import ShadingState
 from ..render.lod import FrameBudget, Stopped
 from ..render.mesh_plan import MeshPlan, plan_mesh
 from .export_dialog import ExportDialog
+from .file_errors import LoadError, lead, status_text, summary
 from .language import again, composed, from_templates, mark, tr
-from .loading import LoadError, MeshLoader, read_mesh
+from .loading import MeshLoader, read_mesh
 from .menus import rebuild_recent
 from .panels.readout import PointReadout
 from .settings import AppSettings
+from .status import StatusBar
 from .view import QuadView, SceneView
 from .widgets import file_dialog
 
@@ -122,6 +126,17 @@ class WindowFiles(QtWidgets.QMainWindow):
         self.statusBar().showMessage(text, 10000)
         return box
 
+    def show_file_error(self, error: LoadError) -> QtWidgets.QMessageBox:
+        """A file that could not be opened: "Could not open NAME", where and what in the window's
+        language, and the reader's one line (file, line, column, what was expected) as the detail."""
+        box = self.show_error(lead(error))
+        said = summary(error)
+        box.setInformativeText(said)
+        if said != error.text:           # in English the summary is the reader's line already
+            box.setDetailedText(error.text)
+        cast(StatusBar, self.statusBar()).show_made(lambda: status_text(error), 10000)
+        return box
+
     def update_title(self) -> None:
         """"Shading Lab - teapot.obj - lecture.json*": the model, and the state file when one was
         opened or saved (a star once the state has changed since)."""
@@ -154,7 +169,7 @@ class WindowFiles(QtWidgets.QMainWindow):
         try:
             mesh = read_mesh(path)
         except LoadError as e:
-            self.show_error(str(e))
+            self.show_file_error(e)
             return False
         return self._loaded(mesh, None, path)
 
@@ -192,8 +207,7 @@ class WindowFiles(QtWidgets.QMainWindow):
         try:
             self.show_mesh(mesh, os.path.basename(path), plan)
         except Exception as e:  # noqa: BLE001 -- the mesh was refused: keep the previous model
-            text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
-            self.show_error(text if path in text else f"{path}: {text}")
+            self.show_file_error(LoadError.of(path, e, "display"))
             return False
         self.current_path = path
         self.settings.set_last_folder(os.path.dirname(path))

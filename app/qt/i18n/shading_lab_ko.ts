@@ -96,6 +96,97 @@
     </message>
   </context>
   <context>
+    <name>FileErrors</name>
+    <message>
+      <source>A coordinate is not a finite number.</source>
+      <translation>좌표가 유한한 수가 아닙니다.</translation>
+    </message>
+    <message>
+      <source>A face has fewer than 3 corners.</source>
+      <translation>꼭짓점이 3개보다 적은 면이 있습니다.</translation>
+    </message>
+    <message>
+      <source>A face names a vertex that does not exist, or an index that is not a whole number.</source>
+      <translation>면이 없는 정점을 가리키거나, 인덱스가 정수가 아닙니다.</translation>
+    </message>
+    <message>
+      <source>A number was expected here.</source>
+      <translation>여기에 숫자가 있어야 합니다.</translation>
+    </message>
+    <message>
+      <source>Could not open {name}</source>
+      <translation>파일을 열 수 없습니다: {name}</translation>
+    </message>
+    <message>
+      <source>Line {line}, column {col}: {what}</source>
+      <translation>{line}행 {col}열: {what}</translation>
+    </message>
+    <message>
+      <source>Line {line}: {what}</source>
+      <translation>{line}행: {what}</translation>
+    </message>
+    <message>
+      <source>The file cannot be read: no permission, or not a regular file.</source>
+      <translation>권한이 없거나 일반 파일이 아니어서 읽을 수 없습니다.</translation>
+    </message>
+    <message>
+      <source>The file could not be read.</source>
+      <translation>파일을 읽지 못했습니다.</translation>
+    </message>
+    <message>
+      <source>The file holds binary data where text was expected.</source>
+      <translation>텍스트가 있어야 할 곳에 이진 데이터가 있습니다.</translation>
+    </message>
+    <message>
+      <source>The file holds fewer or more values than it announces.</source>
+      <translation>파일에 적힌 개수보다 값이 적거나 많습니다.</translation>
+    </message>
+    <message>
+      <source>The file is empty.</source>
+      <translation>파일이 비어 있습니다.</translation>
+    </message>
+    <message>
+      <source>The file is in another format than the one being read.</source>
+      <translation>읽으려는 형식과 다른 형식의 파일입니다.</translation>
+    </message>
+    <message>
+      <source>The header (the counts at the top of the file) is missing or not as expected.</source>
+      <translation>헤더(파일 맨 위의 개수)가 없거나 올바르지 않습니다.</translation>
+    </message>
+    <message>
+      <source>The mesh was read but cannot be shown.</source>
+      <translation>메시를 읽었지만 화면에 표시할 수 없습니다.</translation>
+    </message>
+    <message>
+      <source>There is no such file.</source>
+      <translation>그런 파일이 없습니다.</translation>
+    </message>
+    <message>
+      <source>There is not enough memory to load the file.</source>
+      <translation>파일을 불러올 메모리가 부족합니다.</translation>
+    </message>
+    <message>
+      <source>This is a folder, not a mesh file.</source>
+      <translation>메시 파일이 아니라 폴더입니다.</translation>
+    </message>
+    <message>
+      <source>This is not a valid {format} file.</source>
+      <translation>올바른 {format} 파일이 아닙니다.</translation>
+    </message>
+    <message>
+      <source>course-format</source>
+      <translation>강의 형식</translation>
+    </message>
+    <message>
+      <source>mesh</source>
+      <translation>메시</translation>
+    </message>
+    <message>
+      <source>{lead} - {summary}</source>
+      <translation>{lead} - {summary}</translation>
+    </message>
+  </context>
+  <context>
     <name>LightingPanel</name>
     <message>
       <source>2x2: ambient, diffuse, specular, sum</source>

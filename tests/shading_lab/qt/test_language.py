@@ -97,6 +97,17 @@ def test_no_visible_text_is_left_in_english_on_the_korean_window(qtbot, teapot_p
         seen += language.visible_texts(win.panel.lights)
         seen.append(("error", win.last_message.text()))
         win.last_message.close()
+        # a file that cannot be opened: the lead line, and where and what, in Korean; the reader's
+        # own line (what course-mesh prints) is the detail, behind the box's Show Details button
+        bad = tmp_path / "bad.obj"
+        bad.write_text("3 1\n0 0 0\n1 0 0\n0 1 zero\n0 1 2\n")
+        assert not win.open_path(bad)
+        box = win.last_message
+        assert (box.text(), box.informativeText()) == ("파일을 열 수 없습니다: bad.obj", "4행 5열: 여기에 숫자가 있어야 합니다.")
+        assert box.detailedText() == f"{bad}:4:5: coordinate z of vertex 2: expected a number, found 'zero'"
+        seen += [("error", box.text()), ("error", box.informativeText()), ("status", status(win))]
+        seen += language.visible_texts(box)
+        box.close()
         # the exact surfaces (a fixed level) and the picked point's readout
         win.surface.detail.setCurrentIndex(1)
         assert win.surface.apply()
@@ -229,5 +240,66 @@ def test_the_settings_notices_are_shown_in_korean(qtbot, teapot_path, tmp_path, 
     try:
         assert "설정: view/orbit_eye가 잘못되어 궤도 카메라가 맞춘 시점에서 시작합니다" in win.notices
         assert not untranslated([("notice", n) for n in win.notices])
+    finally:
+        win.close()
+
+
+@pytest.mark.parametrize("name", ["bad.obj", "nope.obj"])
+def test_a_file_that_cannot_be_opened_is_said_in_english_and_again_after_a_switch(qtbot, teapot_path, tmp_path,
+                                                                                 english, name):
+    bad = tmp_path / name
+    if name == "bad.obj":
+        bad.write_text("3 1\n0 0 0\n1 0 0\n0 1 zero\n0 1 2\n")
+    line = f"{bad}:4:5: coordinate z of vertex 2: expected a number, found 'zero'" if name == "bad.obj" \
+        else f"{bad}: no such file"
+    win = make_window(qtbot, teapot_path, tmp_path, "en")
+    try:
+        assert not win.open_path(bad)
+        box = win.last_message
+        # in English the reader's own line is what the box says under its lead: no detail to show
+        assert (box.text(), box.informativeText(), box.detailedText()) == (f"Could not open {name}", line, "")
+        assert status(win) == f"Could not open {name} - {line}"
+        box.close()
+        win.language_actions["ko"].trigger()
+        qtbot.wait(10)
+        said = "4행 5열: 여기에 숫자가 있어야 합니다." if name == "bad.obj" else "그런 파일이 없습니다."
+        assert status(win) == f"파일을 열 수 없습니다: {name} - {said}"
+        win.language_actions["en"].trigger()
+        qtbot.wait(10)
+        assert status(win) == f"Could not open {name} - {line}"
+    finally:
+        win.close()
+
+
+def test_every_kind_of_bad_file_is_said_in_korean_from_the_reader_and_the_loader(qtbot, teapot_path, tmp_path,
+                                                                               english):
+    from tests.meshio_course.test_errors import KINDS
+    from shading_lab.qt.file_errors import KIND_TEXTS
+    assert set(KIND_TEXTS) >= set(__import__("meshio_course.errors", fromlist=["KINDS"]).KINDS)
+    win = make_window(qtbot, teapot_path, tmp_path, "ko")
+    said: dict[str, str] = {}
+    try:
+        for k, (name, content, kind) in enumerate(KINDS):
+            path = tmp_path / f"{k}-{name}"
+            path.write_bytes(content)
+            if k % 2:                             # every other one through the background loader
+                win.loader.threshold_bytes = 0
+                with qtbot.waitSignal(win.loader.failed, timeout=60000):
+                    win.open_path(path)
+            else:
+                win.loader.threshold_bytes = 1 << 30
+                assert not win.open_path(path)
+            box = win.last_message
+            assert box.text() == f"파일을 열 수 없습니다: {path.name}"
+            assert box.detailedText().startswith(str(path)) and "\n" not in box.detailedText()
+            said[kind] = box.informativeText().split(": ", 1)[-1]
+            missed = untranslated([("error", box.informativeText()), ("status", status(win))])
+            assert not missed, missed
+            box.close()
+        assert not win.open_path(tmp_path)
+        said["folder"] = win.last_message.informativeText()
+        assert said["folder"] == "메시 파일이 아니라 폴더입니다."
+        assert said["number"] == "여기에 숫자가 있어야 합니다." and said["invalid"] == "올바른 STL 파일이 아닙니다."
+        assert len(set(said.values())) == len(said)        # each kind in words of its own
     finally:
         win.close()

@@ -12,7 +12,8 @@ from tests.meshio_course.formats.test_untrusted_formats import REFUSED
 def _assert_still_shows(window, before, frame_before, name):
     box = window.last_message
     assert box is not None and box.isVisible()
-    text = box.text()
+    text = box.informativeText()
+    assert box.text() == f"Could not open {name}"
     assert "\n" not in text and name in text and "Traceback" not in text, text
     box.close()
     assert window.view.mesh is before and window.current_path.endswith("teapot.course")
@@ -30,7 +31,7 @@ def test_file_open_of_a_reported_file_keeps_the_window_and_the_model(window, qtb
     dlg.selectFile(str(path))
     dlg.accept()
     qtbot.waitUntil(lambda: window.last_message is not None and window.last_message.isVisible())
-    assert fragment in window.last_message.text()
+    assert fragment in window.last_message.informativeText()
     _assert_still_shows(window, before, frame_before, path.name)
     window.panel.sliders["ka"].slider.setValue(500)          # and the window still works
     assert window.state.ka == pytest.approx(0.5)
@@ -44,5 +45,5 @@ def test_the_background_loader_refuses_every_reported_file_too(window, qtbot, tm
         path.write_bytes(content)
         with qtbot.waitSignal(window.loader.failed, timeout=60000) as failed:
             window.open_path(path)
-        assert fragment in failed.args[0], (label, failed.args[0])
+        assert fragment in str(failed.args[0]), (label, str(failed.args[0]))
         _assert_still_shows(window, before, frame_before, path.name)

@@ -124,10 +124,11 @@ def test_bad_file_shows_one_line_and_keeps_the_model(window, tmp_path, name):
     assert window.open_path(path) is False
     box = window.last_message
     assert box is not None and box.isVisible()
-    text = box.text()
-    assert "\n" not in text and name in text and "Traceback" not in text, text
+    text, line = box.text(), box.informativeText()
+    assert text == f"Could not open {name}", text
+    assert "\n" not in line and name in line and "Traceback" not in line, line
     if where:
-        assert where in text, text
+        assert where in line, line
     # the previous model stays, on screen, and the window still works
     assert window.view.mesh is before
     assert window.current_path.endswith("teapot.course")
@@ -139,9 +140,9 @@ def test_bad_file_shows_one_line_and_keeps_the_model(window, tmp_path, name):
 
 def test_missing_file_and_folder(window, tmp_path):
     assert window.open_path(tmp_path / "nope.obj") is False
-    assert "no such file" in window.last_message.text()
+    assert "no such file" in window.last_message.informativeText()
     assert window.open_path(tmp_path) is False
-    assert "folder" in window.last_message.text()
+    assert "folder" in window.last_message.informativeText()
     assert window.view.mesh is not None
 
 

@@ -278,11 +278,12 @@ def test_a_dropped_bad_file_gets_the_same_error_as_open(window, qtbot, tmp_path)
                             QtCore.Qt.KeyboardModifier.NoModifier)
     window.dropEvent(drop)
     qtbot.waitUntil(lambda: window.last_message is not None)
-    dropped = window.last_message.text()
+    dropped = window.last_message.text(), window.last_message.informativeText()
     window.last_message.close()
     window.last_message = None
     window.open_path(bad)
-    assert window.last_message.text() == dropped and "bad.obj:4:5" in dropped
+    assert (window.last_message.text(), window.last_message.informativeText()) == dropped
+    assert "bad.obj:4:5" in dropped[1]
     assert window.view.mesh is model
 
 
