@@ -3,7 +3,8 @@
 A light's glyph sits at q (a directional light's arrow at 1.8 q/|q|), in scene coordinates; the
 lecture's q = (2, 2, 4) lies outside the course camera's view and behind the orbit camera's
 default eye.  For each light whose glyph is outside the view (or behind the eye), a triangle at
-the view's edge points toward it, coloured as its glyph (Ld, grey when off), labelled "light i".  The markers are
+the view's edge points toward it, coloured as its glyph (Ld, grey when off), labelled "light i"
+(`label`; drawn from `font_file` when one is given: VTK's own fonts have no Hangul).  The markers are
 placed again before every frame (the renderer's StartEvent), from the active camera, so they
 follow an orbit, a resize and a change of the lights.  No Qt here.
 """
@@ -13,7 +14,7 @@ import weakref
 from collections.abc import Sequence
 
 import numpy as np
-from vtkmodules.vtkCommonCore import vtkCommand, vtkPoints
+from vtkmodules.vtkCommonCore import VTK_FONT_FILE, vtkCommand, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkRenderingCore import vtkActor2D, vtkPolyDataMapper2D, vtkRenderer, vtkTextActor
 
@@ -74,6 +75,7 @@ class LightMarkers:
         self.shapes: list[vtkPolyData] = []       # each actor's triangle
         self.labels: list[vtkTextActor] = []      # and its "light i"
         self.label = "light {index}"              # what a marker says (the window gives its language's)
+        self.font_file: str | None = None         # a font file to draw it with (None: VTK's own Arial)
         self.placed: list[tuple[int, np.ndarray, np.ndarray]] = []     # (light index, tip, direction)
         me = weakref.ref(self)          # the renderer's observer must not keep the markers alive
 
@@ -139,6 +141,11 @@ class LightMarkers:
             label = self.labels[k]
             label.SetInput(self.label.format(index=index))
             text = label.GetTextProperty()
+            if self.font_file:
+                text.SetFontFamily(VTK_FONT_FILE)
+                text.SetFontFile(self.font_file)
+            else:
+                text.SetFontFamilyToArial()
             text.SetColor(*color)
             # beside the triangle's base, on the view's side of it
             at = tip - (SIZE_PX + 3.0) * u

@@ -616,7 +616,7 @@
     <name>SceneView</name>
     <message>
       <source>light {index}</source>
-      <translation>q{index}</translation>
+      <translation>광원 {index}</translation>
     </message>
     <message>
       <source>the full frame could not be drawn: {why}</source>

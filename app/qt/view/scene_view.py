@@ -39,7 +39,7 @@ from ...render.lod import FrameBudget
 from ...render.mesh_plan import MeshPlan, plan_mesh
 from ...render.overlays import Overlay
 from ...render.scene import ShadingScene
-from ..language import tr
+from ..language import current_language, hangul_font_file, tr
 from ..still_frames import StillFrames
 from .interactor import LIVE_INTERACTORS, make_interactor
 from .view_input import ViewInput
@@ -85,8 +85,7 @@ class SceneView(QtWidgets.QWidget):
         self.scene.lod_budget = self.budget
         self.plotter.renderer.camera_set = True      # PyVista must not reset the scene's camera
         self.overlay = Overlay(self.plotter.renderer)
-        # VTK's own fonts have no Hangul: the Korean marker says q0, the light's position and number
-        self.overlay.markers.label = tr("SceneView", "light {index}")
+        self._marker_label()
         self.overlay_flags = {"normals": False, "box": False, "error": False, "lights": True}
         self.vector_light: int | None = None      # whose l, r, h the picked point's arrows show
         self._pick_cache = None       # ((mesh, normals source, crease angle), shading geometry)
@@ -377,9 +376,20 @@ class SceneView(QtWidgets.QWidget):
             self._ask_still()
 
     # -- life ------------------------------------------------------------------------------------
+    def _marker_label(self) -> None:
+        """The light markers' label in the language installed now.  VTK's own fonts have no Hangul:
+        in Korean it is drawn from a font file with Hangul; where there is none, it says q0 (the
+        light's position and number), the same in every language."""
+        font = hangul_font_file() if current_language() != "en" else None
+        self.overlay.markers.font_file = font
+        if current_language() == "en" or font is not None:
+            self.overlay.markers.label = tr("SceneView", "light {index}")
+        else:
+            self.overlay.markers.label = "q{index}"
+
     def retranslate(self) -> None:
         """The light markers' label in the language installed now (`language.retranslate` calls this)."""
-        self.overlay.markers.label = tr("SceneView", "light {index}")
+        self._marker_label()
         if self.mesh is not None:
             self.render()
 

@@ -155,14 +155,19 @@ def test_view_language_switches_live_and_is_remembered(qtbot, teapot_path, tmp_p
         assert win.panel.windowTitle() == "조명" and win.menuBar().actions()[0].text() == "파일(&F)"
         assert status(win) == "강의 카메라는 고정되어 있습니다. 시점을 움직이려면 궤도 카메라로 바꾸세요"
         assert win.statusBar().normals.text() == "법선: 파일"
-        assert win.view.overlay.markers.label == "q{index}"      # VTK draws it, with no Hangul font
+        # VTK draws the light markers' label: from a font file with Hangul, else as q0 in every language
+        markers = win.view.overlay.markers
+        font = language.hangul_font_file()
+        assert (markers.label, markers.font_file) == (("광원 {index}", font) if font else ("q{index}", None))
+        if os.environ.get("CI"):
+            assert font is not None, "no font file with Hangul: make sysdeps installs fonts-nanum"
         missed = untranslated(language.visible_texts(win))
         assert not missed, "\n".join(missed)
         assert win.settings.language() == "ko"
         win.language_actions["en"].trigger()
         qtbot.wait(10)
         assert steady_texts(win) == before
-        assert win.view.overlay.markers.label == "light {index}"
+        assert (markers.label, markers.font_file) == ("light {index}", None)
         assert status(win) == message
     finally:
         win.close()
@@ -206,6 +211,9 @@ def test_a_font_with_hangul_draws_a_korean_file_name(qtbot, teapot_path, tmp_pat
         pytest.skip("no font with Hangul installed (make sysdeps installs fonts-nanum)")
     raw = QtGui.QRawFont.fromFont(QtGui.QFont(family))
     assert all(raw.supportsCharacter(ord(ch)) for ch in KOREAN_NAME), family
+    # and a file of such a font, for the text VTK draws (the light markers' label)
+    file = language.hangul_font_file()
+    assert file is not None and QtGui.QRawFont(file, 12).supportsCharacter(ord("광")), file
     app = QtWidgets.QApplication.instance()
     latin = app.font().families()[0] if app.font().families() else app.font().family()
     path = tmp_path / KOREAN_NAME
