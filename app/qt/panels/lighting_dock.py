@@ -16,9 +16,9 @@ in a narrower dock its fields go under their labels before it scrolls sideways.
 from __future__ import annotations
 
 import os
-from typing import Callable
+from typing import Callable, cast
 
-from PySide6 import QtCore, QtWidgets
+from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...core.options import STATE_OPTIONS
 from ...core.state import PRESETS, ShadingState, ShadingStateError
@@ -33,6 +33,42 @@ SLIDERS = ("ka", "kd", "ks", "shininess")        # the state's fields each contr
 COMBOS = ("specular", "interpolation", "normals_source", "representation", "terms", "camera")
 COLORS = ("color", "background")
 _C = "LightingPanel"
+
+
+def _text_width(combo: QtWidgets.QComboBox) -> int:
+    """How wide `combo` must be to show its longest item whole."""
+    opt = QtWidgets.QStyleOptionComboBox()
+    combo.initStyleOption(opt)
+    edit = combo.style().subControlRect(QtWidgets.QStyle.ComplexControl.CC_ComboBox, opt,
+                                        QtWidgets.QStyle.SubControl.SC_ComboBoxEditField, combo)
+    longest = max((combo.fontMetrics().horizontalAdvance(combo.itemText(i)) for i in range(combo.count())), default=0)
+    return longest + combo.width() - edit.width() + 2
+
+
+class _Row(QtWidgets.QWidget):
+    """A field and a button beside it where the field's whole text fits so, else the button under it
+    (a narrow dock: the camera choice keeps its text, and nothing is cut)."""
+
+    def __init__(self, field: QtWidgets.QWidget, button: QtWidgets.QWidget) -> None:
+        super().__init__()
+        self.field, self.button = field, button
+        self.box = QtWidgets.QBoxLayout(QtWidgets.QBoxLayout.Direction.LeftToRight, self)
+        self.box.setContentsMargins(0, 0, 0, 0)
+        self.box.addWidget(field, 1)
+        self.box.addWidget(button, 0, QtCore.Qt.AlignmentFlag.AlignRight)
+
+    def minimumSizeHint(self) -> QtCore.QSize:  # noqa: N802
+        side = super().minimumSizeHint()
+        return QtCore.QSize(max(self.field.minimumSizeHint().width(), self.button.minimumSizeHint().width()),
+                            side.height())
+
+    def resizeEvent(self, ev: QtGui.QResizeEvent) -> None:  # noqa: N802
+        super().resizeEvent(ev)
+        beside = self.field.minimumWidth() + self.box.spacing() + self.button.sizeHint().width()
+        direction = QtWidgets.QBoxLayout.Direction
+        want = direction.LeftToRight if beside <= ev.size().width() else direction.TopToBottom
+        if self.box.direction() != want:
+            self.box.setDirection(want)
 
 
 class LightingPanel(QtWidgets.QDockWidget):
@@ -79,12 +115,7 @@ class LightingPanel(QtWidgets.QDockWidget):
         self.reset_button.setToolTip(tr(_C, "orbit: back to the view where the model fits; course: the viewer c "
                                         "back at the lecture's (0, 0, 5)"))
         self.reset_button.clicked.connect(self.reset_camera_requested)
-        camera_row = QtWidgets.QWidget()
-        hc = QtWidgets.QHBoxLayout(camera_row)
-        hc.setContentsMargins(0, 0, 0, 0)
-        hc.addWidget(self.camera, 1)
-        hc.addWidget(self.reset_button)
-        f.addRow(option_label("camera", STATE_OPTIONS["camera"].label), camera_row)
+        f.addRow(option_label("camera", STATE_OPTIONS["camera"].label), _Row(self.camera, self.reset_button))
         self.lights = LightsBox(state, q_elsewhere=True)
         self.lights.error.connect(self.error)
         self.lights.message.connect(self.message)
@@ -195,10 +226,50 @@ class LightingPanel(QtWidgets.QDockWidget):
         scroll = QtWidgets.QScrollArea()
         scroll.setWidgetResizable(True)
         scroll.setWidget(body)
-        self.setWidget(scroll)           # the dock may shrink: its form scrolls
+        self.setWidget(scroll)           # the dock may shrink: its form scrolls, up and down only
+        self.fit_width()
 
         self._unsubscribe: Callable[[], None] | None = state.subscribe(self._state_changed)
         self.sync_from_state()
+
+    def fit_width(self) -> None:
+        """The dock's least width: its form's with every section open, and the scroll bar beside it,
+        so that no control is ever cut off or scrolled sideways, in the smallest window (800x600) too.
+
+        Each combo is at least as wide as its longest item, and each form's labels are as wide as
+        its widest: QFormLayout wraps a long row (its field under its label) by the row's own
+        label's width, not by that of the labels' column, and would otherwise squeeze a field with
+        a short label below its minimum."""
+        scroll = cast(QtWidgets.QScrollArea, self.widget())
+        body = scroll.widget()
+        for combo in self.findChildren(QtWidgets.QComboBox):
+            combo.setMinimumWidth(0)
+            combo.setMinimumWidth(_text_width(combo))
+        label_role = QtWidgets.QFormLayout.ItemRole.LabelRole
+        for form in self.findChildren(QtWidgets.QFormLayout):
+            labels = [item.widget() for r in range(form.rowCount()) if (item := form.itemAt(r, label_role))
+                      and item.widget() is not None]
+            for label in labels:
+                label.setMinimumWidth(0)
+            widest = max((label.sizeHint().width() for label in labels), default=0)
+            for label in labels:
+                label.setMinimumWidth(widest)
+        hidden = [s.body for s in self.sections.values() if s.body.isHidden()]
+        for b in hidden:
+            b.setVisible(True)
+        need = body.minimumSizeHint().width()
+        for b in hidden:
+            b.setVisible(False)
+        scroll.setMinimumWidth(need + scroll.verticalScrollBar().sizeHint().width() + 2 * scroll.frameWidth())
+
+    def retranslate(self) -> None:
+        """Another language, other widths (`language.retranslate` calls this)."""
+        self.fit_width()
+
+    def showEvent(self, ev: QtGui.QShowEvent) -> None:  # noqa: N802
+        """Shown: the widths now that the style has polished every control."""
+        super().showEvent(ev)
+        self.fit_width()
 
     # -- state -> widgets ---------------------------------------------------------------------------
     def _state_changed(self, changed: set[str]) -> None:

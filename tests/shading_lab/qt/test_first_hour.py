@@ -235,7 +235,7 @@ def _clipped(area, w) -> str | None:
     return None
 
 
-@pytest.mark.parametrize("size", [(1200, 760), (1024, 640)])
+@pytest.mark.parametrize("size", [(1200, 760), (1024, 640), (800, 600)])
 def test_the_default_window_shows_the_most_used_controls_and_clips_nothing(qtbot, tmp_path, size):
     from shading_lab.qt.settings import AppSettings
     from shading_lab.qt.window import MainWindow
