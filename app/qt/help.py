@@ -1,5 +1,6 @@
 """The Help menu's windows: About (the versions and the OpenGL renderer), the keyboard and mouse
-shortcuts, and the documentation pages (docs/*.md, installed with the program)."""
+shortcuts, and the documentation pages (docs/*.md, installed with the program: English only,
+which the window in another language says above them; docs/window.md says why)."""
 from __future__ import annotations
 
 import platform
@@ -12,7 +13,7 @@ from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
 from .. import __version__
 from ..docs import FOLDER, PAGES
-from .language import mark, tr
+from .language import current_language, mark, tr
 
 __all__ = ["about_text", "AboutDialog", "ShortcutsDialog", "DocsWindow", "GESTURES"]
 
@@ -93,9 +94,16 @@ class DocsWindow(QtWidgets.QDialog):
         self.browser = QtWidgets.QTextBrowser()
         self.browser.setSearchPaths([str(FOLDER)])
         self.browser.setOpenExternalLinks(True)
+        self.note = QtWidgets.QLabel(tr(_C, "These pages are in English only; the menus, the docks and the "
+                                            "Keyboard and mouse page are in the window's language."))
+        self.note.setWordWrap(True)
+        self.note.setVisible(current_language() != "en")
+        right = QtWidgets.QVBoxLayout()
+        right.addWidget(self.note)
+        right.addWidget(self.browser, 1)
         lay = QtWidgets.QHBoxLayout(self)
         lay.addWidget(self.pages)
-        lay.addWidget(self.browser, 1)
+        lay.addLayout(right, 1)
         self.pages.currentRowChanged.connect(self.show_page)
         self.pages.setCurrentRow(0)
         self.resize(980, 700)

@@ -990,6 +990,10 @@
       <translation>창</translation>
     </message>
     <message>
+      <source>These pages are in English only; the menus, the docks and the Keyboard and mouse page are in the window's language.</source>
+      <translation>이 설명서 페이지는 영어로만 되어 있습니다. 메뉴와 도크, '키보드와 마우스' 페이지는 창의 언어로 나옵니다.</translation>
+    </message>
+    <message>
       <source>Vertex normals</source>
       <translation>정점 법선</translation>
     </message>

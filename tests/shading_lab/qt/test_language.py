@@ -311,3 +311,24 @@ def test_every_kind_of_bad_file_is_said_in_korean_from_the_reader_and_the_loader
         assert len(set(said.values())) == len(said)        # each kind in words of its own
     finally:
         win.close()
+
+
+def test_the_korean_help_says_its_pages_are_english_and_its_key_table_is_korean(qtbot, teapot_path, tmp_path,
+                                                                               english):
+    win = make_window(qtbot, teapot_path, tmp_path, "ko")
+    try:
+        docs = win.show_docs()
+        assert docs.note.isVisibleTo(docs) and docs.note.text().startswith("이 설명서 페이지는 영어로만")
+        docs.close()
+        keys = win.show_shortcuts()
+        cells = [keys.table.item(r, c).text() for r in range(keys.table.rowCount()) for c in range(2)]
+        assert "실행 취소" in cells and "왼쪽 클릭" in cells, cells
+        assert not untranslated([("keys", t) for t in cells])
+        keys.close()
+        win.language_actions["en"].trigger()
+        qtbot.wait(10)
+        docs = win.show_docs()
+        assert not docs.note.isVisibleTo(docs)
+        docs.close()
+    finally:
+        win.close()
