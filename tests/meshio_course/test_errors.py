@@ -34,7 +34,7 @@ def test_each_format_raises_its_own_class(tmp_path, name, content, cls):
 
 
 # (file name, content, kind): what sort of problem each refusal is, for a front-end's own words
-KINDS = [
+REFUSALS = [
     ("empty.txt", b"", "empty"),
     ("binary.txt", bytes(range(256)) * 8, "binary"),
     ("letters.txt", b"three four\n1 2 3\n", "header"),
@@ -54,14 +54,15 @@ KINDS = [
 ]
 
 
-@pytest.mark.parametrize("name, content, kind", KINDS)
+@pytest.mark.parametrize("name, content, kind", REFUSALS)
 def test_each_refusal_says_what_sort_of_problem_it_is(tmp_path, name, content, kind):
     path = tmp_path / name
     path.write_bytes(content)
     with pytest.raises(MeshFileError) as err:
         mc.load_any(path)
     assert err.value.kind == kind, str(err.value)
-    assert err.value.kind in KINDS and err.value.format == type(err.value).format
+    ext = name.rsplit(".", 1)[1]
+    assert err.value.kind in KINDS and err.value.format == {"txt": "course"}.get(ext, ext)
 
 
 def test_what_cannot_be_opened_says_so(tmp_path):

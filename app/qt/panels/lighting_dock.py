@@ -241,14 +241,14 @@ class LightingPanel(QtWidgets.QDockWidget):
         label's width, not by that of the labels' column, and would otherwise squeeze a field with
         a short label below its minimum."""
         scroll = cast(QtWidgets.QScrollArea, self.widget())
-        body = scroll.widget()
+        body = cast(QtWidgets.QWidget, scroll.widget())
         for combo in self.findChildren(QtWidgets.QComboBox):
             combo.setMinimumWidth(0)
             combo.setMinimumWidth(_text_width(combo))
         label_role = QtWidgets.QFormLayout.ItemRole.LabelRole
         for form in self.findChildren(QtWidgets.QFormLayout):
-            labels = [item.widget() for r in range(form.rowCount()) if (item := form.itemAt(r, label_role))
-                      and item.widget() is not None]
+            items = [form.itemAt(r, label_role) for r in range(form.rowCount())]
+            labels = [w for item in items if item is not None and (w := item.widget()) is not None]
             for label in labels:
                 label.setMinimumWidth(0)
             widest = max((label.sizeHint().width() for label in labels), default=0)

@@ -103,7 +103,8 @@ def test_no_visible_text_is_left_in_english_on_the_korean_window(qtbot, teapot_p
         bad.write_text("3 1\n0 0 0\n1 0 0\n0 1 zero\n0 1 2\n")
         assert not win.open_path(bad)
         box = win.last_message
-        assert (box.text(), box.informativeText()) == ("파일을 열 수 없습니다: bad.obj", "4행 5열: 여기에 숫자가 있어야 합니다.")
+        assert box.text() == "파일을 열 수 없습니다: bad.obj"
+        assert box.informativeText() == "4행 5열: 여기에 숫자가 있어야 합니다."
         assert box.detailedText() == f"{bad}:4:5: coordinate z of vertex 2: expected a number, found 'zero'"
         seen += [("error", box.text()), ("error", box.informativeText()), ("status", status(win))]
         seen += language.visible_texts(box)
@@ -281,13 +282,14 @@ def test_a_file_that_cannot_be_opened_is_said_in_english_and_again_after_a_switc
 
 def test_every_kind_of_bad_file_is_said_in_korean_from_the_reader_and_the_loader(qtbot, teapot_path, tmp_path,
                                                                                english):
-    from tests.meshio_course.test_errors import KINDS
+    from meshio_course import errors
     from shading_lab.qt.file_errors import KIND_TEXTS
-    assert set(KIND_TEXTS) >= set(__import__("meshio_course.errors", fromlist=["KINDS"]).KINDS)
+    from tests.meshio_course.test_errors import REFUSALS
+    assert set(KIND_TEXTS) >= set(errors.KINDS)
     win = make_window(qtbot, teapot_path, tmp_path, "ko")
     said: dict[str, str] = {}
     try:
-        for k, (name, content, kind) in enumerate(KINDS):
+        for k, (name, content, kind) in enumerate(REFUSALS):
             path = tmp_path / f"{k}-{name}"
             path.write_bytes(content)
             if k % 2:                             # every other one through the background loader
