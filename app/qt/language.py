@@ -16,7 +16,7 @@ standard buttons and dialogs); `initial_language(saved)` is the saved choice, el
 (`QLocale.system().uiLanguages()`: LANGUAGE, LC_ALL, LC_MESSAGES, LANG).  `use_hangul_font(app)` adds a family
 with Hangul (`QFontDatabase`: the Korean writing system) after the application font's own, so
 that Latin text keeps its font and Korean file names get glyphs instead of empty boxes;
-`hangul_font_file()` is a file of such a font (fontconfig's), for the text VTK draws itself.
+`hangul_font_files()` are the files of such fonts (fontconfig's), for the text VTK draws itself.
 """
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 
 __all__ = ["LANGUAGES", "FOLDER", "tr", "mark", "composed", "again", "from_templates", "option_tip",
            "option_label", "set_language", "current_language", "initial_language", "system_language",
-           "hangul_family", "hangul_font_file", "use_hangul_font", "retranslate", "visible_texts"]
+           "hangul_family", "hangul_font_files", "use_hangul_font", "retranslate", "visible_texts"]
 
 LANGUAGES = {"en": "English", "ko": "한국어"}     # each named in its own language (View > Language)
 FOLDER = Path(__file__).resolve().parent / "i18n"
@@ -185,12 +185,12 @@ def hangul_family() -> str | None:
 
 
 @functools.lru_cache(maxsize=1)
-def hangul_font_file() -> str | None:
-    """The file of a font with Hangul (the family `hangul_family` picks, where fontconfig has it),
-    for text that VTK draws with FreeType from a file; None where fontconfig lists none."""
+def hangul_font_files() -> tuple[str, ...]:
+    """The files of the fonts with Hangul that fontconfig lists, the regular face of the family
+    `hangul_family` picks first: for text that VTK draws with FreeType from a file."""
     fc_list, fc_match = shutil.which("fc-list"), shutil.which("fc-match")
     if fc_list is None or fc_match is None:
-        return None
+        return ()
     try:
         listed = subprocess.run([fc_list, "-f", "%{file}\n", ":lang=ko"], capture_output=True, text=True,
                                 timeout=10).stdout.split("\n")
@@ -198,9 +198,9 @@ def hangul_font_file() -> str | None:
         best = subprocess.run([fc_match, "-f", "%{file}", f"{family}:lang=ko:style=Regular"], capture_output=True,
                               text=True, timeout=10).stdout.strip()
     except (OSError, subprocess.SubprocessError):
-        return None
-    korean = [f for f in listed if f and os.path.isfile(f)]
-    return best if best in korean else (sorted(korean)[0] if korean else None)
+        return ()
+    korean = sorted(f for f in set(listed) if f and os.path.isfile(f))
+    return tuple(sorted(korean, key=lambda f: f != best))
 
 
 def use_hangul_font(app: QtWidgets.QApplication) -> str | None:

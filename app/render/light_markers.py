@@ -4,27 +4,51 @@ A light's glyph sits at q (a directional light's arrow at 1.8 q/|q|), in scene c
 lecture's q = (2, 2, 4) lies outside the course camera's view and behind the orbit camera's
 default eye.  For each light whose glyph is outside the view (or behind the eye), a triangle at
 the view's edge points toward it, coloured as its glyph (Ld, grey when off), labelled "light i"
-(`label`; drawn from `font_file` when one is given: VTK's own fonts have no Hangul).  The markers are
+(`label`; drawn from `font_file` when one is given: VTK's own fonts have no Hangul; `draws` says
+whether VTK's FreeType draws a text from a file).  The markers are
 placed again before every frame (the renderer's StartEvent), from the active camera, so they
 follow an orbit, a resize and a change of the lights.  No Qt here.
 """
 from __future__ import annotations
 
+import functools
 import weakref
 from collections.abc import Sequence
 
 import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import VTK_FONT_FILE, vtkCommand, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
-from vtkmodules.vtkRenderingCore import vtkActor2D, vtkPolyDataMapper2D, vtkRenderer, vtkTextActor
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkPolyData
+from vtkmodules.vtkRenderingCore import vtkActor2D, vtkPolyDataMapper2D, vtkRenderer, vtkTextActor, vtkTextProperty
 
 from ..core.light import Light
 
-__all__ = ["LightMarkers", "edge_marker", "glyph_point", "MARGIN_PX", "OFF_COLOR"]
+__all__ = ["LightMarkers", "edge_marker", "glyph_point", "draws", "MARGIN_PX", "OFF_COLOR", "FONT_SIZE"]
 
 MARGIN_PX = 14.0                 # the marker's tip this far inside the view's edge
 SIZE_PX = 13.0                   # the triangle's length along its direction
 OFF_COLOR = (0.45, 0.45, 0.45)
+FONT_SIZE = 12                   # the label's, in points
+
+
+@functools.lru_cache(maxsize=64)
+def draws(font_file: str, text: str) -> bool:
+    """Whether VTK's FreeType draws every letter of `text` (spaces aside) from `font_file` at the
+    label's size: a file may hold a script's glyphs and still give none here (NanumGothic.ttf's
+    regular face comes out empty at 12 points, its bold face does not)."""
+    from vtkmodules.vtkRenderingFreeType import vtkFreeTypeTools
+    prop = vtkTextProperty()
+    prop.SetFontSize(FONT_SIZE)
+    prop.SetFontFamily(VTK_FONT_FILE)
+    prop.SetFontFile(font_file)
+    for letter in set(text) - {" "}:
+        image = vtkImageData()
+        if not vtkFreeTypeTools.GetInstance().RenderString(prop, letter, 72, image):
+            return False
+        pixels = image.GetPointData().GetScalars()
+        if pixels is None or not vtk_to_numpy(pixels).any():
+            return False
+    return True
 
 
 def glyph_point(light: Light) -> np.ndarray:
@@ -109,11 +133,21 @@ class LightMarkers:
             self.actors.append(actor)
             self.shapes.append(data)
             label = vtkTextActor()
-            label.GetTextProperty().SetFontSize(12)
             label.PickableOff()
             self.renderer.AddActor(label)
             self.labels.append(label)
         return self.actors[k]
+
+    def _text_property(self, label: vtkTextActor) -> vtkTextProperty:
+        """The label's text property, in the font wanted now (`font_file`, else VTK's Arial)."""
+        text = label.GetTextProperty()
+        text.SetFontSize(FONT_SIZE)
+        if self.font_file:
+            text.SetFontFamily(VTK_FONT_FILE)
+            text.SetFontFile(self.font_file)
+        else:
+            text.SetFontFamilyToArial()
+        return text
 
     def place(self) -> None:
         """Put a marker at the edge for each light outside the view, from the camera as it is now."""
@@ -140,12 +174,7 @@ class LightMarkers:
             actor.VisibilityOn()
             label = self.labels[k]
             label.SetInput(self.label.format(index=index))
-            text = label.GetTextProperty()
-            if self.font_file:
-                text.SetFontFamily(VTK_FONT_FILE)
-                text.SetFontFile(self.font_file)
-            else:
-                text.SetFontFamilyToArial()
+            text = self._text_property(label)
             text.SetColor(*color)
             # beside the triangle's base, on the view's side of it
             at = tip - (SIZE_PX + 3.0) * u

@@ -35,11 +35,12 @@ from ...core.camera import fitted_eye, orbit_turn, orbit_zoom
 from ...core.geometry import shading_geometry
 from ...core.picking import pick as pick_surface
 from ...core.state import ShadingState
+from ...render.light_markers import draws
 from ...render.lod import FrameBudget
 from ...render.mesh_plan import MeshPlan, plan_mesh
 from ...render.overlays import Overlay
 from ...render.scene import ShadingScene
-from ..language import current_language, hangul_font_file, tr
+from ..language import current_language, hangul_font_files, tr
 from ..still_frames import StillFrames
 from .interactor import LIVE_INTERACTORS, make_interactor
 from .view_input import ViewInput
@@ -378,14 +379,14 @@ class SceneView(QtWidgets.QWidget):
     # -- life ------------------------------------------------------------------------------------
     def _marker_label(self) -> None:
         """The light markers' label in the language installed now.  VTK's own fonts have no Hangul:
-        in Korean it is drawn from a font file with Hangul; where there is none, it says q0 (the
-        light's position and number), the same in every language."""
-        font = hangul_font_file() if current_language() != "en" else None
+        in Korean it is drawn from the first font file with Hangul that VTK draws it from; where
+        there is none, it says q0 (the light's position and number), the same in every language."""
+        label = tr("SceneView", "light {index}")
+        font = None
+        if current_language() != "en":
+            font = next((f for f in hangul_font_files() if draws(f, label.format(index=0))), None)
         self.overlay.markers.font_file = font
-        if current_language() == "en" or font is not None:
-            self.overlay.markers.label = tr("SceneView", "light {index}")
-        else:
-            self.overlay.markers.label = "q{index}"
+        self.overlay.markers.label = label if current_language() == "en" or font is not None else "q{index}"
 
     def retranslate(self) -> None:
         """The light markers' label in the language installed now (`language.retranslate` calls this)."""

@@ -158,10 +158,13 @@ def test_view_language_switches_live_and_is_remembered(qtbot, teapot_path, tmp_p
         assert win.statusBar().normals.text() == "법선: 파일"
         # VTK draws the light markers' label: from a font file with Hangul, else as q0 in every language
         markers = win.view.overlay.markers
-        font = language.hangul_font_file()
-        assert (markers.label, markers.font_file) == (("광원 {index}", font) if font else ("q{index}", None))
+        files = language.hangul_font_files()
+        assert (markers.label, markers.font_file in files) == (("광원 {index}", True) if files else ("q{index}", False))
+        if files:
+            from shading_lab.render.light_markers import draws
+            assert draws(markers.font_file, "광원 0")
         if os.environ.get("CI"):
-            assert font is not None, "no font file with Hangul: make sysdeps installs fonts-nanum"
+            assert files, "no font file with Hangul: make sysdeps installs fonts-nanum"
         missed = untranslated(language.visible_texts(win))
         assert not missed, "\n".join(missed)
         assert win.settings.language() == "ko"
@@ -213,8 +216,8 @@ def test_a_font_with_hangul_draws_a_korean_file_name(qtbot, teapot_path, tmp_pat
     raw = QtGui.QRawFont.fromFont(QtGui.QFont(family))
     assert all(raw.supportsCharacter(ord(ch)) for ch in KOREAN_NAME), family
     # and a file of such a font, for the text VTK draws (the light markers' label)
-    file = language.hangul_font_file()
-    assert file is not None and QtGui.QRawFont(file, 12).supportsCharacter(ord("광")), file
+    files = language.hangul_font_files()
+    assert files and all(QtGui.QRawFont(f, 12).supportsCharacter(ord("광")) for f in files), files
     app = QtWidgets.QApplication.instance()
     latin = app.font().families()[0] if app.font().families() else app.font().family()
     path = tmp_path / KOREAN_NAME

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from shading_lab.core.light import Light
-from shading_lab.render.light_markers import MARGIN_PX, edge_marker, glyph_point
+from shading_lab.render.light_markers import MARGIN_PX, draws, edge_marker, glyph_point
 
 W, H = 800, 600
 
@@ -58,7 +58,7 @@ def _korean_font_file() -> str | None:
         return None
     files = subprocess.run([fc, "-f", "%{file}\n", ":lang=ko"], capture_output=True, text=True,
                            timeout=30).stdout.split()
-    return next((f for f in sorted(files) if f.endswith(".ttf")), None)
+    return next((f for f in sorted(files) if f.endswith(".ttf") and draws(f, "광원 조명 0")), None)
 
 
 def _label_picture(label: str, font_file: str | None) -> np.ndarray:
@@ -93,5 +93,6 @@ def test_a_korean_label_drawn_from_a_font_with_hangul_shows_its_letters_not_boxe
     assert np.array_equal(default[0], default[1])
     assert not np.array_equal(hangul[0], hangul[1])
     latin = _label_picture("ab 0", None)
+    assert not any(draws(font, word) for word in ("\u0378", "광원\u0378"))    # no glyph at an unassigned code point
     lit = [int((img.max(axis=2) > 128).sum()) for img in (hangul[0], latin)]
     assert lit[0] > lit[1], lit
