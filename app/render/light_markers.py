@@ -20,6 +20,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import VTK_FONT_FILE, vtkCommand, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkPolyData
 from vtkmodules.vtkRenderingCore import vtkActor2D, vtkPolyDataMapper2D, vtkRenderer, vtkTextActor, vtkTextProperty
+from vtkmodules.vtkRenderingFreeType import vtkFreeTypeTools
 
 from ..core.light import Light
 
@@ -36,7 +37,6 @@ def draws(font_file: str, text: str) -> bool:
     """Whether VTK's FreeType draws every letter of `text` (spaces aside) from `font_file` at the
     label's size: a file may hold a script's glyphs and still give none here (NanumGothic.ttf's
     regular face comes out empty at 12 points, its bold face does not)."""
-    from vtkmodules.vtkRenderingFreeType import vtkFreeTypeTools
     prop = vtkTextProperty()
     prop.SetFontSize(FONT_SIZE)
     prop.SetFontFamily(VTK_FONT_FILE)
