@@ -35,11 +35,12 @@ from ...core.camera import fitted_eye, orbit_turn, orbit_zoom
 from ...core.geometry import shading_geometry
 from ...core.picking import pick as pick_surface
 from ...core.state import ShadingState
+from ...render.light_markers import draws
 from ...render.lod import FrameBudget
 from ...render.mesh_plan import MeshPlan, plan_mesh
 from ...render.overlays import Overlay
 from ...render.scene import ShadingScene
-from ..language import tr
+from ..language import current_language, hangul_font_files, tr
 from ..still_frames import StillFrames
 from .interactor import LIVE_INTERACTORS, make_interactor
 from .view_input import ViewInput
@@ -85,8 +86,7 @@ class SceneView(QtWidgets.QWidget):
         self.scene.lod_budget = self.budget
         self.plotter.renderer.camera_set = True      # PyVista must not reset the scene's camera
         self.overlay = Overlay(self.plotter.renderer)
-        # VTK's own fonts have no Hangul: the Korean marker says q0, the light's position and number
-        self.overlay.markers.label = tr("SceneView", "light {index}")
+        self._marker_label()
         self.overlay_flags = {"normals": False, "box": False, "error": False, "lights": True}
         self.vector_light: int | None = None      # whose l, r, h the picked point's arrows show
         self._pick_cache = None       # ((mesh, normals source, crease angle), shading geometry)
@@ -377,9 +377,20 @@ class SceneView(QtWidgets.QWidget):
             self._ask_still()
 
     # -- life ------------------------------------------------------------------------------------
+    def _marker_label(self) -> None:
+        """The light markers' label in the language installed now.  VTK's own fonts have no Hangul:
+        in Korean it is drawn from the first font file with Hangul that VTK draws it from; where
+        there is none, it says q0 (the light's position and number), the same in every language."""
+        label = tr("SceneView", "light {index}")
+        font = None
+        if current_language() != "en":
+            font = next((f for f in hangul_font_files() if draws(f, label.format(index=0))), None)
+        self.overlay.markers.font_file = font
+        self.overlay.markers.label = label if current_language() == "en" or font is not None else "q{index}"
+
     def retranslate(self) -> None:
         """The light markers' label in the language installed now (`language.retranslate` calls this)."""
-        self.overlay.markers.label = tr("SceneView", "light {index}")
+        self._marker_label()
         if self.mesh is not None:
             self.render()
 
