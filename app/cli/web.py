@@ -48,6 +48,8 @@ def build_parser() -> OneLineParser:
     p.add_argument("--max-sessions", type=int, default=16, help="tabs served at once (default 16)")
     p.add_argument("--idle", type=int, default=20, metavar="SECONDS",
                    help="a tab's session stops this long after its last client left (default 20)")
+    p.add_argument("--max-upload", type=float, default=64.0, metavar="MIB",
+                   help="largest mesh a tab may upload, in MiB (default 64)")
     return p
 
 
@@ -70,6 +72,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.max_sessions < 1:
         print(f"shading-lab: error: --max-sessions: expected at least 1, got {args.max_sessions}", file=sys.stderr)
         return 2
+    if not 0 < args.max_upload <= 4096:
+        print(f"shading-lab: error: --max-upload: expected more than 0 and at most 4096 MiB, got {args.max_upload:g}",
+              file=sys.stderr)
+        return 2
     try:
         load_any(args.file)          # a bad FILE is said once here, not in every tab
     except (ValueError, OSError) as e:
@@ -77,7 +83,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"shading-lab: error: {text}", file=sys.stderr)
         return 2
     from ..web.launcher import serve  # trame and aiohttp: only for this command
-    return serve(args.file, args.host, args.port, args.max_sessions, args.idle)
+    return serve(args.file, args.host, args.port, args.max_sessions, args.idle, int(args.max_upload * 2**20))
 
 
 if __name__ == "__main__":

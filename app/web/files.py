@@ -14,6 +14,7 @@ import os
 import re
 import shutil
 import tempfile
+from typing import Any
 
 from meshio_course.convert import load_any
 from meshio_course.mesh import CourseMesh
@@ -23,7 +24,7 @@ from ..render.headless import MAX_SIZE, render_image
 from ..render.images import encode_png
 
 __all__ = ["UploadError", "MAX_UPLOAD", "MAX_PICTURE", "read_upload", "picture_png", "state_json",
-           "state_from_upload", "safe_name"]
+           "state_from_upload", "safe_name", "upload_parts"]
 
 MAX_UPLOAD = 64 * 1024 * 1024        # bytes of one uploaded mesh
 MAX_STATE = 1024 * 1024              # bytes of one uploaded state file
@@ -40,6 +41,18 @@ def safe_name(name: object) -> str:
     base = re.split(r"[\\/]", str(name or ""))[-1]
     base = re.sub(r"[^A-Za-z0-9._ -]", "_", base).strip(" .")
     return base[:100] or "upload"
+
+
+def upload_parts(upload: Any) -> tuple[str, bytes | None]:
+    """(name, bytes) of what the page's file input sent (a dict, or a list of one: name, content)."""
+    if isinstance(upload, list):
+        upload = upload[0] if upload else {}
+    if not isinstance(upload, dict):
+        return "upload", None
+    content = upload.get("content")
+    if isinstance(content, list):
+        content = b"".join(content)
+    return str(upload.get("name") or "upload"), bytes(content) if isinstance(content, (bytes, bytearray)) else None
 
 
 def _one_line(text: str) -> str:

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 from aiohttp import web
 
+from .files import MAX_UPLOAD
 from .session import ENV
 
 __all__ = ["serve", "Launcher", "IDLE", "START_TIMEOUT"]
@@ -35,6 +36,7 @@ class Launcher:
     host: str = "127.0.0.1"
     max_sessions: int = 16
     idle: int = IDLE
+    max_upload: int = MAX_UPLOAD
     children: list[asyncio.subprocess.Process] = field(default_factory=list)
     started: int = 0
 
@@ -45,7 +47,8 @@ class Launcher:
     async def start_session(self) -> int:
         """Start one session process; its port."""
         env = dict(os.environ)
-        env[ENV] = json.dumps({"mesh": self.mesh, "host": self.host, "idle": self.idle})
+        env[ENV] = json.dumps({"mesh": self.mesh, "host": self.host, "idle": self.idle,
+                               "max_upload": self.max_upload})
         env.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
         child = await asyncio.create_subprocess_exec(
             sys.executable, "-m", "shading_lab.web.session", "--server",
@@ -135,9 +138,11 @@ async def _serve(launcher: Launcher, port: int, ready: asyncio.Event | None = No
         await runner.cleanup()
 
 
-def serve(mesh: str, host: str = "127.0.0.1", port: int = 8080, max_sessions: int = 16, idle: int = IDLE) -> int:
-    """Serve until Ctrl-C or SIGTERM; 130 then (2 when the address cannot be bound)."""
-    launcher = Launcher(os.path.abspath(mesh), host, max_sessions, idle)
+def serve(mesh: str, host: str = "127.0.0.1", port: int = 8080, max_sessions: int = 16, idle: int = IDLE,
+          max_upload: int = MAX_UPLOAD) -> int:
+    """Serve until Ctrl-C or SIGTERM; 130 then (2 when the address cannot be bound).
+    `max_upload`: bytes of one uploaded mesh."""
+    launcher = Launcher(os.path.abspath(mesh), host, max_sessions, idle, max_upload)
     try:
         asyncio.run(_serve(launcher, port))
     except OSError as e:

@@ -1,6 +1,6 @@
 """The page's picked-point readout: what one click on the view shows (the window's readout).
 
-`probe_at(scene, x, y)` is `core.picking.pick` at the pixel (x, y) of the scene's viewport
+`probe_at(scene, x, y[, mesh])` is `core.picking.pick` at the pixel (x, y) of the scene's viewport
 (column from the left, row from the top) on the mesh the scene shades, with the scene's model
 matrix and viewer; `readout_lines(probe, state)` its text: p, n, v, then for each light that is
 on l, r (Phong) or h (Blinn-Phong), its attenuation and spot factors and its three terms, then
@@ -12,6 +12,8 @@ from typing import Any
 
 import numpy as np
 
+from meshio_course.mesh import CourseMesh
+
 from ..core.geometry import shading_geometry
 from ..core.picking import pick
 from ..core.state import ShadingState
@@ -22,13 +24,17 @@ __all__ = ["probe_at", "readout_lines", "HINT"]
 HINT = "Click the surface to see p and the lecture's vectors and terms there."
 
 
-def probe_at(scene: ShadingScene, x: float, y: float) -> dict[str, Any] | None:
-    """What pixel (x, y) of the scene's viewport shows of the surface (None: the background)."""
-    if scene.mesh is None:
+def probe_at(scene: ShadingScene, x: float, y: float, mesh: CourseMesh | None = None) -> dict[str, Any] | None:
+    """What pixel (x, y) of the scene's viewport shows of the surface (None: the background):
+    of the mesh the scene draws, or of `mesh` under its own fit (a heavy mesh whose stand-in
+    the scene draws: its still frames show the full mesh)."""
+    model = None if mesh is not None else scene.model_matrix
+    mesh = mesh if mesh is not None else scene.mesh
+    if mesh is None:
         return None
-    points, faces, normals = shading_geometry(scene.mesh, scene.state)
+    points, faces, normals = shading_geometry(mesh, scene.state)
     return pick(points, faces, normals, scene.state, scene.viewport_size, int(x), int(y),
-                scene.model_matrix, eye=scene.eye())
+                model, eye=scene.eye())
 
 
 def _v(a: Any) -> str:

@@ -4,10 +4,12 @@ Owned here: the page (`build_page`: the remote 3-D view, the lighting panel made
 option declarations, the lights, the HW#21 report, the files) and the glue between the page's
 state keys and the ShadingState.  The scene is the render layer's `ShadingScene` in an
 offscreen window (EGL), and trame-vtk's remote view sends its frames to the browser: the
-project's own light loop draws every pixel.  `Session.start` serves it (a blocking call);
+project's own light loop draws every pixel.  The view's mouse and the level of detail (a
+stand-in while a drag lasts, the exact still frame after) are `detail.ViewDetail`'s; a click
+shows the readout and the picked point's arrows (the render layer's `Overlay`, as the window).  `Session.start` serves it (a blocking call);
 `python -m shading_lab.web.session` is one session process of `shading-lab web` (launcher.py),
 which reads its settings from the environment variable SHADING_LAB_WEB_SESSION (JSON: mesh,
-host, idle), so that trame's own argument parser sees no option of ours.
+host, idle, max_upload), so that trame's own argument parser sees no option of ours.
 """
 from __future__ import annotations
 
@@ -23,7 +25,6 @@ from trame.widgets import client, html
 from trame.widgets import vtk as vtk_widgets
 from trame.widgets import vuetify3 as v3
 from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera
 from vtkmodules.vtkRenderingCore import vtkRenderWindowInteractor
 
 from meshio_course.convert import load_any
@@ -35,7 +36,10 @@ from ..core.light import Light
 from ..core.options import MAX_LIGHTS, STATE_OPTIONS
 from ..core.state import ShadingState, ShadingStateError
 from ..render.headless import HeadlessView
+from ..render.lod import FrameBudget
+from ..render.overlays import Overlay
 from . import files
+from .detail import ViewDetail
 from .panel import (
     LOG_NOTCHES,
     Control,
@@ -59,7 +63,7 @@ class Session:
     """A trame server showing `mesh` under `state` (a new server of its own each time)."""
 
     def __init__(self, mesh: CourseMesh | None = None, state: ShadingState | None = None,
-                 name: str | None = None, client_type: str = "vue3") -> None:
+                 name: str | None = None, client_type: str = "vue3", budget: FrameBudget | None = None) -> None:
         self.server = get_server(name, client_type=client_type)
         self.state = state if state is not None else ShadingState()
         self.mesh = mesh if mesh is not None else load_any(TEAPOT)
@@ -69,15 +73,17 @@ class Session:
         self.window = self.view.window
         self.interactor = vtkRenderWindowInteractor()
         self.interactor.SetRenderWindow(self.window)
-        self.interactor.SetInteractorStyle(vtkInteractorStyleTrackballCamera())
         self.interactor.EnableRenderOff()
         self.scene.renderer.AddObserver(vtkCommand.StartEvent, self._follow_size, 10.0)
-        self.scene.set_mesh(self.mesh)
-        self._echo = False          # True while the page is being set from the state
         self._remote: Any = None
+        self.detail = ViewDetail(self.scene, self.window, self.interactor, self.push, budget)
+        self.detail.set_mesh(self.mesh)
+        self.overlay = Overlay(self.scene.renderer)      # the picked point's arrows
+        self._echo = False          # True while the page is being set from the state
+        self.max_upload = files.MAX_UPLOAD      # bytes of one uploaded mesh
         self._bind()
         self.ui = self.build_page()
-        self.state.subscribe(lambda changed: self._show_state())
+        self.state.subscribe(self._state_changed)
         self._show_state()
 
     # -- the state and the page --------------------------------------------------
@@ -91,6 +97,12 @@ class Session:
         if (w, h) != self.scene.viewport_size and w > 0 and h > 0:
             self.view.size = (w, h)
             self.scene.set_viewport_size(w, h)
+
+    def _state_changed(self, changed: set[str]) -> None:
+        if self.overlay.probe is not None:        # the arrows and the readout belong to the old state
+            self.overlay.show_vectors(None)
+            self.page.readout = HINT
+        self._show_state()
 
     def _show_state(self) -> None:
         """Every control shown as the state says (without echoing back into the state)."""
@@ -129,7 +141,15 @@ class Session:
             self._bind_one(c, lambda name, value: self.state.update(**{name: value}))
         for c in light_controls():
             self._bind_one(c, lambda name, value: self.state.set_light(int(self.page.light_index), **{name: value}))
-        p.change("light_index")(lambda **_: None if self._echo else self._show_state())
+        p.change("light_index")(self._light_picked)
+
+    def _light_picked(self, **_: Any) -> None:
+        if self._echo:
+            return
+        self._show_state()
+        if self.overlay.probe is not None:        # the arrows show the light picked in the panel
+            self._show_vectors(self.overlay.probe)
+            self.push()
 
     def _bind_one(self, c: Control, apply) -> None:
         def changed(**_: Any) -> None:
@@ -169,6 +189,14 @@ class Session:
     def _show_view(self) -> None:
         with self.page:
             self.page.view_ready = True
+        self.detail.ask_still()       # a heavy mesh's first still frame, now that the loop runs
+
+    def drag_start(self) -> None:
+        """A slider's drag begins: a large mesh is drawn by its stand-in until it ends."""
+        self.detail.set_interacting(True)
+
+    def drag_end(self) -> None:
+        self.detail.set_interacting(False)
 
     # -- actions ---------------------------------------------------------------
     def on_click(self, event: Any = None) -> None:
@@ -180,8 +208,16 @@ class Session:
         size = event.get("size") or [w, h]
         x = float(event["position"]["x"]) * w / max(float(size[0]), 1.0)
         y_up = float(event["position"]["y"]) * h / max(float(size[1]), 1.0)
-        probe = probe_at(self.scene, x, h - 1 - y_up)
+        # a heavy mesh is picked on the full mesh (its own fit), never on its stand-in
+        probe = probe_at(self.scene, x, h - 1 - y_up, self.detail.full_mesh if self.detail.heavy else None)
         self.page.readout = "\n".join(readout_lines(probe, self.state))
+        self._show_vectors(probe)
+        self.push()
+
+    def _show_vectors(self, probe: dict | None) -> None:
+        """The arrows l, v, n, r (or h) at the picked point, of the light picked in the panel."""
+        self.overlay.show_vectors(probe, light=int(self.page.light_index or 0),
+                                  halfway=self.state.specular == "blinn")
 
     def add_light(self) -> None:
         if len(self.state.lights) < MAX_LIGHTS:
@@ -201,7 +237,9 @@ class Session:
 
     def set_mesh(self, mesh: CourseMesh, name: str) -> None:
         """Show `mesh` (kept only if the scene can draw it: else the previous model stays)."""
-        self.scene.set_mesh(mesh)
+        self.detail.set_mesh(mesh)
+        self.overlay.show_vectors(None)
+        self.page.readout = HINT
         self.mesh, self.mesh_name = mesh, name
         self.page.report = "\n".join(report_lines(mesh))
         self.page.mesh_name = name
@@ -216,16 +254,16 @@ class Session:
             self.upload_state(state_upload)
 
     def upload_mesh(self, upload: Any) -> None:
-        name, content = _upload_parts(upload)
+        name, content = files.upload_parts(upload)
         try:
-            self.set_mesh(files.read_upload(name, content), files.safe_name(name))
+            self.set_mesh(files.read_upload(name, content, self.max_upload), files.safe_name(name))
             self.page.error = ""
         except (files.UploadError, ValueError) as e:
             self.page.error = " ".join(str(e).split())
         self.page.mesh_upload = None
 
     def upload_state(self, upload: Any) -> None:
-        name, content = _upload_parts(upload)
+        name, content = files.upload_parts(upload)
         try:
             new = files.state_from_upload(name, content)
             self.state.update(**{k: getattr(new, k) for k in STATE_OPTIONS})
@@ -267,7 +305,7 @@ class Session:
                 with v3.VContainer(classes="pa-2"):
                     v3.VAlert(v_show="error", text=("error",), type="error", density="compact", id="error")
                     for c in controls():
-                        _control(c)
+                        _control(c, self.drag_start, self.drag_end)
                     html.Div("Lights", classes="text-subtitle-1 mt-2")
                     with v3.VRow(dense=True):
                         v3.VSelect(v_model=("light_index", 0), items=("light_items", []), density="compact",
@@ -275,7 +313,7 @@ class Session:
                         v3.VBtn("+", click=self.add_light, id="add_light", disabled=("n_lights >= 8",))
                         v3.VBtn("-", click=self.remove_light, id="remove_light", disabled=("n_lights <= 1",))
                     for c in light_controls():
-                        _control(c)
+                        _control(c, self.drag_start, self.drag_end)
                     html.Div("Files", classes="text-subtitle-1 mt-2")
                     v3.VFileInput(v_model=("mesh_upload", None), label="open a mesh", density="compact",
                                   id="mesh_upload", hide_details=True)
@@ -312,20 +350,23 @@ class Session:
                                  timeout=idle, **kwargs)
 
     def close(self) -> None:
+        self.detail.close()
+        self.overlay.clear()
         self.view.close()
 
 
-def _control(c: Control) -> None:
+def _control(c: Control, start: Any = None, end: Any = None) -> None:
+    """The page's control for `c`; a slider's drag calls `start` and `end` (the level of detail)."""
     o = c.option
     tip = o.tip()
     if c.widget == "slider":
         lo, hi = o.widget_range
         v3.VSlider(v_model_number=(c.key, o.default), min=lo, max=hi, step=o.step or 0.01, label=c.label,
-                   density="compact", hide_details=True, thumb_label=True, id=c.key, title=tip)
+                   density="compact", hide_details=True, thumb_label=True, id=c.key, title=tip, start=start, end=end)
     elif c.widget == "log":
         with v3.VRow(dense=True, classes="align-center"):
             v3.VSlider(v_model_number=(c.key + "_notch", 0), min=0, max=LOG_NOTCHES, step=1, label=c.label,
-                       density="compact", hide_details=True, id=c.key + "_notch", title=tip)
+                       density="compact", hide_details=True, id=c.key + "_notch", title=tip, start=start, end=end)
             v3.VTextField(v_model_number=(c.key, o.default), type="number", density="compact", hide_details=True,
                           style="max-width: 90px", id=c.key, title=tip)
     elif c.widget == "select":
@@ -339,18 +380,6 @@ def _control(c: Control) -> None:
                       id=c.key, title=tip)
 
 
-def _upload_parts(upload: Any) -> tuple[str, bytes | None]:
-    """(name, bytes) of what a file input sent (trame's ClientFile layout)."""
-    if isinstance(upload, list):
-        upload = upload[0] if upload else {}
-    if not isinstance(upload, dict):
-        return "upload", None
-    content = upload.get("content")
-    if isinstance(content, list):
-        content = b"".join(content)
-    return str(upload.get("name") or "upload"), bytes(content) if isinstance(content, (bytes, bytearray)) else None
-
-
 def main() -> int:
     """One session process: settings from the environment (see the docstring), the port on
     stdout (`PORT n`) once it serves."""
@@ -358,6 +387,7 @@ def main() -> int:
     path = settings.get("mesh")
     mesh = load_any(path) if path else None
     session = Session(mesh)
+    session.max_upload = int(settings.get("max_upload", files.MAX_UPLOAD))
     if path:
         session.mesh_name = session.page.mesh_name = os.path.basename(path)
     session.server.controller.on_server_ready.add(lambda **_: print(f"PORT {session.server.port}", flush=True))

@@ -1,0 +1,229 @@
+"""A session's level of detail and its view's mouse: `ViewDetail`, the window's budget in the page.
+
+As in the window (`qt/view/scene_view.py`, `qt/view/view_input.py`): a `render.lod.FrameBudget`
+learns from every frame the session's render window draws how long a frame takes here;
+`render.mesh_plan.plan_mesh` decides once per mesh how it is drawn.  A drag on the remote view
+(the orbit camera turned by `core.camera.orbit_turn`, as the window's) or on a slider is an
+interaction: the scene draws the mesh's stand-in (`ShadingScene.set_interacting`), and the
+end of it draws the full mesh.  A heavy mesh (even a still frame would miss the budget) is
+drawn by its stand-in always, and its full mesh's still frames come from
+`render.still_renderer.StillRenderer` (a thread of its own), handed to the server's event loop
+and shown pixel for pixel (`ShadingScene.show_still`).  No trame import here.
+"""
+from __future__ import annotations
+
+import asyncio
+import queue
+import time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkInteractionStyle import vtkInteractorStyleUser
+from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderWindowInteractor
+
+from meshio_course.mesh import CourseMesh
+
+from ..core.camera import orbit_turn, orbit_zoom
+from ..render.lod import FrameBudget
+from ..render.mesh_plan import MeshPlan, plan_mesh
+from ..render.scene import ShadingScene
+from ..render.still_renderer import StillRenderer
+
+__all__ = ["ViewDetail", "CLICK_SLOP", "TURN_DEGREES_PER_PIXEL", "ZOOM_PER_NOTCH"]
+
+CLICK_SLOP = 4                  # pixels a press may move and still be a click (the window's)
+TURN_DEGREES_PER_PIXEL = 0.4
+ZOOM_PER_NOTCH = 1.1
+
+
+class ViewDetail:
+    """The budget, the plan of the mesh on screen, the drags and the still frames of one scene.
+
+    `push()` is called whenever the picture changed outside a render the view asked for (a
+    turn, a still frame arriving); `budget` None learns one here.
+    """
+
+    def __init__(self, scene: ShadingScene, window: vtkRenderWindow, interactor: vtkRenderWindowInteractor,
+                 push: Callable[[], None], budget: FrameBudget | None = None) -> None:
+        self.scene, self.window, self.state = scene, window, scene.state
+        self.push = push
+        self.budget = budget if budget is not None else FrameBudget()
+        scene.lod_budget = self.budget
+        self.plan: MeshPlan | None = None
+        self._stills: StillRenderer | None = None
+        self._results: queue.Queue = queue.Queue()      # (token, image or None, message) from the still thread
+        self._token = 0
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._press: tuple[int, int] | None = None
+        self._last = (0, 0)
+        self.dragging = False
+        self._t0 = 0.0
+        self._tags = [(window, window.AddObserver(vtkCommand.StartEvent, self._frame_start)),
+                      (window, window.AddObserver(vtkCommand.EndEvent, self._frame_end))]
+        interactor.SetInteractorStyle(vtkInteractorStyleUser())     # the mouse is ours, as in the window
+        self.interactor = interactor
+        for event, handler in ((vtkCommand.LeftButtonPressEvent, self._down), (vtkCommand.MouseMoveEvent, self._move),
+                               (vtkCommand.LeftButtonReleaseEvent, self._up),
+                               (vtkCommand.MouseWheelForwardEvent, lambda *_: self.zoom(1 / ZOOM_PER_NOTCH)),
+                               (vtkCommand.MouseWheelBackwardEvent, lambda *_: self.zoom(ZOOM_PER_NOTCH))):
+            self._tags.append((interactor, interactor.AddObserver(event, handler)))
+        self._unsubscribe = self.state.subscribe(lambda changed: self.ask_still())
+
+    # -- the mesh ------------------------------------------------------------------------
+    def set_mesh(self, mesh: CourseMesh) -> MeshPlan:
+        """Plan `mesh` under the budget and show it (ValueError, the previous mesh kept, if it
+        cannot be drawn); a heavy one's still frames start here."""
+        plan = plan_mesh(mesh, self.state, self.budget)
+        self.scene.set_mesh(plan)
+        self.plan = plan
+        self._token += 1
+        if plan.heavy:
+            if self._stills is None:
+                self._stills = StillRenderer(self._done, self._failed)
+            self._stills.set_mesh(plan.full(), self._token)
+        self.ask_still()
+        return plan
+
+    @property
+    def heavy(self) -> bool:
+        return self.plan is not None and self.plan.heavy
+
+    @property
+    def full_mesh(self) -> CourseMesh | None:
+        """The mesh itself (never its stand-in)."""
+        return self.plan.mesh if self.plan is not None else None
+
+    # -- interaction ------------------------------------------------------------------------
+    def set_interacting(self, flag: bool) -> None:
+        """A drag starts (the stand-in) or ends (the full mesh; a heavy one's still frame)."""
+        if bool(flag) == self.scene.interacting:
+            return
+        self.scene.set_interacting(flag)
+        if not flag:
+            self.ask_still()
+        self.push()
+
+    def _position(self) -> tuple[int, int]:
+        x, y = self.interactor.GetEventPosition()
+        return int(x), int(y)
+
+    def _down(self, *_: Any) -> None:
+        self._press = self._last = self._position()
+
+    def _move(self, *_: Any) -> None:
+        if self._press is None:
+            return
+        x, y = self._position()
+        if not self.dragging and max(abs(x - self._press[0]), abs(y - self._press[1])) <= CLICK_SLOP:
+            return
+        if self.state.camera != "orbit":
+            return           # the course camera is fixed, as in the window
+        if not self.dragging:
+            self.dragging = True
+            self.set_interacting(True)
+        dx, dy = x - self._last[0], y - self._last[1]       # rows count from the bottom here
+        self._last = (x, y)
+        self.turn(-TURN_DEGREES_PER_PIXEL * dx, -TURN_DEGREES_PER_PIXEL * dy)
+
+    def _up(self, *_: Any) -> None:
+        self._press = None
+        if self.dragging:
+            self.dragging = False
+            self.set_interacting(False)
+
+    @property
+    def orbit_eye(self) -> np.ndarray:
+        eye = self.scene.orbit_eye
+        return np.array(self.state.camera_position if eye is None else eye, dtype=np.float64)
+
+    def turn(self, d_azimuth: float, d_elevation: float) -> None:
+        self.scene.set_orbit_eye(orbit_turn(self.orbit_eye, d_azimuth, d_elevation))
+        self.ask_still()
+        self.push()
+
+    def zoom(self, factor: float) -> None:
+        """Nearer (factor < 1) or farther, as the window's wheel (orbit camera only)."""
+        if self.state.camera != "orbit":
+            return
+        radius = float(np.linalg.norm(self.scene.model_corners(), axis=1).max())
+        eye = self.orbit_eye
+        self.scene.set_orbit_eye(orbit_zoom(eye, factor, 1.05 * radius, 10.0 * max(float(np.linalg.norm(eye)),
+                                                                                   radius)))
+        self.ask_still()
+        self.push()
+
+    # -- the budget -----------------------------------------------------------------------------
+    def _frame_start(self, *_: Any) -> None:
+        self._t0 = time.perf_counter()
+
+    def _frame_end(self, *_: Any) -> None:
+        seconds = time.perf_counter() - self._t0
+        w, h = self.window.GetSize()
+        # what the rasterizer drew and what that took: culling is not a cost of the triangles
+        self.budget.record(self.scene.triangles_drawn, seconds - self.scene.cull_seconds, w * h)
+        self.scene.refresh_lod()            # while interacting: the stand-in follows the budget
+
+    # -- still frames of a heavy mesh ---------------------------------------------------------
+    def ask_still(self) -> None:
+        """The picture changed: ask for the heavy mesh's still frame of it (none while dragging)."""
+        if not self.heavy or self._stills is None:
+            return
+        try:
+            self._loop = asyncio.get_running_loop()
+        except RuntimeError:
+            pass
+        self._token += 1
+        if self.scene.interacting:
+            self._stills.cancel(self)
+            return
+        self._stills.request(self, self._token, self.state, self.scene.viewport_size, self.scene.orbit_eye)
+
+    def _done(self, key: object, token: int, image: np.ndarray) -> None:      # in the still thread
+        self._results.put((token, image, ""))
+        self._wake()
+
+    def _failed(self, key: object, token: object, message: str) -> None:      # in the still thread
+        self._results.put((token, None, message))
+        self._wake()
+
+    def _wake(self) -> None:
+        loop = self._loop
+        if loop is not None and not loop.is_closed():
+            loop.call_soon_threadsafe(self.deliver)
+
+    def deliver(self) -> bool:
+        """Show the still frames that arrived (the latest asked for only); True if one was shown."""
+        shown = False
+        while True:
+            try:
+                token, image, _message = self._results.get_nowait()
+            except queue.Empty:
+                break
+            if image is not None and token == self._token and not self.scene.interacting:
+                self.scene.show_still(image)
+                shown = True
+        if shown:
+            self.push()
+        return shown
+
+    def wait_still(self, timeout: float = 60.0) -> bool:
+        """Block until the still frame asked for last is shown (tests, benchmarks)."""
+        end = time.monotonic() + timeout
+        while not self.scene.still_shown and time.monotonic() < end:
+            try:
+                self._results.put(self._results.get(timeout=max(end - time.monotonic(), 0.01)))
+            except queue.Empty:
+                break
+            self.deliver()
+        return self.scene.still_shown
+
+    def close(self) -> None:
+        self._unsubscribe()
+        for obj, tag in self._tags:
+            obj.RemoveObserver(tag)
+        self._tags = []
+        if self._stills is not None:
+            self._stills.close()
+            self._stills = None
