@@ -131,10 +131,10 @@ def test_uploads_a_good_mesh_and_keeps_it_on_a_bad_one(browser, web_server, tmp_
     assert np.abs(canvas_pixels(browser).astype(int) - triangle).max() <= 8
 
 
-def test_a_click_on_the_teapot_shows_the_readout(browser, web_server):
+def test_a_click_on_the_teapot_shows_the_readout_and_the_arrows(browser, web_server):
     from selenium.webdriver.common.action_chains import ActionChains
     _open_tab(browser, web_server.url)
-    drawn_canvas(browser)
+    before = drawn_canvas(browser)
     assert page_value(browser, "readout").startswith("Click the surface")
     view = browser.find_element("css selector", ".v-main canvas")
     ActionChains(browser).move_to_element(view).click().perform()        # the middle of the teapot
@@ -142,3 +142,10 @@ def test_a_click_on_the_teapot_shows_the_readout(browser, web_server):
                     what="the readout")
     assert "light 0: l = (" in text and "\n  r = (" in text and "\nI = (" in text
     assert "p = (" in browser.find_element("id", "readout").text
+    # the arrows l, v, n, r at the picked point: the canvas changed there, and only around it
+    after = new_frame(browser, before)
+    h, w = after.shape[:2]
+    ys, xs = np.nonzero(np.abs(after.astype(int) - before).max(axis=2) > 24)
+    assert len(xs) > 200
+    distance = np.hypot(xs - w / 2, ys - h / 2)
+    assert distance.min() < 10 and distance.max() < 0.35 * h
