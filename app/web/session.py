@@ -80,6 +80,7 @@ class Session:
         self.detail.set_mesh(self.mesh)
         self.overlay = Overlay(self.scene.renderer)      # the picked point's arrows
         self._echo = False          # True while the page is being set from the state
+        self._written: dict[str, Any] = {}      # each control's key: what the state last showed there
         self.max_upload = files.MAX_UPLOAD      # bytes of one uploaded mesh
         self._bind()
         self.ui = self.build_page()
@@ -104,9 +105,14 @@ class Session:
             self.page.readout = HINT
         self._show_state()
 
-    def _show_state(self) -> None:
-        """Every control shown as the state says (without echoing back into the state)."""
+    def _show_state(self, force: bool = False) -> None:
+        """Every control shown as the state says (without echoing back into the state): the
+        keys whose value the state changed since they were last shown, or all with `force`.
+        A key the state did not change keeps what the page sent, so that of several keys that
+        came in one update, each still reaches its change callback."""
         self._echo = True
+        if force:
+            self._written.clear()
         try:
             with self.page:
                 for c in controls():
@@ -118,9 +124,14 @@ class Session:
         self.push()
 
     def _show(self, c: Control, value: Any) -> None:
-        self.page[c.key] = to_page(c.option, value)
+        self._put(c.key, to_page(c.option, value))
         if c.widget == "log":
-            self.page[c.key + "_notch"] = log_position(c.option, value)
+            self._put(c.key + "_notch", log_position(c.option, value))
+
+    def _put(self, key: str, value: Any) -> None:
+        if key not in self._written or self._written[key] != value:
+            self.page[key] = value
+            self._written[key] = value
 
     def _show_light(self) -> None:
         lights = self.state.lights
@@ -173,7 +184,7 @@ class Session:
         except ShadingStateError as e:
             self.page.error = str(e)
             if c.widget != "text":      # a text being typed stays; any other control goes back
-                self._show_state()
+                self._show_state(force=True)
 
     def push(self) -> None:
         """Send a new frame of the scene to the browser."""
