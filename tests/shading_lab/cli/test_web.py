@@ -51,6 +51,8 @@ def test_nothing_but_the_web_command_imports_trame():
     (["/nonexistent/mesh.obj"], "/nonexistent/mesh.obj"),
     (["--port", "70000"], "--port"),
     (["--idle", "0"], "--idle"),
+    (["--max-upload", "0"], "--max-upload"),
+    (["--max-upload", "nan"], "--max-upload"),
 ])
 def test_bad_input_is_one_line_and_exit_2(args, says):
     r = _run(*args)

@@ -15,7 +15,7 @@ from meshio_course.resources import TEAPOT
 from shading_lab.core.state import ShadingState
 from shading_lab.render.headless import render_image
 
-from .conftest import ENV, canvas_pixels, drawn_canvas, new_frame, page_value, set_page_value, wait_for
+from .conftest import ENV, WebServer, canvas_pixels, drawn_canvas, new_frame, page_value, set_page_value, wait_for
 
 pytestmark = pytest.mark.slow
 
@@ -149,3 +149,22 @@ def test_a_click_on_the_teapot_shows_the_readout_and_the_arrows(browser, web_ser
     assert len(xs) > 200
     distance = np.hypot(xs - w / 2, ys - h / 2)
     assert distance.min() < 10 and distance.max() < 0.35 * h
+
+
+def test_an_upload_over_the_limit_is_one_line_in_the_page_and_the_model_stays(browser, tmp_path):
+    server = WebServer("--max-upload", "0.01")          # 10,485 bytes
+    try:
+        _open_tab(browser, server.url)
+        before = drawn_canvas(browser)
+        big = tmp_path / "big.obj"
+        big.write_bytes(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n" + b"# padding\n" * 1200)   # a good mesh, 12 KB
+        browser.find_element("id", "mesh_upload").send_keys(str(big))
+        error = wait_for(lambda: page_value(browser, "error") or None, 60, what="the upload's error")
+        assert error == f"big.obj: {big.stat().st_size:,} bytes is over the limit of 10,485 bytes"
+        assert wait_for(lambda: browser.find_element("id", "error").text or None, 30) == error
+        assert page_value(browser, "mesh_name") == "teapot.course"               # the previous model stays
+        assert "Box length in x-direction: 182.723" in browser.find_element("id", "report").text
+        assert np.abs(canvas_pixels(browser).astype(int) - before).max() <= 8
+    finally:
+        code, _ = server.stop()
+    assert code == 130
