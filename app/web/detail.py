@@ -42,13 +42,18 @@ class ViewDetail:
     """The budget, the plan of the mesh on screen, the drags and the still frames of one scene.
 
     `push()` is called whenever the picture changed outside a render the view asked for (a
-    turn, a still frame arriving); `budget` None learns one here.
+    turn, a still frame arriving); `budget` None learns one here.  `after_sent(fn)` calls `fn`
+    once the frame pushed last has gone to the browser (default: at once): a heavy mesh's still
+    frame is asked for only then, as the window draws the stand-in's frame before it asks for
+    one, for the still frame's thread would slow that frame down.  The host calls `refresh()`
+    after each change of the state.
     """
 
     def __init__(self, scene: ShadingScene, window: vtkRenderWindow, interactor: vtkRenderWindowInteractor,
                  push: Callable[[], None], budget: FrameBudget | None = None) -> None:
         self.scene, self.window, self.state = scene, window, scene.state
         self.push = push
+        self.after_sent: Callable[[Callable[[], None]], None] = lambda fn: fn()
         self.budget = budget if budget is not None else FrameBudget()
         scene.lod_budget = self.budget
         self.plan: MeshPlan | None = None
@@ -69,7 +74,6 @@ class ViewDetail:
                                (vtkCommand.MouseWheelForwardEvent, lambda *_: self.zoom(1 / ZOOM_PER_NOTCH)),
                                (vtkCommand.MouseWheelBackwardEvent, lambda *_: self.zoom(ZOOM_PER_NOTCH))):
             self._tags.append((interactor, interactor.AddObserver(event, handler)))
-        self._unsubscribe = self.state.subscribe(lambda changed: self.ask_still())
 
     # -- the mesh ------------------------------------------------------------------------
     def set_mesh(self, mesh: CourseMesh) -> MeshPlan:
@@ -101,9 +105,7 @@ class ViewDetail:
         if bool(flag) == self.scene.interacting:
             return
         self.scene.set_interacting(flag)
-        if not flag:
-            self.ask_still()
-        self.push()
+        self.refresh()
 
     def _position(self) -> tuple[int, int]:
         x, y = self.interactor.GetEventPosition()
@@ -140,8 +142,7 @@ class ViewDetail:
 
     def turn(self, d_azimuth: float, d_elevation: float) -> None:
         self.scene.set_orbit_eye(orbit_turn(self.orbit_eye, d_azimuth, d_elevation))
-        self.ask_still()
-        self.push()
+        self.refresh()
 
     def zoom(self, factor: float) -> None:
         """Nearer (factor < 1) or farther, as the window's wheel (orbit camera only)."""
@@ -151,8 +152,7 @@ class ViewDetail:
         eye = self.orbit_eye
         self.scene.set_orbit_eye(orbit_zoom(eye, factor, 1.05 * radius, 10.0 * max(float(np.linalg.norm(eye)),
                                                                                    radius)))
-        self.ask_still()
-        self.push()
+        self.refresh()
 
     # -- the budget -----------------------------------------------------------------------------
     def _frame_start(self, *_: Any) -> None:
@@ -166,6 +166,11 @@ class ViewDetail:
         self.scene.refresh_lod()            # while interacting: the stand-in follows the budget
 
     # -- still frames of a heavy mesh ---------------------------------------------------------
+    def refresh(self) -> None:
+        """The picture changed: push its frame, then ask for a heavy mesh's still frame."""
+        self.push()
+        self.after_sent(self.ask_still)
+
     def ask_still(self) -> None:
         """The picture changed: ask for the heavy mesh's still frame of it (none while dragging)."""
         if not self.heavy or self._stills is None:
@@ -220,7 +225,6 @@ class ViewDetail:
         return self.scene.still_shown
 
     def close(self) -> None:
-        self._unsubscribe()
         for obj, tag in self._tags:
             obj.RemoveObserver(tag)
         self._tags = []

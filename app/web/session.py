@@ -6,8 +6,9 @@ state keys and the ShadingState.  The scene is the render layer's `ShadingScene`
 offscreen window (EGL), and trame-vtk's remote view sends its frames to the browser: the
 project's own light loop draws every pixel.  The view's mouse and the level of detail (a
 stand-in while a drag lasts, the exact still frame after) are `detail.ViewDetail`'s; a click
-shows the readout and the picked point's arrows (the render layer's `Overlay`, as the window).  `Session.start` serves it (a blocking call);
-`python -m shading_lab.web.session` is one session process of `shading-lab web` (launcher.py),
+shows the readout and the picked point's arrows (the render layer's `Overlay`, as the window);
+frames go out once encoded (`delivery.FrameDelivery`).  `Session.start` serves it (a blocking
+call); `python -m shading_lab.web.session` is one session process of `shading-lab web` (launcher.py),
 which reads its settings from the environment variable SHADING_LAB_WEB_SESSION (JSON: mesh,
 host, idle, max_upload), so that trame's own argument parser sees no option of ours.
 """
@@ -39,6 +40,7 @@ from ..render.headless import HeadlessView
 from ..render.lod import FrameBudget
 from ..render.overlays import Overlay
 from . import files
+from .delivery import FrameDelivery
 from .detail import ViewDetail
 from .panel import (
     LOG_NOTCHES,
@@ -76,7 +78,9 @@ class Session:
         self.interactor.EnableRenderOff()
         self.scene.renderer.AddObserver(vtkCommand.StartEvent, self._follow_size, 10.0)
         self._remote: Any = None
+        self.delivery = FrameDelivery(self.server, self.window)
         self.detail = ViewDetail(self.scene, self.window, self.interactor, self.push, budget)
+        self.detail.after_sent = self.delivery.after_sent
         self.detail.set_mesh(self.mesh)
         self.overlay = Overlay(self.scene.renderer)      # the picked point's arrows
         self._echo = False          # True while the page is being set from the state
@@ -103,7 +107,8 @@ class Session:
         if self.overlay.probe is not None:        # the arrows and the readout belong to the old state
             self.overlay.show_vectors(None)
             self.page.readout = HINT
-        self._show_state()
+        self._show_state()                      # the new frame first (a heavy mesh's stand-in), then
+        self.detail.after_sent(self.detail.ask_still)       # its still frame, once that frame has gone
 
     def _show_state(self, force: bool = False) -> None:
         """Every control shown as the state says (without echoing back into the state): the
@@ -190,6 +195,7 @@ class Session:
         """Send a new frame of the scene to the browser."""
         if self._remote is not None:
             self._remote.update()
+            self.delivery.pushed()          # sent once encoded, not half a second later
 
     def _mounted(self, **_: Any) -> None:
         """The page is up: mount the remote view once its layout has settled.  A remote view

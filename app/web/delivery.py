@@ -1,0 +1,75 @@
+"""The remote view's frames sent as soon as VTK has encoded them: `FrameDelivery`.
+
+trame-vtk's image delivery renders a frame and hands it to VTK's encoder thread
+(vtkWebApplication); when the JPEG is not ready at once it looks again once, half a second
+later (`delta_stale_time_before_render`), and a frame still not ready then is only sent with the
+next change.  So every change would show half a second late, or one change late.  After each
+push this module looks again every POLL seconds, on the server's event loop, until the frame has
+gone (a look costs no render: the encoded picture is taken if it is there), for at most LOOKS
+looks; `after_sent` runs what must wait for that (a heavy mesh's still frame is asked for then).
+The names it uses are the delivery protocol's public ones.  No trame import here.
+"""
+from __future__ import annotations
+
+import asyncio
+from collections.abc import Callable
+from typing import Any
+
+__all__ = ["FrameDelivery", "POLL", "LOOKS"]
+
+POLL = 0.005        # seconds between two looks for the encoded frame
+LOOKS = 400         # looks at most (two seconds)
+
+
+class FrameDelivery:
+    """Follows the pushes of one render window's remote view (`server`: the trame server)."""
+
+    def __init__(self, server: Any, window: Any) -> None:
+        self.server, self.window = server, window
+        self._protocol: Any = None
+        self._looking = False
+        self._then: list[Callable[[], None]] = []        # to call once the frame has gone
+
+    def _delivery(self) -> Any:
+        if self._protocol is None:
+            protocol = getattr(self.server, "protocol", None)
+            for p in protocol.getLinkProtocols() if protocol is not None else ():
+                if hasattr(p, "push_render") and hasattr(p, "last_stale_time"):
+                    self._protocol = p
+        return self._protocol
+
+    def pushed(self) -> None:
+        """A frame was just pushed: follow it until it has been sent."""
+        if self._looking:
+            return
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:
+            return            # not serving (a test of the session alone)
+        self._looking = True
+        loop.call_later(POLL, self._look, loop, 0)
+
+    def after_sent(self, fn: Callable[[], None]) -> None:
+        """Call `fn` once the frame pushed last has gone (at once when none is being followed)."""
+        if self._looking:
+            self._then.append(fn)
+        else:
+            fn()
+
+    def _done(self) -> None:
+        self._looking = False
+        then, self._then = self._then, []
+        for fn in then:
+            fn()
+
+    def _look(self, loop: asyncio.AbstractEventLoop, looks: int) -> None:
+        d = self._delivery()
+        view = str(d.get_global_id(self.window)) if d is not None else ""
+        if d is None or view not in d.tracking_views or not d.last_stale_time.get(view, 0):
+            self._done()                      # sent (or no page shows this view)
+            return
+        d.push_render(view)                   # no render: the encoded frame, if it is ready
+        if looks + 1 >= LOOKS:
+            self._done()
+            return
+        loop.call_later(POLL, self._look, loop, looks + 1)
