@@ -65,7 +65,8 @@ class ViewDetail:
         self._last = (0, 0)
         self.dragging = False
         self._t0 = 0.0
-        self._tags = [(window, window.AddObserver(vtkCommand.StartEvent, self._frame_start)),
+        self._tags: list[tuple[Any, int]] = [
+            (window, window.AddObserver(vtkCommand.StartEvent, self._frame_start)),
                       (window, window.AddObserver(vtkCommand.EndEvent, self._frame_end))]
         interactor.SetInteractorStyle(vtkInteractorStyleUser())     # the mouse is ours, as in the window
         self.interactor = interactor
