@@ -67,7 +67,7 @@ class ViewDetail:
         self._t0 = 0.0
         self._tags: list[tuple[Any, int]] = [
             (window, window.AddObserver(vtkCommand.StartEvent, self._frame_start)),
-                      (window, window.AddObserver(vtkCommand.EndEvent, self._frame_end))]
+            (window, window.AddObserver(vtkCommand.EndEvent, self._frame_end))]
         interactor.SetInteractorStyle(vtkInteractorStyleUser())     # the mouse is ours, as in the window
         self.interactor = interactor
         for event, handler in ((vtkCommand.LeftButtonPressEvent, self._down), (vtkCommand.MouseMoveEvent, self._move),
