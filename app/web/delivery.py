@@ -36,10 +36,14 @@ class FrameDelivery:
             for p in protocol.getLinkProtocols() if protocol is not None else ():
                 if hasattr(p, "push_render") and hasattr(p, "last_stale_time"):
                     self._protocol = p
+                    # the pushes the delivery makes itself (the end of a drag on the view) too
+                    for event in ("UpdateEvent", "EndInteractionEvent"):
+                        p.app.AddObserver(event, lambda *_: self.pushed())
         return self._protocol
 
     def pushed(self) -> None:
         """A frame was just pushed: follow it until it has been sent."""
+        self._delivery()
         if self._looking:
             return
         try:
