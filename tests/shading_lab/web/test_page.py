@@ -168,3 +168,34 @@ def test_an_upload_over_the_limit_is_one_line_in_the_page_and_the_model_stays(br
     finally:
         code, _ = server.stop()
     assert code == 130
+
+
+def test_a_drag_in_the_orbit_camera_turns_the_model_as_the_window_does(browser, web_server):
+    from selenium.webdriver.common.action_chains import ActionChains
+    _open_tab(browser, web_server.url)
+    course = drawn_canvas(browser)
+    set_page_value(browser, "s_camera", "orbit")
+    orbit = new_frame(browser, course)
+    h, w = orbit.shape[:2]
+    view = browser.find_element("css selector", ".v-main canvas")
+    ActionChains(browser).move_to_element(view).click_and_hold().move_by_offset(60, 0) \
+        .move_by_offset(60, 0).release().perform()
+    before = _silhouette(orbit)
+
+    def turned_frame():     # not only the frames of the drag (JPEG at the interactive quality): another outline
+        img = canvas_pixels(browser)
+        return img if img.shape == orbit.shape and (_silhouette(img) != before).mean() > 0.01 else None
+    turned = wait_for(turned_frame, 60, 0.2, "the turned teapot")
+    # the eye turned about +y by 0.4 degrees a pixel (the window's rate): of the orbit camera's
+    # pictures from eyes turned 0 to 80 degrees, the one from about 48 is what the page shows
+    from shading_lab.core.camera import orbit_turn
+    teapot, shown = read(TEAPOT), _silhouette(turned)
+
+    def mismatch(degrees: float) -> float:
+        eye = orbit_turn(ShadingState().camera_position, -degrees, 0.0)
+        picture = render_image(teapot, ShadingState(camera="orbit"), (w, h), orbit_eye=eye)
+        return float((shown != _silhouette(picture)).mean())
+    angles = list(range(0, 81, 8))
+    errors = [mismatch(a) for a in angles]
+    best = angles[int(np.argmin(errors))]
+    assert abs(best - 48) <= 8 and min(errors) < 0.03, list(zip(angles, errors))
