@@ -64,6 +64,7 @@ class ViewDetail:
         self._press: tuple[int, int] | None = None
         self._last = (0, 0)
         self.dragging = False
+        self.dragged = False        # the last press and release was a drag, not a click
         self._t0 = 0.0
         self._tags: list[tuple[Any, int]] = [
             (window, window.AddObserver(vtkCommand.StartEvent, self._frame_start)),
@@ -114,6 +115,7 @@ class ViewDetail:
 
     def _down(self, *_: Any) -> None:
         self._press = self._last = self._position()
+        self.dragged = False
 
     def _move(self, *_: Any) -> None:
         if self._press is None:
@@ -134,6 +136,7 @@ class ViewDetail:
         self._press = None
         if self.dragging:
             self.dragging = False
+            self.dragged = True
             self.set_interacting(False)
 
     @property

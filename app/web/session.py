@@ -219,8 +219,8 @@ class Session:
     def on_click(self, event: Any = None) -> None:
         """A click on the view: the readout of the pixel clicked (the event's position counts
         rows from the bottom, in the view's pixels)."""
-        if not isinstance(event, dict) or "position" not in event:
-            return
+        if not isinstance(event, dict) or "position" not in event or self.detail.dragged:
+            return              # the view sends a click at the end of a drag too: no pick then
         w, h = self.scene.viewport_size
         size = event.get("size") or [w, h]
         x = float(event["position"]["x"]) * w / max(float(size[0]), 1.0)

@@ -199,3 +199,4 @@ def test_a_drag_in_the_orbit_camera_turns_the_model_as_the_window_does(browser, 
     errors = [mismatch(a) for a in angles]
     best = angles[int(np.argmin(errors))]
     assert abs(best - 48) <= 8 and min(errors) < 0.03, list(zip(angles, errors))
+    assert page_value(browser, "readout").startswith("Click the surface")     # a drag is no click
