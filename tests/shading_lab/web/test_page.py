@@ -15,7 +15,7 @@ from meshio_course.resources import TEAPOT
 from shading_lab.core.state import ShadingState
 from shading_lab.render.headless import render_image
 
-from .conftest import ENV, canvas_pixels, drawn_canvas, new_frame, page_value, set_page_value, wait_for
+from .conftest import ENV, WebServer, canvas_pixels, drawn_canvas, new_frame, page_value, set_page_value, wait_for
 
 pytestmark = pytest.mark.slow
 
@@ -131,10 +131,10 @@ def test_uploads_a_good_mesh_and_keeps_it_on_a_bad_one(browser, web_server, tmp_
     assert np.abs(canvas_pixels(browser).astype(int) - triangle).max() <= 8
 
 
-def test_a_click_on_the_teapot_shows_the_readout(browser, web_server):
+def test_a_click_on_the_teapot_shows_the_readout_and_the_arrows(browser, web_server):
     from selenium.webdriver.common.action_chains import ActionChains
     _open_tab(browser, web_server.url)
-    drawn_canvas(browser)
+    before = drawn_canvas(browser)
     assert page_value(browser, "readout").startswith("Click the surface")
     view = browser.find_element("css selector", ".v-main canvas")
     ActionChains(browser).move_to_element(view).click().perform()        # the middle of the teapot
@@ -142,3 +142,61 @@ def test_a_click_on_the_teapot_shows_the_readout(browser, web_server):
                     what="the readout")
     assert "light 0: l = (" in text and "\n  r = (" in text and "\nI = (" in text
     assert "p = (" in browser.find_element("id", "readout").text
+    # the arrows l, v, n, r at the picked point: the canvas changed there, and only around it
+    after = new_frame(browser, before)
+    h, w = after.shape[:2]
+    ys, xs = np.nonzero(np.abs(after.astype(int) - before).max(axis=2) > 24)
+    assert len(xs) > 200
+    distance = np.hypot(xs - w / 2, ys - h / 2)
+    assert distance.min() < 10 and distance.max() < 0.35 * h
+
+
+def test_an_upload_over_the_limit_is_one_line_in_the_page_and_the_model_stays(browser, tmp_path):
+    server = WebServer("--max-upload", "0.01")          # 10,485 bytes
+    try:
+        _open_tab(browser, server.url)
+        before = drawn_canvas(browser)
+        big = tmp_path / "big.obj"
+        big.write_bytes(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n" + b"# padding\n" * 1200)   # a good mesh, 12 KB
+        browser.find_element("id", "mesh_upload").send_keys(str(big))
+        error = wait_for(lambda: page_value(browser, "error") or None, 60, what="the upload's error")
+        assert error == f"big.obj: {big.stat().st_size:,} bytes is over the limit of 10,485 bytes"
+        assert wait_for(lambda: browser.find_element("id", "error").text or None, 30) == error
+        assert page_value(browser, "mesh_name") == "teapot.course"               # the previous model stays
+        assert "Box length in x-direction: 182.723" in browser.find_element("id", "report").text
+        assert np.abs(canvas_pixels(browser).astype(int) - before).max() <= 8
+    finally:
+        code, _ = server.stop()
+    assert code == 130
+
+
+def test_a_drag_in_the_orbit_camera_turns_the_model_as_the_window_does(browser, web_server):
+    from selenium.webdriver.common.action_chains import ActionChains
+    _open_tab(browser, web_server.url)
+    course = drawn_canvas(browser)
+    set_page_value(browser, "s_camera", "orbit")
+    orbit = new_frame(browser, course)
+    h, w = orbit.shape[:2]
+    view = browser.find_element("css selector", ".v-main canvas")
+    ActionChains(browser).move_to_element(view).click_and_hold().move_by_offset(60, 0) \
+        .move_by_offset(60, 0).release().perform()
+    before = _silhouette(orbit)
+
+    def turned_frame():     # not only the frames of the drag (JPEG at the interactive quality): another outline
+        img = canvas_pixels(browser)
+        return img if img.shape == orbit.shape and (_silhouette(img) != before).mean() > 0.01 else None
+    turned = wait_for(turned_frame, 60, 0.2, "the turned teapot")
+    # the eye turned about +y by 0.4 degrees a pixel (the window's rate): of the orbit camera's
+    # pictures from eyes turned 0 to 80 degrees, the one from about 48 is what the page shows
+    from shading_lab.core.camera import orbit_turn
+    teapot, shown = read(TEAPOT), _silhouette(turned)
+
+    def mismatch(degrees: float) -> float:
+        eye = orbit_turn(ShadingState().camera_position, -degrees, 0.0)
+        picture = render_image(teapot, ShadingState(camera="orbit"), (w, h), orbit_eye=eye)
+        return float((shown != _silhouette(picture)).mean())
+    angles = list(range(0, 81, 8))
+    errors = [mismatch(a) for a in angles]
+    best = angles[int(np.argmin(errors))]
+    assert abs(best - 48) <= 8 and min(errors) < 0.03, list(zip(angles, errors))
+    assert page_value(browser, "readout").startswith("Click the surface")     # a drag is no click
