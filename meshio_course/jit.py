@@ -3,10 +3,12 @@
 numba keeps what a `cache=True` function compiles beside its source, in `__pycache__` inside
 site-packages, where `pip uninstall` leaves it behind (some twenty files).  `njit` here is
 numba's, but it points that cache at `CACHE_DIR`: the user's cache folder (platformdirs;
-`~/.cache/shading-lab/numba` on Linux), one subfolder per installed copy of the source, so two
-environments never share a stale kernel.  A `NUMBA_CACHE_DIR` the user set wins.  Other
+`~/.cache/shading-lab/numba/<numba's version>` on Linux), one subfolder per installed copy of
+the source, so two environments never share a stale kernel.  A `NUMBA_CACHE_DIR` the user set wins.  Other
 libraries' numba functions are cached where numba puts them: the folder is numba's setting
-only while one of ours is decorated (at import, in one thread).
+only while one of ours is decorated (at import, in one thread).  Where platformdirs is missing
+(ParaView's Python with Debian's python3-numba, say), the folder is XDG's: `$XDG_CACHE_HOME`,
+else `~/.cache`.
 """
 from __future__ import annotations
 
@@ -16,11 +18,20 @@ from collections.abc import Callable, Iterator
 from typing import Any
 
 import numba
-from platformdirs import user_cache_dir
+
+try:
+    from platformdirs import user_cache_dir
+except ImportError:                        # XDG's rule, which platformdirs follows on Linux
+    def user_cache_dir(appname: str, appauthor: bool = False) -> str:
+        root = os.environ.get("XDG_CACHE_HOME", "").strip() or os.path.expanduser("~/.cache")
+        return os.path.join(root, appname)
 
 __all__ = ["njit", "CACHE_DIR"]
 
-CACHE_DIR = os.path.join(user_cache_dir("shading-lab", appauthor=False), "numba")
+# one folder per numba version: numba keeps one index per function and drops an index another
+# version wrote, so two environments over one checkout (a venv's numba, Debian's in ParaView's
+# Python) would otherwise compile anew each time the other had run
+CACHE_DIR = os.path.join(user_cache_dir("shading-lab", appauthor=False), "numba", numba.__version__)
 # numba's settings (NUMBA_* read at import); set at run time, which its stubs do not say
 _config: Any = numba.config
 
