@@ -1,7 +1,11 @@
 """What the processes reading one file together need of each other: `Group`, the two
 collective operations (every process gathers a small object from each, `allgather`; every
 process sends an array to each, `alltoall`), and `in_threads`, a group of N simulated
-processes in one process (threads), for tests and for reasoning about N ranks on one machine.
+processes in one process (threads), for tests and for reasoning about N ranks on one machine;
+and `partners`, the order in which a process exchanges with each other one in an alltoall made
+of pairwise sends and receives (a round-robin schedule: in each round every process has one
+partner, so all pairs of a round exchange at once and an alltoall takes N - 1 rounds for N
+even, N for N odd).
 
 ParaView's implementation over its vtkMultiProcessController is
 `meshio_course.paraview.collective`; any other (mpi4py, say) needs only these two calls.
@@ -14,7 +18,7 @@ from typing import Any, Protocol, TypeVar
 
 import numpy as np
 
-__all__ = ["Group", "in_threads"]
+__all__ = ["Group", "in_threads", "partners"]
 
 T = TypeVar("T")
 
@@ -31,8 +35,30 @@ class Group(Protocol):
 
     def alltoall(self, arrays: list[np.ndarray]) -> list[np.ndarray]:
         """Send arrays[d] (one dtype for all, any shape) to each process d; the arrays each
-        process sent here, in rank order, flat, in that dtype."""
+        process sent here, in rank order, flat, in that dtype (the one sent to itself may be
+        a view of arrays[rank])."""
         ...
+
+
+def partners(rank: int, size: int) -> list[int]:
+    """The other processes in the order process `rank` of `size` exchanges with them.
+
+    The circle method of a round-robin tournament: for odd `size`, in round k (0 <= k < size)
+    the partner of r is (k - r) mod size, and r sits the round out where that is r itself;
+    for even `size`, the schedule of the first size - 1 processes, where the one that would
+    sit out meets the last process instead.  Each round is a matching (if a meets b, b meets
+    a), and every pair meets once."""
+    odd = size if size % 2 else size - 1
+    if rank == odd:                             # the last of an even group: each round's sitter
+        return [k * (odd + 1) // 2 % odd for k in range(odd)]
+    out = []
+    for k in range(odd):
+        p = (k - rank) % odd
+        if p != rank:
+            out.append(p)
+        elif odd != size:
+            out.append(odd)
+    return out
 
 
 class _Threads:

@@ -1,8 +1,10 @@
 """The processes of a ParaView run (pvbatch or pvserver under MPI) as a
 `meshio_course.course.collective.Group`, over VTK's global vtkMultiProcessController:
 `allgather` of small picklable objects (AllGatherV of their pickled bytes) and `alltoall` of
-arrays (Send and Receive, pair by pair in one global order, so no two processes wait on each
-other: process i < j sends to j, then receives from j; j receives first).
+arrays (Send and Receive pair by pair, in the round-robin order of
+`meshio_course.course.collective.partners`: in each round every process has one partner, all
+pairs of a round exchange at once, N - 1 rounds for N even; within a pair the lower rank sends
+first, so no two processes wait on each other).
 
 `group_for(piece, pieces)` is the group where the pipeline's piece request matches the
 controller (piece k of N in process k of N), else None (then each process reads alone).
@@ -16,6 +18,8 @@ import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR, vtkIdTypeArray, vtkUnsignedCharArray
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
+
+from ..course.collective import partners
 
 __all__ = ["ControllerGroup", "group_for"]
 
@@ -51,10 +55,8 @@ class ControllerGroup:
     def alltoall(self, arrays: list[np.ndarray]) -> list[np.ndarray]:
         dtype = np.result_type(*arrays) if arrays else np.dtype(np.float64)
         out: list[np.ndarray] = [np.zeros(0, dtype)] * self.size
-        out[self.rank] = np.array(arrays[self.rank], dtype=dtype).reshape(-1)
-        for other in range(self.size):
-            if other == self.rank:
-                continue
+        out[self.rank] = np.asarray(arrays[self.rank], dtype=dtype).reshape(-1)     # no copy where none is needed
+        for other in partners(self.rank, self.size):
             first_send = self.rank < other
             for step in (0, 1):
                 if (step == 0) == first_send:
@@ -63,7 +65,7 @@ class ControllerGroup:
                     got = vtkUnsignedCharArray()
                     self.controller.Receive(got, other, _TAG)
                     raw = vtk_to_numpy(got) if got.GetNumberOfTuples() else np.zeros(0, np.uint8)
-                    out[other] = raw.copy().view(dtype)
+                    out[other] = raw.view(dtype)       # over the received array's memory, which it keeps
         return out
 
 
