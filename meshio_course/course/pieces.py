@@ -32,7 +32,7 @@ from . import numpy_engine
 from .reader import read
 from .stream import TokenError, Tokens, chunks, engine_for
 
-__all__ = ["Piece", "read_piece", "piece_of", "face_share"]
+__all__ = ["Piece", "read_piece", "piece_of", "face_share", "used_points"]
 
 _ALL = np.iinfo(np.int64).max
 
@@ -58,12 +58,41 @@ def face_share(m: int, piece: int, pieces: int) -> tuple[int, int]:
     return m * piece // pieces, m * (piece + 1) // pieces
 
 
+def used_points(faces: np.ndarray, *, inplace: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """(ids, local) of the faces of a piece (int64 indices >= 0, m x 3): the sorted indices of
+    the points they use (`np.unique(faces)`), and the faces in the piece's own numbering
+    (`np.searchsorted(ids, faces)`; written over `faces` where `inplace`).  A mask over the
+    span of indices the faces use, where that span is at most a few times the faces' corners
+    (a share's faces use a band of the points in most meshes); a sort otherwise."""
+    if faces.size == 0:
+        return np.zeros(0, np.int64), np.zeros(faces.shape, np.int64)
+    lo, hi = int(faces.min()), int(faces.max())
+    if hi - lo >= 4 * faces.size:
+        ids = np.unique(faces)
+        if inplace:
+            faces[...] = np.searchsorted(ids, faces)
+            return ids, faces
+        return ids, np.searchsorted(ids, faces)
+    local = faces if inplace else faces.copy()
+    local -= lo
+    used = np.zeros(hi - lo + 1, dtype=bool)
+    used[local.reshape(-1)] = True
+    ids = np.flatnonzero(used) + lo
+    number = np.cumsum(used, dtype=np.int64)
+    number -= 1
+    np.take(number, local, out=local, mode="clip")      # in range: "clip" writes in place, unbuffered
+    return ids, local
+
+
 def piece_of(mesh: CourseMesh, piece: int, pieces: int) -> Piece:
     """The piece cut from a whole mesh: what `read_piece` returns, computed from `read`."""
     a, b = face_share(mesh.n_faces, piece, pieces)
     faces = mesh.faces[a:b]
-    ids = np.unique(faces) if pieces > 1 else np.arange(mesh.n_points)
-    part = CourseMesh(mesh.points[ids], np.searchsorted(ids, faces), mesh.normals[ids],
+    if pieces > 1:
+        ids, local = used_points(faces)
+    else:
+        ids, local = np.arange(mesh.n_points), faces
+    part = CourseMesh(mesh.points[ids], local, mesh.normals[ids],
                       index_base=mesh.index_base, normals_given=mesh.normals_given,
                       warnings=mesh.warnings, path=mesh.path, weighting=mesh.weighting)
     return Piece(part, ids, a, mesh.n_points, mesh.n_faces)
@@ -275,7 +304,7 @@ def _read_piece(path, piece, pieces, index_base, progress):
     mine = faces.mine.reshape(-1)
     numpy_engine.to_indices_inplace(mine, base)          # in the same memory, block by block
     mine = mine.view(np.int64).reshape(-1, 3)
-    ids = np.unique(mine)
+    ids, local = used_points(mine, inplace=True)
     if with_normals:
         pts = _Points(stream, n, ids, normals=True)
         points, normals = pts.points, pts.normals
@@ -298,8 +327,8 @@ def _read_piece(path, piece, pieces, index_base, progress):
     stream.done = stream.total
     stream._report()
     warnings = _warnings(n, m, faces.lo, faces.hi, index_base, faces.repeated, *counts)
-    mine[:] = np.searchsorted(ids, mine)                # the piece's own indices
-    part = CourseMesh(points, mine, normals, index_base=base,
+    del mine
+    part = CourseMesh(points, local, normals, index_base=base,
                       normals_given=with_normals, warnings=warnings, path=path, weighting="angle")
     return Piece(part, ids, share[0], n, m)
 

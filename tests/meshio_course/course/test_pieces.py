@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import meshio_course as mc
-from meshio_course.course.pieces import piece_of, read_piece
+from meshio_course.course.pieces import piece_of, read_piece, used_points
 from meshio_course.teapot import build_teapot
 from tests import corpus
 
@@ -153,3 +153,21 @@ def test_bad_input_beyond_the_first_chunk_gives_reads_error(tmp_path, small_chun
         with pytest.raises(mc.CourseFormatError) as got:
             read_piece(path, k, 2)
         assert str(got.value) == str(expected.value)
+
+
+@pytest.mark.parametrize("spread", [2000, 10 ** 9])      # a band of points (the mask), scattered (a sort)
+@pytest.mark.parametrize("inplace", [False, True])
+def test_used_points_are_uniques_ids_and_searchsorteds_faces(spread, inplace):
+    rng = np.random.default_rng(7)
+    faces = 5000 + rng.integers(0, spread, size=(1000, 3))
+    ids = np.unique(faces)
+    local = np.searchsorted(ids, faces)
+    given = faces.copy()
+    got_ids, got_local = used_points(given, inplace=inplace)
+    np.testing.assert_array_equal(got_ids, ids)
+    np.testing.assert_array_equal(got_local, local)
+    assert got_local.dtype == np.int64
+    if not inplace:
+        np.testing.assert_array_equal(given, faces)
+    empty_ids, empty_local = used_points(np.zeros((0, 3), np.int64))
+    assert empty_ids.shape == (0,) and empty_local.shape == (0, 3)
