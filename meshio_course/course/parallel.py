@@ -19,6 +19,7 @@ wrong, each process cuts its piece from `read`.  The engines, chunks and warning
 """
 from __future__ import annotations
 
+import mmap
 import os
 from collections.abc import Callable
 from typing import Any, BinaryIO
@@ -30,7 +31,8 @@ from ..mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
 from ..normals.partial import add_in_order, corner_terms, from_sums, radial, sample, scale_of_box, sums
 from . import numpy_engine
 from .collective import Group
-from .pieces import Piece, _warnings, face_share, piece_of
+from .phases import Phases
+from .pieces import Piece, _warnings, face_share, piece_of, used_points
 from .ranges import Layout, byte_range, next_values, split_by_owner, transfers
 from .reader import check_head, open_mesh, read
 from .stream import TokenError, Tokens, chunks, engine_for
@@ -38,6 +40,7 @@ from .stream import TokenError, Tokens, chunks, engine_for
 __all__ = ["read_shared"]
 
 _ALL = np.iinfo(np.int64).max
+_ROWS = 1 << 18          # rows checked at a time
 # bytes that cannot be part of an integer's text (whitespace, digits and signs can)
 _NOT_INTEGER = np.ones(256, dtype=bool)
 _INTEGER_TEXT = b"0123456789+-\t\n\v\f\r "
@@ -80,13 +83,17 @@ def _last_not_integer(b: np.ndarray, count: int) -> int:
         window *= 8
 
 
-def _agree(group: Group, path: str, work: Callable[[], Any]) -> list[Any]:
+def _agree(group: Group, path: str, work: Callable[[], Any], phases: Phases | None = None,
+           name: str = "") -> list[Any]:
     """Every process's result of `work()`, once all have one; an error, a cancel or a refusal
-    in any process is raised in all (the first process's error, by rank)."""
+    in any process is raised in all (the first process's error, by rank).  With `phases`, the
+    work is the phase `name`, the wait for the others `name` + " wait"."""
     status: Any = None
     value = None
     try:
         value = work()
+        if phases is not None:
+            phases.mark(name)
     except CourseFormatError as e:
         status = ("error", (e.path, e.line, e.col, e.message))
     except ReadCancelled:
@@ -96,6 +103,8 @@ def _agree(group: Group, path: str, work: Callable[[], Any]) -> list[Any]:
     except Exception as e:                     # a fault here must not leave the others waiting
         status = ("fault", f"{type(e).__name__}: {e}")
     got = group.allgather((status, value if status is None else None))
+    if phases is not None:
+        phases.mark(name + " wait")
     kinds = [s for s, _ in got if s is not None]
     for s in kinds:
         if s[0] == "error":
@@ -150,6 +159,7 @@ class _Shared:
                  progress: Callable[[int, int], object] | None):
         self.path, self.group, self.index_base, self.progress = path, group, index_base, progress
         self.rank, self.size = group.rank, group.size
+        self.phases = Phases(f"rank {self.rank}/{self.size}")
 
     def report(self, done: int, total: int, may_stop: bool = True) -> None:
         """Progress; a cancel stops this process only where `may_stop` (inside an agreed step or
@@ -158,32 +168,38 @@ class _Shared:
             raise ReadCancelled(self.path)
 
     def read(self) -> Piece:
-        group, r = self.group, self.rank
-        size = _agree(group, self.path, lambda: check_head(self.path) if r == 0 else _size(self.path))[0]
-        ranges = _agree(group, self.path, lambda: self.tokenize(size))
+        group, r, ph = self.group, self.rank, self.phases
+        size = _agree(group, self.path, lambda: check_head(self.path) if r == 0 else _size(self.path), ph, "head")[0]
+        ranges = _agree(group, self.path, lambda: self.tokenize(size), ph, "tokenize")
         layout = Layout.of_counts([c for c, _, _, _ in ranges])
         n, m, with_normals, fstart = self.header(layout, ranges)
         sections = self.sections(layout, ranges, n, m, with_normals, fstart)
-        facts = _agree(group, self.path, lambda: self.check(*sections))
-        return self.finish(layout, sections, facts, n, m, with_normals, fstart)
+        ph.mark("sections")
+        facts = _agree(group, self.path, lambda: self.check(*sections), ph, "check")
+        try:
+            return self.finish(layout, sections, facts, n, m, with_normals, fstart)
+        finally:
+            ph.report()
 
     # -- the byte range --------------------------------------------------------
     def tokenize(self, size: int):
         """(count, first non-integer, last non-integer, first two values) of this range's
-        tokens, the values kept chunk by chunk (self.values)."""
-        engine = engine_for(size)
-        self.values: list[np.ndarray] = []
+        tokens, the values kept in one buffer (self.values: its first `count` values, then
+        room for the two values after the range), which the sections are views of.  The buffer
+        is sized for the most tokens the range's bytes can hold (a token and a separator in
+        each two bytes), but only the pages written are ever resident."""
+        engine = self.engine = engine_for(size)
+        self.phases.mark("engine")
         count, first_bad, last_bad = 0, -1, -1
         with open_mesh(self.path) as f:
             start, stop = byte_range(f, size, self.rank, self.size)
             self.span = stop - start
             f.seek(start)
-            buf = np.empty(0)
+            buf = self.values = self.buffer(self.span // 2 + 3)
+            first = True
             for arr, done in chunks(_Window(f, stop - start), stop - start, bom=start == 0):   # type: ignore[arg-type]
-                if buf.shape[0] < arr.shape[0] // 2 + 1:
-                    buf = np.empty(arr.shape[0] // 2 + 1)      # a chunk holds at most this many
                 # the first non-integer matters among the range's first two tokens only
-                state = Tokens(engine, buf, stop=_ALL, marks=(0 if count < 2 else _ALL, _ALL))
+                state = Tokens(engine, buf[count:], stop=_ALL, marks=(0 if count < 2 else _ALL, _ALL))
                 try:
                     state.run(arr)
                 except TokenError:
@@ -194,11 +210,34 @@ class _Shared:
                     last = _last_not_integer(arr, state.count)
                     if last >= 0:
                         last_bad = count + last
-                    self.values.append(buf[:state.count].copy())
                     count += state.count
                 self.report(done, 2 * self.span)
-        firsts = [float(x) for v in self.values[:2] for x in v[:2]][:2]
+                if first:
+                    self.phases.mark("first chunk")     # the engine's first call: numba loads its code
+                    first = False
+        self.count = count
+        firsts = [float(x) for x in buf[:min(2, count)]]
         return count, first_bad, last_bad, firsts
+
+    def buffer(self, count: int) -> np.ndarray:
+        """An empty float64 array of `count` values: over private anonymous memory where the
+        system has it (and the array is large), so that `release` can give parts of it back."""
+        self.map = None
+        if count >= 1 << 17 and hasattr(mmap, "MADV_DONTNEED") and hasattr(mmap, "MAP_PRIVATE"):
+            self.map = mmap.mmap(-1, 8 * count, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS)
+            return np.frombuffer(self.map, dtype=np.float64)
+        return np.empty(count)
+
+    def release(self, flat: np.ndarray) -> None:
+        """Give the memory of `flat`, a view of this range's buffer no longer needed, back to
+        the system (the whole pages inside it; they read as zeros afterwards)."""
+        if self.map is None or not flat.size:
+            return
+        offset = flat.__array_interface__["data"][0] - self.values.__array_interface__["data"][0]
+        a = -(-offset // mmap.PAGESIZE) * mmap.PAGESIZE
+        b = (offset + flat.nbytes) // mmap.PAGESIZE * mmap.PAGESIZE
+        if b > a:
+            self.map.madvise(mmap.MADV_DONTNEED, a, b - a)
 
     def header(self, layout: Layout, ranges) -> tuple[int, int, bool, int]:
         """(n, m, with_normals, first face token), checked as `read` checks them."""
@@ -225,23 +264,16 @@ class _Shared:
         return n, m, with_normals, fstart
 
     def sections(self, layout: Layout, ranges, n: int, m: int, with_normals: bool, fstart: int):
-        """This range's rows of the three sections: (rows, flat values) for points, normals, faces."""
+        """This range's rows of the three sections: (rows, flat values) for points, normals,
+        faces, the values views of the range's buffer (the two values after the range, which
+        its last row may need, written after its own)."""
         r = self.rank
         spans = [(2, n), (2 + 3 * n, n if with_normals else 0), (fstart, m)]
         rows = [layout.rows(r, first, count) for first, count in spans]
-        flats = [np.empty(3 * (hi - lo)) for lo, hi in rows]
-        wants = [(first + 3 * lo, first + 3 * hi, out) for (first, _), (lo, hi), out in zip(spans, rows, flats)]
+        tail = next_values([f for _, _, _, f in ranges], r)
+        self.values[self.count:self.count + len(tail)] = tail
         t = int(layout.starts[r])
-        tail = np.array(next_values([f for _, _, _, f in ranges], r), dtype=np.float64)
-        self.values.append(tail)
-        self.values.reverse()
-        while self.values:                             # chunk by chunk, each freed once copied
-            v = self.values.pop()
-            for a, b, out in wants:
-                x, y = max(a, t), min(b, t + v.shape[0])
-                if x < y:
-                    out[x - a:y - a] = v[x - t:y - t]
-            t += v.shape[0]
+        flats = [self.values[first + 3 * lo - t:first + 3 * hi - t] for (first, _), (lo, hi) in zip(spans, rows)]
         return rows, flats
 
     def check(self, rows, flats):
@@ -249,26 +281,33 @@ class _Shared:
         sample's), the faces' smallest and largest index and repeats, the normals' counts."""
         (plo, _), _, _ = rows
         points, normals, faces = (f.reshape(-1, 3) for f in flats)
-        if not np.isfinite(points).all():
+        if not all(np.isfinite(points[a:a + _ROWS]).all() for a in range(0, points.shape[0], _ROWS)):
             raise _Refused
         inf = np.full(3, np.inf)
         box = (points.min(axis=0), points.max(axis=0)) if points.size else (inf, -inf)
         step = sample(int(self.n_points))
         picked = points[(-plo) % step::step]
         sbox = (picked.min(axis=0), picked.max(axis=0)) if picked.size else (inf, -inf)
-        if not np.all((faces == np.floor(faces)) & (np.abs(faces) < 9.0e15)):
-            raise _Refused
         lo, hi = (float(faces.min()), float(faces.max())) if faces.size else (np.inf, -np.inf)
-        repeated = int(np.count_nonzero((faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2])
-                                        | (faces[:, 0] == faces[:, 2])))
-        length, broken = normal_lengths(normals)
-        off = ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)
-        normals[off] = unit_rows(normals[off])
-        return box, sbox, lo, hi, repeated, int(np.count_nonzero(off)), int(np.count_nonzero(broken))
+        if faces.size and not (-9.0e15 < lo and hi < 9.0e15):
+            raise _Refused      # integral already: a face token not written as an integer was refused
+        repeated = 0
+        for a in range(0, faces.shape[0], _ROWS):           # in blocks: no array of the range's size
+            f = faces[a:a + _ROWS]
+            repeated += int(np.count_nonzero((f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])))
+        off_count = broken_count = 0
+        for a in range(0, normals.shape[0], _ROWS):
+            block = normals[a:a + _ROWS]
+            length, broken = normal_lengths(block)
+            off = ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)
+            block[off] = unit_rows(block[off])
+            off_count += int(np.count_nonzero(off))
+            broken_count += int(np.count_nonzero(broken))
+        return box, sbox, lo, hi, repeated, off_count, broken_count
 
     # -- the exchanges -------------------------------------------------------------
     def finish(self, layout, sections, facts, n, m, with_normals, fstart) -> Piece:
-        group, r, size = self.group, self.rank, self.size
+        group, r, size, ph = self.group, self.rank, self.size, self.phases
         rows, flats = sections
         lo = min(f[2] for f in facts)
         hi = max(f[3] for f in facts)
@@ -282,20 +321,34 @@ class _Shared:
         share = face_share(m, r, size)
         owned_faces = layout.all_rows(fstart, m)
         send, receive = transfers(owned_faces, [face_share(m, d, size) for d in range(size)], r)
-        faces = (flats[2].astype(np.int64) - base).reshape(-1, 3)
-        f0 = rows[2][0]
-        got = group.alltoall([faces[a - f0:b - f0] for a, b in send])
-        mine = np.concatenate(got).reshape(-1, 3) if got else np.zeros((0, 3), np.int64)
-        del faces, got
+        faces = flats[2]
+        self.engine.to_indices_inplace(faces, base)          # in the same memory
+        faces = faces.view(np.int64).reshape(-1, 3)
         flats[2] = np.empty(0)
-        ids = np.unique(mine)
+        f0 = rows[2][0]
+        ph.mark("faces cast")
+        got = group.alltoall([faces[a - f0:b - f0] for a, b in send])
+        for d, (a, b) in enumerate(send):
+            if d != r:
+                self.release(faces[a - f0:b - f0])          # sent (its own share is kept: `got`)
+        del faces
+        ph.mark("faces exchange")
+        mine = _joined(got, np.int64)
+        del got
+        ids, local = used_points(mine, inplace=True)
+        del mine
+        ph.mark("point ids")
         points_rows = layout.all_rows(2, n)
         asked, points = self.fetch(ids, points_rows, flats[0].reshape(-1, 3))
         cuts = np.cumsum([0] + [a.shape[0] for a in self.split])
         need = not with_normals or broken > 0
+        if not need:
+            self.release(flats[0])
+        ph.mark("points exchange")
         if with_normals:
             normals = self.fetch(ids, layout.all_rows(2 + 3 * n, n), flats[1].reshape(-1, 3))[1]
-        local = np.searchsorted(ids, mine)
+            self.release(flats[1])
+            ph.mark("normals exchange")
         self.report(self.span, 2 * self.span, may_stop=False)
         if need:
             box_lo = np.min([f[0][0] for f in facts], axis=0)
@@ -308,10 +361,12 @@ class _Shared:
                 normals[bad] = computed[bad]
             else:
                 normals = computed
+            ph.mark("normals computed")
         self.report(1, 1)
         warnings = _warnings(n, m, lo, hi, self.index_base, repeated, off, broken)
         part = CourseMesh(points, local, normals, index_base=base, normals_given=with_normals,
                           warnings=warnings, path=self.path, weighting="angle")
+        ph.mark("mesh")
         return Piece(part, ids, share[0], n, m)
 
     def fetch(self, ids: np.ndarray, owned, table: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
@@ -321,7 +376,7 @@ class _Shared:
         self.split = split_by_owner(ids, owned)
         asked = self.group.alltoall(self.split)
         rows = self.group.alltoall([table[a - lo] for a in asked])
-        return asked, (np.concatenate(rows).reshape(-1, 3) if rows else np.zeros((0, 3)))
+        return asked, _joined(rows, np.float64)
 
     def angle_normals(self, ids, points, local, first_face, s, centre, cuts, asked, lo, table) -> np.ndarray:
         """The angle-weighted normals at this piece's points `ids`: the sums over its faces sent
@@ -356,6 +411,15 @@ class _Shared:
         _agree(self.group, self.path, lambda: _no_cancelled(cancelled))
         back = self.group.alltoall([result[a - lo] for a in asked])
         return np.concatenate(back).reshape(-1, 3) if back else np.zeros((0, 3))
+
+
+def _joined(parts: list[np.ndarray], dtype: Any) -> np.ndarray:
+    """The flat `parts` joined as rows of three (the one part that is not empty itself, where
+    there is one: no copy)."""
+    full = [p for p in parts if p.size]
+    if len(full) == 1:
+        return full[0].reshape(-1, 3)
+    return np.concatenate(full).reshape(-1, 3) if full else np.zeros((0, 3), dtype)
 
 
 def _size(path: str) -> int:

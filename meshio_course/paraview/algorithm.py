@@ -32,6 +32,7 @@ from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkStreamingDemandD
 
 from ..convert import sniff
 from ..course.parallel import read_shared
+from ..course.phases import Phases
 from ..course.pieces import Piece, read_piece
 from ..errors import CourseFormatError, MeshFileError, ReadCancelled
 from .collective import group_for
@@ -131,6 +132,7 @@ class CourseReader(VTKPythonAlgorithmBase):
         piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
         pieces = info.Get(sddp.UPDATE_NUMBER_OF_PIECES()) if info.Has(sddp.UPDATE_NUMBER_OF_PIECES()) else 1
         out = vtkPolyData.GetData(outInfo)
+        phases = Phases(f"piece {piece}/{pieces}")
         try:
             if not self._file_name:
                 raise CourseFormatError(None, None, None, "no file name given (FileName)")
@@ -148,7 +150,10 @@ class CourseReader(VTKPythonAlgorithmBase):
         except ReadCancelled:
             out.Initialize()
             return 1
+        phases.mark("read")
         out.ShallowCopy(polydata(part))
+        phases.mark("vtk output")
+        phases.report()
         if piece == 0:
             for w in part.mesh.warnings:
                 vtkOutputWindow.GetInstance().DisplayWarningText(f"{self._file_name}: {w}\n")
