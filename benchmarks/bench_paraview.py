@@ -3,10 +3,11 @@
 Generates, in a temporary folder, Newell's teapot at 396x396 samples per patch (10.0M
 triangles; `--steps` to change) as a course file, a binary PLY and a VTP (VTK's XML, binary),
 then reads each with pvbatch, serially and under `mpiexec -n 2`, a fresh run each time:
-the course file with the plugin (ParaView's Python has no numba: its NumPy tokenizer and, on
-2 ranks, a piece per rank), the others with ParaView's vtkPLYReader and XML reader.  For
-each run: the wall time of UpdatePipeline (on every rank at once; best of `--repeat`), and
-per rank the resident high-water mark (VmHWM) and its rise above the rank's resident set
+the course file with the plugin (its compiled tokenizer where Debian's python3-numba is
+installed, else NumPy's; on 2 ranks, a piece per rank), the others with ParaView's
+vtkPLYReader and XML reader.  For each run: the wall time of UpdatePipeline (on every rank at
+once; best of `--repeat`), and per rank, read by the rank itself from its own /proc/self
+files, the resident high-water mark (VmHWM) and its rise above the rank's resident set
 before the read, the bytes it read meanwhile (/proc/self/io's rchar: every read call, page
 cache or not, the probe's own few included), with the points and faces the rank holds.
 Prints the table and the ratios plugin / ParaView's reader (time, peak, bytes per rank), the
@@ -16,8 +17,12 @@ when none is set).
 
 `--python-path DIR` puts DIR on ParaView's PYTHONPATH (Debian's python3-numba unpacked there,
 say, to measure the plugin with the compiled tokenizer without installing numba system-wide).
+`--profile` runs the plugin with MESHIO_COURSE_PROFILE=1 and prints, for its best run on each
+number of ranks, the table of its phases per rank (wall and CPU seconds, VmHWM at the phase's
+end: `meshio_course/course/phases.py`); CPU seconds say more than wall seconds on a machine
+shared with other work.
 
-    python -m benchmarks.bench_paraview [--steps 396] [--repeat 2] [--json out.json] [--python-path DIR]
+    python -m benchmarks.bench_paraview [--steps 396] [--repeat 2] [--json out.json] [--python-path DIR] [--profile]
 """
 from __future__ import annotations
 
@@ -33,6 +38,7 @@ from pathlib import Path
 
 import meshio_course as mc
 from meshio_course.convert import save_any
+from meshio_course.course.phases import ENV
 from meshio_course.paraview import LOADER
 from meshio_course.teapot import build_teapot
 from tools.xvfb import ensure_display
@@ -81,6 +87,7 @@ print("RESULT " + json.dumps({"seconds": seconds, "ranks": ranks, "reader": read
 
 
 PYTHON_PATH: list[str] = []
+PROFILE: list[bool] = [False]
 
 
 def _env():
@@ -97,11 +104,43 @@ def run(script, kind, path, ranks):
     cmd = ["pvbatch", str(script), kind, str(path), str(LOADER)]
     if ranks > 1:
         cmd = ["mpiexec", "-n", str(ranks)] + cmd
-    r = subprocess.run(cmd, capture_output=True, text=True, env=_env(), timeout=3600)
+    env = _env()
+    if PROFILE[0] and kind == "course":
+        env[ENV] = "1"
+    r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=3600)
     line = next((ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")), None)
     if r.returncode != 0 or line is None:
         raise RuntimeError(f"{' '.join(cmd)} failed ({r.returncode}): {r.stderr[-2000:]}")
-    return json.loads(line[len("RESULT "):])
+    result = json.loads(line[len("RESULT "):])
+    result["phases"] = _phases(r.stderr + r.stdout)
+    return result
+
+
+def _phases(text):
+    """{process label: [(phase, wall s, cpu s, hwm MB)]} from the profile lines of a run."""
+    out: dict[str, list] = {}
+    for ln in text.splitlines():
+        w = ln.split()
+        if len(w) >= 11 and w[0] == "profile" and w[-1] == "MB":
+            label, name = " ".join(w[1:3]), " ".join(w[3:-8])
+            out.setdefault(label, []).append((name, float(w[-8]), float(w[-5]), float(w[-2])))
+    return out
+
+
+def _phase_table(result):
+    """The phases of a run's shared read (or serial read), ranks as columns."""
+    labels = sorted(k for k in result["phases"] if k.startswith("rank")) or sorted(result["phases"])
+    if not labels:
+        return ""
+    names = [name for name, *_ in result["phases"][labels[0]]]
+    rows = [f"    {'phase':18s}" + "".join(f"{lab:>26s}" for lab in labels)]
+    for k, name in enumerate(names):
+        cells = []
+        for lab in labels:
+            ph = result["phases"][lab]
+            cells.append(f"{ph[k][1]:7.2f} s ({ph[k][2]:5.2f} cpu) {ph[k][3]:5.0f} MB" if k < len(ph) else "")
+        rows.append(f"    {name:18s}" + "".join(f"{c:>26s}" for c in cells))
+    return "\n".join(rows)
 
 
 def _load():
@@ -115,8 +154,10 @@ def main(argv=None) -> int:
     p.add_argument("--repeat", type=int, default=2, help="runs per configuration (best time kept)")
     p.add_argument("--json", help="also write the results as JSON here")
     p.add_argument("--python-path", action="append", default=[], help="a folder for ParaView's PYTHONPATH")
+    p.add_argument("--profile", action="store_true", help="print the plugin's phases per rank")
     args = p.parse_args(argv)
     PYTHON_PATH[:] = args.python_path
+    PROFILE[0] = args.profile
     missing = [t for t in ("pvbatch", "mpiexec") if shutil.which(t) is None]
     if missing:
         print(f"bench_paraview: not installed: {', '.join(missing)} (make test-paraview installs them)",
@@ -149,6 +190,8 @@ def main(argv=None) -> int:
                 best["hwm_kb_max"] = max(max(pr["hwm_kb"] for pr in r["per_rank"]) for r in runs)
                 results[f"{kind}-{ranks}"] = best
                 print(_line(kind, ranks, best), flush=True)
+                if PROFILE[0] and kind == "course":
+                    print(_phase_table(best), flush=True)
     print()
     for ranks in (1, 2):
         c = results[f"course-{ranks}"]
