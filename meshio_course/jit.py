@@ -19,19 +19,23 @@ from typing import Any
 
 import numba
 
-try:
-    from platformdirs import user_cache_dir
-except ImportError:                        # XDG's rule, which platformdirs follows on Linux
-    def user_cache_dir(appname: str, appauthor: bool = False) -> str:
-        root = os.environ.get("XDG_CACHE_HOME", "").strip() or os.path.expanduser("~/.cache")
-        return os.path.join(root, appname)
+
+def _cache_root() -> str:
+    """The user's cache folder: platformdirs' where it is installed, else XDG's rule (which
+    platformdirs follows on Linux)."""
+    try:
+        from platformdirs import user_cache_dir
+    except ImportError:
+        return os.environ.get("XDG_CACHE_HOME", "").strip() or os.path.expanduser("~/.cache")
+    return os.path.dirname(user_cache_dir("shading-lab", appauthor=False))
+
 
 __all__ = ["njit", "CACHE_DIR"]
 
 # one folder per numba version: numba keeps one index per function and drops an index another
 # version wrote, so two environments over one checkout (a venv's numba, Debian's in ParaView's
 # Python) would otherwise compile anew each time the other had run
-CACHE_DIR = os.path.join(user_cache_dir("shading-lab", appauthor=False), "numba", numba.__version__)
+CACHE_DIR = os.path.join(_cache_root(), "shading-lab", "numba", numba.__version__)
 # numba's settings (NUMBA_* read at import); set at run time, which its stubs do not say
 _config: Any = numba.config
 
