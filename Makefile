@@ -15,8 +15,10 @@ SYSPKGS := xvfb libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 
 # Chromium and its WebDriver, for the tests that drive the web page (shading-lab web) with Selenium
 WEBPKGS := chromium chromium-driver
 
-# ParaView with MPI (its own Python 3 and NumPy) and the MPI launcher, for make test-paraview
+# ParaView with MPI (its own Python 3 and NumPy) and the MPI launcher, for make test-paraview;
+# Debian's numba for ParaView's Python, so that the plugin tokenizes with the compiled engine
 PVPKGS  := paraview openmpi-bin
+PVNUMBA := python3-numba
 
 .PHONY: lint typecheck run test test-fast test-paraview sysdeps venv teapot baselines screenshot charts bench fuzz clean
 
@@ -50,6 +52,8 @@ test-fast: sysdeps venv lint
 # The ParaView plugin and the shading state in ParaView: pvpython, pvbatch under mpiexec, the GUI.
 test-paraview: sysdeps venv
 	@sh tools/sysdeps.sh $(PVPKGS)
+	@sh tools/sysdeps.sh $(PVNUMBA) || echo "test-paraview: without python3-numba the plugin tokenizes with NumPy \
+	in ParaView's Python (about 5x slower); the test of the compiled engine is skipped" >&2
 	$(BIN)/python -m pytest -q --paraview tests/paraview
 
 # Regenerate resources/teapot.course (and its copy under the course's name, teapot.obj) from
