@@ -53,10 +53,12 @@ The compiled side is entered through `_kernels.py` (the weightings are in `_weig
 other modules are listed in docs/normals.md), compiled with numba.  numba is slow to load
 (a large share of a start-up), so the kernels are imported on the first call: reading a
 file that has good normals and shading it never loads numba.  Where numba cannot be
-imported, `vertex_normals` runs `_numpy.py` (the other functions need numba).
+imported, or is older than 0.58 (Debian 12's, in ParaView's Python), `vertex_normals` runs
+`_numpy.py` (the other functions need numba).
 """
 from __future__ import annotations
 
+import importlib.metadata
 import importlib.util
 
 import numpy as np
@@ -76,10 +78,25 @@ def _compiled():
     return _kernels
 
 
+# the oldest numba the compiled normals are for (the project's own requirement): Debian 12's
+# python3-numba 0.56, which ParaView's Python can have, takes minutes compiling them
+_NORMALS_NUMBA = (0, 58)
+
+
+def _numba_version() -> tuple[int, ...]:
+    """numba's version from its metadata (without importing it: numba is slow to load)."""
+    try:
+        text = importlib.metadata.version("numba")
+    except importlib.metadata.PackageNotFoundError:
+        return _NORMALS_NUMBA
+    return tuple(int(p) for p in text.split(".")[:2] if p.isdigit())
+
+
 def _vertex_kernels():
     """What computes vertex normals: the compiled kernels, or where numba cannot be imported
-    (ParaView's own Python) their NumPy counterpart `_numpy`, under the same rules."""
-    if importlib.util.find_spec("numba") is None:
+    or is older than the kernels are for (ParaView's own Python, with or without Debian's
+    numba) their NumPy counterpart `_numpy`, under the same rules."""
+    if importlib.util.find_spec("numba") is None or _numba_version() < _NORMALS_NUMBA:
         return _numpy
     return _compiled()
 
