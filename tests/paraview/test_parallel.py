@@ -3,8 +3,10 @@ and spread over lines with comments, CR LF and 1-based indices) in pieces, one p
 rank reading less than 0.6 of the file's bytes (/proc/self/io), whose union is the mesh (every
 face exactly once: the counts and a checksum of the sorted triangles; each rank holds only
 the points its faces use, with `read`'s coordinates and normals: given ones bit for bit,
-computed ones as ParaView's serial read computes them, bit for bit),
-and the picture composited from the ranks equals the serial one.
+computed ones as the NumPy normals of the whole mesh in ParaView's Python, bit for bit), each
+rank tokenizes with the compiled engine where numba is importable in ParaView's Python (Debian's
+python3-numba, which `make test-paraview` installs), and the picture composited from the ranks
+equals the serial one.
 
 Threshold for the pictures: at most 0.1% of the pixels differ, none by more than 2/255 (sort-
 last compositing picks, per pixel, the nearest fragment of any rank: where two ranks'
@@ -20,6 +22,7 @@ import pytest
 from PIL import Image
 
 import meshio_course as mc
+from meshio_course.course.stream import SMALL_FILE
 from meshio_course.teapot import build_teapot
 from shading_lab.paraview import SCRIPT
 from tests.helpers import save_failure
@@ -65,9 +68,30 @@ def _pieces(paraview, tmp_path, paths, ranks):
     return data
 
 
-def test_two_ranks_read_their_share_of_the_bytes_into_pieces_whose_union_is_the_mesh(paraview, tmp_path, files):
-    data = _pieces(paraview, tmp_path, files, RANKS)
-    serial = _pieces(paraview, tmp_path, files[1:2], 1)          # ParaView's own serial normals
+@pytest.fixture(scope="module")
+def read(paraview, tmp_path_factory, files):
+    """The pieces of the files on 2 ranks, and the file without normals on 1 rank."""
+    folder = tmp_path_factory.mktemp("pieces")
+    return _pieces(paraview, folder, files, RANKS), _pieces(paraview, folder, files[1:2], 1)
+
+
+def test_every_rank_tokenizes_with_the_compiled_engine_where_numba_is_there(read, files):
+    data, serial = read
+    if not bool(data["numba"]):
+        pytest.skip("numba is not importable in ParaView's Python: install Debian's python3-numba "
+                    "(make test-paraview does, as root)")
+    for i, path in enumerate(files):
+        if path.stat().st_size <= SMALL_FILE:
+            continue
+        for rank in range(RANKS):
+            numpy_scans, compiled_scans = data[f"{i}_{rank}_scans"].tolist()
+            assert numpy_scans == 0 and compiled_scans > 0, (path.name, rank, numpy_scans, compiled_scans)
+    numpy_scans, compiled_scans = serial["0_0_scans"].tolist()           # 1 rank: `read`
+    assert numpy_scans == 0 and compiled_scans > 0, (numpy_scans, compiled_scans)
+
+
+def test_two_ranks_read_their_share_of_the_bytes_into_pieces_whose_union_is_the_mesh(read, files):
+    data, serial = read
     for i, path in enumerate(files):
         mesh = mc.read(path)
         size = path.stat().st_size
@@ -80,10 +104,10 @@ def test_two_ranks_read_their_share_of_the_bytes_into_pieces_whose_union_is_the_
             np.testing.assert_array_equal(data[f"{key}_points"], mesh.points[ids])
             if mesh.normals_given:
                 np.testing.assert_array_equal(data[f"{key}_normals"], mesh.normals[ids])
-            else:       # computed: ParaView's serial read's NumPy normals, bit for bit
+            else:       # computed: the NumPy normals of the whole mesh in ParaView's Python, bit for bit
                 np.testing.assert_allclose(data[f"{key}_normals"], mesh.normals[ids], rtol=0, atol=1e-12)
                 if i == 1:
-                    np.testing.assert_array_equal(data[f"{key}_normals"], serial["0_0_normals"][ids])
+                    np.testing.assert_array_equal(data[f"{key}_normals"], serial["0_0_numpy_normals"][ids])
             assert data[f"{key}_rchar"] < 0.6 * size, (path.name, rank, int(data[f"{key}_rchar"]), size)
             triangles.append(ids[faces])
             cells.append(data[f"{key}_cell_ids"])

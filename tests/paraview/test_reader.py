@@ -1,4 +1,5 @@
-"""The course reader plugin in ParaView's own Python (Debian's python3 and NumPy, no numba):
+"""The course reader plugin in ParaView's own Python (Debian's python3 and NumPy, and Debian's
+python3-numba where installed, which `make test-paraview` does):
 pvpython reads the bundled teapot, the reader tests' good files and a streamed teapot as
 `meshio_course.read` does (the same points, faces and normals, the same warnings), gives the
 bad corpus `read`'s one-line errors and nothing else, pulls nothing of the test environment
@@ -47,7 +48,8 @@ def good(tmp_path_factory):
 def test_pvpython_reads_what_read_reads(paraview, tmp_path, good):
     data, messages, env = _read_in_paraview(paraview, tmp_path, good)
     assert "meshio_course.course.numpy_engine" in env["modules"]
-    assert "meshio_course.course.compiled" not in env["modules"]
+    # the streamed files are above SMALL_FILE: the compiled engine reads them where numba is there
+    assert ("meshio_course.course.compiled" in env["modules"]) == env["numba"]
     for i, path in enumerate(good):
         mesh = mc.read(path)
         assert data[f"{i}_n"].tolist() == [mesh.n_points, mesh.n_faces], path
@@ -65,7 +67,9 @@ def test_pvpython_reads_what_read_reads(paraview, tmp_path, good):
 def test_nothing_of_the_test_environment_enters_paraviews_process(paraview, tmp_path):
     _, _, env = _read_in_paraview(paraview, tmp_path, [TEAPOT])
     assert not env["numpy"].startswith(sys.prefix), env["numpy"]
-    assert "numba" not in env["modules"] and "PySide6" not in env["modules"]
+    assert "PySide6" not in env["modules"]
+    if "numba" in env["modules"]:                    # ParaView's own (Debian's), not the venv's
+        assert not env["modules"]["numba"].startswith((sys.prefix, str(ROOT / ".venv"))), env["modules"]["numba"]
     files = [f for f in env["modules"].values() if f]
     assert not [f for f in files if f.startswith((sys.prefix, str(ROOT / ".venv")))]
     ours = [f for name, f in env["modules"].items() if name.split(".")[0] == "meshio_course"]

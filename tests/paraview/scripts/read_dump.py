@@ -1,7 +1,8 @@
 """pvpython: LOADER OUT.npz FILE...: read each FILE with the course reader plugin and save what it
 gives (points, normals, faces, global ids) under keys "<i>_<name>", plus where this process
-found NumPy and the project's modules; before each file a line "=== <i>" on stderr, so that
-the messages of each read can be told apart."""
+found NumPy and the project's modules and whether numba is importable there; before each file
+a line "=== <i>" on stderr, so that the messages of each read can be told apart."""
+import importlib.util
 import json
 import runpy
 import sys
@@ -30,5 +31,6 @@ for i, path in enumerate(sys.argv[3:]):
 sys.stderr.write("=== end\n")
 chosen = {p: simple.OpenDataFile(p).GetXMLName() for p in sys.argv[3:4]}
 modules = {name: getattr(m, "__file__", None) for name, m in sys.modules.items()}
-out["env"] = np.array(json.dumps({"numpy": np.__file__, "modules": modules, "chosen": chosen}))
+numba = importlib.util.find_spec("numba") is not None
+out["env"] = np.array(json.dumps({"numpy": np.__file__, "modules": modules, "chosen": chosen, "numba": numba}))
 np.savez(sys.argv[2], **out)
