@@ -15,7 +15,8 @@ from paraview import servermanager, simple  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 # run on every rank by a Programmable Filter: this rank's bytes read so far and its engines'
-# scans since the last probe (each engine's scan wrapped once, in this rank's process)
+# scans since the last probe (each engine's scan wrapped once, in this rank's process; the
+# compiled engine loaded first, so that the bytes counted are the file's)
 PROBE = """
 import importlib.util
 from vtkmodules.vtkCommonCore import vtkDoubleArray
@@ -34,8 +35,12 @@ for mod in engines:
             return inner(*args)
         mod.scan = counted
     counts.append(mod.scans_seen[0])
-    mod.scans_seen[0] = 0
 counts += [0] * (2 - len(counts))
+if numba:
+    from meshio_course.course.reader import warm_up
+    warm_up()          # numba's own files (its cached machine code) read now, not during the read
+for mod in engines:
+    mod.scans_seen[0] = 0
 io = dict(l.split(':', 1) for l in open('/proc/self/io'))
 for name, value in (('rchar', float(io['rchar'])), ('numpy_scans', counts[0]), ('compiled_scans', counts[1]),
                     ('numba', float(numba))):
