@@ -13,6 +13,8 @@ else `~/.cache`.
 from __future__ import annotations
 
 import contextlib
+import importlib
+import importlib.util
 import os
 from collections.abc import Callable, Iterator
 from typing import Any
@@ -21,13 +23,13 @@ import numba
 
 
 def _cache_root() -> str:
-    """The user's cache folder: platformdirs' where it is installed, else XDG's rule (which
-    platformdirs follows on Linux)."""
-    try:
-        from platformdirs import user_cache_dir
-    except ImportError:
+    """The user's cache folder: platformdirs' where it is installed (a dependency of the
+    project), else XDG's rule, which platformdirs follows on Linux (ParaView's Python with
+    Debian's numba has no platformdirs)."""
+    if importlib.util.find_spec("platformdirs") is None:
         return os.environ.get("XDG_CACHE_HOME", "").strip() or os.path.expanduser("~/.cache")
-    return os.path.dirname(user_cache_dir("shading-lab", appauthor=False))
+    platformdirs = importlib.import_module("platformdirs")
+    return os.path.dirname(platformdirs.user_cache_dir("shading-lab", appauthor=False))
 
 
 __all__ = ["njit", "CACHE_DIR"]
