@@ -3,24 +3,41 @@
 numba keeps what a `cache=True` function compiles beside its source, in `__pycache__` inside
 site-packages, where `pip uninstall` leaves it behind (some twenty files).  `njit` here is
 numba's, but it points that cache at `CACHE_DIR`: the user's cache folder (platformdirs;
-`~/.cache/shading-lab/numba` on Linux), one subfolder per installed copy of the source, so two
-environments never share a stale kernel.  A `NUMBA_CACHE_DIR` the user set wins.  Other
+`~/.cache/shading-lab/numba/<numba's version>` on Linux), one subfolder per installed copy of
+the source, so two environments never share a stale kernel.  A `NUMBA_CACHE_DIR` the user set wins.  Other
 libraries' numba functions are cached where numba puts them: the folder is numba's setting
-only while one of ours is decorated (at import, in one thread).
+only while one of ours is decorated (at import, in one thread).  Where platformdirs is missing
+(ParaView's Python with Debian's python3-numba, say), the folder is XDG's: `$XDG_CACHE_HOME`,
+else `~/.cache`.
 """
 from __future__ import annotations
 
 import contextlib
+import importlib
+import importlib.util
 import os
 from collections.abc import Callable, Iterator
 from typing import Any
 
 import numba
-from platformdirs import user_cache_dir
+
+
+def _cache_root() -> str:
+    """The user's cache folder: platformdirs' where it is installed (a dependency of the
+    project), else XDG's rule, which platformdirs follows on Linux (ParaView's Python with
+    Debian's numba has no platformdirs)."""
+    if importlib.util.find_spec("platformdirs") is None:
+        return os.environ.get("XDG_CACHE_HOME", "").strip() or os.path.expanduser("~/.cache")
+    platformdirs = importlib.import_module("platformdirs")
+    return os.path.dirname(platformdirs.user_cache_dir("shading-lab", appauthor=False))
+
 
 __all__ = ["njit", "CACHE_DIR"]
 
-CACHE_DIR = os.path.join(user_cache_dir("shading-lab", appauthor=False), "numba")
+# one folder per numba version: numba keeps one index per function and drops an index another
+# version wrote, so two environments over one checkout (a venv's numba, Debian's in ParaView's
+# Python) would otherwise compile anew each time the other had run
+CACHE_DIR = os.path.join(_cache_root(), "shading-lab", "numba", numba.__version__)
 # numba's settings (NUMBA_* read at import); set at run time, which its stubs do not say
 _config: Any = numba.config
 
