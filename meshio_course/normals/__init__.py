@@ -58,6 +58,7 @@ imported, or is older than 0.58 (Debian 12's, in ParaView's Python), `vertex_nor
 """
 from __future__ import annotations
 
+import functools
 import importlib.metadata
 import importlib.util
 
@@ -92,10 +93,12 @@ def _numba_version() -> tuple[int, ...]:
     return tuple(int(p) for p in text.split(".")[:2] if p.isdigit())
 
 
+@functools.cache
 def _vertex_kernels():
     """What computes vertex normals: the compiled kernels, or where numba cannot be imported
     or is older than the kernels are for (ParaView's own Python, with or without Debian's
-    numba) their NumPy counterpart `_numpy`, under the same rules."""
+    numba) their NumPy counterpart `_numpy`, under the same rules.  Decided once a process:
+    looking numba up takes milliseconds, as long as the normals of a 100k-face mesh."""
     if importlib.util.find_spec("numba") is None or _numba_version() < _NORMALS_NUMBA:
         return _numpy
     return _compiled()

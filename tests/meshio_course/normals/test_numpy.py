@@ -74,6 +74,20 @@ def test_without_numba_vertex_normals_run_the_numpy_path(monkeypatch):
     real = importlib.util.find_spec
     monkeypatch.setattr(importlib.util, "find_spec",
                         lambda name, *a: None if name == "numba" else real(name, *a))
-    assert N._vertex_kernels() is P
-    monkeypatch.undo()
+    N._vertex_kernels.cache_clear()                  # decided once a process: ask again
+    try:
+        assert N._vertex_kernels() is P
+    finally:
+        monkeypatch.undo()
+        N._vertex_kernels.cache_clear()
     assert N._vertex_kernels() is K
+
+
+def test_the_choice_of_kernels_is_made_once_a_process(monkeypatch):
+    N._vertex_kernels.cache_clear()
+    assert N._vertex_kernels() is K
+    asked = []
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: asked.append(name) or real(name, *a))
+    N.vertex_normals(np.eye(3), [[0, 1, 2]], "area")
+    assert asked == []
