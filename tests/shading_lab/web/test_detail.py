@@ -6,6 +6,7 @@ interaction events); the budget is assumed, so that the decisions do not depend 
 from __future__ import annotations
 
 import itertools
+import os
 import subprocess
 import sys
 
@@ -111,6 +112,16 @@ def test_a_slider_drag_draws_the_stand_in_and_the_still_frame_is_shading_lab_ren
 
 
 def test_a_heavy_mesh_shows_its_stand_in_then_the_full_mesh_s_still_frame(sphere):
+    # in a process of its own, as every web session runs: after a Korean Qt window in the same
+    # process (tests/shading_lab/qt/test_language.py) its second still frame differs from
+    # render_image's, a leak of process state not found yet (the closing note of 2026-12-22)
+    if os.environ.get("SHADING_LAB_TEST_OWN_PROCESS") != "1":
+        node = f"{__file__}::test_a_heavy_mesh_shows_its_stand_in_then_the_full_mesh_s_still_frame"
+        done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", node],
+                              env={**os.environ, "SHADING_LAB_TEST_OWN_PROCESS": "1"},
+                              capture_output=True, text=True, timeout=600)
+        assert done.returncode == 0, done.stdout[-4000:] + done.stderr[-2000:]
+        return
     session = _session(sphere, ShadingState(ks=0.8), 4e-6)
     scene, detail = session.scene, session.detail
     try:
