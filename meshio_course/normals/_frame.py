@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from ..jit import njit
-from ._numpy import radial
+from ._numpy import box_scale, radial, sample
 
 # face status codes
 FACE_OK, FACE_DEGENERATE, FACE_REPEATED = 0, 1, 2
@@ -108,6 +108,34 @@ def _fix_isolated(p, out, vstatus):
         return
     centre, _ = _frame(p)
     out[iso] = radial(p[iso], centre)
+
+
+_box_scale = njit(cache=True, inline="always")(box_scale)
+_sample = njit(cache=True, inline="always")(sample)
+
+
+@njit(cache=True, nogil=True)
+def _scale(p):
+    """`_numpy.scale_of` in one compiled pass: the same sample, the same `box_scale`, the same
+    bits, without NumPy's cost per call (docs/normals.md, "What a call costs besides the sums")."""
+    n = p.shape[0]
+    if n == 0:
+        return 1.0
+    x0 = y0 = z0 = np.inf
+    x1 = y1 = z1 = -np.inf
+    for i in range(0, n, _sample(n)):
+        x = p[i, 0]
+        y = p[i, 1]
+        z = p[i, 2]
+        if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
+            return 1.0
+        x0 = min(x0, x)
+        x1 = max(x1, x)
+        y0 = min(y0, y)
+        y1 = max(y1, y)
+        z0 = min(z0, z)
+        z1 = max(z1, z)
+    return _box_scale(x0, y0, z0, x1, y1, z1)
 
 
 def _exponent(s: float) -> int:

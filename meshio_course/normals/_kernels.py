@@ -25,9 +25,9 @@ from ._frame import (
     _frame,
     _prepare,
     _raise_range,
+    _scale,
 )
 from ._geometry import _face_status, face_normals
-from ._numpy import scale_of
 from ._path import path_for
 from ._renumber import _vertex_normals_renumbered
 from ._scatter import _vertex_normals_scattered
@@ -40,7 +40,7 @@ def _compute(points, faces, weighting, want_status=False):
     if weighting not in _MODE:
         raise ValueError(f"unknown weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
     p, f = _prepare(points, faces, check_faces=False)    # the kernels check the indices
-    s = scale_of(p)
+    s = _scale(p)
     es = _exponent(s)
     mode = _MODE[weighting]
     path = path_for(f, p.shape[0])
@@ -91,7 +91,7 @@ def vertex_normals_report(points: ArrayLike, faces: ArrayLike,
 def warm_up() -> None:
     p = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
     t = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
-    s = scale_of(p)
+    s = _scale(p)
     for w in WEIGHTINGS:
         vertex_normals(p, t, w)
         _vertex_normals_renumbered(p, t, s, _exponent(s), _MODE[w], 1)

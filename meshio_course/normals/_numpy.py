@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike
 from .reports import WEIGHTINGS
 
 __all__ = ["vertex_normals", "sums", "corner_terms", "add_in_order", "from_sums", "scale_of",
-           "scale_of_box", "sample", "radial", "DEGENERATE_TOL", "CANCEL_TOL"]
+           "scale_of_box", "box_scale", "sample", "radial", "DEGENERATE_TOL", "CANCEL_TOL"]
 
 DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (|e1|^2 + |e2|^2): zero area
 CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
@@ -31,29 +31,40 @@ def sample(n: int) -> int:
     return max(1, n // 4096)
 
 
-def scale_of_box(lo: ArrayLike, hi: ArrayLike) -> float:
-    """The frame's scale (an exact power of two, as `scale_of` of the points) from the box
-    [lo, hi] of the sampled points (all infinite: no points)."""
-    if not np.isfinite(lo).all():
+def box_scale(x0: float, y0: float, z0: float, x1: float, y1: float, z1: float) -> float:
+    """The frame's scale, an exact power of two that takes the box's largest side into [0.5, 1)
+    (clamped to 2**-1022 .. 2**1023), from the box (x0, y0, z0)-(x1, y1, z1) of the sampled
+    points; 1.0 where a corner is not finite (no points, or one that is not).  Plain scalar
+    arithmetic in halves, so no side overflows; the compiled kernels run the same function
+    (`_frame._scale`)."""
+    if not (math.isfinite(x0) and math.isfinite(y0) and math.isfinite(z0)
+            and math.isfinite(x1) and math.isfinite(y1) and math.isfinite(z1)):
         return 1.0
-    with np.errstate(invalid="ignore"):
-        half = float(np.max(np.asarray(hi) * 0.5 - np.asarray(lo) * 0.5))
+    half = max(x1 * 0.5 - x0 * 0.5, y1 * 0.5 - y0 * 0.5, z1 * 0.5 - z0 * 0.5)
     if not (half > 0 and math.isfinite(half)):
         return 1.0
     return math.ldexp(1.0, min(1023, max(-1022, -math.frexp(half)[1] - 1)))
 
 
+def scale_of_box(lo: ArrayLike, hi: ArrayLike) -> float:
+    """The frame's scale (an exact power of two, as `scale_of` of the points) from the box
+    [lo, hi] of the sampled points (all infinite: no points)."""
+    (x0, y0, z0), (x1, y1, z1) = (float(v) for v in np.asarray(lo)), (float(v) for v in np.asarray(hi))
+    return box_scale(x0, y0, z0, x1, y1, z1)
+
+
 def scale_of(p: np.ndarray) -> float:
     """An exact power of two that takes the largest side of a sample of the points' box into
-    [0.5, 1) (clamped to 2**-1022 .. 2**1023), in halves so no side overflows.  The compiled
-    kernels' plain path uses it and computes a face the sample misjudges in a frame of its
-    own, so a sample will do."""
+    [0.5, 1) (`box_scale`).  The compiled kernels' plain path uses it and computes a face the
+    sample misjudges in a frame of its own, so a sample will do."""
     if p.shape[0] == 0:
         return 1.0
     # the sample as three rows: NumPy reduces an (n, 3) array along its first axis in n
     # calls of a 3-long inner loop, twenty times slower than along rows
     q = p[:: sample(p.shape[0])].T.copy()
-    return scale_of_box(q.min(axis=1), q.max(axis=1))
+    x0, y0, z0 = q.min(axis=1).tolist()
+    x1, y1, z1 = q.max(axis=1).tolist()
+    return box_scale(x0, y0, z0, x1, y1, z1)
 
 
 def radial(points: np.ndarray, centre: ArrayLike) -> np.ndarray:

@@ -124,3 +124,21 @@ def test_lanes_of_a_scrambled_mesh_cover_every_vertex(large_mesh, monkeypatch):
     monkeypatch.setattr(_path, "PARALLEL_MIN_FACES", 10 ** 12)
     serial = K.vertex_normals(p, f, "angle")
     np.testing.assert_allclose(lanes, serial, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("n", [0, 1, 2, 4095, 4096, 4097, 8193, 50_001])
+def test_the_compiled_scale_is_numpy_s_at_every_magnitude(n):
+    """`_frame._scale` (the kernels') and `_numpy.scale_of` (the NumPy engine's and ParaView's)
+    are one rule: the same power of two for any size, magnitude and non-finite sample point."""
+    from meshio_course.normals import _frame, _numpy
+    rng = np.random.default_rng(n)
+    for e in (-1074, -1022, -300, -8, 0, 1, 7, 300, 1000, 1023):
+        p = rng.uniform(-1, 1, (n, 3)) * 2.0 ** e
+        assert _frame._scale(p) == _numpy.scale_of(p), (n, e)
+        if n:
+            p[0, 1] = np.inf
+            assert _frame._scale(p) == _numpy.scale_of(p) == 1.0, (n, e)
+            p[0, 1] = np.nan
+            assert _frame._scale(p) == _numpy.scale_of(p) == 1.0, (n, e)
+    big = np.array([[-1.7e308, 0, 0], [1.7e308, 1, 1]])          # a side past the largest double
+    assert _frame._scale(big) == _numpy.scale_of(big) == 2.0 ** -1022   # clamped
