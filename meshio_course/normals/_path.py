@@ -79,24 +79,27 @@ def locality(faces: np.ndarray, n: int) -> Locality:
     size = min(_WINDOW, m)
     if size == 0 or n < 1:
         return Locality(0, 0, 0, 0)
-    starts = np.linspace(0, m - size, _WINDOWS).astype(np.int64)
-    linked, touched, runs = _windows(faces, n, starts, size)
-    return Locality(int(starts.size * size), int(linked), int(touched), int(runs))
+    linked, touched, runs = _windows(faces, n, size)
+    return Locality(_WINDOWS * size, int(linked), int(touched), int(runs))
 
 
 @njit(cache=True, nogil=True)
-def _windows(faces, n, starts, size):
-    """(linked faces, touched vertices, runs) summed over the windows faces[start:start+size];
+def _windows(faces, n, size):
+    """(linked faces, touched vertices, runs) summed over `_WINDOWS` windows of `size`
+    consecutive faces, the first at the start, the last at the end, the others evenly between;
     vertices and runs are told apart by marks, window by window (indices out of range are
-    passed over: the kernels report them)."""
+    passed over: the kernels report them).  Compiled whole: NumPy's calls to place the windows
+    cost more than the windows."""
     seen = np.zeros(n, np.uint8)
     seen_run = np.zeros((n >> _RUN) + 1, np.uint8)
     linked = 0
     touched = 0
     runs = 0
-    for q in range(starts.shape[0]):
+    last = faces.shape[0] - size
+    for q in range(_WINDOWS):
         mark = q % 255 + 1
-        for f in range(starts[q], starts[q] + size):
+        start = (q * last) // (_WINDOWS - 1)
+        for f in range(start, start + size):
             link = False
             for k in range(3):
                 v = faces[f, k]
