@@ -38,12 +38,15 @@ def _offscreen_window(egl: bool = False) -> vtkRenderWindow:
     same display) an offscreen X window instead, since Qt making its own GLX context current
     between two of our frames leaves an EGL context drawing garbage, while VTK's X window takes
     its context back before every frame; `egl` insists on EGL, for a thread of its own that no
-    other context ever shares."""
+    other context ever shares.  Only a Qt window on screen counts: an X window finalized in a
+    thread leaves that thread's EGL windows drawing their background only (MakeCurrent does not
+    bring them back), so a closed window (closed, not yet deleted, as after the window's
+    tests) must not send the next picture through X."""
     if egl:
         return vtkEGLRenderWindow()
     qt = sys.modules.get("PySide6.QtWidgets")
     app = qt.QApplication.instance() if qt is not None else None
-    if app is not None and os.environ.get("DISPLAY") and app.topLevelWidgets():
+    if app is not None and os.environ.get("DISPLAY") and any(w.isVisible() for w in app.topLevelWidgets()):
         return vtkXOpenGLRenderWindow()
     if os.environ.get("VTK_DEFAULT_OPENGL_WINDOW", EGL_WINDOW) == EGL_WINDOW:
         return vtkEGLRenderWindow()

@@ -34,3 +34,26 @@ def test_render_image_shapes_and_transparency():
     assert b[0, 0, 3] == 0 and b[24, 32, 3] == 255          # background clear, sphere opaque
     assert np.abs(b[..., :3].astype(int) - a.astype(int))[b[..., 3] == 255].max() <= 1
 
+
+
+def test_an_egl_view_draws_the_same_after_render_image_once_a_qt_window_has_closed(qapp):
+    """A Qt window closed earlier in the process (as the window's tests leave it: closed, not
+    deleted) must not make `render_image` draw through an X window: one finalized in a thread
+    leaves that thread's EGL views drawing their background only (a web session's view, say)."""
+    from PySide6.QtWidgets import QWidget
+    window = QWidget()
+    window.show()
+    qapp.processEvents()
+    window.close()
+    qapp.processEvents()
+    mesh, state = uv_sphere(24, 12), ShadingState()
+    view = headless.HeadlessView(state, (96, 72), egl=True)
+    try:
+        view.scene.set_mesh(mesh)
+        before = view.grab()
+        picture = headless.render_image(mesh, state, (96, 72))
+        after = view.grab()
+    finally:
+        view.close()
+    assert np.abs(picture.astype(int) - before).max() <= 1
+    assert np.array_equal(before, after)

@@ -112,9 +112,8 @@ def test_a_slider_drag_draws_the_stand_in_and_the_still_frame_is_shading_lab_ren
 
 
 def test_a_heavy_mesh_shows_its_stand_in_then_the_full_mesh_s_still_frame(sphere):
-    # in a process of its own, as every web session runs: after a Korean Qt window in the same
-    # process (tests/shading_lab/qt/test_language.py) its second still frame differs from
-    # render_image's, a leak of process state not found yet (the closing note of 2026-12-22)
+    # in a process of its own, as every web session runs: after any Qt view in the same thread
+    # its second still frame is not drawn (GLX then EGL in one thread: docs/shading.md)
     if os.environ.get("SHADING_LAB_TEST_OWN_PROCESS") != "1":
         node = f"{__file__}::test_a_heavy_mesh_shows_its_stand_in_then_the_full_mesh_s_still_frame"
         done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", node],
