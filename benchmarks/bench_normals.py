@@ -311,10 +311,12 @@ def _run(args: argparse.Namespace) -> int:
                     identity.append(f"{mname} / {fo} faces / {w}: normals differ between vertex orders")
     print("\nMtri/s: million triangles per second, the project's default path; ratio: the fastest "
           "peer's time over the project's (>= 1: the project is at least as fast)")
-    if rows:
-        print(f"ratios: {len(rows)} cells, min {min(rows):.2f}, median {float(np.median(rows)):.2f}, "
-              f"max {max(rows):.2f}; {sum(r >= 1 for r in rows)} of {len(rows)} at or above the "
-              f"fastest peer")
+    if not rows:
+        print("no peer was measured: nothing to compare with (pip install 'shading-lab[bench]')")
+        return 1
+    print(f"ratios: {len(rows)} cells, min {min(rows):.2f}, median {float(np.median(rows)):.2f}, "
+          f"max {max(rows):.2f}; {sum(r >= 1 for r in rows)} of {len(rows)} at or above the "
+          f"fastest peer")
     print("cells below the fastest peer:" if below else "no cell below the fastest peer")
     print("\n".join(below))
     one = all(len(s) == 1 for s in paths_seen.values())
