@@ -57,14 +57,14 @@ def _check_faces(f, n):
 
 
 
-@njit(cache=True, nogil=True)
-def _bbox(p):
-    """(lo, hi, first non-finite point or -1) in one pass (a NaN or an infinity turns the
-    running x * 0 into NaN; only then is the bad point looked for)."""
+@njit(cache=True, inline="always")
+def _extent(p, step):
+    """(x0, y0, z0, x1, y1, z1, finite) of every `step`-th point: the box of those points, and
+    whether they are all finite (a NaN or an infinity turns the running x * 0 into NaN)."""
     x0 = y0 = z0 = np.inf
     x1 = y1 = z1 = -np.inf
     check = 0.0
-    for i in range(p.shape[0]):
+    for i in range(0, p.shape[0], step):
         x = p[i, 0]
         y = p[i, 1]
         z = p[i, 2]
@@ -75,8 +75,16 @@ def _bbox(p):
         y1 = max(y1, y)
         z0 = min(z0, z)
         z1 = max(z1, z)
+    return x0, y0, z0, x1, y1, z1, check == 0.0
+
+
+@njit(cache=True, nogil=True)
+def _bbox(p):
+    """(lo, hi, first non-finite point or -1) in one pass (only where a point is not finite is
+    the bad one looked for)."""
+    x0, y0, z0, x1, y1, z1, finite = _extent(p, 1)
     bad = -1
-    if check != 0.0:
+    if not finite:
         for i in range(p.shape[0]):
             if not (math.isfinite(p[i, 0]) and math.isfinite(p[i, 1]) and math.isfinite(p[i, 2])):
                 bad = i
@@ -121,21 +129,8 @@ def _scale(p):
     n = p.shape[0]
     if n == 0:
         return 1.0
-    x0 = y0 = z0 = np.inf
-    x1 = y1 = z1 = -np.inf
-    for i in range(0, n, _sample(n)):
-        x = p[i, 0]
-        y = p[i, 1]
-        z = p[i, 2]
-        if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
-            return 1.0
-        x0 = min(x0, x)
-        x1 = max(x1, x)
-        y0 = min(y0, y)
-        y1 = max(y1, y)
-        z0 = min(z0, z)
-        z1 = max(z1, z)
-    return _box_scale(x0, y0, z0, x1, y1, z1)
+    x0, y0, z0, x1, y1, z1, finite = _extent(p, _sample(n))
+    return _box_scale(x0, y0, z0, x1, y1, z1) if finite else 1.0
 
 
 def _exponent(s: float) -> int:
