@@ -8,55 +8,16 @@ from __future__ import annotations
 import itertools
 import math
 import threading
-from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from typing import Any
 
 import numpy as np
-from llvmlite import ir
-from numba import types
-from numba.core import cgutils
-from numba.extending import intrinsic
 
 from ..jit import njit
 from ._frame import VERT_CANCELLED, VERT_ISOLATED
 from ._geometry import _SAFE_HI, _SAFE_LO, _edges, _geometry, _geometry_scaled, _shape, _size
+from ._llvm import _add
 from ._numpy import CANCEL_TOL, DEGENERATE_TOL
 from ._weights import _weights_mode
-
-
-@intrinsic
-def _add(typingctx: Any, acc: Any, v: Any, w: Any, cx: Any, cy: Any, cz: Any,
-         cn: Any) -> tuple[Any, Callable[..., Any]]:
-    """acc[v] += w * (cx, cy, cz, cn) for a C-ordered (n, 4) float64 `acc`, as one four-wide
-    load, multiply, add and store: LLVM leaves the four scalar updates apart (measured: the
-    fourth column then costs as much as the other three save; docs/normals.md).  The multiply
-    and add may fuse, as `fastmath={"contract"}` lets the scalar code: the same bits."""
-    if not (isinstance(acc, types.Array) and acc.ndim == 2 and acc.layout == "C"
-            and acc.dtype == types.float64):
-        raise TypeError("_add needs a C-ordered 2-d float64 array of four columns")
-
-    def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:
-        aryty = sig.args[0]
-        ary = context.make_array(aryty)(context, builder, args[0])
-        row = cgutils.get_item_pointer(context, builder, aryty, ary,
-                                       [context.cast(builder, args[1], sig.args[1], types.intp),
-                                        context.get_constant(types.intp, 0)], wraparound=False)
-        f64 = ir.DoubleType()
-        vec = ir.VectorType(f64, 4)
-        ptr = builder.bitcast(row, vec.as_pointer())
-        terms = ir.Constant(vec, ir.Undefined)
-        for c, x in enumerate(args[3:]):
-            terms = builder.insert_element(terms, context.cast(builder, x, sig.args[3 + c], types.float64),
-                                           ir.Constant(ir.IntType(32), c))
-        wide = ir.Constant(vec, ir.Undefined)
-        wv = context.cast(builder, args[2], sig.args[2], types.float64)
-        for c in range(4):
-            wide = builder.insert_element(wide, wv, ir.Constant(ir.IntType(32), c))
-        product = builder.fmul(wide, terms, flags=("contract",))
-        builder.store(builder.fadd(builder.load(ptr, align=8), product, flags=("contract",)), ptr, align=8)
-        return context.get_dummy_value()
-    return types.void(acc, v, w, cx, cy, cz, cn), codegen
 
 
 @njit(cache=True, inline="always")

@@ -8,26 +8,20 @@ as `_vertex_normals_serial`: the same bits."""
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from typing import Any
 
 import numpy as np
-from llvmlite import ir
-from numba import types
-from numba.core import cgutils
-from numba.extending import intrinsic
 
 from ..jit import njit
 from ._accumulate import (
     _SAME,
     BLOCKS_PER_THREAD,
     _accumulate_scaled,
-    _add,
     _cuts,
     _finalize_range,
     _run_blocks,
 )
 from ._geometry import _SAFE_HI, _SAFE_LO, _edges, _shape, _size
+from ._llvm import _add, _prefetch, _prefetch_write
 from ._numpy import DEGENERATE_TOL
 from ._weights import _weights_mode
 
@@ -35,31 +29,6 @@ _SKIPPED, _SCALED = -1.0, -2.0      # terms[f, 3] of a face not added (no area; 
 AHEAD = 12                          # faces ahead whose rows are asked for (`_prefetch`)
 
 
-def _prefetcher(write: bool) -> Callable[..., Any]:
-    """An intrinsic that asks the cache for row `row` of the 2-d array `arr`, to be read or (with
-    `write`) updated: LLVM's prefetch, a hint, which never faults, whatever the row."""
-    @intrinsic
-    def prefetch(typingctx: Any, arr: Any, row: Any) -> tuple[Any, Callable[..., Any]]:
-        def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:
-            aryty = sig.args[0]
-            ary = context.make_array(aryty)(context, builder, args[0])
-            ptr = cgutils.get_item_pointer(context, builder, aryty, ary,
-                                           [args[1], context.get_constant(types.intp, 0)],
-                                           wraparound=False)
-            i8p = ir.IntType(8).as_pointer()
-            i32 = ir.IntType(32)
-            fnty = ir.FunctionType(ir.VoidType(), [i8p, i32, i32, i32])
-            fn = builder.module.declare_intrinsic("llvm.prefetch", [i8p], fnty)
-            # (address, read 0 / write 1, locality 3: keep in every level, data cache)
-            builder.call(fn, [builder.bitcast(ptr, i8p), ir.Constant(i32, int(write)),
-                              ir.Constant(i32, 3), ir.Constant(i32, 1)])
-            return context.get_dummy_value()
-        return types.void(arr, row), codegen
-    return prefetch
-
-
-_prefetch = _prefetcher(False)
-_prefetch_write = _prefetcher(True)
 
 
 @njit(cache=True, inline="always")
