@@ -41,3 +41,49 @@ def test_a_cache_dir_the_user_chose_wins(monkeypatch, tmp_path):
     with jit._our_cache_dir():
         assert numba.config.CACHE_DIR == str(tmp_path)
     assert numba.config.CACHE_DIR == str(tmp_path)
+
+
+HELPER = '''
+from meshio_course.jit import njit
+
+
+@njit(cache=True, inline="always")
+def value():
+    return {value}
+'''
+
+CALLER = '''
+from meshio_course.jit import njit
+
+from helper_for_the_cache_test import value
+
+
+@njit(cache=True)
+def kernel():
+    return value()
+
+
+print(kernel())
+'''
+
+
+@pytest.mark.slow
+def test_a_cached_kernel_is_compiled_again_when_a_module_beside_it_changes(tmp_path, python_exe):
+    """numba checks only the stamp of a kernel's own file: what it inlines from another module (or
+    the constants it took from one) would stay as first compiled.  The cache folder follows every
+    module beside the kernel, so an edit there compiles anew."""
+    import os
+    import subprocess
+    src = tmp_path / "src"
+    src.mkdir()
+    (src / "caller_for_the_cache_test.py").write_text(CALLER)
+    env = {**os.environ, "XDG_CACHE_HOME": str(tmp_path / "cache"), "PYTHONPATH": str(src)}
+    env.pop("NUMBA_CACHE_DIR", None)
+    seen = []
+    for value in (1, 22, 1):
+        (src / "helper_for_the_cache_test.py").write_text(HELPER.format(value=value))
+        done = subprocess.run([python_exe, str(src / "caller_for_the_cache_test.py")], env=env,
+                              capture_output=True, text=True, timeout=300)
+        assert done.returncode == 0, done.stderr
+        seen.append(done.stdout.strip())
+    assert seen == ["1", "22", "1"]
