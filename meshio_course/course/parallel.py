@@ -41,6 +41,7 @@ __all__ = ["read_shared"]
 
 _ALL = np.iinfo(np.int64).max
 _ROWS = 1 << 18          # rows checked at a time
+_BAND = 2                # an owner sends a band of rows where it is at most this many times the rows asked
 # bytes that cannot be part of an integer's text (whitespace, digits and signs can)
 _NOT_INTEGER = np.ones(256, dtype=bool)
 _INTEGER_TEXT = b"0123456789+-\t\n\v\f\r "
@@ -228,16 +229,24 @@ class _Shared:
             return np.frombuffer(self.map, dtype=np.float64)
         return np.empty(count)
 
-    def release(self, flat: np.ndarray) -> None:
+    def release(self, flat: np.ndarray, keep: np.ndarray | None = None) -> None:
         """Give the memory of `flat`, a view of this range's buffer no longer needed, back to
-        the system (the whole pages inside it; they read as zeros afterwards)."""
+        the system (the whole pages inside it; they read as zeros afterwards), except the
+        memory of `keep` where that is a view of the same buffer still in use."""
         if self.map is None or not flat.size:
             return
-        offset = flat.__array_interface__["data"][0] - self.values.__array_interface__["data"][0]
-        a = -(-offset // mmap.PAGESIZE) * mmap.PAGESIZE
-        b = (offset + flat.nbytes) // mmap.PAGESIZE * mmap.PAGESIZE
-        if b > a:
-            self.map.madvise(mmap.MADV_DONTNEED, a, b - a)
+        base = self.values.__array_interface__["data"][0]
+        a = flat.__array_interface__["data"][0] - base
+        b = a + flat.nbytes
+        spans = [(a, b)]
+        if keep is not None and keep.size and np.may_share_memory(keep, flat):
+            k = keep.__array_interface__["data"][0] - base
+            spans = [(a, min(max(a, k), b)), (max(a, min(k + keep.nbytes, b)), b)]
+        for x, y in spans:
+            x = -(-x // mmap.PAGESIZE) * mmap.PAGESIZE
+            y = y // mmap.PAGESIZE * mmap.PAGESIZE
+            if y > x:
+                self.map.madvise(mmap.MADV_DONTNEED, x, y - x)
 
     def header(self, layout: Layout, ranges) -> tuple[int, int, bool, int]:
         """(n, m, with_normals, first face token), checked as `read` checks them."""
@@ -281,10 +290,14 @@ class _Shared:
         sample's), the faces' smallest and largest index and repeats, the normals' counts."""
         (plo, _), _, _ = rows
         points, normals, faces = (f.reshape(-1, 3) for f in flats)
-        if not all(np.isfinite(points[a:a + _ROWS]).all() for a in range(0, points.shape[0], _ROWS)):
-            raise _Refused
         inf = np.full(3, np.inf)
-        box = (points.min(axis=0), points.max(axis=0)) if points.size else (inf, -inf)
+        # each coordinate's smallest and largest, over the flat values (a reduction along the
+        # first axis of the rows is several times slower); a NaN makes both NaN, an infinity
+        # one of them infinite, so the box tells whether every coordinate is finite
+        box = tuple(np.array([red(flats[0][k::3]) for k in range(3)]) for red in (np.min, np.max)) \
+            if points.size else (inf, -inf)
+        if points.size and not (np.isfinite(box[0]).all() and np.isfinite(box[1]).all()):
+            raise _Refused
         step = sample(int(self.n_points))
         picked = points[(-plo) % step::step]
         sbox = (picked.min(axis=0), picked.max(axis=0)) if picked.size else (inf, -inf)
@@ -343,11 +356,11 @@ class _Shared:
         cuts = np.cumsum([0] + [a.shape[0] for a in self.split])
         need = not with_normals or broken > 0
         if not need:
-            self.release(flats[0])
+            self.release(flats[0], keep=points)
         ph.mark("points exchange")
         if with_normals:
             normals = self.fetch(ids, layout.all_rows(2 + 3 * n, n), flats[1].reshape(-1, 3))[1]
-            self.release(flats[1])
+            self.release(flats[1], keep=normals)
             ph.mark("normals exchange")
         self.report(self.span, 2 * self.span, may_stop=False)
         if need:
@@ -371,12 +384,19 @@ class _Shared:
 
     def fetch(self, ids: np.ndarray, owned, table: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
         """(the ids each process asked of this one, the rows of `ids`) from the processes that
-        own them (`owned`: each process's rows; `table`: this process's)."""
+        own them (`owned`: each process's rows; `table`: this process's).  An owner sends the
+        band of its rows that an asker's ids span (a view: no copy, no gather on the owner)
+        where that band is at most `_BAND` times the rows asked, else the rows asked; the
+        asker, which knows its ids, picks its rows out of a band (none to pick where its ids
+        are the whole band: then the rows are the band itself, a view on this process)."""
         lo = owned[self.rank][0]
         self.split = split_by_owner(ids, owned)
         asked = self.group.alltoall(self.split)
-        rows = self.group.alltoall([table[a - lo] for a in asked])
-        return asked, _joined(rows, np.float64)
+        rows = self.group.alltoall([table[a[0] - lo:a[-1] - lo + 1] if _banded(a) else table[a - lo]
+                                    for a in asked])
+        picked = [r.reshape(-1, 3)[s - s[0]].reshape(-1) if _banded(s) and s[-1] - s[0] + 1 > s.size else r
+                  for r, s in zip(rows, self.split)]
+        return asked, _joined(picked, np.float64)
 
     def angle_normals(self, ids, points, local, first_face, s, centre, cuts, asked, lo, table) -> np.ndarray:
         """The angle-weighted normals at this piece's points `ids`: the sums over its faces sent
@@ -411,6 +431,11 @@ class _Shared:
         _agree(self.group, self.path, lambda: _no_cancelled(cancelled))
         back = self.group.alltoall([result[a - lo] for a in asked])
         return np.concatenate(back).reshape(-1, 3) if back else np.zeros((0, 3))
+
+
+def _banded(ids: np.ndarray) -> bool:
+    """Whether sorted `ids` are sent as the band of rows they span (see `_Shared.fetch`)."""
+    return bool(ids.size) and int(ids[-1]) - int(ids[0]) + 1 <= _BAND * ids.size
 
 
 def _joined(parts: list[np.ndarray], dtype: Any) -> np.ndarray:

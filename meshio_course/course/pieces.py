@@ -77,7 +77,8 @@ def used_points(faces: np.ndarray, *, inplace: bool = False) -> tuple[np.ndarray
     local -= lo
     used = np.zeros(hi - lo + 1, dtype=bool)
     used[local.reshape(-1)] = True
-    ids = np.flatnonzero(used) + lo
+    ids = np.flatnonzero(used)
+    ids += lo
     number = np.cumsum(used, dtype=np.int64)
     number -= 1
     np.take(number, local, out=local, mode="clip")      # in range: "clip" writes in place, unbuffered

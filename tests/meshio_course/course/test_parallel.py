@@ -110,6 +110,39 @@ def test_computed_normals_are_the_serial_numpy_bits(files, no_fallback, monkeypa
             np.testing.assert_array_equal(p.mesh.normals, serial[p.point_ids])
 
 
+def _renumbered(mesh: mc.CourseMesh, order: np.ndarray, n: int) -> mc.CourseMesh:
+    """The mesh with point k moved to index order[k] of n points (the others unused, at the origin)."""
+    points, normals = np.zeros((n, 3)), np.tile([0.0, 0.0, 1.0], (n, 1))
+    points[order], normals[order] = mesh.points, mesh.normals
+    return mc.CourseMesh(points, order[mesh.faces], normals)
+
+
+@pytest.mark.parametrize("layout", ["shuffled", "gaps"])
+def test_points_fetched_as_bands_or_rows(tmp_path, no_fallback, monkeypatch, layout):
+    """An owner sends a band of its rows where the ids asked span at most twice their number,
+    else the rows asked: both ways, and bands with gaps, give the same pieces."""
+    mesh = build_teapot(10)
+    n = mesh.n_points
+    rng = np.random.default_rng(5)
+    order = rng.permutation(n) if layout == "shuffled" else 2 * np.arange(n)
+    path = tmp_path / "mesh.obj"
+    mc.write(path, _renumbered(mesh, order, int(order.max()) + 1))
+    seen = []
+    real = parallel._banded
+
+    def banded(ids):
+        seen.append(real(ids))
+        return seen[-1]
+
+    monkeypatch.setattr(parallel, "_banded", banded)
+    whole = mc.read(path)
+    for ranks in (2, 3):
+        parts = in_threads(ranks, lambda g: read_shared(path, g))
+        for k in range(ranks):
+            _check(parts[k], piece_of(whole, k, ranks), whole)
+    assert any(seen) and (layout == "gaps" or not all(seen)), seen
+
+
 class _Counting(io.RawIOBase):
     def __init__(self, f, tally):
         self.f, self.tally = f, tally
