@@ -95,9 +95,10 @@ def scan(buf: np.ndarray, pos: int, end: int, out: np.ndarray, count: int, stop:
          n_slow: int, marks: np.ndarray) -> tuple[int, int, int, int, int]:
     """Tokenize buf[pos:end], storing values in out[count...] while count < out.size.
 
-    Returns (status, pos, count, n_slow, err_pos).  `marks` is int64[4]:
+    Returns (status, pos, count, n_slow, err_pos).  `marks` is int64[4] or int64[5]:
     marks[0], marks[1]: thresholds (token indices); marks[2], marks[3]: the first
-    token at or after each threshold whose text is not an integer (-1: none yet).
+    token at or after each threshold whose text is not an integer (-1: none yet);
+    marks[4], where there is one: the last such token of all (-1: none yet).
     Slow tokens (fast path inexact) get out[...] = nan and their byte range listed.
     """
     cap = out.shape[0]
@@ -227,6 +228,8 @@ def scan(buf: np.ndarray, pos: int, end: int, out: np.ndarray, count: int, stop:
                 marks[2] = count
             if count >= marks[1] and marks[3] < 0:
                 marks[3] = count
+            if marks.shape[0] > 4:
+                marks[4] = count
         count += 1
     return OK, i, count, n_slow, -1
 

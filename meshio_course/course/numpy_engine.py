@@ -105,6 +105,18 @@ def _first_nonint(tokens, start: int) -> int:
     return next(k for k in range(rest, len(tokens)) if INTEGER.fullmatch(tokens[k]) is None)
 
 
+def _last_nonint(tokens) -> int:
+    """Index of the last of `tokens` (numbers) not written as an integer, or -1: the last few
+    looked at one by one, the rest searched as one text (as `_first_nonint`, from the end)."""
+    rest = max(0, len(tokens) - _LOOK)
+    for k in range(len(tokens) - 1, rest - 1, -1):
+        if INTEGER.fullmatch(tokens[k]) is None:
+            return k
+    if rest == 0 or NOT_INTEGER_CHARS.search(b" ".join(tokens[:rest])) is None:
+        return -1
+    return next(k for k in range(rest - 1, -1, -1) if INTEGER.fullmatch(tokens[k]) is None)
+
+
 def _token_start(b: np.ndarray, raw: bytes, k: int) -> int:
     """Offset of token k (0-based; there are more than k) of the block `b`, whose bytes are
     `raw`: the first few tokens walked by a regular expression, later ones found by columns."""
@@ -134,7 +146,7 @@ def scan(buf: np.ndarray, pos: int, end: int, out: np.ndarray, count: int, stop:
     """Tokenize buf[pos:end] (a whole chunk: it ends on a line break or at the end of the
     file), storing values in out[count...] while count < out.size; as `compiled.scan`.
 
-    Returns (status, pos, count, n_slow, err_pos); `marks` is int64[4] as in `compiled.scan`.
+    Returns (status, pos, count, n_slow, err_pos); `marks` is int64[4] or [5] as in `compiled.scan`.
     On BAD_TOKEN, pos is the bad token's first byte, like err_pos.  The slow-token arrays
     are not used (SLOW_FULL never happens): every value is final when this returns.
     """
@@ -172,6 +184,10 @@ def _scan_block(b, base, out, count, stop, marks):
             hit = _first_nonint(tokens, max(0, int(marks[j]) - count))
             if hit >= 0:
                 marks[2 + j] = count + hit
+    if marks.shape[0] > 4:
+        hit = _last_nonint(tokens)
+        if hit >= 0:
+            marks[4] = count + hit
     return status, next_pos, count + k, -1
 
 

@@ -29,7 +29,6 @@ import numpy as np
 from ..errors import CourseFormatError, ReadCancelled
 from ..mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
 from ..normals.partial import add_in_order, corner_terms, from_sums, radial, sample, scale_of_box, sums
-from . import numpy_engine
 from .collective import Group
 from .phases import Phases
 from .pieces import Piece, _warnings, face_share, piece_of, used_points
@@ -42,10 +41,6 @@ __all__ = ["read_shared"]
 _ALL = np.iinfo(np.int64).max
 _ROWS = 1 << 18          # rows checked at a time
 _BAND = 2                # an owner sends a band of rows where it is at most this many times the rows asked
-# bytes that cannot be part of an integer's text (whitespace, digits and signs can)
-_NOT_INTEGER = np.ones(256, dtype=bool)
-_INTEGER_TEXT = b"0123456789+-\t\n\v\f\r "
-_NOT_INTEGER[list(_INTEGER_TEXT)] = False
 
 
 class _Refused(Exception):
@@ -62,26 +57,6 @@ class _Window:
         got = self.f.readinto(view[:self.left]) if self.left > 0 else 0    # type: ignore[attr-defined]
         self.left -= got
         return got
-
-
-def _last_not_integer(b: np.ndarray, count: int) -> int:
-    """The index of the last of the `count` tokens of chunk `b` not written as an integer, or -1:
-    looked for from the end, in windows growing eightfold (a chunk of coordinates shows one in
-    its last line, a chunk of faces has none, which `bytes.translate` tells fast)."""
-    raw = b.tobytes()
-    if b"#" in raw or b"//" in raw:                 # comments: the bytes outside them only
-        bad = _NOT_INTEGER[b] & ~numpy_engine._tokens(b)[2]
-        hits = np.flatnonzero(bad)
-        return count - numpy_engine.count_tokens(b[int(hits[-1]):]) if hits.size else -1
-    window = 4096
-    while True:
-        lo = max(0, len(raw) - window)
-        if raw[lo:].translate(None, _INTEGER_TEXT):
-            p = lo + int(np.flatnonzero(_NOT_INTEGER[b[lo:]])[-1])
-            return count - numpy_engine.count_tokens(b[p:])
-        if lo == 0:
-            return -1
-        window *= 8
 
 
 def _agree(group: Group, path: str, work: Callable[[], Any], phases: Phases | None = None,
@@ -200,7 +175,7 @@ class _Shared:
             first = True
             for arr, done in chunks(_Window(f, stop - start), stop - start, bom=start == 0):   # type: ignore[arg-type]
                 # the first non-integer matters among the range's first two tokens only
-                state = Tokens(engine, buf[count:], stop=_ALL, marks=(0 if count < 2 else _ALL, _ALL))
+                state = Tokens(engine, buf[count:], stop=_ALL, marks=(0 if count < 2 else _ALL, _ALL), last=True)
                 try:
                     state.run(arr)
                 except TokenError:
@@ -208,9 +183,8 @@ class _Shared:
                 if state.count:
                     if first_bad < 0 and state.marks[2] >= 0:
                         first_bad = count + int(state.marks[2])
-                    last = _last_not_integer(arr, state.count)
-                    if last >= 0:
-                        last_bad = count + last
+                    if state.marks[4] >= 0:
+                        last_bad = count + int(state.marks[4])
                     count += state.count
                 self.report(done, 2 * self.span)
                 if first:

@@ -90,15 +90,15 @@ class Tokens:
     """An engine's scan carried across chunks: values go to `out` (as many as fit), `count`
     counts the tokens, reading stops after `stop` of them.  `marks` holds two thresholds
     (token indices) and, once found, the first token at or after each that is not written
-    as an integer (-1: none yet)."""
+    as an integer (-1: none yet); with `last`, a fifth mark, the last such token of all."""
 
     def __init__(self, engine: ModuleType, out: np.ndarray, stop: int,
-                 marks: tuple[int, int] = (0, 0)):
+                 marks: tuple[int, int] = (0, 0), *, last: bool = False):
         self.engine = engine
         self.out = out
         self.stop = stop
         self.count = 0
-        self.marks = np.array([marks[0], marks[1], -1, -1], dtype=np.int64)
+        self.marks = np.array([marks[0], marks[1], -1, -1] + [-1] * last, dtype=np.int64)
         slow = 0 if engine is numpy_engine else _SLOW_CAP     # the NumPy engine rounds every token
         self.slow_idx = np.empty(slow, dtype=np.int64)
         self.slow_start = np.empty(slow, dtype=np.int64)

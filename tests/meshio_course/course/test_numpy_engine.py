@@ -32,7 +32,7 @@ def _text(rng, n, bad_rate):
 def _run(module, data, stop, cap, marks):
     buf = np.frombuffer(data, dtype=np.uint8)
     out = np.full(cap, -7.0)
-    m = np.array([marks[0], marks[1], -1, -1], dtype=np.int64)
+    m = np.array([marks[0], marks[1], -1, -1] + [-1] * (len(marks) > 2), dtype=np.int64)
     slow = [np.empty(1 << 16, dtype=np.int64) for _ in range(3)]
     count, pos = 0, 0
     while True:
@@ -55,7 +55,7 @@ def test_scan_agrees_with_the_compiled_kernel(seed, monkeypatch):
     data = _text(rng, int(rng.integers(1, 400)), bad_rate=0.0 if seed % 2 else 0.01)
     stop = int(rng.integers(1, 500)) if seed % 5 == 0 else np.iinfo(np.int64).max
     cap = int(rng.integers(0, 500))
-    marks = (int(rng.integers(0, 50)), int(rng.integers(0, 300)))
+    marks = (int(rng.integers(0, 50)), int(rng.integers(0, 300))) + ((-1,) if seed % 4 else ())
     a = _run(compiled, data, stop, cap, marks)
     b = _run(numpy_engine, data, stop, cap, marks)
     if a[0] == compiled.BAD_TOKEN:           # the caller raises: status, count and offset matter
@@ -64,6 +64,18 @@ def test_scan_agrees_with_the_compiled_kernel(seed, monkeypatch):
         assert a[:4] == b[:4]
         np.testing.assert_array_equal(a[4].view(np.int64), b[4].view(np.int64))   # bit for bit
         np.testing.assert_array_equal(a[5], b[5])
+
+
+@pytest.mark.parametrize("block", [None, 61])
+def test_the_last_non_integer_is_marked_alike(block, monkeypatch):
+    """The fifth mark: the last token not written as an integer, far before the end of the
+    text, with comments that hold non-integers after it; -1 where every token is one."""
+    if block:
+        monkeypatch.setattr(numpy_engine, "_SCAN_BLOCK", block)
+    ints = b"".join(b"%d %d # 0.5\n// 1e3\n" % (k, k + 1) for k in range(60))
+    every = np.iinfo(np.int64).max
+    for data, want in ((b"1 2.5 3 -1e3 7\n" + ints, 3), (b"4 +5 -6\n" + ints, -1)):
+        assert [_run(mod, data, every, 0, (0, 0, -1))[5][4] for mod in (compiled, numpy_engine)] == [want, want]
 
 
 @pytest.mark.parametrize("seed", range(20))

@@ -124,6 +124,7 @@ LATE_BAD = {
     "fraction_header_split": "3\n" + "# pad\n" * 60 + "1.5\n0 0 0\n1 0 0\n0 1 0\n0 1 2\n",
     "nan_coordinate": "# pad\n" * 60 + corpus.BAD["nan_coordinate"],
     "index_out_of_range": corpus.BAD["index_out_of_range"].replace("\n", "\n# pad\n" * 8),
+    "float_index": corpus.BAD["float_index"].replace("\n", "\n# pad 0.5 // 1e3\n" * 8),
 }
 
 
