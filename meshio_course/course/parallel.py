@@ -6,10 +6,12 @@ line starts) and the group agrees, by collective operations (`collective.Group`)
 each range's tokens fall: the counts give every token's index, the header's two numbers come
 from the range that holds them, and each range owns the vertex, normal and face rows whose
 first token it holds.  Then three exchanges: the faces go to the processes whose share of m
-holds them (the same contiguous shares as `read_piece`, so the global ids stay), each process
-asks the owners for the points (and normals) its faces use, and, where the file has no
-normals or broken ones, each process sends the angle-weighted sums over its faces at those
-points to their owners, which add them up in rank order and send back the normals.
+holds them (the same contiguous shares as `read_piece`, so the global ids stay; 4 bytes an
+index where every index fits), each process asks the owners for the points (and normals) its
+faces use (the band of the owner's rows they span, where that is at most twice their number),
+and, where the file has no normals or broken ones, each process sends the angle-weighted sums
+over its faces at those points to their owners, which add them up in rank order and send back
+the normals.
 
 Every check of `read` is made on the ranges and agreed on; where anything is wrong (or a
 case this path does not take: a normal whose sums cancel), process 0 runs `read` itself and
@@ -40,6 +42,7 @@ __all__ = ["read_shared"]
 
 _ALL = np.iinfo(np.int64).max
 _ROWS = 1 << 18          # rows checked at a time
+_INT32 = np.iinfo(np.int32).max
 _BAND = 2                # an owner sends a band of rows where it is at most this many times the rows asked
 
 
@@ -294,7 +297,7 @@ class _Shared:
 
     # -- the exchanges -------------------------------------------------------------
     def finish(self, layout, sections, facts, n, m, with_normals, fstart) -> Piece:
-        group, r, size, ph = self.group, self.rank, self.size, self.phases
+        r, size, ph = self.rank, self.size, self.phases
         rows, flats = sections
         lo = min(f[2] for f in facts)
         hi = max(f[3] for f in facts)
@@ -312,16 +315,10 @@ class _Shared:
         self.engine.to_indices_inplace(faces, base)          # in the same memory
         faces = faces.view(np.int64).reshape(-1, 3)
         flats[2] = np.empty(0)
-        f0 = rows[2][0]
         ph.mark("faces cast")
-        got = group.alltoall([faces[a - f0:b - f0] for a, b in send])
-        for d, (a, b) in enumerate(send):
-            if d != r:
-                self.release(faces[a - f0:b - f0])          # sent (its own share is kept: `got`)
+        mine = self.send_faces([faces[a - rows[2][0]:b - rows[2][0]] for a, b in send], narrow=n <= _INT32)
         del faces
         ph.mark("faces exchange")
-        mine = _joined(got, np.int64)
-        del got
         ids, local = used_points(mine, inplace=True)
         del mine
         ph.mark("point ids")
@@ -337,6 +334,7 @@ class _Shared:
             self.release(flats[1], keep=normals)
             ph.mark("normals exchange")
         self.report(self.span, 2 * self.span, may_stop=False)
+        local = local.astype(np.int64, copy=False)          # after the pages given back above
         if need:
             box_lo = np.min([f[0][0] for f in facts], axis=0)
             box_hi = np.max([f[0][1] for f in facts], axis=0)
@@ -356,6 +354,28 @@ class _Shared:
         ph.mark("mesh")
         return Piece(part, ids, share[0], n, m)
 
+    def send_faces(self, parts: list[np.ndarray], narrow: bool) -> np.ndarray:
+        """This share's faces (rows of three indices), from the processes whose ranges hold
+        them, `parts` (views of this range's buffer) being what this one sends to each; its
+        own part stays where it is.  Where `narrow` (every index fits in an int32), the faces
+        travel in half the bytes: each part sent is narrowed and its pages given back before
+        the next, and a share made of received parts alone stays narrow (`finish` widens it
+        once the points' pages are given back); else the parts are given back once sent."""
+        own = parts[self.rank]
+        if narrow:
+            sent = []
+            for d, part in enumerate(parts):
+                sent.append(np.zeros(0, np.int32) if d == self.rank else part.astype(np.int32))
+                if d != self.rank:
+                    self.release(part)
+        got = self.group.alltoall(sent if narrow else parts)
+        if not narrow:
+            for d, part in enumerate(parts):
+                if d != self.rank:
+                    self.release(part)
+        got[self.rank] = own.reshape(-1)
+        return _joined(got, np.int64)
+
     def fetch(self, ids: np.ndarray, owned, table: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
         """(the ids each process asked of this one, the rows of `ids`) from the processes that
         own them (`owned`: each process's rows; `table`: this process's).  An owner sends the
@@ -368,8 +388,9 @@ class _Shared:
         asked = self.group.alltoall(self.split)
         rows = self.group.alltoall([table[a[0] - lo:a[-1] - lo + 1] if _banded(a) else table[a - lo]
                                     for a in asked])
-        picked = [r.reshape(-1, 3)[s - s[0]].reshape(-1) if _banded(s) and s[-1] - s[0] + 1 > s.size else r
-                  for r, s in zip(rows, self.split)]
+        picked = [_picked(r.reshape(-1, 3), s - s[0], in_place=d != self.rank and r.flags.writeable)
+                  if _banded(s) and s[-1] - s[0] + 1 > s.size else r
+                  for d, (r, s) in enumerate(zip(rows, self.split))]
         return asked, _joined(picked, np.float64)
 
     def angle_normals(self, ids, points, local, first_face, s, centre, cuts, asked, lo, table) -> np.ndarray:
@@ -410,6 +431,19 @@ class _Shared:
 def _banded(ids: np.ndarray) -> bool:
     """Whether sorted `ids` are sent as the band of rows they span (see `_Shared.fetch`)."""
     return bool(ids.size) and int(ids[-1]) - int(ids[0]) + 1 <= _BAND * ids.size
+
+
+def _picked(band: np.ndarray, rows: np.ndarray, in_place: bool) -> np.ndarray:
+    """The `rows` (sorted, distinct) of `band`, flat.  Where `in_place` (the band is this
+    process's own copy), they are moved to the band's front a block at a time, so that no
+    second array of the band's size is made: row k comes from rows[k] >= k, so a block
+    overwrites only rows that earlier blocks have picked already."""
+    if not in_place:
+        return band[rows].reshape(-1)
+    for a in range(0, rows.size, _ROWS):
+        block = rows[a:a + _ROWS]
+        band[a:a + block.size] = band[block]
+    return band[:rows.size].reshape(-1)
 
 
 def _joined(parts: list[np.ndarray], dtype: Any) -> np.ndarray:

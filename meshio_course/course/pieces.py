@@ -35,6 +35,7 @@ from .stream import TokenError, Tokens, chunks, engine_for
 __all__ = ["Piece", "read_piece", "piece_of", "face_share", "used_points"]
 
 _ALL = np.iinfo(np.int64).max
+_INDICES = 1 << 20       # indices taken at a time (NumPy indexes with int64: a copy of each block)
 
 
 @dataclass
@@ -59,29 +60,34 @@ def face_share(m: int, piece: int, pieces: int) -> tuple[int, int]:
 
 
 def used_points(faces: np.ndarray, *, inplace: bool = False) -> tuple[np.ndarray, np.ndarray]:
-    """(ids, local) of the faces of a piece (int64 indices >= 0, m x 3): the sorted indices of
-    the points they use (`np.unique(faces)`), and the faces in the piece's own numbering
-    (`np.searchsorted(ids, faces)`; written over `faces` where `inplace`).  A mask over the
-    span of indices the faces use, where that span is at most a few times the faces' corners
-    (a share's faces use a band of the points in most meshes); a sort otherwise."""
+    """(ids, local) of the faces of a piece (int64 or int32 indices >= 0, m x 3): the sorted
+    indices of the points they use (`np.unique(faces)`, as int64), and the faces in the
+    piece's own numbering (`np.searchsorted(ids, faces)`, in the faces' dtype; written over
+    `faces` where `inplace`).  A mask over the span of indices the faces use, where that span
+    is at most a few times the faces' corners (a share's faces use a band of the points in
+    most meshes); a sort otherwise."""
     if faces.size == 0:
         return np.zeros(0, np.int64), np.zeros(faces.shape, np.int64)
     lo, hi = int(faces.min()), int(faces.max())
     if hi - lo >= 4 * faces.size:
-        ids = np.unique(faces)
+        ids = np.unique(faces).astype(np.int64, copy=False)
         if inplace:
             faces[...] = np.searchsorted(ids, faces)
             return ids, faces
-        return ids, np.searchsorted(ids, faces)
+        return ids, np.searchsorted(ids, faces).astype(faces.dtype, copy=False)
     local = faces if inplace else faces.copy()
     local -= lo
     used = np.zeros(hi - lo + 1, dtype=bool)
-    used[local.reshape(-1)] = True
+    flat = local.reshape(-1)
+    blocks = [flat[a:a + _INDICES] for a in range(0, flat.size, _INDICES)]
+    for block in blocks:
+        used[block] = True
     ids = np.flatnonzero(used)
     ids += lo
-    number = np.cumsum(used, dtype=np.int64)
+    number = np.cumsum(used, dtype=local.dtype)
     number -= 1
-    np.take(number, local, out=local, mode="clip")      # in range: "clip" writes in place, unbuffered
+    for block in blocks:        # in range: "clip" writes in place, unbuffered
+        np.take(number, block, out=block, mode="clip")
     return ids, local
 
 

@@ -97,6 +97,29 @@ def test_given_normals_are_bits_and_pieces_hold_every_face_once(files, no_fallba
         np.testing.assert_array_equal(p.mesh.normals, whole.normals[p.point_ids])
 
 
+@pytest.mark.parametrize("name", ["big", "big_no_normals"])
+def test_faces_travel_as_int32_or_int64(files, no_fallback, monkeypatch, name):
+    """Faces travel in 4 bytes an index where every index fits, else in 8 (forced here):
+    the same pieces, the faces int64 both ways."""
+    whole = mc.read(files[name])
+    sent = []
+    real = parallel._Shared.send_faces
+
+    def send_faces(self, parts, narrow):
+        sent.append(narrow)
+        return real(self, parts, narrow)
+
+    monkeypatch.setattr(parallel._Shared, "send_faces", send_faces)
+    for wide in (False, True):
+        if wide:
+            monkeypatch.setattr(parallel, "_INT32", whole.n_points - 1)
+        parts = in_threads(3, lambda g: read_shared(files[name], g))
+        for k in range(3):
+            _check(parts[k], piece_of(whole, k, 3), whole)
+            assert parts[k].mesh.faces.dtype == np.int64
+    assert sent == [True] * 3 + [False] * 3
+
+
 @pytest.mark.parametrize("block", [1 << 20, 1000])
 def test_computed_normals_are_the_serial_numpy_bits(files, no_fallback, monkeypatch, block):
     monkeypatch.setattr(numpy_normals, "_BLOCK", block)      # shares that cut the sums' blocks
@@ -118,9 +141,12 @@ def _renumbered(mesh: mc.CourseMesh, order: np.ndarray, n: int) -> mc.CourseMesh
 
 
 @pytest.mark.parametrize("layout", ["shuffled", "gaps"])
-def test_points_fetched_as_bands_or_rows(tmp_path, no_fallback, monkeypatch, layout):
+@pytest.mark.parametrize("rows", [None, 5])             # rows picked out of a band a few at a time
+def test_points_fetched_as_bands_or_rows(tmp_path, no_fallback, monkeypatch, layout, rows):
     """An owner sends a band of its rows where the ids asked span at most twice their number,
     else the rows asked: both ways, and bands with gaps, give the same pieces."""
+    if rows:
+        monkeypatch.setattr(parallel, "_ROWS", rows)
     mesh = build_teapot(10)
     n = mesh.n_points
     rng = np.random.default_rng(5)

@@ -158,16 +158,21 @@ def test_bad_input_beyond_the_first_chunk_gives_reads_error(tmp_path, small_chun
 
 @pytest.mark.parametrize("spread", [2000, 10 ** 9])      # a band of points (the mask), scattered (a sort)
 @pytest.mark.parametrize("inplace", [False, True])
-def test_used_points_are_uniques_ids_and_searchsorteds_faces(spread, inplace):
+@pytest.mark.parametrize("dtype", [np.int64, np.int32])
+@pytest.mark.parametrize("block", [None, 7])                # indices in blocks of a few
+def test_used_points_are_uniques_ids_and_searchsorteds_faces(spread, inplace, dtype, block, monkeypatch):
+    if block:
+        import meshio_course.course.pieces as pieces
+        monkeypatch.setattr(pieces, "_INDICES", block)
     rng = np.random.default_rng(7)
-    faces = 5000 + rng.integers(0, spread, size=(1000, 3))
+    faces = (5000 + rng.integers(0, spread, size=(1000, 3))).astype(dtype)
     ids = np.unique(faces)
     local = np.searchsorted(ids, faces)
     given = faces.copy()
     got_ids, got_local = used_points(given, inplace=inplace)
     np.testing.assert_array_equal(got_ids, ids)
     np.testing.assert_array_equal(got_local, local)
-    assert got_local.dtype == np.int64
+    assert got_ids.dtype == np.int64 and got_local.dtype == dtype
     if not inplace:
         np.testing.assert_array_equal(given, faces)
     empty_ids, empty_local = used_points(np.zeros((0, 3), np.int64))
