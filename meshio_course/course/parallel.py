@@ -32,9 +32,10 @@ from ..errors import CourseFormatError, ReadCancelled
 from ..mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
 from ..normals.partial import add_in_order, corner_terms, from_sums, radial, sample, scale_of_box, sums
 from .collective import Group
+from .exchange import fetch, send_faces
 from .phases import Phases
 from .pieces import Piece, _warnings, face_share, piece_of, used_points
-from .ranges import Layout, byte_range, next_values, split_by_owner, transfers
+from .ranges import Layout, byte_range, next_values, transfers
 from .reader import check_head, open_mesh, read
 from .stream import TokenError, Tokens, chunks, engine_for
 
@@ -43,7 +44,6 @@ __all__ = ["read_shared"]
 _ALL = np.iinfo(np.int64).max
 _ROWS = 1 << 18          # rows checked at a time
 _INT32 = np.iinfo(np.int32).max
-_BAND = 2                # an owner sends a band of rows where it is at most this many times the rows asked
 
 
 class _Refused(Exception):
@@ -316,21 +316,22 @@ class _Shared:
         faces = faces.view(np.int64).reshape(-1, 3)
         flats[2] = np.empty(0)
         ph.mark("faces cast")
-        mine = self.send_faces([faces[a - rows[2][0]:b - rows[2][0]] for a, b in send], narrow=n <= _INT32)
+        mine = send_faces(self.group, [faces[a - rows[2][0]:b - rows[2][0]] for a, b in send], n <= _INT32,
+                          self.release)
         del faces
         ph.mark("faces exchange")
         ids, local = used_points(mine, inplace=True)
         del mine
         ph.mark("point ids")
         points_rows = layout.all_rows(2, n)
-        asked, points = self.fetch(ids, points_rows, flats[0].reshape(-1, 3))
-        cuts = np.cumsum([0] + [a.shape[0] for a in self.split])
+        asked, split, points = fetch(self.group, ids, points_rows, flats[0].reshape(-1, 3))
+        cuts = np.cumsum([0] + [a.shape[0] for a in split])
         need = not with_normals or broken > 0
         if not need:
             self.release(flats[0], keep=points)
         ph.mark("points exchange")
         if with_normals:
-            normals = self.fetch(ids, layout.all_rows(2 + 3 * n, n), flats[1].reshape(-1, 3))[1]
+            normals = fetch(self.group, ids, layout.all_rows(2 + 3 * n, n), flats[1].reshape(-1, 3))[2]
             self.release(flats[1], keep=normals)
             ph.mark("normals exchange")
         self.report(self.span, 2 * self.span, may_stop=False)
@@ -353,45 +354,6 @@ class _Shared:
                           warnings=warnings, path=self.path, weighting="angle")
         ph.mark("mesh")
         return Piece(part, ids, share[0], n, m)
-
-    def send_faces(self, parts: list[np.ndarray], narrow: bool) -> np.ndarray:
-        """This share's faces (rows of three indices), from the processes whose ranges hold
-        them, `parts` (views of this range's buffer) being what this one sends to each; its
-        own part stays where it is.  Where `narrow` (every index fits in an int32), the faces
-        travel in half the bytes: each part sent is narrowed and its pages given back before
-        the next, and a share made of received parts alone stays narrow (`finish` widens it
-        once the points' pages are given back); else the parts are given back once sent."""
-        own = parts[self.rank]
-        if narrow:
-            sent = []
-            for d, part in enumerate(parts):
-                sent.append(np.zeros(0, np.int32) if d == self.rank else part.astype(np.int32))
-                if d != self.rank:
-                    self.release(part)
-        got = self.group.alltoall(sent if narrow else parts)
-        if not narrow:
-            for d, part in enumerate(parts):
-                if d != self.rank:
-                    self.release(part)
-        got[self.rank] = own.reshape(-1)
-        return _joined(got, np.int64)
-
-    def fetch(self, ids: np.ndarray, owned, table: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
-        """(the ids each process asked of this one, the rows of `ids`) from the processes that
-        own them (`owned`: each process's rows; `table`: this process's).  An owner sends the
-        band of its rows that an asker's ids span (a view: no copy, no gather on the owner)
-        where that band is at most `_BAND` times the rows asked, else the rows asked; the
-        asker, which knows its ids, picks its rows out of a band (none to pick where its ids
-        are the whole band: then the rows are the band itself, a view on this process)."""
-        lo = owned[self.rank][0]
-        self.split = split_by_owner(ids, owned)
-        asked = self.group.alltoall(self.split)
-        rows = self.group.alltoall([table[a[0] - lo:a[-1] - lo + 1] if _banded(a) else table[a - lo]
-                                    for a in asked])
-        picked = [_picked(r.reshape(-1, 3), s - s[0], in_place=d != self.rank and r.flags.writeable)
-                  if _banded(s) and s[-1] - s[0] + 1 > s.size else r
-                  for d, (r, s) in enumerate(zip(rows, self.split))]
-        return asked, _joined(picked, np.float64)
 
     def angle_normals(self, ids, points, local, first_face, s, centre, cuts, asked, lo, table) -> np.ndarray:
         """The angle-weighted normals at this piece's points `ids`: the sums over its faces sent
@@ -426,33 +388,6 @@ class _Shared:
         _agree(self.group, self.path, lambda: _no_cancelled(cancelled))
         back = self.group.alltoall([result[a - lo] for a in asked])
         return np.concatenate(back).reshape(-1, 3) if back else np.zeros((0, 3))
-
-
-def _banded(ids: np.ndarray) -> bool:
-    """Whether sorted `ids` are sent as the band of rows they span (see `_Shared.fetch`)."""
-    return bool(ids.size) and int(ids[-1]) - int(ids[0]) + 1 <= _BAND * ids.size
-
-
-def _picked(band: np.ndarray, rows: np.ndarray, in_place: bool) -> np.ndarray:
-    """The `rows` (sorted, distinct) of `band`, flat.  Where `in_place` (the band is this
-    process's own copy), they are moved to the band's front a block at a time, so that no
-    second array of the band's size is made: row k comes from rows[k] >= k, so a block
-    overwrites only rows that earlier blocks have picked already."""
-    if not in_place:
-        return band[rows].reshape(-1)
-    for a in range(0, rows.size, _ROWS):
-        block = rows[a:a + _ROWS]
-        band[a:a + block.size] = band[block]
-    return band[:rows.size].reshape(-1)
-
-
-def _joined(parts: list[np.ndarray], dtype: Any) -> np.ndarray:
-    """The flat `parts` joined as rows of three (the one part that is not empty itself, where
-    there is one: no copy)."""
-    full = [p for p in parts if p.size]
-    if len(full) == 1:
-        return full[0].reshape(-1, 3)
-    return np.concatenate(full).reshape(-1, 3) if full else np.zeros((0, 3), dtype)
 
 
 def _size(path: str) -> int:

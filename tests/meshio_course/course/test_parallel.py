@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import meshio_course as mc
-from meshio_course.course import parallel
+from meshio_course.course import exchange, parallel
 from meshio_course.course.collective import in_threads
 from meshio_course.course.parallel import read_shared
 from meshio_course.course.pieces import piece_of
@@ -103,13 +103,13 @@ def test_faces_travel_as_int32_or_int64(files, no_fallback, monkeypatch, name):
     the same pieces, the faces int64 both ways."""
     whole = mc.read(files[name])
     sent = []
-    real = parallel._Shared.send_faces
+    real = parallel.send_faces
 
-    def send_faces(self, parts, narrow):
+    def send_faces(group, parts, narrow, release):
         sent.append(narrow)
-        return real(self, parts, narrow)
+        return real(group, parts, narrow, release)
 
-    monkeypatch.setattr(parallel._Shared, "send_faces", send_faces)
+    monkeypatch.setattr(parallel, "send_faces", send_faces)
     for wide in (False, True):
         if wide:
             monkeypatch.setattr(parallel, "_INT32", whole.n_points - 1)
@@ -146,7 +146,7 @@ def test_points_fetched_as_bands_or_rows(tmp_path, no_fallback, monkeypatch, lay
     """An owner sends a band of its rows where the ids asked span at most twice their number,
     else the rows asked: both ways, and bands with gaps, give the same pieces."""
     if rows:
-        monkeypatch.setattr(parallel, "_ROWS", rows)
+        monkeypatch.setattr(exchange, "_PICK", rows)
     mesh = build_teapot(10)
     n = mesh.n_points
     rng = np.random.default_rng(5)
@@ -154,13 +154,13 @@ def test_points_fetched_as_bands_or_rows(tmp_path, no_fallback, monkeypatch, lay
     path = tmp_path / "mesh.obj"
     mc.write(path, _renumbered(mesh, order, int(order.max()) + 1))
     seen = []
-    real = parallel._banded
+    real = exchange._banded
 
     def banded(ids):
         seen.append(real(ids))
         return seen[-1]
 
-    monkeypatch.setattr(parallel, "_banded", banded)
+    monkeypatch.setattr(exchange, "_banded", banded)
     whole = mc.read(path)
     for ranks in (2, 3):
         parts = in_threads(ranks, lambda g: read_shared(path, g))
