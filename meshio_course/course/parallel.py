@@ -6,10 +6,12 @@ line starts) and the group agrees, by collective operations (`collective.Group`)
 each range's tokens fall: the counts give every token's index, the header's two numbers come
 from the range that holds them, and each range owns the vertex, normal and face rows whose
 first token it holds.  Then three exchanges: the faces go to the processes whose share of m
-holds them (the same contiguous shares as `read_piece`, so the global ids stay), each process
-asks the owners for the points (and normals) its faces use, and, where the file has no
-normals or broken ones, each process sends the angle-weighted sums over its faces at those
-points to their owners, which add them up in rank order and send back the normals.
+holds them (the same contiguous shares as `read_piece`, so the global ids stay; 4 bytes an
+index where every index fits), each process asks the owners for the points (and normals) its
+faces use (the band of the owner's rows they span, where that is at most twice their number),
+and, where the file has no normals or broken ones, each process sends the angle-weighted sums
+over its faces at those points to their owners, which add them up in rank order and send back
+the normals.
 
 Every check of `read` is made on the ranges and agreed on; where anything is wrong (or a
 case this path does not take: a normal whose sums cancel), process 0 runs `read` itself and
@@ -29,11 +31,11 @@ import numpy as np
 from ..errors import CourseFormatError, ReadCancelled
 from ..mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
 from ..normals.partial import add_in_order, corner_terms, from_sums, radial, sample, scale_of_box, sums
-from . import numpy_engine
 from .collective import Group
+from .exchange import fetch, send_faces
 from .phases import Phases
 from .pieces import Piece, _warnings, face_share, piece_of, used_points
-from .ranges import Layout, byte_range, next_values, split_by_owner, transfers
+from .ranges import Layout, byte_range, next_values, transfers
 from .reader import check_head, open_mesh, read
 from .stream import TokenError, Tokens, chunks, engine_for
 
@@ -41,10 +43,7 @@ __all__ = ["read_shared"]
 
 _ALL = np.iinfo(np.int64).max
 _ROWS = 1 << 18          # rows checked at a time
-# bytes that cannot be part of an integer's text (whitespace, digits and signs can)
-_NOT_INTEGER = np.ones(256, dtype=bool)
-_INTEGER_TEXT = b"0123456789+-\t\n\v\f\r "
-_NOT_INTEGER[list(_INTEGER_TEXT)] = False
+_INT32 = np.iinfo(np.int32).max
 
 
 class _Refused(Exception):
@@ -61,26 +60,6 @@ class _Window:
         got = self.f.readinto(view[:self.left]) if self.left > 0 else 0    # type: ignore[attr-defined]
         self.left -= got
         return got
-
-
-def _last_not_integer(b: np.ndarray, count: int) -> int:
-    """The index of the last of the `count` tokens of chunk `b` not written as an integer, or -1:
-    looked for from the end, in windows growing eightfold (a chunk of coordinates shows one in
-    its last line, a chunk of faces has none, which `bytes.translate` tells fast)."""
-    raw = b.tobytes()
-    if b"#" in raw or b"//" in raw:                 # comments: the bytes outside them only
-        bad = _NOT_INTEGER[b] & ~numpy_engine._tokens(b)[2]
-        hits = np.flatnonzero(bad)
-        return count - numpy_engine.count_tokens(b[int(hits[-1]):]) if hits.size else -1
-    window = 4096
-    while True:
-        lo = max(0, len(raw) - window)
-        if raw[lo:].translate(None, _INTEGER_TEXT):
-            p = lo + int(np.flatnonzero(_NOT_INTEGER[b[lo:]])[-1])
-            return count - numpy_engine.count_tokens(b[p:])
-        if lo == 0:
-            return -1
-        window *= 8
 
 
 def _agree(group: Group, path: str, work: Callable[[], Any], phases: Phases | None = None,
@@ -199,7 +178,7 @@ class _Shared:
             first = True
             for arr, done in chunks(_Window(f, stop - start), stop - start, bom=start == 0):   # type: ignore[arg-type]
                 # the first non-integer matters among the range's first two tokens only
-                state = Tokens(engine, buf[count:], stop=_ALL, marks=(0 if count < 2 else _ALL, _ALL))
+                state = Tokens(engine, buf[count:], stop=_ALL, marks=(0 if count < 2 else _ALL, _ALL), last=True)
                 try:
                     state.run(arr)
                 except TokenError:
@@ -207,9 +186,8 @@ class _Shared:
                 if state.count:
                     if first_bad < 0 and state.marks[2] >= 0:
                         first_bad = count + int(state.marks[2])
-                    last = _last_not_integer(arr, state.count)
-                    if last >= 0:
-                        last_bad = count + last
+                    if state.marks[4] >= 0:
+                        last_bad = count + int(state.marks[4])
                     count += state.count
                 self.report(done, 2 * self.span)
                 if first:
@@ -228,16 +206,24 @@ class _Shared:
             return np.frombuffer(self.map, dtype=np.float64)
         return np.empty(count)
 
-    def release(self, flat: np.ndarray) -> None:
+    def release(self, flat: np.ndarray, keep: np.ndarray | None = None) -> None:
         """Give the memory of `flat`, a view of this range's buffer no longer needed, back to
-        the system (the whole pages inside it; they read as zeros afterwards)."""
+        the system (the whole pages inside it; they read as zeros afterwards), except the
+        memory of `keep` where that is a view of the same buffer still in use."""
         if self.map is None or not flat.size:
             return
-        offset = flat.__array_interface__["data"][0] - self.values.__array_interface__["data"][0]
-        a = -(-offset // mmap.PAGESIZE) * mmap.PAGESIZE
-        b = (offset + flat.nbytes) // mmap.PAGESIZE * mmap.PAGESIZE
-        if b > a:
-            self.map.madvise(mmap.MADV_DONTNEED, a, b - a)
+        base = self.values.__array_interface__["data"][0]
+        a = flat.__array_interface__["data"][0] - base
+        b = a + flat.nbytes
+        spans = [(a, b)]
+        if keep is not None and keep.size and np.may_share_memory(keep, flat):
+            k = keep.__array_interface__["data"][0] - base
+            spans = [(a, min(max(a, k), b)), (max(a, min(k + keep.nbytes, b)), b)]
+        for x, y in spans:
+            x = -(-x // mmap.PAGESIZE) * mmap.PAGESIZE
+            y = y // mmap.PAGESIZE * mmap.PAGESIZE
+            if y > x:
+                self.map.madvise(mmap.MADV_DONTNEED, x, y - x)
 
     def header(self, layout: Layout, ranges) -> tuple[int, int, bool, int]:
         """(n, m, with_normals, first face token), checked as `read` checks them."""
@@ -281,10 +267,14 @@ class _Shared:
         sample's), the faces' smallest and largest index and repeats, the normals' counts."""
         (plo, _), _, _ = rows
         points, normals, faces = (f.reshape(-1, 3) for f in flats)
-        if not all(np.isfinite(points[a:a + _ROWS]).all() for a in range(0, points.shape[0], _ROWS)):
-            raise _Refused
         inf = np.full(3, np.inf)
-        box = (points.min(axis=0), points.max(axis=0)) if points.size else (inf, -inf)
+        # each coordinate's smallest and largest, over the flat values (a reduction along the
+        # first axis of the rows is several times slower); a NaN makes both NaN, an infinity
+        # one of them infinite, so the box tells whether every coordinate is finite
+        box = tuple(np.array([red(flats[0][k::3]) for k in range(3)]) for red in (np.min, np.max)) \
+            if points.size else (inf, -inf)
+        if points.size and not (np.isfinite(box[0]).all() and np.isfinite(box[1]).all()):
+            raise _Refused
         step = sample(int(self.n_points))
         picked = points[(-plo) % step::step]
         sbox = (picked.min(axis=0), picked.max(axis=0)) if picked.size else (inf, -inf)
@@ -307,7 +297,7 @@ class _Shared:
 
     # -- the exchanges -------------------------------------------------------------
     def finish(self, layout, sections, facts, n, m, with_normals, fstart) -> Piece:
-        group, r, size, ph = self.group, self.rank, self.size, self.phases
+        r, size, ph = self.rank, self.size, self.phases
         rows, flats = sections
         lo = min(f[2] for f in facts)
         hi = max(f[3] for f in facts)
@@ -325,31 +315,27 @@ class _Shared:
         self.engine.to_indices_inplace(faces, base)          # in the same memory
         faces = faces.view(np.int64).reshape(-1, 3)
         flats[2] = np.empty(0)
-        f0 = rows[2][0]
         ph.mark("faces cast")
-        got = group.alltoall([faces[a - f0:b - f0] for a, b in send])
-        for d, (a, b) in enumerate(send):
-            if d != r:
-                self.release(faces[a - f0:b - f0])          # sent (its own share is kept: `got`)
+        mine = send_faces(self.group, [faces[a - rows[2][0]:b - rows[2][0]] for a, b in send], n <= _INT32,
+                          self.release)
         del faces
         ph.mark("faces exchange")
-        mine = _joined(got, np.int64)
-        del got
         ids, local = used_points(mine, inplace=True)
         del mine
         ph.mark("point ids")
         points_rows = layout.all_rows(2, n)
-        asked, points = self.fetch(ids, points_rows, flats[0].reshape(-1, 3))
-        cuts = np.cumsum([0] + [a.shape[0] for a in self.split])
+        asked, split, points = fetch(self.group, ids, points_rows, flats[0].reshape(-1, 3))
+        cuts = np.cumsum([0] + [a.shape[0] for a in split])
         need = not with_normals or broken > 0
         if not need:
-            self.release(flats[0])
+            self.release(flats[0], keep=points)
         ph.mark("points exchange")
         if with_normals:
-            normals = self.fetch(ids, layout.all_rows(2 + 3 * n, n), flats[1].reshape(-1, 3))[1]
-            self.release(flats[1])
+            normals = fetch(self.group, ids, layout.all_rows(2 + 3 * n, n), flats[1].reshape(-1, 3))[2]
+            self.release(flats[1], keep=normals)
             ph.mark("normals exchange")
         self.report(self.span, 2 * self.span, may_stop=False)
+        local = local.astype(np.int64, copy=False)          # after the pages given back above
         if need:
             box_lo = np.min([f[0][0] for f in facts], axis=0)
             box_hi = np.max([f[0][1] for f in facts], axis=0)
@@ -368,15 +354,6 @@ class _Shared:
                           warnings=warnings, path=self.path, weighting="angle")
         ph.mark("mesh")
         return Piece(part, ids, share[0], n, m)
-
-    def fetch(self, ids: np.ndarray, owned, table: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
-        """(the ids each process asked of this one, the rows of `ids`) from the processes that
-        own them (`owned`: each process's rows; `table`: this process's)."""
-        lo = owned[self.rank][0]
-        self.split = split_by_owner(ids, owned)
-        asked = self.group.alltoall(self.split)
-        rows = self.group.alltoall([table[a - lo] for a in asked])
-        return asked, _joined(rows, np.float64)
 
     def angle_normals(self, ids, points, local, first_face, s, centre, cuts, asked, lo, table) -> np.ndarray:
         """The angle-weighted normals at this piece's points `ids`: the sums over its faces sent
@@ -411,15 +388,6 @@ class _Shared:
         _agree(self.group, self.path, lambda: _no_cancelled(cancelled))
         back = self.group.alltoall([result[a - lo] for a in asked])
         return np.concatenate(back).reshape(-1, 3) if back else np.zeros((0, 3))
-
-
-def _joined(parts: list[np.ndarray], dtype: Any) -> np.ndarray:
-    """The flat `parts` joined as rows of three (the one part that is not empty itself, where
-    there is one: no copy)."""
-    full = [p for p in parts if p.size]
-    if len(full) == 1:
-        return full[0].reshape(-1, 3)
-    return np.concatenate(full).reshape(-1, 3) if full else np.zeros((0, 3), dtype)
 
 
 def _size(path: str) -> int:

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import meshio_course as mc
-from meshio_course.course import parallel
+from meshio_course.course import exchange, parallel
 from meshio_course.course.collective import in_threads
 from meshio_course.course.parallel import read_shared
 from meshio_course.course.pieces import piece_of
@@ -97,6 +97,29 @@ def test_given_normals_are_bits_and_pieces_hold_every_face_once(files, no_fallba
         np.testing.assert_array_equal(p.mesh.normals, whole.normals[p.point_ids])
 
 
+@pytest.mark.parametrize("name", ["big", "big_no_normals"])
+def test_faces_travel_as_int32_or_int64(files, no_fallback, monkeypatch, name):
+    """Faces travel in 4 bytes an index where every index fits, else in 8 (forced here):
+    the same pieces, the faces int64 both ways."""
+    whole = mc.read(files[name])
+    sent = []
+    real = parallel.send_faces
+
+    def send_faces(group, parts, narrow, release):
+        sent.append(narrow)
+        return real(group, parts, narrow, release)
+
+    monkeypatch.setattr(parallel, "send_faces", send_faces)
+    for wide in (False, True):
+        if wide:
+            monkeypatch.setattr(parallel, "_INT32", whole.n_points - 1)
+        parts = in_threads(3, lambda g: read_shared(files[name], g))
+        for k in range(3):
+            _check(parts[k], piece_of(whole, k, 3), whole)
+            assert parts[k].mesh.faces.dtype == np.int64
+    assert sent == [True] * 3 + [False] * 3
+
+
 @pytest.mark.parametrize("block", [1 << 20, 1000])
 def test_computed_normals_are_the_serial_numpy_bits(files, no_fallback, monkeypatch, block):
     monkeypatch.setattr(numpy_normals, "_BLOCK", block)      # shares that cut the sums' blocks
@@ -108,6 +131,42 @@ def test_computed_normals_are_the_serial_numpy_bits(files, no_fallback, monkeypa
         assert (users > 1).sum() > 10                        # points the faces of several pieces use
         for p in parts:
             np.testing.assert_array_equal(p.mesh.normals, serial[p.point_ids])
+
+
+def _renumbered(mesh: mc.CourseMesh, order: np.ndarray, n: int) -> mc.CourseMesh:
+    """The mesh with point k moved to index order[k] of n points (the others unused, at the origin)."""
+    points, normals = np.zeros((n, 3)), np.tile([0.0, 0.0, 1.0], (n, 1))
+    points[order], normals[order] = mesh.points, mesh.normals
+    return mc.CourseMesh(points, order[mesh.faces], normals)
+
+
+@pytest.mark.parametrize("layout", ["shuffled", "gaps"])
+@pytest.mark.parametrize("rows", [None, 5])             # rows picked out of a band a few at a time
+def test_points_fetched_as_bands_or_rows(tmp_path, no_fallback, monkeypatch, layout, rows):
+    """An owner sends a band of its rows where the ids asked span at most twice their number,
+    else the rows asked: both ways, and bands with gaps, give the same pieces."""
+    if rows:
+        monkeypatch.setattr(exchange, "_PICK", rows)
+    mesh = build_teapot(10)
+    n = mesh.n_points
+    rng = np.random.default_rng(5)
+    order = rng.permutation(n) if layout == "shuffled" else 2 * np.arange(n)
+    path = tmp_path / "mesh.obj"
+    mc.write(path, _renumbered(mesh, order, int(order.max()) + 1))
+    seen = []
+    real = exchange._banded
+
+    def banded(ids):
+        seen.append(real(ids))
+        return seen[-1]
+
+    monkeypatch.setattr(exchange, "_banded", banded)
+    whole = mc.read(path)
+    for ranks in (2, 3):
+        parts = in_threads(ranks, lambda g: read_shared(path, g))
+        for k in range(ranks):
+            _check(parts[k], piece_of(whole, k, ranks), whole)
+    assert any(seen) and (layout == "gaps" or not all(seen)), seen
 
 
 class _Counting(io.RawIOBase):
