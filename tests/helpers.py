@@ -185,3 +185,23 @@ def interrupted_run(args: list[str], *, after: float | str | None = None, when_s
     ended = time.monotonic()
     reader.join(timeout=10)
     return rc, "".join(lines), (ended - sent) if sent is not None else None
+
+
+OWN_PROCESS = "SHADING_LAB_TEST_OWN_PROCESS"
+
+
+def in_own_process(test_file: str, name: str) -> bool:
+    """Whether the caller, test `name` of `test_file`, already runs in a process of its own;
+    if not, run it in a fresh pytest process and assert that it passed.  For a test that an
+    earlier test's GLX context (any Qt view drawn in the same thread) would change: after one,
+    finalizing an EGL window leaves the thread's other EGL windows drawing their background
+    only (docs/shading.md), which a fresh process, as a web session or `shading-lab render`
+    runs in, never sees."""
+    import os
+    if os.environ.get(OWN_PROCESS) == "1":
+        return True
+    done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
+                           f"{test_file}::{name}"], env={**os.environ, OWN_PROCESS: "1"},
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stdout[-4000:] + done.stderr[-2000:]
+    return False

@@ -7,7 +7,7 @@ import pytest
 
 from shading_lab.core.state import ShadingState
 from shading_lab.render import headless
-from tests.helpers import uv_sphere
+from tests.helpers import in_own_process, uv_sphere
 
 
 @pytest.mark.parametrize("named, factory_used", [(None, False), ("vtkEGLRenderWindow", False),
@@ -39,7 +39,10 @@ def test_render_image_shapes_and_transparency():
 def test_an_egl_view_draws_the_same_after_render_image_once_a_qt_window_has_closed(qapp):
     """A Qt window closed earlier in the process (as the window's tests leave it: closed, not
     deleted) must not make `render_image` draw through an X window: one finalized in a thread
-    leaves that thread's EGL views drawing their background only (a web session's view, say)."""
+    leaves that thread's EGL views drawing their background only (a web session's view, say).
+    In a process of its own: after the Qt tests' views, any EGL window finalized does that."""
+    if not in_own_process(__file__, "test_an_egl_view_draws_the_same_after_render_image_once_a_qt_window_has_closed"):
+        return
     from PySide6.QtWidgets import QWidget
     window = QWidget()
     window.show()

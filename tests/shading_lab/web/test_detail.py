@@ -6,7 +6,6 @@ interaction events); the budget is assumed, so that the decisions do not depend 
 from __future__ import annotations
 
 import itertools
-import os
 import subprocess
 import sys
 
@@ -21,7 +20,7 @@ from shading_lab.render.headless import render_image
 from shading_lab.render.lod import FrameBudget
 from shading_lab.web.session import Session
 
-from ...helpers import uv_sphere
+from ...helpers import in_own_process, uv_sphere
 from .conftest import ENV
 
 pytestmark = pytest.mark.slow
@@ -114,12 +113,7 @@ def test_a_slider_drag_draws_the_stand_in_and_the_still_frame_is_shading_lab_ren
 def test_a_heavy_mesh_shows_its_stand_in_then_the_full_mesh_s_still_frame(sphere):
     # in a process of its own, as every web session runs: after any Qt view in the same thread
     # its second still frame is not drawn (GLX then EGL in one thread: docs/shading.md)
-    if os.environ.get("SHADING_LAB_TEST_OWN_PROCESS") != "1":
-        node = f"{__file__}::test_a_heavy_mesh_shows_its_stand_in_then_the_full_mesh_s_still_frame"
-        done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", node],
-                              env={**os.environ, "SHADING_LAB_TEST_OWN_PROCESS": "1"},
-                              capture_output=True, text=True, timeout=600)
-        assert done.returncode == 0, done.stdout[-4000:] + done.stderr[-2000:]
+    if not in_own_process(__file__, "test_a_heavy_mesh_shows_its_stand_in_then_the_full_mesh_s_still_frame"):
         return
     session = _session(sphere, ShadingState(ks=0.8), 4e-6)
     scene, detail = session.scene, session.detail
