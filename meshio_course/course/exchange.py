@@ -5,7 +5,7 @@ from the ranges that own them (`fetch`), with as few copies as the collective op
 """
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -45,7 +45,7 @@ def send_faces(group: Group, parts: list[np.ndarray], narrow: bool,
     return _joined(got, np.int64)
 
 
-def fetch(group: Group, ids: np.ndarray, owned, table: np.ndarray
+def fetch(group: Group, ids: np.ndarray, owned: Sequence[tuple[int, int]], table: np.ndarray
           ) -> tuple[list[np.ndarray], list[np.ndarray], np.ndarray]:
     """(the ids each process asked of this one, the ids this one asked of each, the rows of
     `ids`) from the processes that own them (`owned`: each process's rows; `table`: this
