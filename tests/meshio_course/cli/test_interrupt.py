@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import os
 import signal
+import subprocess
 import sys
 import textwrap
+import time
 
 import pytest
 
@@ -43,15 +45,26 @@ def test_ctrl_c_as_soon_as_the_command_has_started(tmp_path, big_course):
     _assert_interrupted(rc, err, tmp_path, [])
 
 
-@pytest.mark.parametrize("after", [0.4, 1.0])
-def test_ctrl_c_while_loading(tmp_path, big_course, after):
-    """At fixed moments: the modules loading, the file being read; the output is Wavefront OBJ,
-    whose writer takes seconds on this file even on a fast machine, so the signal comes first."""
+@pytest.fixture(scope="module")
+def convert_seconds(big_course, tmp_path_factory) -> float:
+    """How long converting `big_course` to OBJ takes here, uninterrupted (its cache warm)."""
+    out = tmp_path_factory.mktemp("whole") / "out.obj"
+    argv = [sys.executable, "-m", "meshio_course", "convert", "-q", "--to", "obj", str(big_course), str(out)]
+    subprocess.run(argv, check=True, timeout=300)           # compiles and caches what it needs
+    out.unlink()
+    start = time.perf_counter()
+    subprocess.run(argv, check=True, timeout=300)
+    return time.perf_counter() - start
+
+
+@pytest.mark.parametrize("share", [0.3, 0.7])
+def test_ctrl_c_while_loading(tmp_path, big_course, convert_seconds, share):
+    """At moments spread over the command's own run, as long as it takes on this machine (the
+    modules loading, the file being read, the normals, the OBJ writer)."""
     out = tmp_path / "out.obj"
     rc, err, dt = interrupted_run(["-m", "meshio_course", "convert", "--to", "obj", str(big_course), str(out)],
-                                  after=after)
-    if dt is None:
-        pytest.fail(f"the command ended before {after} s: the file is too small to test this")
+                                  after=share * convert_seconds)
+    assert dt is not None, f"the command ended before {share:.0%} of its own uninterrupted run"
     _assert_interrupted(rc, err, tmp_path, [])
 
 
