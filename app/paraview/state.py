@@ -47,11 +47,9 @@ from paraview import simple
 
 from ..core.camera import ORBIT_VIEW_ANGLE, model_matrix_for, orbit_up
 from ..core.state import ShadingState
-from ..render.vtk_lighting import vtk_one_light
+from ..render.vtk_lighting import MAX_SPECULAR_POWER, NO_SPOT_CONE, vtk_one_light
 
 __all__ = ["apply_state", "unexpressed", "shader_replacements"]
-
-MAX_SPECULAR_POWER = 128.0
 
 
 def unexpressed(state: ShadingState) -> list[str]:
@@ -153,7 +151,7 @@ def _light(view, v) -> None:
     q = list(v["light_position"])
     if v["light_positional"]:
         light.Type = "Positional"
-        light.ConeAngle = 180.0                    # not a spot light
+        light.ConeAngle = NO_SPOT_CONE
     else:
         light.Type = "Directional"
         q = q if any(q) else [0.0, 0.0, 1.0]       # from q toward the origin; +z when q = 0

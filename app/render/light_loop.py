@@ -23,6 +23,7 @@ from vtkmodules.vtkRenderingCore import vtkActor, vtkCamera, vtkLight, vtkRender
 
 from ..core.light import Light
 from ..core.state import ShadingState
+from .vtk_lighting import NO_SPOT_CONE
 
 __all__ = ["SceneLights", "SHININESS_UNIFORM"]
 
@@ -120,7 +121,7 @@ class SceneLights:
             axis = np.asarray(light.spot_direction, dtype=np.float64)
             vl.SetFocalPoint(*(q + axis if light.spot else (0.0, 0.0, 0.0)))
             vl.SetAttenuationValues(*light.attenuation)
-            vl.SetConeAngle(light.spot_cutoff if light.spot else 180.0)
+            vl.SetConeAngle(light.spot_cutoff if light.spot else NO_SPOT_CONE)
             vl.SetExponent(light.spot_exponent)
             vl.SetSwitch(light.on)
         if not any(light.on for light in lights):

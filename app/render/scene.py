@@ -47,7 +47,7 @@ from .lod import FrameBudget
 from .mesh_plan import MeshPlan, plan_mesh
 from .stand_ins import InteractionStandIns
 from .vtk_camera import camera_pose, place_camera
-from .vtk_lighting import vtk_values
+from .vtk_lighting import MAX_SPECULAR_POWER, vtk_values
 
 __all__ = ["ShadingScene"]
 
@@ -244,7 +244,7 @@ class ShadingScene:
         p.SetAmbientColor(*v["ambient_color"])
         p.SetDiffuseColor(*v["diffuse_color"])
         p.SetSpecularColor(*v["specular_color"])
-        p.SetSpecularPower(min(v["specular_power"], 128.0))
+        p.SetSpecularPower(min(v["specular_power"], MAX_SPECULAR_POWER))
         self.lights.apply(self.state)
 
     def _apply_view(self) -> None:

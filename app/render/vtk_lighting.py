@@ -25,7 +25,12 @@ import numpy as np
 
 from ..core.state import ShadingState
 
-__all__ = ["vtk_values", "vtk_one_light"]
+__all__ = ["vtk_values", "vtk_one_light", "MAX_SPECULAR_POWER", "NO_SPOT_CONE"]
+
+# vtkProperty stops SpecularPower here: a larger shininess needs a shader of one's own
+MAX_SPECULAR_POWER = 128.0
+# the cone angle of a vtkLight that is no spot light (VTK's test is cone angle < 90)
+NO_SPOT_CONE = 180.0
 
 
 def _tints(state: ShadingState):
