@@ -6,7 +6,7 @@ The parser itself (`OneLineParser`, one-line usage errors) and `glue_negative_va
 """
 from __future__ import annotations
 
-from ..render.headless import MAX_SIZE
+from ..core.picture_size import picture_size
 
 __all__ = ["UsageError", "parse_size"]
 
@@ -16,12 +16,8 @@ class UsageError(Exception):
 
 
 def parse_size(text: str) -> tuple[int, int]:
-    """(width, height) from `WIDTHxHEIGHT`, each 1 to MAX_SIZE pixels; UsageError otherwise."""
+    """(width, height) from `WIDTHxHEIGHT` (`core.picture_size`); UsageError otherwise."""
     try:
-        w, h = text.lower().split("x")
-        width, height = int(w), int(h)
-    except ValueError:
-        raise UsageError(f"--size: expected WIDTHxHEIGHT such as 800x600, got {text!r}") from None
-    if not (1 <= width <= MAX_SIZE and 1 <= height <= MAX_SIZE):
-        raise UsageError(f"--size: width and height must be between 1 and {MAX_SIZE}, got {text!r}")
-    return width, height
+        return picture_size(text)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None

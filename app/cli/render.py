@@ -33,9 +33,9 @@ from meshio_course.resources import TEAPOT
 from .. import __version__
 from ..core.light import Light, make_light
 from ..core.options import LIGHT_OPTIONS, STATE_OPTIONS, Option
+from ..core.picture_size import MAX_SIZE
 from ..core.state import LIGHT0_ALIASES, MAX_LIGHTS, ShadingState, ShadingStateError
 from ..render.contact_sheet import contact_sheet, thumbnail
-from ..render.headless import MAX_SIZE
 from ..render.images import ImageSaveError, format_for, save_image
 from ..render.tessellation import LADDERS, mesher
 from .args import UsageError, parse_size

@@ -30,6 +30,7 @@ from meshio_course import MeshFileError  # noqa: E402
 from meshio_course.cli.args import OneLineParser  # noqa: E402
 from meshio_course.convert import load_any, sniff  # noqa: E402
 from meshio_course.files import atomic_path  # noqa: E402
+from shading_lab.core.picture_size import picture_size  # noqa: E402
 from shading_lab.core.state import ShadingState, ShadingStateError  # noqa: E402
 from shading_lab.paraview.state import apply_state  # noqa: E402
 
@@ -42,12 +43,9 @@ class _Bad(Exception):
 
 def _size(text):
     try:
-        w, h = (int(t) for t in text.lower().split("x"))
-    except ValueError:
-        raise _Bad(f"--size: expected WIDTHxHEIGHT such as 800x600, got {text!r}") from None
-    if not (1 <= w <= 16384 and 1 <= h <= 16384):
-        raise _Bad(f"--size: width and height must be between 1 and 16384, got {text!r}")
-    return w, h
+        return picture_size(text)
+    except ValueError as exc:
+        raise _Bad(str(exc)) from None
 
 
 def _source(path):

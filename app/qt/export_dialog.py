@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 
 from PySide6 import QtCore, QtWidgets
 
+from ..core.picture_size import MAX_SIZE
 from ..render.headless import render_image
 from ..render.images import FORMATS, dialog_filter, extension_for, save_image
 from .language import tr
@@ -103,7 +104,7 @@ class ExportDialog(QtWidgets.QDialog):
         form.addRow(tr(_C, "format"), self.format)
         self.width_spin, self.height_spin = QtWidgets.QSpinBox(), QtWidgets.QSpinBox()
         for s, v in ((self.width_spin, size[0]), (self.height_spin, size[1])):
-            s.setRange(16, 8192)
+            s.setRange(16, MAX_SIZE)
             s.setValue(max(16, int(v)))
         size_row = QtWidgets.QHBoxLayout()
         size_row.addWidget(self.width_spin)

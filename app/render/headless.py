@@ -20,12 +20,12 @@ from vtkmodules.vtkRenderingOpenGL2 import vtkEGLRenderWindow, vtkXOpenGLRenderW
 
 from meshio_course import CourseMesh
 
+from ..core.picture_size import MAX_SIZE
 from ..core.state import ShadingState
 from .scene import ShadingScene
 
 __all__ = ["render_image", "HeadlessView", "MAX_SIZE"]
 
-MAX_SIZE = 16384     # pixels on a side
 EGL_WINDOW = "vtkEGLRenderWindow"
 
 
