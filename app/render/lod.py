@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
-from meshio_course.mesh import CourseMesh
+from meshio_course.mesh import CourseMesh, unit_rows
 
 from ..core.geometry import shading_geometry
 from ..core.state import ShadingState
@@ -158,15 +158,13 @@ def _cluster_once(points, faces, normals, lo, cell, stop=None):
     _check(stop)
     new_normals = np.stack([np.bincount(inverse, normals[:, a], k) for a in range(3)], axis=1)
     _check(stop)
-    length = np.linalg.norm(new_normals, axis=1)
     # clusters whose normals cancel (thin walls folded into one cell) keep a member's normal
-    weak = length < 1e-6
+    weak = np.linalg.norm(new_normals, axis=1) < 1e-6
     if weak.any():
         first = np.full(k, -1, dtype=np.int64)
         first[inverse[::-1]] = np.arange(len(inverse))[::-1]
         new_normals[weak] = normals[first[weak]]
-        length[weak] = np.linalg.norm(new_normals[weak], axis=1)
-    new_normals /= np.where(length > 0, length, 1.0)[:, None]
+    new_normals = unit_rows(new_normals, fallback=(0.0, 0.0, 1.0))
     _check(stop)
     f = inverse[faces]
     keep = (f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])
