@@ -41,8 +41,8 @@ def console() -> int:
     The command's modules (NumPy's and VTK's among them, some 300,000 objects) load with the
     cycle collector off, which would otherwise walk them again and again as they load; they
     are then frozen (`gc.freeze`), so that no later collection walks them, and the collector
-    runs as usual for the command's own work.  This is a fifth of a headless render's time
-    (docs/benchmarks.md).  The window does the same for Qt's modules."""
+    runs as usual for the command's own work (what it saves: docs/benchmarks.md).  The window
+    does the same for Qt's modules."""
     return run_command(_console)
 
 

@@ -401,9 +401,9 @@ def run(path: str, settings_path: str | None = None) -> int:
     """Start the Qt application with one window on `path` (`start`); when it closes, end the process.
 
     Everything the window keeps (settings, state, views) is written when it closes; what is
-    left is the interpreter's own teardown of the VTK, Qt and NumPy objects, which takes
-    about a second and saves nothing, so the process ends at once instead (`os._exit`, after
-    the output is flushed)."""
+    left is the interpreter's own teardown of the VTK, Qt and NumPy objects, which saves
+    nothing, so the process ends at once instead (`os._exit`, after the output is flushed;
+    what it saves: benchmarks/results/startup.md)."""
     app, _win = start(path, AppSettings(settings_path) if settings_path else None)
     code = int(app.exec())
     sys.stdout.flush()

@@ -77,8 +77,8 @@ def save_image(path: str | os.PathLike, image: np.ndarray, *, quality: int = 95)
 def encode_png(a: np.ndarray, level: int = 1) -> bytes:
     """PNG bytes of an (h, w, 3|4) uint8 image (8-bit RGB/RGBA, filter 'up', zlib `level`).
 
-    Written here rather than through Pillow: it is several times faster for screenshots and
-    keeps the headless command's imports lean."""
+    Written here rather than through Pillow: it is faster for screenshots (docs/benchmarks.md)
+    and keeps the headless command's imports lean."""
     h, w, c = a.shape
     rows = np.ascontiguousarray(a).reshape(h, w * c)
     raw = np.empty((h, w * c + 1), dtype=np.uint8)

@@ -8,8 +8,8 @@ stand-in once, off the caller's thread, and keeps it.  A mesh whose frames would
 INTERACTIVE_FRAME is drawn by its stand-in while the user interacts; one whose still frames
 would miss STILL_FRAME is drawn by its stand-in on screen always, its still frames coming
 from a thread of their own (`still_renderer.py`).  Either way a still frame is the full mesh exactly.
-`concurrent.futures` (with the `logging` it imports, some 12 ms) loads when the first
-LodCache is made: a headless render never makes one.
+`concurrent.futures` (and the `logging` it imports) loads when the first LodCache is made:
+a headless render never makes one.
 """
 from __future__ import annotations
 

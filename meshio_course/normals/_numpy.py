@@ -60,7 +60,7 @@ def scale_of(p: np.ndarray) -> float:
     if p.shape[0] == 0:
         return 1.0
     # the sample as three rows: NumPy reduces an (n, 3) array along its first axis in n
-    # calls of a 3-long inner loop, twenty times slower than along rows
+    # calls of a 3-long inner loop, far slower than along rows
     q = p[:: sample(p.shape[0])].T.copy()
     x0, y0, z0 = q.min(axis=1).tolist()
     x1, y1, z1 = q.max(axis=1).tolist()

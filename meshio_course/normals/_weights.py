@@ -26,7 +26,7 @@ def _w_area(cn, l01, l02, l12, d0, d1):
 
 
 # atan on [0, 1]: Cephes' rational approximation (range reduced at 0.66 through
-# pi/4), within 2 ulp of math.atan; about twice as fast as libm's atan2 here.
+# pi/4), within 2 ulp of math.atan; faster than libm's atan2 (docs/normals.md).
 _AP = (-8.750608600031904122785e-1, -1.615753718733365076637e1, -7.500855792314704667340e1,
        -1.228866684490136173410e2, -6.485021904942025371773e1)
 _AQ = (2.485846490142306297962e1, 1.650270098316988542046e2, 4.328810604912902668951e2,
