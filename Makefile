@@ -79,17 +79,25 @@ charts: venv
 	$(BIN)/python -m benchmarks.charts_render --out benchmarks/results
 	$(BIN)/python -m tools.lighting_figures
 
-# The benchmarks against their peers (the `bench` extra; Open3D needs libusb).
+# Every benchmark against its peers (the `bench` and `web` extras; Open3D needs libusb, the
+# ParaView one ParaView and Open MPI, as for test-paraview).
 bench: sysdeps venv
-	@sh tools/sysdeps.sh libusb-1.0-0
-	$(BIN)/python -m pip install -q -e '.[test,bench]'
+	@sh tools/sysdeps.sh libusb-1.0-0 $(PVPKGS)
+	$(BIN)/python -m pip install -q -e '.[test,bench,web]'
 	$(BIN)/python -m benchmarks.bench_reader
 	$(BIN)/python -m benchmarks.bench_normals --md benchmarks/results/normals_benchmark.md
+	$(BIN)/python -m benchmarks.bench_formats
+	$(BIN)/python -m benchmarks.bench_bigfile
 	$(BIN)/python -m benchmarks.bench_screenshot
 	$(BIN)/python -m benchmarks.bench_batch
 	$(BIN)/python -m benchmarks.bench_gui
+	$(BIN)/python -m benchmarks.bench_window
 	$(BIN)/python -m benchmarks.bench_lod
+	$(BIN)/python -m benchmarks.bench_heavy
 	$(BIN)/python -m benchmarks.bench_lights
+	$(BIN)/python -m benchmarks.bench_web_slider
+	$(BIN)/python -m benchmarks.bench_web_start
+	$(BIN)/python -m benchmarks.bench_paraview
 
 # The fuzz soak: 100,000 mutated course files and 10,000 of the other formats, each read in a
 # supervised child process; exits non-zero on any exception but the clean error, crash or hang.
