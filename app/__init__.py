@@ -4,8 +4,9 @@ Installed as `shading_lab` (from the `app/` folder).  Layers, each importing onl
 before it: `meshio_course` (format, mesh, normals, surfaces) <- `core` (state, cameras,
 what is shaded, the Phong formula; NumPy only) <- `render` (the VTK scene, headless
 pictures, level of detail, tessellation, overlays, images) <- `qt` (the window and its
-panels) <- `cli` (the `shading-lab` command).  `oracle` is the NumPy reference renderer
-beside `render`: it builds on the core alone.  docs/architecture.md maps the files.
+panels) and `web` (the lab in a browser), beside each other <- `cli` (the `shading-lab`
+commands).  `paraview` (the shading state in ParaView) builds on the core and VTK's
+lighting numbers (`render.vtk_lighting`).  docs/architecture.md maps the files.
 `show()` is the lab in a Jupyter cell (`web.jupyter`, loaded on first use with trame).
 """
 from typing import Any

@@ -68,7 +68,7 @@ def _spans(nf, born, cuts):
 
 
 def _vertex_normals_renumbered(p, faces, s, es, mode, nthreads):
-    """The normals of a mesh with poor locality (`_poor_locality`): computed on the mesh in
+    """The normals of a mesh whose path is renumbered (`_path.path_for`): computed on the mesh in
     first-use numbering (`_first_use`), by the serial or the parallel kernel, and written back
     to the caller's rows.  The same bits as the mesh's own numbering: every vertex sums the
     same faces in face order."""

@@ -3,9 +3,9 @@
 Owns `ImplicitSurface` (f(x, y, z) = 0, normal = grad f / |grad f|),
 `ParametricSurface` (S(u, v), normal = dS/du x dS/dv, or its opposite with
 `orientation=-1`), `BezierSurface` (Newell's teapot, normal dS/dv x dS/du),
-`parse` errors (`SurfaceError`), `NoNormalError`, `icosphere`, `SubdividedSphere` (Angel's
-sphere by recursive subdivision of a tetrahedron), `BUILTINS` and `known_normals` (the exact
-normals of a mesh that samples a known surface).
+`parse_expression` and its errors (`SurfaceError`), `NoNormalError`, `icosphere`,
+`SubdividedSphere` (Angel's sphere by recursive subdivision of a tetrahedron), `BUILTINS` and
+`known_normals` (the exact normals of a mesh that samples a known surface).
 Derivatives are symbolic (sympy, loaded on first use: it is slow to load),
 evaluated with NumPy; implicit surfaces are contoured with VTK's flying edges.
 

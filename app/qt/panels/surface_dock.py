@@ -15,7 +15,7 @@ control: "automatic" (default) or a fixed level of that surface's ladder.
 
 Show / Re-choose put a surface on screen; once one is on screen, changing the
 surface or the detail applies at once.  The panel never touches VTK: it calls the
-window's view (`window.view.set_mesh`, and the 2x2 view's `set_mesh` when open)
+window (`main.show_mesh`, which puts it in the view and in the 2x2 view when open)
 and reports through signals: `shown(mesh)`, `message(str)`, `error(str)`.
 """
 from __future__ import annotations
