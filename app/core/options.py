@@ -84,6 +84,10 @@ class Option:
             text += " per channel"
         elif self.kind in ("vector", "attenuation", "direction"):
             text += " per component"
+        if self.kind == "attenuation":
+            text += "; " + validation.ATTENUATION_RULE
+        elif self.kind == "direction":
+            text += ", " + validation.DIRECTION_RULE
         return text + (f" {self.unit}" if self.unit else "")
 
     def tip(self) -> str:
@@ -158,7 +162,8 @@ STATE_OPTIONS: dict[str, Option] = _options(
     _color("kd_color", None, "diffuse tint; None: the material colour", optional=True),
     _color("ks_color", None, "specular tint; None: white", optional=True),
     Option("lights", None, "lights", f"1 to {MAX_LIGHTS} lights (see core/light.py)"),
-    Option("camera_position", (0.0, 0.0, 5.0), "vector", "viewer c in scene units (orbit camera)",
+    Option("camera_position", (0.0, 0.0, 5.0), "vector",
+           "viewer c in scene units: v = (c - p)/|c - p| in both cameras, and where the orbit camera stands",
            lo=-1e6, hi=1e6),
     Option("interpolation", "phong", "choice", "flat, gouraud (per vertex) or phong (per fragment)",
            choices=INTERPOLATIONS, choice_labels=("Flat", "Gouraud (per vertex)", "Phong (per pixel)"),
@@ -204,8 +209,8 @@ LIGHT_OPTIONS: dict[str, Option] = _options(
            tooltip="whether this light shines (an off light adds nothing, not even La)"),
     _scene_vector("attenuation", (1.0, 0.0, 0.0), "attenuation",
                   "(a, b, c): att = 1 / (a + b d + c d^2) for a positional light", step=0.05, decimals=3,
-                  spec_key="att", tooltip="att = 1 / (a + b d + c d^2), d the distance to q in scene units; "
-                                          "a > 0, b, c >= 0"),
+                  label="attenuation", spec_key="att",
+                  tooltip="att = 1 / (a + b d + c d^2), d the distance to q in scene units; {range}"),
     Option("spot", False, "flag", "a spotlight (positional lights only)", label="spotlight",
            tooltip="a cone of light around the axis s (positional lights only)"),
     _scene_vector("spot_direction", (-2.0, -2.0, -4.0), "direction", "the cone's axis s", label="axis s",

@@ -9,7 +9,12 @@ from __future__ import annotations
 import math
 from typing import Any, Callable, Iterable
 
-__all__ = ["ShadingStateError", "Check", "number", "vector", "choice", "flag", "attenuation", "direction"]
+__all__ = ["ShadingStateError", "Check", "number", "vector", "choice", "flag", "attenuation", "direction",
+           "ATTENUATION_RULE", "DIRECTION_RULE"]
+
+# what `attenuation` and `direction` ask beyond each component's range, in words
+ATTENUATION_RULE = "a > 0, c >= 0, and b >= 0 or b^2 < 4 a c"
+DIRECTION_RULE = "not all zero"
 
 Check = Callable[[str, Any], Any]
 
@@ -78,7 +83,7 @@ def attenuation(lo: float, hi: float) -> Check:
         a, b, c = vector(lo, hi)(name, v)
         if not (a > 0 and c >= 0 and (b >= 0 or (c > 0 and b * b < 4 * a * c))):
             raise ShadingStateError(f"{name}: a + b d + c d^2 must stay above 0 at every distance d >= 0 "
-                                    f"(a > 0, c >= 0, and b >= 0 or b^2 < 4ac), got ({a:g}, {b:g}, {c:g})")
+                                    f"({ATTENUATION_RULE}), got ({a:g}, {b:g}, {c:g})")
         return a, b, c
     return check
 
@@ -88,6 +93,6 @@ def direction(lo: float, hi: float) -> Check:
     def check(name: str, v: Any) -> tuple[float, ...]:
         s = vector(lo, hi)(name, v)
         if not math.hypot(*s) > 0:
-            raise ShadingStateError(f"{name}: expected a direction (not all zero), got {s}")
+            raise ShadingStateError(f"{name}: expected a direction ({DIRECTION_RULE}), got {s}")
         return s
     return check

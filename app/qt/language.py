@@ -118,6 +118,11 @@ def option_tip(option: Any) -> str:
             accepted = tr("options", "{range} per channel", range=accepted)
         elif option.kind in ("vector", "attenuation", "direction"):
             accepted = tr("options", "{range} per component", range=accepted)
+        # the rules of core/validation.py (ATTENUATION_RULE, DIRECTION_RULE), as texts to translate
+        if option.kind == "attenuation":
+            accepted = tr("options", "{range}; a > 0, c >= 0, and b >= 0 or b^2 < 4 a c", range=accepted)
+        elif option.kind == "direction":
+            accepted = tr("options", "{range}, not all zero", range=accepted)
         if option.unit:
             accepted += " " + tr("options", option.unit)
     return _remember(tr("options", template).replace("{range}", accepted), "options", lambda: option_tip(option))

@@ -297,8 +297,8 @@
       <translation>끔</translation>
     </message>
     <message>
-      <source>orbit: back to the view where the model fits; course: the viewer c back at the lecture's (0, 0, 5)</source>
-      <translation>궤도: 모델이 화면에 맞는 시점으로 되돌림. 강의: 시점 c를 강의의 (0, 0, 5)로 되돌림</translation>
+      <source>orbit: back to the view where the model fits; course: the viewer c back at the lecture's ({c})</source>
+      <translation>궤도: 모델이 화면에 맞는 시점으로 되돌림. 강의: 시점 c를 강의의 ({c})로 되돌림</translation>
     </message>
     <message>
       <source>preset '{name}' applied</source>
@@ -374,10 +374,6 @@
     <message>
       <source>at most {n} lights</source>
       <translation>광원은 최대 {n}개입니다</translation>
-    </message>
-    <message>
-      <source>attenuation</source>
-      <translation>감쇠</translation>
     </message>
     <message>
       <source>attenuation {k}</source>
@@ -1208,8 +1204,8 @@
       <translation>면적 가중치</translation>
     </message>
     <message>
-      <source>att = 1 / (a + b d + c d^2), d the distance to q in scene units; a &gt; 0, b, c &gt;= 0</source>
-      <translation>att = 1 / (a + b d + c d^2), d는 장면 단위로 잰 q까지의 거리. a &gt; 0, b, c &gt;= 0</translation>
+      <source>att = 1 / (a + b d + c d^2), d the distance to q in scene units; {range}</source>
+      <translation>att = 1 / (a + b d + c d^2), d는 장면 단위로 잰 q까지의 거리. {range}</translation>
     </message>
     <message>
       <source>attenuation</source>
@@ -1232,8 +1228,8 @@
       <translation>시점 c</translation>
     </message>
     <message>
-      <source>camera_position: viewer c in scene units (orbit camera)</source>
-      <translation>시점 c: 장면 단위의 관찰자 위치 (궤도 카메라)</translation>
+      <source>camera_position: viewer c in scene units: v = (c - p)/|c - p| in both cameras, and where the orbit camera stands</source>
+      <translation>시점 c: 장면 단위의 관찰자 위치. 두 카메라 모두 v = (c - p)/|c - p|이며, 궤도 카메라가 서는 곳</translation>
     </message>
     <message>
       <source>constant weights</source>
@@ -1462,6 +1458,14 @@
     <message>
       <source>{range} per component</source>
       <translation>성분마다 {range}</translation>
+    </message>
+    <message>
+      <source>{range}, not all zero</source>
+      <translation>{range}, 모두 0은 아님</translation>
+    </message>
+    <message>
+      <source>{range}; a &gt; 0, c &gt;= 0, and b &gt;= 0 or b^2 &lt; 4 a c</source>
+      <translation>{range}; a &gt; 0, c &gt;= 0, 그리고 b &gt;= 0 또는 b^2 &lt; 4 a c</translation>
     </message>
   </context>
   <context>

@@ -95,7 +95,7 @@ class LightsBox(QtWidgets.QGroupBox):
         self.attenuation = [spin_for(_O["attenuation"], f"{k} ", what=tr(_C, "attenuation {k}", k=k)) for k in "abc"]
         for k, s in zip("abc", self.attenuation):
             s.setObjectName(f"attenuation_{k}")
-        form.addRow(tr(_C, "attenuation"), _row(self.attenuation))
+        form.addRow(option_label("attenuation", _O["attenuation"].label), _row(self.attenuation))
         self.spot = QtWidgets.QCheckBox(option_label("spot", _O["spot"].label))
         self.spot.setObjectName("light_spot")
         self.spot.setToolTip(option_tip(_O["spot"]))
