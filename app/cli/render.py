@@ -150,8 +150,7 @@ def build_parser() -> OneLineParser:
                                              "the surface's automatic ladder; --help-topic lod)")
     p.add_argument("--state", help="a shading state JSON file (options below override it)")
     p.add_argument("--light", action="append", metavar="SPEC", default=[],
-                   help=f"light 0, 1, ... (up to {MAX_LIGHTS}): x,y,z[:ld=r,g,b][:ls=..][:la=..][:att=a,b,c]"
-                        "[:spot=sx,sy,sz][:cutoff=deg][:exponent=e][:directional][:off]")
+                   help=f"light 0, 1, ... (up to {MAX_LIGHTS}): x,y,z" + _spec_items())
     p.add_argument("--directional", action="store_true", help="light 0 is directional (from q)")
     for name, (option, text) in shading_options().items():
         flags = ["--" + name.replace("_", "-")] + _ALIASES.get(name, [])
@@ -159,6 +158,13 @@ def build_parser() -> OneLineParser:
                        help=text.replace("%", "%%"))
     add_help_topic(p)
     return p
+
+
+def _spec_items() -> str:
+    """The items of `--light SPEC` after its x,y,z, from the light's declared options."""
+    value = {"color": "r,g,b", "attenuation": "a,b,c", "direction": "sx,sy,sz"}
+    keys = [f"[:{o.spec_key}={value.get(o.kind, o.unit or 'N')}]" for o in LIGHT_OPTIONS.values() if o.spec_key]
+    return "".join(keys + [f"[:{w}]" for w in _SPEC_WORDS])
 
 
 def _metavar(option: Option) -> str:
