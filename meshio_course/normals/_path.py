@@ -4,8 +4,8 @@ number of faces and the CPUs the process may use), and from the measured localit
 same input takes the same path on every call (`path_for`); nothing here reads a clock.
 
 The normals are the same bits on every path (each vertex sums its faces in face order whatever
-the threads and the numbering), so the path changes the speed only.  The rule and the
-measurements behind it: docs/normals.md, "Which path a mesh takes".
+the threads and the numbering), so the path changes the speed only.  The rule: docs/normals.md,
+"Which path a mesh takes"; the measurements behind it: benchmarks/results/normals_path.md.
 """
 from __future__ import annotations
 
