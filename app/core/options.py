@@ -9,6 +9,7 @@ widgets (range, step, decimals, log scale, tooltip) and the table in docs/shadin
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Any, Callable, Literal
@@ -16,7 +17,8 @@ from typing import Any, Callable, Literal
 from . import validation
 
 __all__ = ["Option", "STATE_OPTIONS", "LIGHT_OPTIONS", "MAX_LIGHTS", "INTERPOLATIONS", "NORMALS_SOURCES",
-           "CAMERAS", "REPRESENTATIONS", "TERMS", "SPECULAR_MODELS", "markdown_table"]
+           "CAMERAS", "REPRESENTATIONS", "TERMS", "SPECULAR_MODELS", "markdown_table", "LOG_NOTCHES",
+           "log_notch", "log_value"]
 
 MAX_LIGHTS = 8
 
@@ -120,6 +122,27 @@ class Option:
     def check(self, name: str, value: Any) -> Any:
         """The clean value, or ShadingStateError naming `name`."""
         return self.checker(name, value)
+
+
+LOG_NOTCHES = 1000      # the notches of a logarithmic slider past its first (notch 0 is lo)
+
+
+def log_notch(value: float, lo: float, hi: float, start: float, notches: int = LOG_NOTCHES) -> int:
+    """The notch of a slider that is logarithmic over [start, hi], with notch 0 for lo (below
+    start), for `value`: 0 at lo or below start, then 1 to `notches` log-spaced up to hi.  The
+    window's and the web page's sliders both map through it."""
+    if value <= lo or value < start:
+        return 0
+    t = math.log(min(value, hi) / start) / math.log(hi / start)
+    return max(1, min(notches, 1 + round(t * (notches - 1))))
+
+
+def log_value(notch: float, lo: float, hi: float, start: float, notches: int = LOG_NOTCHES) -> float:
+    """The value at `notch` of that slider: the inverse of `log_notch`."""
+    if notch < 1:
+        return float(lo)
+    t = (min(notch, notches) - 1) / (notches - 1)
+    return start * (hi / start) ** t
 
 
 def _span(lo: float, hi: float) -> str:

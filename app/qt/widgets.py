@@ -12,19 +12,18 @@ that holds forms in a scroll area.
 """
 from __future__ import annotations
 
-import math
 from typing import Any, Callable, cast
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-from ..core.options import Option
+from ..core.options import LOG_NOTCHES, Option, log_notch, log_value
 from .language import composed, option_label, option_tip, tr
 from .signals import signals_blocked
 
 __all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "Section", "spin", "file_dialog",
            "slider_for", "spin_for", "combo_for", "set_combo"]
 
-_STEPS = 1000
+_STEPS = LOG_NOTCHES     # a slider's notches (the logarithmic ones' after the first)
 _REFUSED_STYLE = "border: 2px solid #d33;"
 REFUSED_MS = 4000          # how long a refused field stays red
 _C = "widgets"
@@ -224,18 +223,12 @@ class SliderSpin(QtWidgets.QWidget):
         v = min(max(v, self.lo), self.hi)
         if self.log_from is None:
             return int(round((v - self.lo) / (self.hi - self.lo) * _STEPS))
-        if v < self.log_from:
-            return 0
-        t = (math.log(v) - math.log(self.log_from)) / (math.log(self.hi) - math.log(self.log_from))
-        return 1 + int(round(t * (_STEPS - 1)))
+        return log_notch(v, self.lo, self.hi, self.log_from, _STEPS)
 
     def from_slider(self, i: int) -> float:
         if self.log_from is None:
             return self.lo + i / _STEPS * (self.hi - self.lo)
-        if i <= 0:
-            return self.lo
-        t = (i - 1) / (_STEPS - 1)
-        return math.exp(math.log(self.log_from) + t * (math.log(self.hi) - math.log(self.log_from)))
+        return log_value(i, self.lo, self.hi, self.log_from, _STEPS)
 
     # -- value ---------------------------------------------------------------------
     def value(self) -> float:

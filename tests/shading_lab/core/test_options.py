@@ -66,3 +66,16 @@ def test_a_colour_component_outside_its_range_is_refused():
         make_light({"ld": (1, 11, 1)}, "lights[0]")
     with pytest.raises(ShadingStateError, match=r"^color\[0\]: expected a number in \[0, 1\], got 2"):
         ShadingState(color=(2, 0, 0))
+
+
+def test_a_log_slider_puts_lo_first_then_decades_evenly():
+    from shading_lab.core.options import log_notch, log_value
+    # shininess' slider: 0 at notch 0, then 1 to 1e5 over notches 1-1000 (five decades)
+    assert log_notch(0.0, 0.0, 1e5, 1.0) == 0 and log_value(0, 0.0, 1e5, 1.0) == 0.0
+    assert log_notch(0.5, 0.0, 1e5, 1.0) == 0                       # below the log range: lo's notch
+    assert log_notch(1.0, 0.0, 1e5, 1.0) == 1 and log_value(1, 0.0, 1e5, 1.0) == 1.0
+    assert log_notch(100.0, 0.0, 1e5, 1.0) == 401                   # 2 of 5 decades: 1 + 0.4 * 999
+    assert log_notch(1e5, 0.0, 1e5, 1.0) == 1000 and log_notch(1e9, 0.0, 1e5, 1.0) == 1000
+    assert abs(log_value(1000, 0.0, 1e5, 1.0) - 1e5) < 1e-9
+    assert abs(log_value(500.5, 0.0, 1e5, 1.0) - 10 ** 2.5) < 1e-9  # halfway in notches: halfway in decades
+    assert abs(log_value(11, 0.0, 100.0, 1.0, notches=21) - 10.0) < 1e-12
