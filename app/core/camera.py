@@ -30,9 +30,15 @@ from meshio_course.mesh import fit_matrix, unit_rows
 
 __all__ = ["DEPTH_FLIP", "ORBIT_VIEW_ANGLE", "model_matrix_for", "course_view", "course_projection",
            "orbit_up", "orbit_view", "orbit_projection", "orbit_clipping", "fitted_eye", "orbit_turn",
-           "orbit_zoom", "MAX_ELEVATION"]
+           "orbit_zoom", "zoom_in_view", "MAX_ELEVATION", "CLICK_SLOP", "TURN_DEGREES_PER_PIXEL",
+           "ZOOM_PER_NOTCH"]
 
 MAX_ELEVATION = 89.0      # degrees: turning stops short of looking straight down the y axis
+# the mouse in every front-end: a press that moves at most CLICK_SLOP pixels is a click (a pick),
+# a drag turns the orbit eye by TURN_DEGREES_PER_PIXEL, a wheel notch zooms by ZOOM_PER_NOTCH
+CLICK_SLOP = 4
+TURN_DEGREES_PER_PIXEL = 0.4
+ZOOM_PER_NOTCH = 1.1
 
 ORBIT_VIEW_ANGLE = 30.0
 DEPTH_FLIP = np.diag([1.0, 1.0, -1.0, 1.0])
@@ -129,3 +135,12 @@ def orbit_zoom(eye: ArrayLike, factor: float, nearest: float, farthest: float) -
     e = np.asarray(eye, dtype=np.float64)
     r = float(np.linalg.norm(e))
     return e / r * min(max(r * factor, nearest), farthest)
+
+
+def zoom_in_view(eye: ArrayLike, factor: float, corners: ArrayLike, aspect: float) -> np.ndarray:
+    """`orbit_zoom` by `factor` between just outside the model (1.05 times its farthest corner)
+    and ten times the distance where it fits a view of `aspect`: the wheel in every front-end."""
+    c = np.asarray(corners, dtype=np.float64)
+    radius = float(np.linalg.norm(c, axis=1).max())
+    fit = float(np.linalg.norm(fitted_eye(eye, aspect, c)))
+    return orbit_zoom(eye, factor, 1.05 * radius, 10.0 * fit)

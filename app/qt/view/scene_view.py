@@ -15,7 +15,7 @@ user interacts.
 
 The orbit camera: `home()` puts the eye where the model fits the view (`core.camera.fitted_eye`,
 along the state's camera_position), `turn` and `zoom` move it (`core.camera.orbit_turn`,
-`orbit_zoom`).  The eye lives in the view (`orbit_eye`, emitted by `orbit_moved`), never in
+`zoom_in_view`).  The eye lives in the view (`orbit_eye`, emitted by `orbit_moved`), never in
 the state: the course camera's picture depends only on the file and the state.
 """
 from __future__ import annotations
@@ -31,7 +31,7 @@ from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 from meshio_course.mesh import CourseMesh
 
-from ...core.camera import fitted_eye, orbit_turn, orbit_zoom
+from ...core.camera import fitted_eye, orbit_turn, zoom_in_view
 from ...core.geometry import shading_geometry
 from ...core.picking import pick as pick_surface
 from ...core.state import ShadingState
@@ -279,10 +279,7 @@ class SceneView(QtWidgets.QWidget):
     def zoom(self, factor: float) -> None:
         """Nearer (factor < 1) or farther, between just outside the model and ten fitted distances."""
         w, h = self.viewport_size()
-        corners = self.scene.model_corners()
-        radius = float(np.linalg.norm(corners, axis=1).max())
-        fit = float(np.linalg.norm(fitted_eye(self.orbit_eye, w / max(h, 1), corners)))
-        self.set_orbit_eye(orbit_zoom(self.orbit_eye, factor, 1.05 * radius, 10.0 * fit))
+        self.set_orbit_eye(zoom_in_view(self.orbit_eye, factor, self.scene.model_corners(), w / max(h, 1)))
 
     # -- state ----------------------------------------------------------------------------
     def _state_changed(self, changed: set[str]) -> None:

@@ -14,16 +14,14 @@ from typing import TYPE_CHECKING, cast
 
 from PySide6 import QtCore, QtGui
 
+from ...core.camera import CLICK_SLOP, TURN_DEGREES_PER_PIXEL, ZOOM_PER_NOTCH
 from ..language import mark, tr
 
 if TYPE_CHECKING:
     from .scene_view import SceneView
 
-__all__ = ["ViewInput", "CLICK_SLOP", "TURN_DEGREES_PER_PIXEL", "ZOOM_PER_NOTCH", "COURSE_HINT"]
+__all__ = ["ViewInput", "COURSE_HINT"]
 
-CLICK_SLOP = 4  # pixels a click may move and still count as a click
-TURN_DEGREES_PER_PIXEL = 0.4
-ZOOM_PER_NOTCH = 1.1
 COURSE_HINT = mark("ViewInput", "the course camera is fixed: switch to orbit to turn the model")
 _INPUT_EVENTS = {QtCore.QEvent.Type.KeyPress, QtCore.QEvent.Type.KeyRelease, QtCore.QEvent.Type.MouseButtonPress,
                  QtCore.QEvent.Type.MouseButtonRelease, QtCore.QEvent.Type.MouseButtonDblClick,
