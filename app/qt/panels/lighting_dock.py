@@ -112,9 +112,9 @@ class LightingPanel(QtWidgets.QDockWidget):
         self.camera = self.combos["camera"]
         self.reset_button = QtWidgets.QToolButton()
         self.reset_button.setText(tr(_C, "Reset"))
-        c = ", ".join(f"{x:g}" for x in STATE_OPTIONS["camera_position"].default)
+        eye = ", ".join(f"{x:g}" for x in STATE_OPTIONS["camera_position"].default)
         self.reset_button.setToolTip(tr(_C, "orbit: back to the view where the model fits; course: the viewer c "
-                                        "back at the lecture's ({c})", c=c))
+                                        "back at the lecture's ({c})", c=eye))
         self.reset_button.clicked.connect(self.reset_camera_requested)
         f.addRow(option_label("camera", STATE_OPTIONS["camera"].label), _Row(self.camera, self.reset_button))
         self.lights = LightsBox(state, q_elsewhere=True)
