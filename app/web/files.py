@@ -22,11 +22,11 @@ from meshio_course.mesh import CourseMesh
 from ..core.state import ShadingState, ShadingStateError
 from ..render.headless import MAX_SIZE, render_image
 from ..render.images import encode_png
+from .settings import MAX_UPLOAD
 
 __all__ = ["UploadError", "MAX_UPLOAD", "MAX_PICTURE", "read_upload", "picture_png", "state_json",
            "state_from_upload", "safe_name", "upload_parts"]
 
-MAX_UPLOAD = 64 * 1024 * 1024        # bytes of one uploaded mesh
 MAX_STATE = 1024 * 1024              # bytes of one uploaded state file
 MAX_PICTURE = 4096                   # pixels on a side of a downloaded picture (<= MAX_SIZE)
 assert MAX_PICTURE <= MAX_SIZE

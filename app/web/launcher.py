@@ -1,12 +1,16 @@
-"""`shading-lab web`'s front door: one session process (`session.py`) per browser tab.
+"""`shading-lab web`'s front door: one session process (`process.py`) per browser tab.
 
-Owned here: the address the user opens.  A request for `/` starts a new session process
-(its own ShadingState, mesh, scene and trame server on a free port of the same address) and
-redirects the tab there; `/status` says how many sessions run (JSON).  At most `max_sessions`
-run at once (a request over that gets 503 and one line); a session whose tab has gone stops
-by itself after `IDLE` seconds without a client, and its memory goes with its process.
+Owned here: the address the user opens.  A request for `/` gives the tab a session process of
+its own (its own ShadingState, mesh, scene and trame server on a free port of the same address)
+and redirects the tab there: the spare, made before any tab asked, when one is ready or being
+made, else a new one.  A spare is made when the front door starts and again whenever no tab's
+session runs, so that its making never takes the cores from a tab at work.  `/status` says
+how many sessions run and whether a spare waits (JSON).  At most `max_sessions` run at once
+(a request over that gets 503 and one line); a session whose tab has gone stops by itself
+after `IDLE` seconds without a client, and its memory goes with its process.
 Ctrl-C (or SIGTERM) stops the front and every session: one line on stderr, exit 130.
-Why processes and not trame's one shared state: docs/web.md.
+Why processes and not trame's one shared state: docs/web.md.  aiohttp is imported only once
+the spare's process has been started (in `_serve`), so that the two start side by side.
 """
 from __future__ import annotations
 
@@ -16,16 +20,18 @@ import os
 import signal
 import sys
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
-from aiohttp import web
-
-from .files import MAX_UPLOAD
-from .session import ENV
+from .settings import CLAIM, ENV, IDLE, MAX_UPLOAD
 
 __all__ = ["serve", "Launcher", "IDLE", "START_TIMEOUT"]
 
-IDLE = 20               # seconds a session waits for a (returning) client before it stops
 START_TIMEOUT = 60.0    # seconds a session process may take to serve
+
+Started = tuple[asyncio.subprocess.Process, int]      # a session process and its port
+
+if TYPE_CHECKING:
+    from aiohttp import web
 
 
 @dataclass
@@ -37,25 +43,74 @@ class Launcher:
     max_sessions: int = 16
     idle: int = IDLE
     max_upload: int = MAX_UPLOAD
-    children: list[asyncio.subprocess.Process] = field(default_factory=list)
+    children: list[asyncio.subprocess.Process] = field(default_factory=list)     # the tabs' sessions
     started: int = 0
+    spare: asyncio.Task | None = None           # the spare's making (its result: Started)
+    spare_child: asyncio.subprocess.Process | None = None
+    stopping: bool = False
 
     def running(self) -> int:
         self.children = [c for c in self.children if c.returncode is None]
         return len(self.children)
 
+    def spares(self) -> int:
+        """1 while a spare is being made or waits for a tab, else 0."""
+        if self.spare is None:
+            return 0
+        if not self.spare.done():
+            return 1
+        if self.spare.cancelled() or self.spare.exception() is not None:
+            return 0
+        return int(self.spare_child is not None and self.spare_child.returncode is None)
+
+    def prepare_spare(self) -> None:
+        """Start making the spare session (nothing if one is there or being made)."""
+        if not self.spares():
+            self.spare = asyncio.ensure_future(self._spawn(spare=True))
+
+    async def start_spare(self) -> None:
+        """Start the spare's process now; it is waited for in the background."""
+        if not self.spares():
+            child = await self._create(spare=True)
+            self.spare = asyncio.ensure_future(self._spawn(spare=True, child=child))
+
     async def start_session(self) -> int:
-        """Start one session process; its port."""
-        env = dict(os.environ)
-        env[ENV] = json.dumps({"mesh": self.mesh, "host": self.host, "idle": self.idle,
-                               "max_upload": self.max_upload})
-        env.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
-        child = await asyncio.create_subprocess_exec(
-            sys.executable, "-m", "shading_lab.web.session", "--server",
-            stdin=asyncio.subprocess.DEVNULL, stdout=asyncio.subprocess.PIPE, stderr=asyncio.subprocess.DEVNULL,
-            env=env, start_new_session=True)
+        """A session process for a tab (the spare if there is one); its port."""
+        task, self.spare = self.spare, None
+        child, port = None, 0
+        if task is not None:
+            try:
+                child, port = await task
+                self.spare_child = None
+                assert child.stdin is not None and child.returncode is None
+                child.stdin.write(CLAIM)
+                await child.stdin.drain()
+            except (OSError, RuntimeError, asyncio.TimeoutError, ValueError, AssertionError):
+                child = None                    # it died meanwhile: a new one then
+        if child is None:
+            child, port = await self._spawn()
         self.children.append(child)
         self.started += 1
+        return port
+
+    async def _create(self, spare: bool) -> asyncio.subprocess.Process:
+        """One session process, started."""
+        env = dict(os.environ)
+        env[ENV] = json.dumps({"mesh": self.mesh, "host": self.host, "idle": self.idle,
+                               "max_upload": self.max_upload, "spare": spare})
+        env.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+        child = await asyncio.create_subprocess_exec(
+            sys.executable, "-m", "shading_lab.web.process", "--server",
+            stdin=asyncio.subprocess.PIPE if spare else asyncio.subprocess.DEVNULL,
+            stdout=asyncio.subprocess.PIPE, stderr=asyncio.subprocess.DEVNULL, env=env, start_new_session=True)
+        if spare:
+            self.spare_child = child
+        return child
+
+    async def _spawn(self, spare: bool = False, child: asyncio.subprocess.Process | None = None) -> Started:
+        """Start one session process (unless `child` is one) and wait until it serves."""
+        if child is None:
+            child = await self._create(spare)
         assert child.stdout is not None
         try:
             while True:
@@ -69,7 +124,7 @@ class Launcher:
             await self._stop(child)
             raise
         asyncio.ensure_future(self._drain(child))
-        return port
+        return child, port
 
     async def _drain(self, child: asyncio.subprocess.Process) -> None:
         """Read what the session prints until it ends (a full pipe would block it)."""
@@ -77,6 +132,8 @@ class Launcher:
         while await child.stdout.readline():
             pass
         await child.wait()
+        if child is not self.spare_child and not self.running() and not self.stopping:
+            self.prepare_spare()            # no tab at work: the next tab's session, made now
 
     async def _stop(self, child: asyncio.subprocess.Process) -> None:
         if child.returncode is None:
@@ -88,11 +145,16 @@ class Launcher:
                 await child.wait()
 
     async def stop_all(self) -> None:
-        await asyncio.gather(*(self._stop(c) for c in self.children))
-        self.children = []
+        self.stopping = True
+        if self.spare is not None and not self.spare.done():
+            self.spare.cancel()
+        spare = [self.spare_child] if self.spare_child is not None else []
+        await asyncio.gather(*(self._stop(c) for c in self.children + spare))
+        self.children, self.spare, self.spare_child = [], None, None
 
     # -- HTTP ----------------------------------------------------------------------
     async def index(self, request: web.Request) -> web.StreamResponse:
+        from aiohttp import web
         if self.running() >= self.max_sessions:
             return web.Response(status=503, text=f"shading-lab: all {self.max_sessions} sessions are in use; "
                                                  "close a tab or try again later\n")
@@ -104,10 +166,12 @@ class Launcher:
         raise web.HTTPFound(f"{request.url.scheme}://{_bracket(host)}:{port}/")
 
     async def status(self, request: web.Request) -> web.Response:
+        from aiohttp import web
         return web.json_response({"sessions": self.running(), "started": self.started,
-                                  "max_sessions": self.max_sessions})
+                                  "max_sessions": self.max_sessions, "spare": self.spares()})
 
     def app(self) -> web.Application:
+        from aiohttp import web
         app = web.Application()
         app.router.add_get("/", self.index)
         app.router.add_get("/status", self.status)
@@ -119,14 +183,17 @@ def _bracket(host: str) -> str:
 
 
 async def _serve(launcher: Launcher, port: int, ready: asyncio.Event | None = None) -> None:
-    runner = web.AppRunner(launcher.app(), access_log=None, handle_signals=False)
-    await runner.setup()
-    site = web.TCPSite(runner, launcher.host, port)
     stop = asyncio.Event()
     loop = asyncio.get_running_loop()
     for sig in (signal.SIGINT, signal.SIGTERM):
         loop.add_signal_handler(sig, stop.set)
+    runner = None
     try:
+        await launcher.start_spare()    # the first tab's session, made while the front door starts
+        from aiohttp import web
+        runner = web.AppRunner(launcher.app(), access_log=None, handle_signals=False)
+        await runner.setup()
+        site = web.TCPSite(runner, launcher.host, port)
         await site.start()
         bound = runner.addresses[0][1] if runner.addresses else port
         print(f"Shading Lab: open http://{_bracket(launcher.host)}:{bound}/ (Ctrl-C stops it)", flush=True)
@@ -135,7 +202,8 @@ async def _serve(launcher: Launcher, port: int, ready: asyncio.Event | None = No
         await stop.wait()
     finally:
         await launcher.stop_all()
-        await runner.cleanup()
+        if runner is not None:
+            await runner.cleanup()
 
 
 def serve(mesh: str, host: str = "127.0.0.1", port: int = 8080, max_sessions: int = 16, idle: int = IDLE,

@@ -8,16 +8,11 @@ project's own light loop draws every pixel.  The view's mouse and the level of d
 stand-in while a drag lasts, the exact still frame after) are `detail.ViewDetail`'s; a click
 shows the readout and the picked point's arrows (the render layer's `Overlay`, as the window);
 frames go out once encoded (`delivery.FrameDelivery`).  `Session.start` serves it (a blocking
-call); `python -m shading_lab.web.session` is one session process of `shading-lab web` (launcher.py),
-which reads its settings from the environment variable SHADING_LAB_WEB_SESSION (JSON: mesh,
-host, idle, max_upload), so that trame's own argument parser sees no option of ours.
+call); `process.py` runs one in a session process of `shading-lab web` (launcher.py).
 """
 from __future__ import annotations
 
 import asyncio
-import json
-import os
-import sys
 from typing import Any
 
 from trame.app import get_server
@@ -54,9 +49,8 @@ from .panel import (
 )
 from .readout import HINT, probe_at, readout_lines
 
-__all__ = ["Session", "main", "ENV"]
+__all__ = ["Session"]
 
-ENV = "SHADING_LAB_WEB_SESSION"
 VIEW_SIZE = (800, 600)
 MOUNT_DELAY = 1.0       # seconds from the page's mounting to the remote view's
 
@@ -395,22 +389,3 @@ def _control(c: Control, start: Any = None, end: Any = None) -> None:
     else:
         v3.VTextField(v_model=(c.key, to_page(o, o.default)), label=c.label, density="compact", hide_details=True,
                       id=c.key, title=tip)
-
-
-def main() -> int:
-    """One session process: settings from the environment (see the docstring), the port on
-    stdout (`PORT n`) once it serves."""
-    settings = json.loads(os.environ.get(ENV, "{}"))
-    path = settings.get("mesh")
-    mesh = load_any(path) if path else None
-    session = Session(mesh)
-    session.max_upload = int(settings.get("max_upload", files.MAX_UPLOAD))
-    if path:
-        session.mesh_name = session.page.mesh_name = os.path.basename(path)
-    session.server.controller.on_server_ready.add(lambda **_: print(f"PORT {session.server.port}", flush=True))
-    session.start(host=settings.get("host", "127.0.0.1"), port=0, idle=int(settings.get("idle", 30)))
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -51,7 +51,7 @@ MESHIO_LAYERS = {
 # load and that the module's docstring says it loads on first use
 DEFERRED = ("numba", "sympy", "pyvista", "PIL", "PySide6", "vtkmodules.vtkIO", "vtkmodules.vtkCommonCore",
             "meshio_course.normals._kernels", "meshio_course.course.compiled", "shading_lab.render._cull_kernels",
-            "shading_lab.qt.window", "shading_lab.web.launcher", "shading_lab.web.jupyter",
+            "shading_lab.qt.window", "shading_lab.web.launcher", "shading_lab.web.jupyter", "aiohttp",
             "concurrent.futures", "tqdm", "ctypes",
             "meshio_course.cli.commands", "meshio_course.files", "meshio_course.surfaces")
 

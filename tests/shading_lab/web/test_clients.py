@@ -3,7 +3,7 @@
 msgpack messages in chunks, `wslink.hello`, then trame's `trame.state.update` and
 `trame.state.get`), moves sliders for a bounded number of steps, all of them concurrently, and
 reads back its session's state: its own values only, no error; once they have left, no session is
-left (loopback only)."""
+left but the spare the front door makes for the next tab (loopback only)."""
 from __future__ import annotations
 
 import asyncio
@@ -87,7 +87,8 @@ def test_many_clients_move_sliders_at_once_each_seeing_only_its_own_state():
             # worked out by its session from the notch (the page's log slider), not echoed
             assert tab["shininess"] == pytest.approx(log_value(shininess, 100 * k + MOVES - 1))
         wait_for(lambda: _status(server)["sessions"] == 0, 120, 1.0, "the sessions to stop once the tabs left")
-        wait_for(lambda: not _children(server.process.pid), 30, 0.5, "the session processes to end")
+        wait_for(lambda: len(_children(server.process.pid)) == _status(server)["spare"] <= 1, 30, 0.5,
+                 "the session processes to end (but the spare for the next tab)")
         assert json.loads(json.dumps(_status(server)))["started"] == CLIENTS
     finally:
         code, err = server.stop()
