@@ -52,7 +52,7 @@ from .readout import HINT, probe_at, readout_lines
 __all__ = ["Session"]
 
 VIEW_SIZE = (800, 600)
-MOUNT_DELAY = 1.0       # seconds from the page's mounting to the remote view's
+SETTLE = 0.2            # seconds the view's box keeps its size before the remote view mounts
 
 
 class Session:
@@ -72,6 +72,7 @@ class Session:
         self.interactor.EnableRenderOff()
         self.scene.renderer.AddObserver(vtkCommand.StartEvent, self._follow_size, 10.0)
         self._remote: Any = None
+        self._settle: asyncio.TimerHandle | None = None       # the remote view's mounting, once its box has settled
         self.delivery = FrameDelivery(self.server, self.window)
         self.detail = ViewDetail(self.scene, self.window, self.interactor, self.push, budget)
         self.detail.after_sent = self.delivery.after_sent
@@ -152,6 +153,7 @@ class Session:
         for c in light_controls():
             self._bind_one(c, lambda name, value: self.state.set_light(int(self.page.light_index), **{name: value}))
         p.change("light_index")(self._light_picked)
+        p.change("view_box")(self._box_sized)
 
     def _light_picked(self, **_: Any) -> None:
         if self._echo:
@@ -191,13 +193,19 @@ class Session:
             self._remote.update()
             self.delivery.pushed()          # sent once encoded, not half a second later
 
-    def _mounted(self, **_: Any) -> None:
-        """The page is up: mount the remote view once its layout has settled.  A remote view
-        waits, as it mounts, for a frame of exactly its size then; had its box changed size
-        since (the drawer and the toolbar taking their places), it would wait for ever."""
-        asyncio.get_event_loop().call_later(MOUNT_DELAY, self._show_view)
+    def _box_sized(self, view_box: Any = None, **_: Any) -> None:
+        """The page's box for the 3-D view has a size (the page's size observer says): mount
+        the remote view once the box has kept it SETTLE seconds.  A remote view waits, as it
+        mounts, for a frame of exactly its size then; had its box changed size since (the
+        drawer and the toolbar taking their places), it would wait for ever."""
+        if not view_box or self.page.view_ready:
+            return
+        if self._settle is not None:
+            self._settle.cancel()           # it changed again: its layout is still being made
+        self._settle = asyncio.get_event_loop().call_later(SETTLE, self._show_view)
 
     def _show_view(self) -> None:
+        self._settle = None
         with self.page:
             self.page.view_ready = True
         self.detail.ask_still()       # a heavy mesh's first still frame, now that the loop runs
@@ -344,14 +352,13 @@ class Session:
                     html.Div("HW#21 report", classes="text-subtitle-1 mt-2")
                     html.Pre("{{ report }}", id="report", style="font-size: 11px; white-space: pre-wrap")
             with layout.content:
-                with v3.VContainer(fluid=True, classes="pa-0 fill-height"):
+                with v3.VContainer(fluid=True, classes="pa-0 fill-height"), client.SizeObserver("view_box"):
                     self._remote = vtk_widgets.VtkRemoteView(self.window, ref="view", interactive_ratio=1,
                                                              v_if=("view_ready", False),
                                                              enable_picking=True, picking_modes=("modes", ["click"]),
                                                              click=(self.on_click, "[$event]"),
                                                              still_quality=100, interactive_quality=80)
                     ctrl.view_update = self._remote.update
-                    client.ClientTriggers(mounted=self._mounted)
         return layout
 
     def start(self, host: str = "127.0.0.1", port: int = 0, idle: int = 0, **kwargs: Any) -> Any:

@@ -1,9 +1,11 @@
 """One tab's session without a browser (`web.session`): a click on the view draws the picked
 point's arrows l, v, n and r (h for Blinn-Phong) there, through the render layer's Overlay as in the
-window, of the light picked in the panel; a change of the state clears them with the readout."""
+window, of the light picked in the panel; a change of the state clears them with the readout.  The
+remote view mounts once the page's box for it has kept its size SETTLE seconds."""
 from __future__ import annotations
 
 import itertools
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -14,8 +16,9 @@ from shading_lab.core.light import Light
 from shading_lab.core.state import ShadingState
 from shading_lab.render.headless import render_image
 from shading_lab.render.overlays import VECTOR_COLORS
+from shading_lab.web import session as session_module
 from shading_lab.web.readout import HINT
-from shading_lab.web.session import Session
+from shading_lab.web.session import SETTLE, Session
 
 pytestmark = pytest.mark.slow
 
@@ -62,5 +65,39 @@ def test_a_click_draws_the_picked_point_s_arrows_there_and_a_change_clears_them(
             _arrow_colors(session)
         _click(session, 0, 0)                            # the background: no arrows
         assert session.overlay.actors["vectors"] == [] and session.page.readout == HINT
+    finally:
+        session.close()
+
+
+class _Loop:
+    """The event loop's call_later, by hand: what is scheduled, what was cancelled."""
+
+    def __init__(self) -> None:
+        self.calls: list[tuple[float, object, SimpleNamespace]] = []
+
+    def call_later(self, delay: float, fn):
+        handle = SimpleNamespace(cancelled=False)
+        handle.cancel = lambda: setattr(handle, "cancelled", True)
+        self.calls.append((delay, fn, handle))
+        return handle
+
+
+def test_the_remote_view_mounts_once_its_box_has_kept_its_size(monkeypatch):
+    loop = _Loop()
+    monkeypatch.setattr(session_module.asyncio, "get_event_loop", lambda: loop)
+    session = Session(None, name=f"settle_{next(_names)}")
+    try:
+        box = {"size": {"x": 360, "y": 64, "width": 905, "height": 693}}
+        session._box_sized(view_box=None)                # no size yet: nothing to wait for
+        assert loop.calls == []
+        session._box_sized(view_box=box)
+        session._box_sized(view_box=dict(box, size=dict(box["size"], width=600)))     # its layout goes on
+        (d1, _, first), (d2, mount, second) = loop.calls
+        assert d1 == d2 == SETTLE and first.cancelled and not second.cancelled
+        assert not session.page.view_ready
+        mount()                                          # SETTLE seconds of the same size
+        assert session.page.view_ready
+        session._box_sized(view_box=box)                 # mounted: its own resizing from now on
+        assert len(loop.calls) == 2
     finally:
         session.close()
