@@ -7,7 +7,14 @@ next change.  So every change would show half a second late, or one change late.
 push this module looks again every POLL seconds, on the server's event loop, until the frame has
 gone (a look costs no render: the encoded picture is taken if it is there), for at most LOOKS
 looks; `after_sent` runs what must wait for that (a heavy mesh's still frame is asked for then).
-The names it uses are the delivery protocol's public ones.  No trame import here.
+
+A frame of a stand-in (while a drag lasts, or a heavy mesh's before its still frame comes) is
+a passing picture: `detail(True)` sends the next frames at INTERACTIVE_RATIO of the page's size
+and JPEG quality INTERACTIVE_QUALITY (a quarter of the pixels to render, encode, send and
+decode), as trame's own interactive ratio and quality do while the mouse turns a view;
+`detail(False)` the picture itself at the page's size and quality 100.  `page_size()` is the
+page's size whatever the ratio of the frame being drawn.  The names it uses are the delivery
+protocol's public ones.  No trame import here.
 """
 from __future__ import annotations
 
@@ -15,10 +22,13 @@ import asyncio
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["FrameDelivery", "POLL", "LOOKS"]
+__all__ = ["FrameDelivery", "POLL", "LOOKS", "INTERACTIVE_RATIO", "INTERACTIVE_QUALITY", "STILL_QUALITY"]
 
 POLL = 0.005        # seconds between two looks for the encoded frame
 LOOKS = 400         # looks at most (two seconds)
+INTERACTIVE_RATIO = 0.5     # a stand-in's frame: its size against the page's
+INTERACTIVE_QUALITY = 80    # and its JPEG quality
+STILL_QUALITY = 100
 
 
 class FrameDelivery:
@@ -29,6 +39,7 @@ class FrameDelivery:
         self._protocol: Any = None
         self._looking = False
         self._then: list[Callable[[], None]] = []        # to call once the frame has gone
+        self.quality, self.ratio = STILL_QUALITY, 1.0     # of the frames pushed from now on
 
     def _delivery(self) -> Any:
         if self._protocol is None:
@@ -40,6 +51,24 @@ class FrameDelivery:
                     for event in ("UpdateEvent", "EndInteractionEvent"):
                         p.app.AddObserver(event, lambda *_: self.pushed())
         return self._protocol
+
+    def _tracked(self) -> dict | None:
+        """The delivery's record of this window's view (its size, quality, ratio), if a page shows it."""
+        d = self._delivery()
+        return d.tracking_views.get(str(d.get_global_id(self.window))) if d is not None else None
+
+    def detail(self, interactive: bool) -> None:
+        """The next frames: a stand-in's (smaller, coarser) or the picture itself."""
+        self.quality, self.ratio = (INTERACTIVE_QUALITY, INTERACTIVE_RATIO) if interactive else (STILL_QUALITY, 1.0)
+        tracked = self._tracked()
+        if tracked is not None:
+            tracked["quality"], tracked["ratio"] = self.quality, self.ratio
+
+    def page_size(self) -> tuple[int, int] | None:
+        """The size of the page's view (a frame at ratio 1), once a page shows this window."""
+        tracked = self._tracked()
+        size = tracked.get("originalSize") if tracked is not None else None
+        return (int(size[0]), int(size[1])) if size else None
 
     def pushed(self) -> None:
         """A frame was just pushed: follow it until it has been sent."""

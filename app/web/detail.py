@@ -61,8 +61,8 @@ class ViewDetail:
         self._results: queue.Queue = queue.Queue()      # (token, image or None, message) from the still thread
         self._token = 0
         self._loop: asyncio.AbstractEventLoop | None = None
-        self._press: tuple[int, int] | None = None
-        self._last = (0, 0)
+        self._press: tuple[float, float] | None = None
+        self._last = (0.0, 0.0)
         self.dragging = False
         self.dragged = False        # the last press and release was a drag, not a click
         self._t0 = 0.0
@@ -109,9 +109,12 @@ class ViewDetail:
         self.scene.set_interacting(flag)
         self.refresh()
 
-    def _position(self) -> tuple[int, int]:
+    def _position(self) -> tuple[float, float]:
+        """The event's position in the page's pixels (the scene's viewport), whatever the size
+        the frame being shown was drawn at (a stand-in's frame is drawn smaller: `delivery.py`)."""
         x, y = self.interactor.GetEventPosition()
-        return int(x), int(y)
+        (vw, vh), (ww, wh) = self.scene.viewport_size, self.window.GetSize()
+        return x * vw / max(ww, 1), y * vh / max(wh, 1)
 
     def _down(self, *_: Any) -> None:
         self._press = self._last = self._position()

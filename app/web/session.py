@@ -93,10 +93,13 @@ class Session:
         return self.server.state
 
     def _follow_size(self, *_: object) -> None:
+        """The scene's size is the page's, also while a stand-in's frame is drawn smaller."""
         w, h = self.window.GetSize()
-        if (w, h) != self.scene.viewport_size and w > 0 and h > 0:
+        if w > 0 and h > 0:
             self.view.size = (w, h)
-            self.scene.set_viewport_size(w, h)
+        pw, ph = self.delivery.page_size() or (w, h)
+        if (pw, ph) != self.scene.viewport_size and pw > 0 and ph > 0:
+            self.scene.set_viewport_size(pw, ph)
 
     def _state_changed(self, changed: set[str]) -> None:
         if self.overlay.probe is not None:        # the arrows and the readout belong to the old state
@@ -190,6 +193,8 @@ class Session:
     def push(self) -> None:
         """Send a new frame of the scene to the browser."""
         if self._remote is not None:
+            stand_in = (self.scene.lod_shown or self.detail.heavy) and not self.scene.still_shown
+            self.delivery.detail(stand_in)      # a passing frame: smaller and coarser
             self._remote.update()
             self.delivery.pushed()          # sent once encoded, not half a second later
 

@@ -84,6 +84,29 @@ def test_a_drag_on_the_view_draws_the_stand_in_and_the_end_of_it_the_full_mesh(s
     assert np.abs(during.astype(int) - reference).max() > 8            # the stand-in is not it
 
 
+def test_a_drag_turns_by_the_page_s_pixels_whatever_size_its_frames_are_drawn_at(sphere):
+    eyes = []
+    for ratio in (1.0, 0.5):                # 0.5: a stand-in's frames, drawn at half the page's size
+        session = _session(sphere, ShadingState(camera="orbit"), 1e-6)
+        try:
+            session.view.grab()                 # the page's first frame
+            w, h = session.scene.viewport_size
+            mouse = Mouse(session)
+            mouse.event(0.5, 0.5, True)
+            mouse.event(0.52, 0.5, True)    # past the click slop, drawn at the page's size
+            session.window.SetSize(int(w * ratio), int(h * ratio))
+            for i in range(2, 8):
+                mouse.event(0.5 + 0.02 * i, 0.5 + 0.01 * i, True)
+            mouse.event(0.64, 0.57, False)
+            assert session.scene.viewport_size == (w, h)
+            eyes.append(session.detail.orbit_eye)
+        finally:
+            session.close()
+    start = np.array(ShadingState(camera="orbit").camera_position)
+    assert np.linalg.norm(eyes[0] - start) > 0.5
+    assert np.allclose(eyes[1], eyes[0], atol=1e-9)       # the same drag, the same turn
+
+
 def test_a_slider_drag_draws_the_stand_in_and_the_still_frame_is_shading_lab_render(sphere, tmp_path):
     session = _session(sphere, ShadingState(shininess=60.0), 1e-6)
     scene = session.scene
