@@ -24,8 +24,8 @@ from typing import Any
 
 __all__ = ["FrameDelivery", "POLL", "LOOKS", "INTERACTIVE_RATIO", "INTERACTIVE_QUALITY", "STILL_QUALITY"]
 
-POLL = 0.005        # seconds between two looks for the encoded frame
-LOOKS = 400         # looks at most (two seconds)
+POLL = 0.001        # seconds between two looks for the encoded frame (a look: no render)
+LOOKS = 2000        # looks at most (two seconds)
 INTERACTIVE_RATIO = 0.5     # a stand-in's frame: its size against the page's
 INTERACTIVE_QUALITY = 80    # and its JPEG quality
 STILL_QUALITY = 100
