@@ -53,6 +53,10 @@ __all__ = ["Session"]
 
 VIEW_SIZE = (800, 600)
 SETTLE = 0.2            # seconds the view's box keeps its size before the remote view mounts
+# A slider stands at its value at once, as Vuetify moves it while it is pressed (and as the
+# window's do): its 0.3 s glide would repaint the page for every frame of it, in software where
+# the browser has no GPU, on the cores that draw the picture.
+STILL_SLIDERS = ".v-slider-thumb, .v-slider-track__fill, .v-slider-track__background { transition: none; }"
 
 
 class Session:
@@ -319,6 +323,7 @@ class Session:
         server.state.mesh_name = self.mesh_name
         with SinglePageWithDrawerLayout(server) as layout:
             layout.title.set_text("Shading Lab")
+            client.Style(STILL_SLIDERS)
             layout.footer.hide()
             with layout.toolbar:
                 v3.VSpacer()

@@ -55,7 +55,11 @@ def test_moving_ks_changes_the_canvas_where_the_specular_term_lives(browser, web
     _open_tab(browser, web_server.url)
     before = drawn_canvas(browser)
     h, w = before.shape[:2]
-    _ks_thumb(browser).send_keys(Keys.HOME)          # ks: 0.5 -> 0
+    thumb = _ks_thumb(browser)
+    # the thumb stands at its value at once (no glide repainting the page while the frame is drawn)
+    assert browser.execute_script("return getComputedStyle(arguments[0].closest('.v-slider-thumb'))"
+                                  ".transitionDuration", thumb) == "0s"
+    thumb.send_keys(Keys.HOME)                      # ks: 0.5 -> 0
     wait_for(lambda: page_value(browser, "s_ks") == 0, 30, what="ks = 0 in the page")
     after = new_frame(browser, before)
     # where the specular term lives: its picture alone, on black (it adds at most a few levels elsewhere)
