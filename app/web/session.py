@@ -8,16 +8,11 @@ project's own light loop draws every pixel.  The view's mouse and the level of d
 stand-in while a drag lasts, the exact still frame after) are `detail.ViewDetail`'s; a click
 shows the readout and the picked point's arrows (the render layer's `Overlay`, as the window);
 frames go out once encoded (`delivery.FrameDelivery`).  `Session.start` serves it (a blocking
-call); `python -m shading_lab.web.session` is one session process of `shading-lab web` (launcher.py),
-which reads its settings from the environment variable SHADING_LAB_WEB_SESSION (JSON: mesh,
-host, idle, max_upload), so that trame's own argument parser sees no option of ours.
+call); `process.py` runs one in a session process of `shading-lab web` (launcher.py).
 """
 from __future__ import annotations
 
 import asyncio
-import json
-import os
-import sys
 from typing import Any
 
 from trame.app import get_server
@@ -54,11 +49,14 @@ from .panel import (
 )
 from .readout import HINT, probe_at, readout_lines
 
-__all__ = ["Session", "main", "ENV"]
+__all__ = ["Session"]
 
-ENV = "SHADING_LAB_WEB_SESSION"
 VIEW_SIZE = (800, 600)
-MOUNT_DELAY = 1.0       # seconds from the page's mounting to the remote view's
+SETTLE = 0.2            # seconds the view's box keeps its size before the remote view mounts
+# A slider stands at its value at once, as Vuetify moves it while it is pressed (and as the
+# window's do): its 0.3 s glide would repaint the page for every frame of it, in software where
+# the browser has no GPU, on the cores that draw the picture.
+STILL_SLIDERS = ".v-slider-thumb, .v-slider-track__fill, .v-slider-track__background { transition: none; }"
 
 
 class Session:
@@ -78,6 +76,7 @@ class Session:
         self.interactor.EnableRenderOff()
         self.scene.renderer.AddObserver(vtkCommand.StartEvent, self._follow_size, 10.0)
         self._remote: Any = None
+        self._settle: asyncio.TimerHandle | None = None       # the remote view's mounting, once its box has settled
         self.delivery = FrameDelivery(self.server, self.window)
         self.detail = ViewDetail(self.scene, self.window, self.interactor, self.push, budget)
         self.detail.after_sent = self.delivery.after_sent
@@ -98,10 +97,13 @@ class Session:
         return self.server.state
 
     def _follow_size(self, *_: object) -> None:
+        """The scene's size is the page's, also while a stand-in's frame is drawn smaller."""
         w, h = self.window.GetSize()
-        if (w, h) != self.scene.viewport_size and w > 0 and h > 0:
+        if w > 0 and h > 0:
             self.view.size = (w, h)
-            self.scene.set_viewport_size(w, h)
+        pw, ph = self.delivery.page_size() or (w, h)
+        if (pw, ph) != self.scene.viewport_size and pw > 0 and ph > 0:
+            self.scene.set_viewport_size(pw, ph)
 
     def _state_changed(self, changed: set[str]) -> None:
         if self.overlay.probe is not None:        # the arrows and the readout belong to the old state
@@ -158,6 +160,7 @@ class Session:
         for c in light_controls():
             self._bind_one(c, lambda name, value: self.state.set_light(int(self.page.light_index), **{name: value}))
         p.change("light_index")(self._light_picked)
+        p.change("view_box")(self._box_sized)
 
     def _light_picked(self, **_: Any) -> None:
         if self._echo:
@@ -194,16 +197,24 @@ class Session:
     def push(self) -> None:
         """Send a new frame of the scene to the browser."""
         if self._remote is not None:
+            stand_in = (self.scene.lod_shown or self.detail.heavy) and not self.scene.still_shown
+            self.delivery.detail(stand_in)      # a passing frame: smaller and coarser
             self._remote.update()
             self.delivery.pushed()          # sent once encoded, not half a second later
 
-    def _mounted(self, **_: Any) -> None:
-        """The page is up: mount the remote view once its layout has settled.  A remote view
-        waits, as it mounts, for a frame of exactly its size then; had its box changed size
-        since (the drawer and the toolbar taking their places), it would wait for ever."""
-        asyncio.get_event_loop().call_later(MOUNT_DELAY, self._show_view)
+    def _box_sized(self, view_box: Any = None, **_: Any) -> None:
+        """The page's box for the 3-D view has a size (the page's size observer says): mount
+        the remote view once the box has kept it SETTLE seconds.  A remote view waits, as it
+        mounts, for a frame of exactly its size then; had its box changed size since (the
+        drawer and the toolbar taking their places), it would wait for ever."""
+        if not view_box or self.page.view_ready:
+            return
+        if self._settle is not None:
+            self._settle.cancel()           # it changed again: its layout is still being made
+        self._settle = asyncio.get_event_loop().call_later(SETTLE, self._show_view)
 
     def _show_view(self) -> None:
+        self._settle = None
         with self.page:
             self.page.view_ready = True
         self.detail.ask_still()       # a heavy mesh's first still frame, now that the loop runs
@@ -312,6 +323,7 @@ class Session:
         server.state.mesh_name = self.mesh_name
         with SinglePageWithDrawerLayout(server) as layout:
             layout.title.set_text("Shading Lab")
+            client.Style(STILL_SLIDERS)
             layout.footer.hide()
             with layout.toolbar:
                 v3.VSpacer()
@@ -350,14 +362,13 @@ class Session:
                     html.Div("HW#21 report", classes="text-subtitle-1 mt-2")
                     html.Pre("{{ report }}", id="report", style="font-size: 11px; white-space: pre-wrap")
             with layout.content:
-                with v3.VContainer(fluid=True, classes="pa-0 fill-height"):
+                with v3.VContainer(fluid=True, classes="pa-0 fill-height"), client.SizeObserver("view_box"):
                     self._remote = vtk_widgets.VtkRemoteView(self.window, ref="view", interactive_ratio=1,
                                                              v_if=("view_ready", False),
                                                              enable_picking=True, picking_modes=("modes", ["click"]),
                                                              click=(self.on_click, "[$event]"),
                                                              still_quality=100, interactive_quality=80)
                     ctrl.view_update = self._remote.update
-                    client.ClientTriggers(mounted=self._mounted)
         return layout
 
     def start(self, host: str = "127.0.0.1", port: int = 0, idle: int = 0, **kwargs: Any) -> Any:
@@ -395,22 +406,3 @@ def _control(c: Control, start: Any = None, end: Any = None) -> None:
     else:
         v3.VTextField(v_model=(c.key, to_page(o, o.default)), label=c.label, density="compact", hide_details=True,
                       id=c.key, title=tip)
-
-
-def main() -> int:
-    """One session process: settings from the environment (see the docstring), the port on
-    stdout (`PORT n`) once it serves."""
-    settings = json.loads(os.environ.get(ENV, "{}"))
-    path = settings.get("mesh")
-    mesh = load_any(path) if path else None
-    session = Session(mesh)
-    session.max_upload = int(settings.get("max_upload", files.MAX_UPLOAD))
-    if path:
-        session.mesh_name = session.page.mesh_name = os.path.basename(path)
-    session.server.controller.on_server_ready.add(lambda **_: print(f"PORT {session.server.port}", flush=True))
-    session.start(host=settings.get("host", "127.0.0.1"), port=0, idle=int(settings.get("idle", 30)))
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
