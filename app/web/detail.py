@@ -25,17 +25,13 @@ from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderWindowInteract
 
 from meshio_course.mesh import CourseMesh
 
-from ..core.camera import orbit_turn, orbit_zoom
+from ..core.camera import CLICK_SLOP, TURN_DEGREES_PER_PIXEL, ZOOM_PER_NOTCH, orbit_turn, zoom_in_view
 from ..render.lod import FrameBudget
 from ..render.mesh_plan import MeshPlan, plan_mesh
 from ..render.scene import ShadingScene
 from ..render.still_renderer import StillRenderer
 
-__all__ = ["ViewDetail", "CLICK_SLOP", "TURN_DEGREES_PER_PIXEL", "ZOOM_PER_NOTCH"]
-
-CLICK_SLOP = 4                  # pixels a press may move and still be a click (the window's)
-TURN_DEGREES_PER_PIXEL = 0.4
-ZOOM_PER_NOTCH = 1.1
+__all__ = ["ViewDetail"]
 
 
 class ViewDetail:
@@ -155,10 +151,8 @@ class ViewDetail:
         """Nearer (factor < 1) or farther, as the window's wheel (orbit camera only)."""
         if self.state.camera != "orbit":
             return
-        radius = float(np.linalg.norm(self.scene.model_corners(), axis=1).max())
-        eye = self.orbit_eye
-        self.scene.set_orbit_eye(orbit_zoom(eye, factor, 1.05 * radius, 10.0 * max(float(np.linalg.norm(eye)),
-                                                                                   radius)))
+        w, h = self.scene.viewport_size
+        self.scene.set_orbit_eye(zoom_in_view(self.orbit_eye, factor, self.scene.model_corners(), w / max(h, 1)))
         self.refresh()
 
     # -- the budget -----------------------------------------------------------------------------

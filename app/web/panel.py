@@ -9,18 +9,17 @@ checks it: a bad value is refused there, with its one-line message).  No trame i
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
-from ..core.options import LIGHT_OPTIONS, STATE_OPTIONS, Option
+from ..core import options as core_options
+from ..core.options import LIGHT_OPTIONS, LOG_NOTCHES, STATE_OPTIONS, Option
 
 __all__ = ["Control", "controls", "light_controls", "to_page", "from_page", "LOG_NOTCHES",
            "log_position", "log_value", "STATE_PREFIX", "LIGHT_PREFIX"]
 
 STATE_PREFIX = "s_"     # trame key of a state field: s_ka, s_interpolation, ...
 LIGHT_PREFIX = "l_"     # trame key of a field of the light being edited: l_position, ...
-LOG_NOTCHES = 1000      # a logarithmic slider's notches; notch 0 is the option's lo
 
 
 @dataclass(frozen=True)
@@ -92,22 +91,13 @@ def from_page(o: Option, shown: Any) -> Any:
 
 
 def log_position(o: Option, value: float) -> int:
-    """The notch of a logarithmic slider for `value`: 0 for lo, then log-spaced up to hi."""
-    lo, hi = o.bounds
-    start = o.log_from or 1.0
-    if value <= lo or value < start:
-        return 0
-    t = math.log(value / start) / math.log(hi / start)
-    return max(1, min(LOG_NOTCHES, round(1 + t * (LOG_NOTCHES - 1))))
+    """The notch of `o`'s logarithmic slider for `value`, as the window's (`core.options.log_notch`)."""
+    lo, hi = o.widget_range
+    return core_options.log_notch(value, lo, hi, o.log_from or 1.0)
 
 
 def log_value(o: Option, notch: float) -> float:
-    """The value at notch `notch` of a logarithmic slider (the inverse of `log_position`,
-    rounded to the option's decimals)."""
-    lo, hi = o.bounds
-    start = o.log_from or 1.0
-    notch = float(notch)
-    if notch < 1:
-        return float(lo)
-    t = (min(notch, LOG_NOTCHES) - 1) / (LOG_NOTCHES - 1)
-    return round(start * (hi / start) ** t, o.decimals)
+    """The value at notch `notch` of `o`'s logarithmic slider (the inverse of `log_position`),
+    rounded to the option's decimals."""
+    lo, hi = o.widget_range
+    return round(core_options.log_value(float(notch), lo, hi, o.log_from or 1.0), o.decimals)
