@@ -1,10 +1,8 @@
-"""The page's picked-point readout: what one click on the view shows (the window's readout).
-
-`probe_at(scene, x, y[, mesh])` is `core.picking.pick` at the pixel (x, y) of the scene's viewport
-(column from the left, row from the top) on the mesh the scene shades, with the scene's model
-matrix and viewer; `readout_lines(probe, state)` its text: p, n, v, then for each light that is
-on l, r (Phong) or h (Blinn-Phong), its attenuation and spot factors and its three terms, then
-the terms summed over the lights and the colour I.  No trame import here.
+"""The page's picked-point readout: the text of what one click on the view shows (the window's
+readout), `readout_lines(probe, state)`: p, n, v, then for each light that is on l, r (Phong) or
+h (Blinn-Phong), its attenuation and spot factors and its three terms, then the terms summed over
+the lights and the colour I.  The probe itself comes from `render.scene_pick.ScenePicker`, as in
+the window.  No trame import here.
 """
 from __future__ import annotations
 
@@ -12,29 +10,11 @@ from typing import Any
 
 import numpy as np
 
-from meshio_course.mesh import CourseMesh
-
-from ..core.geometry import shading_geometry
-from ..core.picking import pick
 from ..core.state import ShadingState
-from ..render.scene import ShadingScene
 
-__all__ = ["probe_at", "readout_lines", "HINT"]
+__all__ = ["readout_lines", "HINT"]
 
-HINT = "Click the surface to see p and the lecture's vectors and terms there."
-
-
-def probe_at(scene: ShadingScene, x: float, y: float, mesh: CourseMesh | None = None) -> dict[str, Any] | None:
-    """What pixel (x, y) of the scene's viewport shows of the surface (None: the background):
-    of the mesh the scene draws, or of `mesh` under its own fit (a heavy mesh whose stand-in
-    the scene draws: its still frames show the full mesh)."""
-    model = None if mesh is not None else scene.model_matrix
-    mesh = mesh if mesh is not None else scene.mesh
-    if mesh is None:
-        return None
-    points, faces, normals = shading_geometry(mesh, scene.state)
-    return pick(points, faces, normals, scene.state, scene.viewport_size, int(x), int(y),
-                model, eye=scene.eye())
+HINT = "Click the surface to see p and the vectors l, v, n, r there."     # the window's hint
 
 
 def _v(a: Any) -> str:

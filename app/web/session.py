@@ -34,6 +34,7 @@ from ..core.state import ShadingState, ShadingStateError
 from ..render.headless import HeadlessView
 from ..render.lod import FrameBudget
 from ..render.overlays import Overlay
+from ..render.scene_pick import ScenePicker
 from . import files
 from .delivery import FrameDelivery
 from .detail import ViewDetail
@@ -47,7 +48,7 @@ from .panel import (
     log_value,
     to_page,
 )
-from .readout import HINT, probe_at, readout_lines
+from .readout import HINT, readout_lines
 
 __all__ = ["Session"]
 
@@ -79,6 +80,7 @@ class Session:
         self._settle: asyncio.TimerHandle | None = None       # the remote view's mounting, once its box has settled
         self.delivery = FrameDelivery(self.server, self.window)
         self.detail = ViewDetail(self.scene, self.window, self.interactor, self.push, budget)
+        self.picker = ScenePicker()          # keeps the shaded geometry between clicks
         self.detail.after_sent = self.delivery.after_sent
         self.detail.set_mesh(self.mesh)
         self.overlay = Overlay(self.scene.renderer)      # the picked point's arrows
@@ -237,7 +239,8 @@ class Session:
         x = float(event["position"]["x"]) * w / max(float(size[0]), 1.0)
         y_up = float(event["position"]["y"]) * h / max(float(size[1]), 1.0)
         # a heavy mesh is picked on the full mesh (its own fit), never on its stand-in
-        probe = probe_at(self.scene, x, h - 1 - y_up, self.detail.full_mesh if self.detail.heavy else None)
+        full = self.detail.full_mesh if self.detail.heavy else None
+        probe = self.picker.pick(self.scene, int(x), int(h - 1 - y_up), full)
         self.page.readout = "\n".join(readout_lines(probe, self.state))
         self._show_vectors(probe)
         self.push()

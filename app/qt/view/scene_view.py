@@ -33,13 +33,13 @@ from meshio_course.mesh import CourseMesh
 
 from ...core.camera import fitted_eye, orbit_turn, zoom_in_view
 from ...core.geometry import shading_geometry
-from ...core.picking import pick as pick_surface
 from ...core.state import ShadingState
 from ...render.light_markers import draws
 from ...render.lod import FrameBudget
 from ...render.mesh_plan import MeshPlan, plan_mesh
 from ...render.overlays import Overlay
 from ...render.scene import ShadingScene
+from ...render.scene_pick import ScenePicker
 from ..language import current_language, hangul_font_files, tr
 from ..still_frames import StillFrames
 from .interactor import LIVE_INTERACTORS, make_interactor
@@ -89,7 +89,7 @@ class SceneView(QtWidgets.QWidget):
         self._marker_label()
         self.overlay_flags = {"normals": False, "box": False, "error": False, "lights": True}
         self.vector_light: int | None = None      # whose l, r, h the picked point's arrows show
-        self._pick_cache = None       # ((mesh, normals source, crease angle), shading geometry)
+        self.picker = ScenePicker()   # keeps the shaded geometry of the mesh on screen
         self.last_frame_ms = float("nan")
         self._closed = False
         self._at_home = True          # the orbit eye is the fitted one (refitted on resize)
@@ -334,31 +334,17 @@ class SceneView(QtWidgets.QWidget):
     def pick(self, x: float, y: float) -> dict | None:
         """Explain the surface at widget pixel (x, y) (top-left origin): the mesh on screen
         (a heavy mesh's full mesh, never its stand-in) as it is shaded; show and emit it."""
-        mesh = self.mesh
-        if mesh is None:
+        if self.mesh is None:
             return None
         dpr = self.plotter.devicePixelRatioF()
-        w, h = self.viewport_size()
         px, py = int(x * dpr), int(y * dpr)
-        points, faces, normals = self._picked_geometry(mesh)
-        # a heavy mesh's model matrix is its own fit (its still frame's), not the stand-in's
-        model = None if self.heavy else self.scene.model_matrix
-        result = pick_surface(points, faces, normals, self.state, (w, h), px, py, model_matrix=model,
-                              eye=self.scene.eye())
+        result = self.picker.pick(self.scene, px, py, self.full_mesh, size=self.viewport_size())
         if result is not None:
             result["pixel"] = (px, py)
         self.overlay.show_vectors(result, light=self.vector_light, halfway=self.state.specular == "blinn")
         self.render()
         self.picked.emit(result)
         return result
-
-    def _picked_geometry(self, mesh):
-        """`shading_geometry` of the mesh on screen, kept while the mesh and its normals stay."""
-        key = (self.state.normals_source, self.state.crease_angle)
-        cached = self._pick_cache
-        if cached is None or cached[0] is not mesh or cached[1] != key:
-            cached = self._pick_cache = (mesh, key, shading_geometry(mesh, self.state))
-        return cached[2]
 
     def show_light_vectors(self, index: int | None) -> None:
         """Draw the picked point's l, r (or h) of light `index` (None: the first that is on)."""
