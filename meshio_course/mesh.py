@@ -17,7 +17,8 @@ from numpy.typing import ArrayLike
 from .normals import vertex_normals
 
 __all__ = ["CourseMesh", "bounding_box", "fit_matrix", "weld", "settle_given", "DEFAULT_MARGIN",
-           "UNIT_TOLERANCE", "normal_lengths", "unit_rows"]
+           "UNIT_TOLERANCE", "normal_lengths", "unit_rows", "repeated_faces", "given_faults",
+           "normalise_given", "given_warnings"]
 
 DEFAULT_MARGIN = 0.05
 # normals whose length differs from 1 by more than this are normalised (the course format
@@ -198,36 +199,66 @@ def unit_rows(normals: ArrayLike, *, fallback: ArrayLike | None = None) -> np.nd
     return np.where(ok, unit / np.where(ok, length, 1.0), np.asarray(fallback, dtype=np.float64))
 
 
+def repeated_faces(faces: ArrayLike) -> int:
+    """How many faces (rows of an (m, 3) array) repeat a vertex index."""
+    f = np.asarray(faces)
+    return int(np.count_nonzero((f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])))
+
+
+def given_faults(normals: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """(off, broken): the masks of given normals whose length is off 1 by more than
+    UNIT_TOLERANCE (to be normalised) and of those that are zero, NaN or infinite (to be
+    recomputed), lengths as `normal_lengths` takes them."""
+    length, broken = normal_lengths(normals)
+    return ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE), broken
+
+
+def normalise_given(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The first half of the repair of given normals, in place in `normals` (a writeable (k, 3)
+    float64 array): those off unit length are made unit.  Returns `given_faults`' (off, broken)
+    masks; the broken rows are left as they are, for the caller to recompute."""
+    off, broken = given_faults(normals)
+    if off.any():
+        normals[off] = unit_rows(normals[off])
+    return off, broken
+
+
+def given_warnings(repeated: int, off: int, broken: int) -> list[str]:
+    """The warnings of `settle_given`, in its words and order, from its three counts: faces that
+    repeat an index, given normals normalised, given normals recomputed."""
+    warnings = []
+    if repeated:
+        warnings.append(f"{repeated} face(s) repeat a vertex index (degenerate, kept)")
+    if off:
+        warnings.append(f"{off} normal(s) were not unit length (normalised)")
+    if broken:
+        warnings.append(f"{broken} normal(s) were zero, NaN or infinite (recomputed with angle weights)")
+    return warnings
+
+
 def settle_given(points: ArrayLike, faces: ArrayLike,
                  normals: ArrayLike | None = None) -> tuple[np.ndarray | None, list[str]]:
     """What every reader does last with checked arrays: (normals, warnings).
 
-    Faces that repeat an index are counted.  Given normals (`normals` not None) whose length is
-    off 1 by more than UNIT_TOLERANCE are normalised; zero, NaN or infinite ones are recomputed
-    with angle weights for those vertices.  Lengths are taken after dividing each normal by its
-    largest component, so neither 1e-161 nor 1.8e308 under- or overflows on the way.
+    Faces that repeat an index are counted (`repeated_faces`).  Given normals (`normals` not
+    None) whose length is off 1 by more than UNIT_TOLERANCE are normalised (`normalise_given`);
+    zero, NaN or infinite ones are recomputed with angle weights for those vertices.  Lengths
+    are taken after dividing each normal by its largest component, so neither 1e-161 nor
+    1.8e308 under- or overflows on the way.  A reader that sees the file in parts (the course
+    format's piece and shared readers) calls these pieces itself and `given_warnings` with the
+    whole file's counts.
     """
     faces = np.asarray(faces)
-    warnings = []
-    repeated = int(np.count_nonzero((faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2])
-                                    | (faces[:, 0] == faces[:, 2])))
-    if repeated:
-        warnings.append(f"{repeated} face(s) repeat a vertex index (degenerate, kept)")
+    repeated = repeated_faces(faces)
     if normals is None:
-        return None, warnings
+        return None, given_warnings(repeated, 0, 0)
     given = np.asarray(normals, dtype=np.float64)
     if not given.flags.writeable:
         given = given.copy()
-    length, broken = normal_lengths(given)
-    off = ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)
-    if off.any():
-        given[off] = unit_rows(given[off])
-        warnings.append(f"{int(off.sum())} normal(s) were not unit length (normalised)")
+    off, broken = normalise_given(given)
     if broken.any():
         given[broken] = vertex_normals(points, faces, "angle")[broken]
-        warnings.append(f"{int(broken.sum())} normal(s) were zero, NaN or infinite "
-                        "(recomputed with angle weights)")
-    return given, warnings
+    return given, given_warnings(repeated, int(off.sum()), int(broken.sum()))
 
 
 def weld(points: ArrayLike, rel_tol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:

@@ -29,14 +29,14 @@ from typing import Any, BinaryIO
 import numpy as np
 
 from ..errors import CourseFormatError, ReadCancelled
-from ..mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
+from ..mesh import CourseMesh, given_faults, given_warnings, normalise_given, repeated_faces
 from ..normals.partial import add_in_order, corner_terms, from_sums, radial, sample, scale_of_box, sums
 from .collective import Group
 from .exchange import fetch, send_faces
 from .phases import Phases
-from .pieces import Piece, _warnings, face_share, piece_of, used_points
+from .pieces import Piece, face_share, piece_of, used_points
 from .ranges import Layout, byte_range, next_values, transfers
-from .reader import check_head, open_mesh, read
+from .reader import check_head, check_index_base, open_mesh, read, settle_base
 from .stream import TokenError, Tokens, chunks, engine_for
 
 __all__ = ["read_shared"]
@@ -103,8 +103,7 @@ def read_shared(path: str | os.PathLike[str], group: Group, *, index_base: int |
     """Piece `group.rank` of `group.size` of the course file at `path`, every process of the
     group calling this at once.  index_base and progress as for `read` (progress counts this
     process's bytes).  Raises what `read` raises on the same file, in every process."""
-    if index_base not in (None, 0, 1):
-        raise ValueError(f"index_base must be 0, 1 or None, got {index_base!r}")
+    check_index_base(index_base)
     path = os.fspath(path)
     if group.size == 1:
         return piece_of(read(path, index_base=index_base, progress=progress), 0, 1)
@@ -283,14 +282,10 @@ class _Shared:
             raise _Refused      # integral already: a face token not written as an integer was refused
         repeated = 0
         for a in range(0, faces.shape[0], _ROWS):           # in blocks: no array of the range's size
-            f = faces[a:a + _ROWS]
-            repeated += int(np.count_nonzero((f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])))
+            repeated += repeated_faces(faces[a:a + _ROWS])
         off_count = broken_count = 0
-        for a in range(0, normals.shape[0], _ROWS):
-            block = normals[a:a + _ROWS]
-            length, broken = normal_lengths(block)
-            off = ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)
-            block[off] = unit_rows(block[off])
+        for a in range(0, normals.shape[0], _ROWS):      # this range's own rows: the counts add up
+            off, broken = normalise_given(normals[a:a + _ROWS])
             off_count += int(np.count_nonzero(off))
             broken_count += int(np.count_nonzero(broken))
         return box, sbox, lo, hi, repeated, off_count, broken_count
@@ -302,10 +297,7 @@ class _Shared:
         lo = min(f[2] for f in facts)
         hi = max(f[3] for f in facts)
         repeated, off, broken = (sum(f[k] for f in facts) for k in (4, 5, 6))
-        if self.index_base is None:
-            base = 1 if m and lo == 1 and hi == n else 0
-        else:
-            base = self.index_base
+        base, said = settle_base(n, m, lo, hi, self.index_base)
         if m and (lo - base < 0 or hi - base >= n):
             raise _Refused                              # every process decides so, from the same facts
         share = face_share(m, r, size)
@@ -343,13 +335,13 @@ class _Shared:
             computed = self.angle_normals(ids, points, local, share[0], s, (box_lo + box_hi) / 2.0,
                                           cuts, asked, points_rows[r][0], flats[0].reshape(-1, 3))
             if with_normals:
-                bad = normal_lengths(normals)[1]
+                bad = given_faults(normals)[1]
                 normals[bad] = computed[bad]
             else:
                 normals = computed
             ph.mark("normals computed")
         self.report(1, 1)
-        warnings = _warnings(n, m, lo, hi, self.index_base, repeated, off, broken)
+        warnings = said + given_warnings(repeated, off, broken)
         part = CourseMesh(points, local, normals, index_base=base, normals_given=with_normals,
                           warnings=warnings, path=self.path, weighting="angle")
         ph.mark("mesh")

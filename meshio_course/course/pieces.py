@@ -26,10 +26,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ReadCancelled
-from ..mesh import UNIT_TOLERANCE, CourseMesh, normal_lengths, unit_rows
+from ..mesh import CourseMesh, given_faults, given_warnings, normalise_given, repeated_faces
 from ..normals import vertex_normals
 from . import numpy_engine
-from .reader import read
+from .reader import check_index_base, read, settle_base
 from .stream import TokenError, Tokens, chunks, engine_for
 
 __all__ = ["Piece", "read_piece", "piece_of", "face_share", "used_points"]
@@ -201,8 +201,7 @@ class _Faces:
                 raise _Refused
             if f.size:
                 self.lo, self.hi = min(self.lo, float(f.min())), max(self.hi, float(f.max()))
-            self.repeated += int(np.count_nonzero((f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2])
-                                                  | (f[:, 0] == f[:, 2])))
+            self.repeated += repeated_faces(f)
             x, y = max(row, a), min(row + f.shape[0], b)
             if x < y:
                 self.mine[x - a:y - a] = f[x - row:y - row]
@@ -248,24 +247,9 @@ class _Points:
             self.lo, self.hi = np.minimum(self.lo, r.min(axis=0)), np.maximum(self.hi, r.max(axis=0))
 
     def _count(self, r):
-        length, broken = normal_lengths(r)
+        off, broken = given_faults(r)
         self.broken += int(np.count_nonzero(broken))
-        self.off += int(np.count_nonzero(~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)))
-
-
-def _warnings(n, m, lo, hi, index_base, repeated, off, broken):
-    """The whole file's warnings, in `read`'s words and order."""
-    out = []
-    if index_base is None and m and lo != 0 and not (lo == 1 and hi == n):
-        out.append(f"index base unclear (smallest index {lo:.0f}, largest {hi:.0f}, "
-                   f"{n} vertices): read as 0-based")
-    if repeated:
-        out.append(f"{repeated} face(s) repeat a vertex index (degenerate, kept)")
-    if off:
-        out.append(f"{off} normal(s) were not unit length (normalised)")
-    if broken:
-        out.append(f"{broken} normal(s) were zero, NaN or infinite (recomputed with angle weights)")
-    return out
+        self.off += int(np.count_nonzero(off))
 
 
 def read_piece(path: str | os.PathLike[str], piece: int, pieces: int, *, index_base: int | None = None,
@@ -277,8 +261,7 @@ def read_piece(path: str | os.PathLike[str], piece: int, pieces: int, *, index_b
     """
     face_share(0, piece, pieces)
     piece, pieces = operator.index(piece), operator.index(pieces)
-    if index_base not in (None, 0, 1):
-        raise ValueError(f"index_base must be 0, 1 or None, got {index_base!r}")
+    check_index_base(index_base)
     path = os.fspath(path)
     if pieces == 1:
         return piece_of(read(path, index_base=index_base, progress=progress), 0, 1)
@@ -302,10 +285,7 @@ def _read_piece(path, piece, pieces, index_base, progress):
     fstart = 2 + (6 * n if with_normals else 3 * n)
     share = face_share(m, piece, pieces)
     faces = _Faces(stream, fstart, m, share)
-    if index_base is None:
-        base = 1 if m and faces.lo == 1 and faces.hi == n else 0
-    else:
-        base = index_base
+    base, said = settle_base(n, m, faces.lo, faces.hi, index_base)
     if m and (faces.lo - base < 0 or faces.hi - base >= n):
         raise _Refused
     mine = faces.mine.reshape(-1)
@@ -315,9 +295,7 @@ def _read_piece(path, piece, pieces, index_base, progress):
     if with_normals:
         pts = _Points(stream, n, ids, normals=True)
         points, normals = pts.points, pts.normals
-        length, broken = normal_lengths(normals)
-        off = ~broken & (np.abs(length - 1.0) > UNIT_TOLERANCE)
-        normals[off] = unit_rows(normals[off])
+        _, broken = normalise_given(normals)
         if broken.any():
             needy = ids[broken]
             normals[broken] = _angle_normals(stream, fstart, m, n, base, needy, pts, (ids, points))
@@ -333,7 +311,7 @@ def _read_piece(path, piece, pieces, index_base, progress):
         counts = (0, 0)
     stream.done = stream.total
     stream._report()
-    warnings = _warnings(n, m, faces.lo, faces.hi, index_base, faces.repeated, *counts)
+    warnings = said + given_warnings(faces.repeated, *counts)
     del mine
     part = CourseMesh(points, local, normals, index_base=base,
                       normals_given=with_normals, warnings=warnings, path=path, weighting="angle")

@@ -21,7 +21,8 @@ from ..mesh import CourseMesh, settle_given
 from . import stream
 from .tokens import line_col, token_text
 
-__all__ = ["read", "warm_up", "open_mesh", "sniff_wavefront", "check_head"]
+__all__ = ["read", "warm_up", "open_mesh", "sniff_wavefront", "check_head", "settle_base",
+           "check_index_base"]
 
 _INT64_MAX = np.iinfo(np.int64).max
 _WAVEFRONT_KEYWORDS = {b"v", b"vn", b"vt", b"vp", b"f", b"o", b"g", b"s", b"l",
@@ -50,6 +51,28 @@ def open_mesh(path: str | os.PathLike[str]) -> BinaryIO:
         raise CourseFormatError(path, None, None, "not a regular file (a device, pipe or socket): "
                                 "expected a mesh file", "unreadable")
     return os.fdopen(fd, "rb")
+
+
+def check_index_base(index_base: int | None) -> None:
+    """The ValueError for an `index_base` argument other than 0, 1 or None."""
+    if index_base not in (None, 0, 1):
+        raise ValueError(f"index_base must be 0, 1 or None, got {index_base!r}")
+
+
+def settle_base(n: int, m: int, lo: float, hi: float, index_base: int | None) -> tuple[int, list[str]]:
+    """(base, warnings): the index base of a file of n vertices and m faces whose face indices
+    run from `lo` to `hi`, the one rule of every course reader.  `index_base` 0 or 1 is taken as
+    asked; None detects: 1-based when the indices run from 1 to n, else 0-based, with a warning
+    where the smallest index is neither 0 nor (with n the largest) 1."""
+    check_index_base(index_base)
+    if index_base is not None:
+        return index_base, []
+    if m and lo == 1 and hi == n:
+        return 1, []
+    if m and lo != 0:
+        return 0, [f"index base unclear (smallest index {lo:.0f}, largest {hi:.0f}, "
+                   f"{n} vertices): read as 0-based"]
+    return 0, []
 
 
 def _first_word(head: bytes) -> bytes:
@@ -246,7 +269,6 @@ class _Reader:
 
     # -- validation -----------------------------------------------------------
     def build(self, out, n, m, with_normals, nonint, index_base) -> CourseMesh:
-        warnings = []
         points = out[:3 * n].reshape(n, 3)
         bad = ~np.isfinite(points)
         if bad.any():
@@ -264,19 +286,7 @@ class _Reader:
         if badpos >= 0:
             raise self.error_at_token(fstart + int(badpos), f"{_describe(fstart + int(badpos), n, m, with_normals)}: "
                                       "expected an integer vertex index", "index")
-        if index_base is None:
-            if m == 0 or lo == 0:
-                base = 0
-            elif lo == 1 and hi == n:
-                base = 1
-            else:
-                base = 0
-                warnings.append(f"index base unclear (smallest index {lo:.0f}, largest {hi:.0f}, "
-                                f"{n} vertices): read as 0-based")
-        elif index_base in (0, 1):
-            base = index_base
-        else:
-            raise ValueError(f"index_base must be 0, 1 or None, got {index_base!r}")
+        base, warnings = settle_base(n, m, lo, hi, index_base)
         if m and (lo - base < 0 or hi - base >= n):
             rel = fvals - base
             k = int(np.argmax((rel < 0) | (rel >= n)))

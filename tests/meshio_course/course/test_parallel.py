@@ -14,7 +14,7 @@ import meshio_course as mc
 from meshio_course.course import exchange, parallel
 from meshio_course.course.collective import in_threads
 from meshio_course.course.parallel import read_shared
-from meshio_course.course.pieces import piece_of
+from meshio_course.course.pieces import piece_of, read_piece
 from meshio_course.normals import _numpy as numpy_normals
 from meshio_course.teapot import build_teapot
 from tests import corpus
@@ -74,6 +74,27 @@ def test_each_piece_is_the_piece_of_the_whole_mesh(files, no_fallback, name, ran
     parts = in_threads(ranks, lambda g: read_shared(files[name], g))
     for k in range(ranks):
         _check(parts[k], piece_of(whole, k, ranks), whole)
+
+
+def test_the_three_readers_warn_alike_of_off_and_broken_normals(tmp_path, no_fallback):
+    """Normals off unit length and broken ones at the start, middle and end of the section (so
+    that ranks and pieces hold different numbers of them): `read`, `read_piece` and `read_shared`
+    give the same warnings, the shared read's per-range counts adding up to the whole file's."""
+    mesh = build_teapot(10)
+    n = mesh.n_points
+    normals = mesh.normals.copy()
+    off, broken = [0, 1, n // 2, n - 2], [2, n // 3, n // 2 + 1, n - 1]
+    normals[off] *= 3.0
+    normals[broken] = [[0.0, 0.0, 0.0], [np.nan, 0.0, 1.0], [np.inf, 1.0, 1.0], [0.0, 0.0, 0.0]]
+    path = tmp_path / "faults.obj"
+    mc.write(path, mc.CourseMesh(mesh.points, mesh.faces, normals))
+    repeated = mc.read(path).warnings[0]
+    expected = [repeated, "4 normal(s) were not unit length (normalised)",
+                "4 normal(s) were zero, NaN or infinite (recomputed with angle weights)"]
+    assert "repeat a vertex index" in repeated and mc.read(path).warnings == expected
+    for k in (2, 3, 7):
+        assert [read_piece(path, j, k).mesh.warnings for j in range(k)] == [expected] * k
+        assert [p.mesh.warnings for p in in_threads(k, lambda g: read_shared(path, g))] == [expected] * k
 
 
 @pytest.mark.parametrize("name", sorted(EDGES))
