@@ -3,7 +3,8 @@
 `report_lines(mesh)`: four lines, `Center: (x, y, z)` and `Box length in x/y/z-direction: L`
 ({:.6g}); `report_dict(mesh)`: the same values and the counts; `check_mesh(mesh)`: counts,
 index base, degenerate faces, unused vertices, boundary and non-manifold edges, and the
-share of faces wound against the given normals; `problems(check)`: which of those figures
+share of faces wound against the given normals (degenerate faces and edges as the normals
+package counts them: `normals.face_status`, `normals.edge_census`); `problems(check)`: which of those figures
 make `course-mesh info --check` fail (`PROBLEMS`); `winding_warning(check)`: the one line for
 a winding that runs against the normals on most faces.
 
@@ -19,6 +20,7 @@ from collections.abc import Callable
 import numpy as np
 
 from .mesh import CourseMesh, bounding_box
+from .normals import FACE_DEGENERATE, FACE_OK, FACE_REPEATED, edge_census, face_status
 
 __all__ = ["report_lines", "report_dict", "check_mesh", "problems", "winding_warning", "PROBLEMS"]
 
@@ -53,29 +55,26 @@ def check_mesh(mesh: CourseMesh, progress: Callable[[int, int], object] | None =
             progress(done, _STEPS)
 
     p, f = np.asarray(mesh.points), np.asarray(mesh.faces)
-    repeated = (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
-    cross = np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]])
-    area2 = np.linalg.norm(cross, axis=1)
-    scale = max(float(np.ptp(p, axis=0).max()) if len(p) else 0.0, 1e-300)
-    zero_area = ~repeated & (area2 <= 1e-14 * scale * scale)
+    status = face_status(p, f)                # the normals' rule of a degenerate face, once
+    repeated = status == FACE_REPEATED
+    zero_area = status == FACE_DEGENERATE
     tick(1)
     used = np.zeros(mesh.n_points, bool)
     used[f.ravel()] = True
-    good = f[~repeated]
-    edges = np.sort(np.concatenate([good[:, [0, 1]], good[:, [1, 2]], good[:, [2, 0]]]), axis=1)
     tick(2)
-    _, counts = np.unique(edges, axis=0, return_counts=True) if len(edges) else (None, np.zeros(0))
+    edges = edge_census(f, mesh.n_points)     # the normals' census (faces with a repeated index left out)
     tick(3)
     report: dict[str, int | float | bool | None] = {
               "n_points": mesh.n_points, "n_faces": mesh.n_faces, "index_base": mesh.index_base,
               "normals_given": mesh.normals_given,
               "faces_repeating_an_index": int(repeated.sum()), "zero_area_faces": int(zero_area.sum()),
-              "unused_vertices": int((~used).sum()), "boundary_edges": int((counts == 1).sum()),
-              "non_manifold_edges": int((counts > 2).sum())}
+              "unused_vertices": int((~used).sum()), "boundary_edges": edges.boundary_edges,
+              "non_manifold_edges": edges.nonmanifold_edges}
     if mesh.normals_given and len(f):
         n = np.asarray(mesh.normals)
+        cross = np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]])
         corner = n[f[:, 0]] + n[f[:, 1]] + n[f[:, 2]]
-        valid = ~repeated & ~zero_area
+        valid = status == FACE_OK
         against = np.einsum("ij,ij->i", cross, corner) < 0
         report["faces_wound_against_normals"] = float(against[valid].mean()) if valid.any() else 0.0
     else:

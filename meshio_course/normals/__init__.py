@@ -66,11 +66,13 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _numpy
-from .reports import WEIGHTINGS, EdgeReport, NormalsReport, OrientReport
+from ._numpy import FACE_DEGENERATE, FACE_OK, FACE_REPEATED
+from .reports import WEIGHTINGS, EdgeReport, NormalsReport, OrientReport, edge_census
 
 __all__ = ["WEIGHTINGS", "face_normals", "vertex_normals", "vertex_normals_report",
            "NormalsReport", "split_creases", "orient", "OrientReport", "edge_report",
-           "EdgeReport", "warm_up"]
+           "EdgeReport", "edge_census", "face_status", "FACE_OK", "FACE_DEGENERATE",
+           "FACE_REPEATED", "warm_up"]
 
 
 def _compiled():
@@ -129,6 +131,13 @@ def vertex_normals_report(points: ArrayLike, faces: ArrayLike,
                           weighting: str = "angle") -> tuple[np.ndarray, NormalsReport]:
     """`(normals, NormalsReport)`: `vertex_normals` plus counts of every failure case."""
     return _compiled().vertex_normals_report(points, faces, weighting)
+
+
+def face_status(points: ArrayLike, faces: ArrayLike) -> np.ndarray:
+    """Per face (m,) uint8: FACE_REPEATED (a repeated index), FACE_DEGENERATE (zero area by the
+    rule above) or FACE_OK: the faces `vertex_normals_report` counts as skipped.  NumPy alone
+    (no compiled code is loaded), under the compiled kernels' rule."""
+    return _numpy.face_status(points, faces)
 
 
 def edge_report(points: ArrayLike, faces: ArrayLike) -> EdgeReport:

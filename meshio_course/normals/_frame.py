@@ -1,6 +1,7 @@
 """Input checks and the mesh frame of the compiled normals kernels: the arrays taken in
-(`_prepare`), the bounding box and its power-of-two scale (`_frame`, `_exponent`), the face and
-vertex status codes, and the isolated vertices' radial normal (`_fix_isolated`)."""
+(`_prepare`), the bounding box and its power-of-two scale (`_frame`, `_exponent`), the vertex
+status codes (the face status codes are `_numpy`'s), and the isolated vertices' radial normal
+(`_fix_isolated`)."""
 from __future__ import annotations
 
 import math
@@ -10,8 +11,6 @@ import numpy as np
 from ..jit import njit
 from ._numpy import box_scale, radial, sample
 
-# face status codes
-FACE_OK, FACE_DEGENERATE, FACE_REPEATED = 0, 1, 2
 # vertex status codes
 VERT_OK, VERT_ISOLATED, VERT_CANCELLED = 0, 1, 2
 

@@ -9,8 +9,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..jit import njit
-from ._frame import FACE_DEGENERATE, FACE_REPEATED, _exponent, _frame, _prepare
-from ._numpy import DEGENERATE_TOL
+from ._frame import _exponent, _frame, _prepare
+from ._numpy import DEGENERATE_TOL, FACE_DEGENERATE, FACE_REPEATED
 
 # Faces whose squared edges (in the frame of `_frame`) sum to between these bounds take the plain
 # path: there even a sliver at the degenerate limit has a cross product whose square neither

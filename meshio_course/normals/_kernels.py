@@ -15,9 +15,6 @@ from numpy.typing import ArrayLike
 
 from ._accumulate import _fix_cancelled, _vertex_normals_par, _vertex_normals_serial
 from ._frame import (
-    FACE_DEGENERATE,
-    FACE_OK,
-    FACE_REPEATED,
     VERT_CANCELLED,
     VERT_ISOLATED,
     _exponent,
@@ -28,6 +25,7 @@ from ._frame import (
     _scale,
 )
 from ._geometry import _face_status, face_normals
+from ._numpy import FACE_DEGENERATE, FACE_OK, FACE_REPEATED
 from ._path import path_for
 from ._renumber import _vertex_normals_renumbered
 from ._scatter import _vertex_normals_scattered

@@ -17,10 +17,13 @@ from numpy.typing import ArrayLike
 
 from .reports import WEIGHTINGS
 
-__all__ = ["vertex_normals", "sums", "corner_terms", "add_in_order", "from_sums", "scale_of",
-           "scale_of_box", "box_scale", "sample", "radial", "DEGENERATE_TOL", "CANCEL_TOL"]
+__all__ = ["vertex_normals", "face_status", "sums", "corner_terms", "add_in_order", "from_sums", "scale_of",
+           "scale_of_box", "box_scale", "sample", "radial", "DEGENERATE_TOL", "CANCEL_TOL",
+           "FACE_OK", "FACE_DEGENERATE", "FACE_REPEATED"]
 
 DEGENERATE_TOL = 1e-13   # |e1 x e2| <= tol * (|e1|^2 + |e2|^2): zero area
+# face status codes, the compiled kernels' too (`_frame`)
+FACE_OK, FACE_DEGENERATE, FACE_REPEATED = 0, 1, 2
 CANCEL_TOL = 1e-6        # |sum a n| <= tol * sum |a n|: cancelled
 _BLOCK = 1 << 20         # faces per step
 
@@ -137,6 +140,19 @@ def vertex_normals(points: ArrayLike, faces: ArrayLike, weighting: str = "angle"
     if cancelled.size:
         _heaviest_face(p, f, s, weighting, cancelled, out)
     return out
+
+
+def face_status(points: ArrayLike, faces: ArrayLike) -> np.ndarray:
+    """Per face (m,) uint8: FACE_REPEATED (a repeated index), FACE_DEGENERATE (zero area, the
+    test of `_faces`) or FACE_OK, as the compiled kernels' `_face_status` gives them."""
+    p, f = _arrays(points, faces)
+    s = scale_of(p)
+    status = np.full(f.shape[0], FACE_DEGENERATE, np.uint8)
+    for lo in range(0, f.shape[0], _BLOCK):
+        fb = f[lo:lo + _BLOCK]
+        status[lo:lo + fb.shape[0]][_faces(p, fb, s, "area")[0]] = FACE_OK
+    status[(f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])] = FACE_REPEATED
+    return status
 
 
 def sums(p: np.ndarray, f: np.ndarray, s: float, weighting: str = "angle", first_face: int = 0) -> np.ndarray:
