@@ -17,7 +17,7 @@ import importlib
 TYPE_CHECKING = False        # typing itself is not loaded: see above
 if TYPE_CHECKING:
     from .convert import from_polydata, load_any, save_any, to_polydata
-    from .course import open_mesh, read, warm_up, write
+    from .course import read, warm_up, write
     from .errors import (
         CourseFormatError,
         MeshFileError,
@@ -28,12 +28,13 @@ if TYPE_CHECKING:
         VtkError,
         VtpError,
     )
+    from .files import open_mesh
     from .mesh import CourseMesh, bounding_box, fit_matrix
 
 __version__ = "0.2.0"
 
 # public name -> the module that defines it
-_HOMES = {**dict.fromkeys(("read", "write", "warm_up", "open_mesh"), "course"),
+_HOMES = {**dict.fromkeys(("read", "write", "warm_up"), "course"), "open_mesh": "files",
           **dict.fromkeys(("MeshFileError", "CourseFormatError", "PlyError", "StlError", "VtkError",
                            "VtpError", "ObjError", "ReadCancelled"), "errors"),
           **dict.fromkeys(("CourseMesh", "bounding_box", "fit_matrix"), "mesh"),

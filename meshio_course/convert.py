@@ -21,9 +21,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from . import formats
-from .course import open_mesh, read, sniff_wavefront, write
+from .course import read, sniff_wavefront, write
 from .errors import MeshFileError, ReadCancelled
-from .files import atomic_path
+from .files import atomic_path, open_mesh
 from .mesh import CourseMesh, settle_given
 
 if TYPE_CHECKING:

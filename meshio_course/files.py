@@ -1,4 +1,10 @@
-"""Atomic file writing, for every file the project writes: `atomic_path`.
+"""Mesh files opened for reading, whatever their format: `open_mesh`; and atomic file writing,
+for every file the project writes: `atomic_path`.
+
+`open_mesh` opens without blocking and then checks, so that a path that cannot be a mesh file (a
+missing path, a folder, a device, a FIFO, a socket) is refused at once with a MeshFileError, of
+the class the caller names (the course reader's own, or the format-neutral base where the format
+is not known yet).
 
 A writer gets a temporary path for a file in the target's folder; when it finishes, the file
 is flushed to disk (fsync), given the permissions a new file gets, and put in the target's
@@ -21,13 +27,42 @@ import contextlib
 import ctypes
 import errno
 import os
+import stat
 import tempfile
 from collections.abc import Iterator
+from typing import BinaryIO
 
-__all__ = ["atomic_path", "discard_unfinished"]
+from .errors import MeshFileError
+
+__all__ = ["open_mesh", "atomic_path", "discard_unfinished"]
 
 _PREFIX = ".shading-lab-"
 _UNFINISHED: set[str] = set()     # the hidden named files being written, until renamed or removed
+
+
+def open_mesh(path: str | os.PathLike[str], error: type[MeshFileError] = MeshFileError) -> BinaryIO:
+    """`path` opened for reading in binary, or an `error` (MeshFileError or a class beneath it)
+    for what cannot be a mesh file: a missing path, a folder, a device, a FIFO or a socket.  The
+    path is opened without blocking and then checked, so a FIFO with no writer is refused, not
+    waited on."""
+    path = os.fspath(path)
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0)
+    try:
+        fd = os.open(path, flags)
+    except FileNotFoundError:
+        raise error(path, None, None, "no such file", "missing") from None
+    except IsADirectoryError:
+        raise error(path, None, None, "is a folder, not a mesh file", "folder") from None
+    except OSError as e:
+        raise error(path, None, None, f"cannot open: {e.strerror}", "unreadable") from None
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        if stat.S_ISDIR(mode):
+            raise error(path, None, None, "is a folder, not a mesh file", "folder")
+        raise error(path, None, None, "not a regular file (a device, pipe or socket): "
+                    "expected a mesh file", "unreadable")
+    return os.fdopen(fd, "rb")
 
 
 def discard_unfinished() -> None:

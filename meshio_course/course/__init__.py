@@ -5,13 +5,13 @@ they share with the other formats' text readers.
     stream        a file in chunks through an engine, and which engine reads it
     compiled      the numba engine (loaded on the first large read)
     numpy_engine  the NumPy engine (small files, and Python without numba)
-    reader        read, warm_up, open_mesh, sniff_wavefront and CourseFormatError's messages
+    reader        read, warm_up, sniff_wavefront and CourseFormatError's messages
     writer        write
     pieces        read_piece: one share of a file's faces and the points they use
 """
 from __future__ import annotations
 
-from .reader import open_mesh, read, sniff_wavefront, warm_up
+from .reader import read, sniff_wavefront, warm_up
 from .writer import write
 
-__all__ = ["read", "write", "warm_up", "open_mesh", "sniff_wavefront"]
+__all__ = ["read", "write", "warm_up", "sniff_wavefront"]

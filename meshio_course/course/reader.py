@@ -1,5 +1,5 @@
-"""The course format's reader: `read`, `warm_up`, `open_mesh`, `sniff_wavefront`, and every
-message of a `CourseFormatError`.
+"""The course format's reader: `read`, `warm_up`, `open_mesh` (`files.open_mesh` raising a
+CourseFormatError), `sniff_wavefront`, and every message of a `CourseFormatError`.
 
 The format (the lecture's `teapot.obj`): a header `n m`, then n vertex lines `x y z`, n
 normal lines (optional), and m face lines `i j k`; the token rules are in `tokens`.  The
@@ -10,12 +10,12 @@ from __future__ import annotations
 
 import io
 import os
-import stat
 from collections.abc import Callable
 from typing import BinaryIO
 
 import numpy as np
 
+from .. import files
 from ..errors import CourseFormatError, ReadCancelled
 from ..mesh import CourseMesh, settle_given
 from . import stream
@@ -30,27 +30,9 @@ _WAVEFRONT_KEYWORDS = {b"v", b"vn", b"vt", b"vp", b"f", b"o", b"g", b"s", b"l",
 
 
 def open_mesh(path: str | os.PathLike[str]) -> BinaryIO:
-    """`path` opened for reading in binary, or a CourseFormatError for what cannot be a mesh
-    file: a missing path, a folder, a device, a FIFO or a socket.  The path is opened without
-    blocking and then checked, so a FIFO with no writer is refused, not waited on."""
-    path = os.fspath(path)
-    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0)
-    try:
-        fd = os.open(path, flags)
-    except FileNotFoundError:
-        raise CourseFormatError(path, None, None, "no such file", "missing") from None
-    except IsADirectoryError:
-        raise CourseFormatError(path, None, None, "is a folder, not a mesh file", "folder") from None
-    except OSError as e:
-        raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}", "unreadable") from None
-    mode = os.fstat(fd).st_mode
-    if not stat.S_ISREG(mode):
-        os.close(fd)
-        if stat.S_ISDIR(mode):
-            raise CourseFormatError(path, None, None, "is a folder, not a mesh file", "folder")
-        raise CourseFormatError(path, None, None, "not a regular file (a device, pipe or socket): "
-                                "expected a mesh file", "unreadable")
-    return os.fdopen(fd, "rb")
+    """`files.open_mesh` for the course reader: what cannot be a mesh file is a CourseFormatError
+    (the reader that was asked refuses it; the shared read agrees on that class)."""
+    return files.open_mesh(path, CourseFormatError)
 
 
 def check_index_base(index_base: int | None) -> None:

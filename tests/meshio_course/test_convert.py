@@ -253,3 +253,21 @@ def test_random_binary_data_is_still_not_taken_for_an_stl(tmp_path):
     path = tmp_path / "noise.bin"
     path.write_bytes(bytes(range(256)) * 4)
     assert convert.sniff(path) == "course"
+
+
+@pytest.mark.parametrize("kind", ["missing", "folder", "device"])
+def test_a_path_that_is_no_mesh_file_is_a_format_neutral_error(tmp_path, kind):
+    """load_any and sniff know no format before the file opens: the base class, format "",
+    the one line unchanged; the course reader, asked for its format, keeps its own class."""
+    path = {"missing": str(tmp_path / "nope.ply"), "folder": str(tmp_path), "device": "/dev/null"}[kind]
+    line = {"missing": "no such file", "folder": "is a folder, not a mesh file",
+            "device": "not a regular file (a device, pipe or socket): expected a mesh file"}[kind]
+    for call in (mc.load_any, convert.sniff, mc.open_mesh):
+        with pytest.raises(mc.MeshFileError) as err:
+            call(path)
+        assert type(err.value) is mc.MeshFileError and err.value.format == ""
+        assert str(err.value) == f"{path}: {line}"
+        assert err.value.kind == ("unreadable" if kind == "device" else kind)
+    with pytest.raises(mc.CourseFormatError) as err:
+        mc.read(path)
+    assert err.value.format == "course" and str(err.value) == f"{path}: {line}"

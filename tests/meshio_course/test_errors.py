@@ -71,7 +71,7 @@ def test_what_cannot_be_opened_says_so(tmp_path):
     with pytest.raises(MeshFileError) as folder:
         mc.load_any(tmp_path)
     assert (missing.value.kind, folder.value.kind) == ("missing", "folder")
-    assert missing.value.format == "course" and MeshFileError.format == ""
+    assert missing.value.format == "" and MeshFileError.format == ""      # no reader was asked yet
     with pytest.raises(ValueError, match="unknown kind"):
         MeshFileError("a.ply", 1, 1, "bad", "no-such-kind")
     # the kind adds nothing to the line that the command line prints

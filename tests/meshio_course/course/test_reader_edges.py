@@ -114,7 +114,7 @@ import meshio_course as mc
 for reader in (mc.read, mc.load_any):
     try:
         reader(sys.argv[1])
-    except mc.CourseFormatError as e:
+    except mc.MeshFileError as e:       # the course reader's class; load_any's, the base
         print(e)
 """
 
