@@ -3,10 +3,10 @@ where each range starts (`line_start`, `byte_range`), which tokens each holds on
 counts are known (`Layout`), which rows of a section a range owns (`owned_rows`), and who
 sends what to whom (`transfers`, `split_by_owner`).
 
-A range is cut at a line start (after LF, after CR LF, after a lone CR): no token or comment
-crosses a line break, so each range tokenizes alone.  A section's row (a vertex, a normal or
-a face: three tokens) belongs to the range that holds its first token, and takes the
-(at most two) tokens after that range's end from the ranges after it.
+A range is cut at a line start (after LF, after CR LF, after a lone CR: `tokens`' rule): no
+token or comment crosses a line break, so each range tokenizes alone.  A section's row (a
+vertex, a normal or a face: three tokens) belongs to the range that holds its first token,
+and takes the (at most two) tokens after that range's end from the ranges after it.
 """
 from __future__ import annotations
 
@@ -15,6 +15,8 @@ from dataclasses import dataclass
 from typing import BinaryIO
 
 import numpy as np
+
+from .tokens import first_line_end
 
 __all__ = ["line_start", "byte_range", "Layout", "owned_rows", "transfers", "split_by_owner", "next_values"]
 
@@ -32,17 +34,13 @@ def line_start(f: BinaryIO, size: int, offset: int) -> int:
     look = _LOOK
     while pos < size:
         f.seek(pos)
-        block = f.read(look + 1)
-        lf, cr = block.find(b"\n", 0, look), block.find(b"\r", 0, look)
-        hits = [k for k in (lf, cr) if k >= 0]
-        if not hits:
+        block = f.read(look + 1)          # one byte more: the LF of a CR LF at the end
+        end = first_line_end(block, look)
+        if end < 0:
             pos += look
             look = min(2 * look, 1 << 20)
             continue
-        k = min(hits)
-        if block[k:k + 1] == b"\r" and block[k + 1:k + 2] == b"\n":
-            k += 1                        # CR LF: the line starts after the LF
-        return min(size, pos + k + 1)
+        return min(size, pos + end)
     return size
 
 

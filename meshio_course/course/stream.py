@@ -19,7 +19,7 @@ from typing import BinaryIO, cast
 import numpy as np
 
 from . import numpy_engine
-from .tokens import BAD_TOKEN, POW10, SLOW_FULL
+from .tokens import BAD_TOKEN, POW10, SLOW_FULL, last_line_end
 
 __all__ = ["CHUNK", "SMALL_FILE", "engine_for", "chunks", "Tokens", "TokenError"]
 
@@ -75,7 +75,7 @@ def chunks(f: BinaryIO, total: int, *, bom: bool = True) -> Iterator[tuple[np.nd
                 done += size
                 yield arr, done
             return
-        cut = max(buf.rfind(b"\n", 0, size), buf.rfind(b"\r", 0, size)) + 1
+        cut = last_line_end(buf, size)
         if cut == 0:
             keep = size
             continue

@@ -9,8 +9,9 @@ grammar, and the line and column of a byte offset.
   an optional exponent `e`/`E` with an optional sign and at least one digit; or `nan`,
   `inf`, `infinity` in any case, signed or not.  Values are correctly rounded (as Python's
   `float`).  A number written as an integer (`INTEGER`) is the only kind a face index may be.
-- A line ends at LF, at CR LF, or at a lone CR (`line_col`): the one rule every reader's
-  messages follow.
+- A line ends at LF, at CR LF, or at a lone CR: the one rule every reader's messages follow
+  (`line_col`), and where a chunk (`stream`) or a process's byte range (`ranges`) may be cut
+  (`first_line_end`, `last_line_end`).
 
 The engines that apply these rules (`compiled`, `numpy_engine`) share the status codes below.
 """
@@ -22,7 +23,7 @@ import numpy as np
 
 __all__ = ["NUMBER", "INTEGER", "COMMENT", "TOKEN_OR_COMMENT", "ONLY_NUMBER_CHARS",
            "NOT_INTEGER_CHARS", "POW10", "OK", "STOPPED", "BAD_TOKEN", "SLOW_FULL", "line_col",
-           "token_text"]
+           "first_line_end", "last_line_end", "token_text"]
 
 NUMBER = re.compile(rb"[+-]?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|(?i:infinity|inf|nan))")
 INTEGER = re.compile(rb"[+-]?\d+")
@@ -56,6 +57,22 @@ def line_col(data: bytes, offset: int) -> tuple[int, int]:
         line -= 1
     start = max(data.rfind(b"\n", 0, offset), cr) + 1
     return line, offset - start + 1
+
+
+def first_line_end(data: bytes | bytearray, stop: int) -> int:
+    """The offset just after the first line end in data[:stop] (an LF, a CR LF, a lone CR; the
+    LF of a CR LF may be the byte at `stop`), or -1 where data[:stop] ends no line."""
+    lf, cr = data.find(b"\n", 0, stop), data.find(b"\r", 0, stop)
+    if cr < 0 or 0 <= lf < cr:
+        return lf + 1 if lf >= 0 else -1
+    return cr + (2 if data[cr + 1:cr + 2] == b"\n" else 1)
+
+
+def last_line_end(data: bytes | bytearray, stop: int) -> int:
+    """The offset just after the last LF or CR in data[:stop] (0 where there is none): where
+    text may be cut so that no token or comment crosses the cut (a CR LF cut between its two
+    bytes leaves the LF, a blank, to the text after)."""
+    return max(data.rfind(b"\n", 0, stop), data.rfind(b"\r", 0, stop)) + 1
 
 
 _TOKEN = re.compile(rb"(?:[^\s#/]|/(?!/))+")

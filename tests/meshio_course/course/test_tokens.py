@@ -1,10 +1,13 @@
-"""The token rules' one `line_col`: a line ends at LF, CR LF or a lone CR, in every reader."""
+"""The token rules' one line end (LF, CR LF or a lone CR), in every reader: `line_col`, and where
+text is cut into chunks and ranges (`first_line_end`, `last_line_end`)."""
 from __future__ import annotations
+
+import itertools
 
 import pytest
 
 import meshio_course as mc
-from meshio_course.course.tokens import line_col, token_text
+from meshio_course.course.tokens import first_line_end, last_line_end, line_col, token_text
 
 
 @pytest.mark.parametrize("data, offset, expected", [
@@ -19,6 +22,20 @@ from meshio_course.course.tokens import line_col, token_text
 ])
 def test_line_col_counts_lf_crlf_and_a_lone_cr(data, offset, expected):
     assert line_col(data, offset) == expected
+
+
+def test_the_cuts_are_line_starts_as_line_col_counts_them():
+    """Over every text of up to six bytes of `a`, LF and CR: the first line end is where
+    line_col's line 2 starts, and the last cut leaves no LF or CR after it."""
+    for k in range(7):
+        for data in map(bytes, itertools.product(b"a\n\r", repeat=k)):
+            starts = [i for i in range(1, len(data) + 1) if line_col(data, i)[1] == 1]
+            for stop in range(len(data) + 1):
+                first = first_line_end(data, stop)
+                ahead = [i for i in starts if i <= stop or (i == stop + 1 and data[stop - 1:stop + 1] == b"\r\n")]
+                assert first == (ahead[0] if ahead else -1), (data, stop)
+                last = last_line_end(data, stop)
+                assert not set(data[last:stop]) & set(b"\r\n") and (last == 0 or data[last - 1] in b"\r\n")
 
 
 @pytest.mark.parametrize("eol", ["\n", "\r\n", "\r"])
