@@ -1,5 +1,5 @@
-"""The course format's reader: `read`, `warm_up`, `open_mesh`, `sniff_wavefront`, and every
-message of a `CourseFormatError`.
+"""The course format's reader: `read`, `warm_up`, `open_mesh` (`files.open_mesh` raising a
+CourseFormatError), `sniff_wavefront`, and every message of a `CourseFormatError`.
 
 The format (the lecture's `teapot.obj`): a header `n m`, then n vertex lines `x y z`, n
 normal lines (optional), and m face lines `i j k`; the token rules are in `tokens`.  The
@@ -10,18 +10,19 @@ from __future__ import annotations
 
 import io
 import os
-import stat
 from collections.abc import Callable
 from typing import BinaryIO
 
 import numpy as np
 
+from .. import files
 from ..errors import CourseFormatError, ReadCancelled
 from ..mesh import CourseMesh, settle_given
 from . import stream
 from .tokens import line_col, token_text
 
-__all__ = ["read", "warm_up", "open_mesh", "sniff_wavefront", "check_head"]
+__all__ = ["read", "warm_up", "open_mesh", "sniff_wavefront", "check_head", "settle_base",
+           "check_index_base"]
 
 _INT64_MAX = np.iinfo(np.int64).max
 _WAVEFRONT_KEYWORDS = {b"v", b"vn", b"vt", b"vp", b"f", b"o", b"g", b"s", b"l",
@@ -29,27 +30,31 @@ _WAVEFRONT_KEYWORDS = {b"v", b"vn", b"vt", b"vp", b"f", b"o", b"g", b"s", b"l",
 
 
 def open_mesh(path: str | os.PathLike[str]) -> BinaryIO:
-    """`path` opened for reading in binary, or a CourseFormatError for what cannot be a mesh
-    file: a missing path, a folder, a device, a FIFO or a socket.  The path is opened without
-    blocking and then checked, so a FIFO with no writer is refused, not waited on."""
-    path = os.fspath(path)
-    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0)
-    try:
-        fd = os.open(path, flags)
-    except FileNotFoundError:
-        raise CourseFormatError(path, None, None, "no such file", "missing") from None
-    except IsADirectoryError:
-        raise CourseFormatError(path, None, None, "is a folder, not a mesh file", "folder") from None
-    except OSError as e:
-        raise CourseFormatError(path, None, None, f"cannot open: {e.strerror}", "unreadable") from None
-    mode = os.fstat(fd).st_mode
-    if not stat.S_ISREG(mode):
-        os.close(fd)
-        if stat.S_ISDIR(mode):
-            raise CourseFormatError(path, None, None, "is a folder, not a mesh file", "folder")
-        raise CourseFormatError(path, None, None, "not a regular file (a device, pipe or socket): "
-                                "expected a mesh file", "unreadable")
-    return os.fdopen(fd, "rb")
+    """`files.open_mesh` for the course reader: what cannot be a mesh file is a CourseFormatError
+    (the reader that was asked refuses it; the shared read agrees on that class)."""
+    return files.open_mesh(path, CourseFormatError)
+
+
+def check_index_base(index_base: int | None) -> None:
+    """The ValueError for an `index_base` argument other than 0, 1 or None."""
+    if index_base not in (None, 0, 1):
+        raise ValueError(f"index_base must be 0, 1 or None, got {index_base!r}")
+
+
+def settle_base(n: int, m: int, lo: float, hi: float, index_base: int | None) -> tuple[int, list[str]]:
+    """(base, warnings): the index base of a file of n vertices and m faces whose face indices
+    run from `lo` to `hi`, the one rule of every course reader.  `index_base` 0 or 1 is taken as
+    asked; None detects: 1-based when the indices run from 1 to n, else 0-based, with a warning
+    where the smallest index is neither 0 nor (with n the largest) 1."""
+    check_index_base(index_base)
+    if index_base is not None:
+        return index_base, []
+    if m and lo == 1 and hi == n:
+        return 1, []
+    if m and lo != 0:
+        return 0, [f"index base unclear (smallest index {lo:.0f}, largest {hi:.0f}, "
+                   f"{n} vertices): read as 0-based"]
+    return 0, []
 
 
 def _first_word(head: bytes) -> bytes:
@@ -246,7 +251,6 @@ class _Reader:
 
     # -- validation -----------------------------------------------------------
     def build(self, out, n, m, with_normals, nonint, index_base) -> CourseMesh:
-        warnings = []
         points = out[:3 * n].reshape(n, 3)
         bad = ~np.isfinite(points)
         if bad.any():
@@ -264,19 +268,7 @@ class _Reader:
         if badpos >= 0:
             raise self.error_at_token(fstart + int(badpos), f"{_describe(fstart + int(badpos), n, m, with_normals)}: "
                                       "expected an integer vertex index", "index")
-        if index_base is None:
-            if m == 0 or lo == 0:
-                base = 0
-            elif lo == 1 and hi == n:
-                base = 1
-            else:
-                base = 0
-                warnings.append(f"index base unclear (smallest index {lo:.0f}, largest {hi:.0f}, "
-                                f"{n} vertices): read as 0-based")
-        elif index_base in (0, 1):
-            base = index_base
-        else:
-            raise ValueError(f"index_base must be 0, 1 or None, got {index_base!r}")
+        base, warnings = settle_base(n, m, lo, hi, index_base)
         if m and (lo - base < 0 or hi - base >= n):
             rel = fvals - base
             k = int(np.argmax((rel < 0) | (rel >= n)))
