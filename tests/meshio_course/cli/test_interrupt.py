@@ -47,17 +47,21 @@ def test_ctrl_c_as_soon_as_the_command_has_started(tmp_path, big_course):
 
 @pytest.fixture(scope="module")
 def convert_seconds(big_course, tmp_path_factory) -> float:
-    """How long converting `big_course` to OBJ takes here, uninterrupted (its cache warm)."""
+    """How long converting `big_course` to OBJ takes here, uninterrupted (its cache warm): the
+    shorter of two runs, so that a share of it falls inside a later run however the load moves."""
     out = tmp_path_factory.mktemp("whole") / "out.obj"
     argv = [sys.executable, "-m", "meshio_course", "convert", "-q", "--to", "obj", str(big_course), str(out)]
     subprocess.run(argv, check=True, timeout=300)           # compiles and caches what it needs
-    out.unlink()
-    start = time.perf_counter()
-    subprocess.run(argv, check=True, timeout=300)
-    return time.perf_counter() - start
+    times = []
+    for _ in range(2):
+        out.unlink()
+        start = time.perf_counter()
+        subprocess.run(argv, check=True, timeout=300)
+        times.append(time.perf_counter() - start)
+    return min(times)
 
 
-@pytest.mark.parametrize("share", [0.3, 0.7])
+@pytest.mark.parametrize("share", [0.25, 0.5])
 def test_ctrl_c_while_loading(tmp_path, big_course, convert_seconds, share):
     """At moments spread over the command's own run, as long as it takes on this machine (the
     modules loading, the file being read, the normals, the OBJ writer)."""
