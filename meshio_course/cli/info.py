@@ -11,7 +11,7 @@ from typing import Any
 
 from ..convert import load_any, sniff
 from ..mesh import CourseMesh
-from ..report import check_mesh, problems, report_dict, report_lines, winding_warning
+from ..report import PROBLEMS, check_mesh, problems, report_dict, report_lines, winding_warning
 from ..resources import TEAPOT
 from .output import Output, add_output_options
 
@@ -75,8 +75,9 @@ def add_parser(subparsers: Any) -> None:
     """Add `info` to the `course-mesh` subcommands."""
     p = subparsers.add_parser("info", help="the HW#21 report: bounding-box centre and lengths",
                               description="The HW#21 report of a mesh file (any supported format). "
-                                          "--check exits 1 when it finds degenerate faces, "
-                                          "non-manifold edges or faces wound against the given normals.")
+                                          "--check exits 1 when it finds "
+                                          + " or ".join(PROBLEMS.values()) + "; degenerate faces, unused "
+                                          "vertices and boundary edges are reported, not counted as problems.")
     p.add_argument("file", nargs="?", default=str(TEAPOT),
                    help="any supported mesh file (default: the bundled teapot)")
     p.add_argument("--check", action="store_true", help="add a validation report; exit 1 on a problem")
