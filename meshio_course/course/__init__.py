@@ -8,6 +8,11 @@ they share with the other formats' text readers.
     reader        read, warm_up, sniff_wavefront and CourseFormatError's messages
     writer        write
     pieces        read_piece: one share of a file's faces and the points they use
+    parallel      read_shared: a file read by a group of processes, each its share of the bytes
+    ranges        the shared read's bookkeeping: byte ranges, token layout, owned rows
+    exchange      the rows a shared read moves between its processes
+    collective    the group of processes and its two collective operations
+    phases        per-phase timings of a read, only when asked (MESHIO_COURSE_PROFILE=1)
 """
 from __future__ import annotations
 

@@ -268,7 +268,7 @@ class _Shared:
         points, normals, faces = (f.reshape(-1, 3) for f in flats)
         inf = np.full(3, np.inf)
         # each coordinate's smallest and largest, over the flat values (a reduction along the
-        # first axis of the rows is several times slower); a NaN makes both NaN, an infinity
+        # first axis of the rows is slower); a NaN makes both NaN, an infinity
         # one of them infinite, so the box tells whether every coordinate is finite
         box = tuple(np.array([red(flats[0][k::3]) for k in range(3)]) for red in (np.min, np.max)) \
             if points.size else (inf, -inf)
