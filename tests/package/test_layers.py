@@ -6,7 +6,7 @@ lighting numbers without importing VTK (`render.vtk_lighting`). meshio_course in
 of MESHIO_LAYERS. The format library never imports the application, nothing imports in a cycle,
 no private name crosses a package boundary, the test oracle is imported only by tests and
 benchmarks, and the imports a module makes inside functions are only of the heavy dependencies
-it says it defers. Each rule is a function of a module's source, and tests at the end feed each
+on one list (DEFERRED). Each rule is a function of a module's source, and tests at the end feed each
 one a bad snippet, so that every rule can fail.
 """
 from __future__ import annotations
@@ -48,8 +48,8 @@ MESHIO_LAYERS = {
     "cli": 5, "paraview": 5, "__main__": 5,
 }
 # what a module may import inside a function: dependencies that take a noticeable time to
-# load and that the module's docstring says it loads on first use
-DEFERRED = ("numba", "sympy", "pyvista", "PIL", "PySide6", "vtkmodules.vtkIO", "vtkmodules.vtkCommonCore",
+# load (docs/architecture.md, "Deferred imports", names the modules that defer each)
+DEFERRED = ("sympy", "pyvista", "PIL", "vtkmodules.vtkIO",
             "meshio_course.normals._kernels", "meshio_course.course.compiled", "shading_lab.render._cull_kernels",
             "shading_lab.qt.window", "shading_lab.web.launcher", "shading_lab.web.jupyter", "aiohttp",
             "concurrent.futures", "tqdm", "ctypes",
