@@ -25,7 +25,9 @@ class OneLineParser(argparse.ArgumentParser):
         self.exit(2, f"{self.error_name}: error: {message} (see --help)\n")
 
 
-_NEGATIVE = re.compile(r"^-\.?\d")
+_NEGATIVE = re.compile(r"^-(\.?\d|pi)", re.IGNORECASE)      # a negative number or multiple of pi
+# a multiple of pi: [sign][number][*]pi[/number], such as pi, -pi/2, 2*pi, 0.5pi, 3pi/4
+_PI = re.compile(r"^([+-]?)((?:\d+\.?\d*|\.\d+)\*?)?pi(?:/(\d+\.?\d*|\.\d+))?$")
 
 
 def glue_negative_values(argv: list[str]) -> list[str]:
@@ -42,14 +44,16 @@ def glue_negative_values(argv: list[str]) -> list[str]:
 def _number(t: str) -> float:
     """A number, or a multiple of pi such as pi/2, -pi/2, 2*pi."""
     s = t.lower()
-    if "pi" in s:
-        s2 = s.replace("pi", "")
-        sign = -1.0 if s2.startswith("-") else 1.0
-        s2 = s2.lstrip("+-")
-        num, _, den = s2.partition("/")
-        num = num.rstrip("*") or "1"
-        return sign * float(num) * math.pi / (float(den) if den else 1.0)
-    return float(t)
+    if "pi" not in s:
+        return float(t)
+    m = _PI.match(s)
+    if m is None:
+        raise ValueError(t)
+    sign, num, den = m.groups()
+    value = float(num.rstrip("*")) if num else 1.0
+    if den is not None and float(den) == 0.0:
+        raise ValueError(t)
+    return (-1.0 if sign == "-" else 1.0) * value * math.pi / (float(den) if den else 1.0)
 
 
 def parse_numbers(text: str, n: int, what: str) -> tuple[float, ...]:
