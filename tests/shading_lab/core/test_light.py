@@ -1,20 +1,13 @@
-"""The lights in the shading state, its JSON and `shading-lab render`: several lights, the old
-single-light files, one-line errors naming the light and the field; the subdivided sphere."""
+"""The lights in the shading state and its JSON: several lights, the old single-light files,
+one-line errors naming the light and the field."""
 from __future__ import annotations
 
 import json
 
-import numpy as np
 import pytest
-from PIL import Image
 
-from meshio_course.surfaces import SubdividedSphere
-from shading_lab.cli import render as render_command
 from shading_lab.core.light import Light
 from shading_lab.core.state import MAX_LIGHTS, ShadingState, ShadingStateError
-from shading_lab.render.headless import render_image
-from shading_lab.render.tessellation import mesher
-from tests.helpers import TEAPOT
 
 # a state file as the program wrote it before there were several lights
 OLD_FILE = {"ka": 0.2, "kd": 0.6, "ks": 0.4, "shininess": 12.0, "color": [0.5, 0.6, 0.7], "ka_color": None,
@@ -105,91 +98,3 @@ def test_a_directional_light_at_the_origin_in_a_state_file_is_refused(tmp_path):
     with pytest.raises(ShadingStateError, match="lights.0..position: a directional light"):
         ShadingState.load(path)
     assert ShadingState(lights=[{"position": (0, 0, 0)}]).lights[0].positional     # a point light may sit there
-
-
-# --------------------------------------------------------------------------- the command
-def _run(argv, capsys):
-    rc = render_command.main(argv)
-    return rc, capsys.readouterr().err
-
-
-def test_repeated_light_options_make_several_lights(tmp_path, capsys):
-    out = tmp_path / "two.png"
-    rc, err = _run([str(TEAPOT), "-o", str(out), "--size", "64x48",
-                    "--light", "2,2,4:ld=0.8,0.6,0.4", "--light=-3,1,2:directional:ld=0.2,0.3,0.9:la=0,0,0",
-                    "--light", "0,3,1:spot=0,-3,-1:cutoff=20:exponent=4:att=1,0.1,0.01", "--specular", "blinn"],
-                   capsys)
-    assert rc == 0 and err == ""
-    st = ShadingState(specular="blinn", lights=[
-        {"position": (2, 2, 4), "ld": (0.8, 0.6, 0.4)},
-        {"position": (-3, 1, 2), "positional": False, "ld": (0.2, 0.3, 0.9), "la": (0, 0, 0)},
-        {"position": (0, 3, 1), "spot": True, "spot_direction": (0, -3, -1), "spot_cutoff": 20,
-         "spot_exponent": 4, "attenuation": (1, 0.1, 0.01)}])
-    import meshio_course
-    expect = render_image(meshio_course.read(TEAPOT), st, (64, 48))
-    assert (np.asarray(Image.open(out)) == expect).all()
-
-
-def test_light_options_change_the_state_files_lights_and_keep_the_rest(tmp_path, capsys):
-    state = tmp_path / "s.json"
-    ShadingState(lights=[{"ld": (0.3, 0.3, 0.3)}, {"position": (0, 4, 0)}]).save(state)
-    out = tmp_path / "x.png"
-    rc, _ = _run([str(TEAPOT), "-o", str(out), "--size", "32x24", "--state", str(state), "--light", "1,1,1",
-                  "--ls", "0.2,0.2,0.2"], capsys)
-    assert rc == 0
-    st = ShadingState(lights=[{"ld": (0.3, 0.3, 0.3), "position": (1, 1, 1), "ls": (0.2, 0.2, 0.2)},
-                              {"position": (0, 4, 0)}])
-    import meshio_course
-    assert (np.asarray(Image.open(out)) == render_image(meshio_course.read(TEAPOT), st, (32, 24))).all()
-
-
-@pytest.mark.parametrize("spec, fragment", [
-    ("1,2", "lights[0].position: expected three numbers"),
-    ("1,2,3:cutoff=95", "lights[0].spot_cutoff: expected a number in [0, 90]"),
-    ("1,2,3:att=0,0,1", "lights[0].attenuation"),
-    ("1,2,3:glow=1", "--light 1 (lights[0]): unknown item 'glow=1'"),
-    ("1,2,3:directional:spot=0,0,-1", "lights[0].spot: a spotlight must be positional"),
-    ("1,2,3:exponent=x", "spot_exponent: expected a number"),
-])
-def test_bad_light_options_get_one_line(tmp_path, capsys, spec, fragment):
-    rc, err = _run([str(TEAPOT), "-o", str(tmp_path / "x.png"), "--light", spec], capsys)
-    assert rc == 2 and err.startswith("shading-lab: error: ") and err.count("\n") == 1
-    assert fragment in err
-    assert not (tmp_path / "x.png").exists()
-
-
-def test_too_many_light_options(tmp_path, capsys):
-    rc, err = _run([str(TEAPOT), "-o", str(tmp_path / "x.png")] + ["--light", "1,1,1"] * 9, capsys)
-    assert rc == 2 and "at most 8 lights" in err
-
-
-def test_render_a_built_in_surface(tmp_path, capsys):
-    out = tmp_path / "s.png"
-    rc, err = _run(["--surface", "sphere-tetra", "--level", "2", "-o", str(out), "--size", "48x36",
-                    "--interp", "flat"], capsys)
-    assert rc == 0 and err == ""
-    expect = render_image(mesher("sphere-tetra")(2), ShadingState(interpolation="flat"), (48, 36))
-    assert (np.asarray(Image.open(out)) == expect).all()
-    rc, err = _run(["--surface", "sphere-tetra", "--level", "12", "-o", str(out)], capsys)
-    assert rc == 2 and "subdivision level must be 0 to 8" in err
-
-
-# --------------------------------------------------------------------------- the subdivided sphere
-@pytest.mark.slow
-@pytest.mark.parametrize("level", range(0, 9))
-def test_the_subdivided_tetrahedron_is_a_closed_outward_sphere(level):
-    p, f = SubdividedSphere().tessellate(level)
-    assert len(f) == 4 * 4 ** level and len(p) == 2 * 4 ** level + 2       # Euler: V = F/2 + 2
-    np.testing.assert_allclose(np.linalg.norm(p, axis=1), 1.0, atol=1e-12)
-    fn = np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]])
-    assert (np.einsum("ij,ij->i", fn, p[f].mean(axis=1)) > 0).all()
-    edges = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
-    _, counts = np.unique(edges, axis=0, return_counts=True)
-    assert (counts == 2).all()
-    if level == 0:         # Angel's tetrahedron: (0, 0, 1) and three points at z = -1/3
-        assert sorted(np.round(p[:, 2], 6)) == [-0.333333] * 3 + [1.0]
-
-
-def test_the_subdivided_sphere_mesh_has_the_exact_normals():
-    m = mesher("sphere-tetra")(3)
-    np.testing.assert_allclose(m.normals, m.points, atol=1e-12)

@@ -1,8 +1,11 @@
-"""Adaptive tessellation (render/tessellation.py): the chosen level meets the bound."""
+"""Adaptive tessellation (render/tessellation.py): the chosen level meets the bound; the built-in
+surfaces' meshes carry their exact normals."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
+
+from shading_lab.render.tessellation import mesher
 
 
 def _independent_error(a, b, edge):
@@ -84,3 +87,8 @@ def test_teapot_level_needs_more_detail_when_bigger_on_screen():
     large = choose_level("teapot", ShadingState(), (400, 300), levels=[4, 6, 8, 12, 16, 24, 32])
     assert "coarsest" in small.reason and "coarsest" in large.reason
     assert small.level < large.level
+
+
+def test_the_subdivided_sphere_mesh_has_the_exact_normals():
+    m = mesher("sphere-tetra")(3)
+    np.testing.assert_allclose(m.normals, m.points, atol=1e-12)
