@@ -8,7 +8,9 @@ orders: the file's, sorted by coordinate, a random permutation (faces keep their
 their indices are remapped).  For each cell (mesh, face order, vertex order) and weighting,
 the project's default path and every installed peer routine for that weighting are timed one
 at a time, interleaved (one run of each in turn, so the machine's slow spells fall on all
-alike), median of `--repeat` runs after a warm-up each.  Printed: Mtri/s, the ratio of the
+alike), median of `--repeat` runs after a warm-up each, more for a small mesh: at least
+`MIN_TIMED` triangles a contender a cell, since a run of a millisecond is at the mercy of one
+interruption (the number of runs comes from the mesh's size, never from a clock).  Printed: Mtri/s, the ratio of the
 fastest peer's time to the project's (>= 1: the project is at least as fast), the path the
 project took (threads; renumbered, scattered (two passes) or neither: `_path.path_for`, which
 decides by the data alone; asked again before every timed run, and checked to be the same),
@@ -180,6 +182,16 @@ def renumbered(p: np.ndarray, f: np.ndarray, perm: np.ndarray) -> tuple[np.ndarr
 
 
 # --------------------------------------------------------------------------- timing
+MIN_TIMED = 2_000_000       # triangles timed, at least, of each contender in each cell
+MAX_RUNS = 50
+
+
+def runs_for(m: int, repeat: int) -> int:
+    """Timed runs of each contender on a mesh of `m` faces: `repeat`, or enough to time
+    MIN_TIMED triangles (at most MAX_RUNS)."""
+    return max(repeat, min(MAX_RUNS, -(-MIN_TIMED // max(m, 1))))
+
+
 def interleaved(fns: list[Callable[[], object]], repeat: int,
                 before: Callable[[int], None] | None = None) -> list[float]:
     """Median seconds of each of `fns`, each run by itself, in turn, `repeat` times after one
@@ -206,7 +218,9 @@ def path_text(path: _path.Path) -> str:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     ap.add_argument("--cells", type=int, default=80, help="teapot cells per patch side (default 80)")
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=3,
+                    help=f"timed runs a contender a cell, at least (more below {MIN_TIMED:,} triangles: "
+                         "enough to time that many)")
     ap.add_argument("--quick", action="store_true", help="meshes a quarter the size")
     ap.add_argument("--faces", default=",".join(FACE_ORDERS), metavar="ORDERS",
                     help=f"face orders to time, comma-separated (default all: {','.join(FACE_ORDERS)})")
@@ -258,7 +272,8 @@ def _run(args: argparse.Namespace) -> int:
     rows, paths_seen, identity, below = [], {}, [], []
     for mname, (p0, f0, key) in meshes(args.cells, args.quick).items():
         m = f0.shape[0]
-        print(f"\nmesh: {mname}: {p0.shape[0]} points, {m} triangles")
+        print(f"\nmesh: {mname}: {p0.shape[0]} points, {m} triangles; "
+              f"median of {runs_for(m, args.repeat)} runs a contender")
         print(f"{'faces':8s} {'vertices':8s} {'weighting':9s} {'path':14s} {'project':>8s} "
               f"{'fastest peer':24s} {'Mtri/s':>7s} {'ratio':>6s}")
         for fo in args.faces:
@@ -286,7 +301,7 @@ def _run(args: argparse.Namespace) -> int:
                             continue
                         names.append(meth.name)
                         fns.append(functools.partial(meth.run, st))
-                    times = interleaved(fns, args.repeat, before=ask)
+                    times = interleaved(fns, runs_for(m, args.repeat), before=ask)
                     out = N.vertex_normals(p, f, w)
                     back[w][vo] = np.empty_like(out)
                     back[w][vo][vperm] = out
