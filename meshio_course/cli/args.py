@@ -27,7 +27,7 @@ class OneLineParser(argparse.ArgumentParser):
 
 _NEGATIVE = re.compile(r"^-(\.?\d|pi)", re.IGNORECASE)      # a negative number or multiple of pi
 # a multiple of pi: [sign][number][*]pi[/number], such as pi, -pi/2, 2*pi, 0.5pi, 3pi/4
-_PI = re.compile(r"^([+-]?)((?:\d+\.?\d*|\.\d+)\*?)?pi(?:/(\d+\.?\d*|\.\d+))?$")
+_PI = re.compile(r"^([+-]?)((?:\d+\.?\d*|\.\d+)\*?)?pi(?:/([+-]?(?:\d+\.?\d*|\.\d+)))?$")
 
 
 def glue_negative_values(argv: list[str]) -> list[str]:

@@ -1,10 +1,9 @@
 """meshio_course.cli.args: `parse_numbers` against values worked by hand (multiples of pi included),
 its refusals, `glue_negative_values`, and the one-line usage error of `OneLineParser`.
 
-Three xfail(strict=True) tests hold defects found here: text with "pi" in it is read by deleting
-the letters, so "pi/0" escapes as ZeroDivisionError (`course-mesh normal --implicit x --at
-pi/0,0,1` prints a traceback, exit 1) and "1pi2", "pipi" or "2*pi*pi" read as 12 pi, pi and 2 pi;
-and a negative multiple of pi after an option is not glued to it (`--at -pi/2,0.5` is refused)."""
+Three tests reproduce defects these tests found, since fixed: "pi/0" escaped as
+ZeroDivisionError (`course-mesh normal --at pi/0,0,1` printed a traceback), "1pi2", "pipi" and
+"2*pi*pi" read as 12 pi, pi and 2 pi, and `--at -pi/2,0.5` was refused."""
 from __future__ import annotations
 
 import math
@@ -41,15 +40,11 @@ def test_what_is_not_n_finite_numbers_is_refused_in_one_line(text, n, message):
     assert str(e.value) == message
 
 
-@pytest.mark.xfail(strict=True, reason="defect: 'pi/0' raises ZeroDivisionError, not the one-line "
-                   "ValueError (course-mesh normal --at pi/0,0,1 prints a traceback and exits 1)")
 def test_a_multiple_of_pi_over_zero_is_refused_in_one_line():
     with pytest.raises(ValueError, match="expects 1 comma-separated numbers"):
         parse_numbers("pi/0", 1, "--at")
 
 
-@pytest.mark.xfail(strict=True, reason="defect: the letters 'pi' are deleted and the rest read, so "
-                   "'1pi2' reads as 12 pi, 'pipi' as pi and '2*pi*pi' as 2 pi")
 @pytest.mark.parametrize("text", ["1pi2", "pipi", "2*pi*pi"])
 def test_text_that_is_no_multiple_of_pi_is_refused(text):
     with pytest.raises(ValueError):
@@ -67,8 +62,6 @@ def test_a_negative_number_after_a_long_option_is_glued_to_it(argv, glued):
     assert glue_negative_values(argv) == glued
 
 
-@pytest.mark.xfail(strict=True, reason="defect: only a '-' before a digit is glued, so `course-mesh normal "
-                   "--at -pi/2,0.5` fails with 'expected one argument' though parse_numbers reads -pi/2")
 def test_a_negative_multiple_of_pi_is_glued_too():
     assert glue_negative_values(["--u-range", "-pi/2,pi/2"]) == ["--u-range=-pi/2,pi/2"]
 
