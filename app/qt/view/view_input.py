@@ -37,6 +37,7 @@ class ViewInput(QtCore.QObject):
         self._press: QtCore.QPointF | None = None    # where the left button went down
         self._last: QtCore.QPointF | None = None     # the pointer at the last drag step
         self._dragging = False
+        self._interacting = False                    # this drag began an interaction (orbit only)
 
     def eventFilter(self, obj: QtCore.QObject, ev: QtCore.QEvent) -> bool:  # noqa: N802
         """The plotter's keys and mouse are the view's: handled here, never passed to VTK."""
@@ -59,7 +60,9 @@ class ViewInput(QtCore.QObject):
             start, self._press = self._press, None
             if self._dragging:
                 self._dragging = False
-                view.set_interacting(False)
+                if self._interacting:
+                    self._interacting = False
+                    view.set_interacting(False)
             elif start is not None:
                 at = mouse.position()
                 QtCore.QTimer.singleShot(0, lambda: self._pick_later(at))
@@ -83,7 +86,7 @@ class ViewInput(QtCore.QObject):
             self._dragging = True
             return
         if not self._dragging:
-            self._dragging = True
+            self._dragging = self._interacting = True
             view.set_interacting(True)
         step = pos - self._last
         self._last = pos

@@ -1,15 +1,15 @@
 """shading_lab.qt.view.view_input: the 3-D view's mouse, fed synthetic events through a stand-in view
 that records what it is asked: a drag in the orbit camera turns the eye by TURN_DEGREES_PER_PIXEL
 a pixel (worked out by hand), the wheel zooms by ZOOM_PER_NOTCH a notch, a click picks where it
-was, the course camera hints; and nothing reaches VTK.  A strict xfail holds a defect: a course-camera
-drag ends an interaction it never began."""
+was, the course camera hints (a drag there begins and ends no interaction); and nothing reaches VTK."""
 from __future__ import annotations
 
 import pytest
 from PySide6 import QtCore, QtGui
 
+from shading_lab.core.camera import CLICK_SLOP
 from shading_lab.core.state import ShadingState
-from shading_lab.qt.view.view_input import CLICK_SLOP, ViewInput
+from shading_lab.qt.view.view_input import ViewInput
 
 LEFT = QtCore.Qt.MouseButton.LeftButton
 NONE = QtCore.Qt.KeyboardModifier.NoModifier
@@ -97,9 +97,6 @@ def test_the_course_camera_hints_and_neither_turns_nor_zooms(qapp):
     assert "orbit" in view.asked[0][1]
 
 
-@pytest.mark.xfail(strict=True, reason="defect: a drag in the course camera ends with set_interacting(False) "
-                   "though it never began one, which asks a heavy mesh's view for a still frame; the module "
-                   "says a drag there only emits the hint")
 def test_a_drag_in_the_course_camera_asks_for_nothing_but_the_hint(qapp):
     view = View("course")
     vi = ViewInput(view)
