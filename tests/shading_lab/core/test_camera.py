@@ -144,3 +144,14 @@ def test_orbit_zoom_moves_along_the_line_of_sight_within_its_limits():
     np.testing.assert_allclose(C.orbit_zoom((0.0, 3.0, 4.0), 0.5, 1.0, 10.0), [0, 1.5, 2.0], atol=1e-15)
     np.testing.assert_allclose(C.orbit_zoom((0.0, 3.0, 4.0), 0.01, 2.0, 10.0), [0, 1.2, 1.6], atol=1e-15)
     np.testing.assert_allclose(C.orbit_zoom((0.0, 3.0, 4.0), 100.0, 2.0, 10.0), [0, 6.0, 8.0], atol=1e-15)
+
+
+def test_the_wheel_zooms_between_just_outside_the_model_and_ten_fitted_distances():
+    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+    radius = math.sqrt(3.0)                                  # the cube's farthest corner
+    eye = np.array([0.0, 0.0, 6.0])
+    fit = float(np.linalg.norm(C.fitted_eye(eye, 1.5, corners)))
+    near = C.zoom_in_view(eye, 1e-6, corners, 1.5)           # as near as it goes
+    far = C.zoom_in_view(eye, 1e6, corners, 1.5)             # as far as it goes
+    assert np.allclose(near, [0.0, 0.0, 1.05 * radius]) and np.allclose(far, [0.0, 0.0, 10.0 * fit])
+    assert np.allclose(C.zoom_in_view(eye, 1.1, corners, 1.5), [0.0, 0.0, 6.6])    # within: as asked
