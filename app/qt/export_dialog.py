@@ -17,9 +17,9 @@ from PySide6 import QtCore, QtWidgets
 from ..core.picture_size import MAX_SIZE
 from ..render.headless import render_image
 from ..render.images import FORMATS, dialog_filter, extension_for, save_image
+from .file_dialog import file_dialog
 from .language import tr
 from .signals import signals_blocked
-from .widgets import file_dialog
 
 if TYPE_CHECKING:
     import numpy as np

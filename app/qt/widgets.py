@@ -12,7 +12,7 @@ that holds forms in a scroll area.
 """
 from __future__ import annotations
 
-from typing import Any, Callable, cast
+from typing import Any, cast
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
@@ -20,7 +20,7 @@ from ..core.options import LOG_NOTCHES, Option, log_notch, log_value
 from .language import composed, option_label, option_tip, tr
 from .signals import signals_blocked
 
-__all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "Section", "spin", "file_dialog",
+__all__ = ["SliderSpin", "ColorButton", "Combo", "DoubleSpin", "Slider", "Section", "spin",
            "slider_for", "spin_for", "combo_for", "set_combo"]
 
 _STEPS = LOG_NOTCHES     # a slider's notches (the logarithmic ones' after the first)
@@ -391,23 +391,3 @@ class Section(QtWidgets.QWidget):
             self.button.setChecked(on)
         self.button.setArrowType(QtCore.Qt.ArrowType.DownArrow if on else QtCore.Qt.ArrowType.RightArrow)
         self.body.setVisible(on)
-
-
-def file_dialog(parent: QtWidgets.QWidget, title: str, folder: str, filters: str,
-                on_selected: Callable[[str], Any], *, save: bool = False,
-                suffix: str | None = None) -> QtWidgets.QFileDialog:
-    """Open a non-blocking Qt file dialog (tests answer it through `parent.file_dialog`);
-    `on_selected(path)` runs when the user picks a file."""
-    dlg = QtWidgets.QFileDialog(parent, title, folder, filters)
-    dlg.setOption(QtWidgets.QFileDialog.Option.DontUseNativeDialog, True)
-    if save:
-        dlg.setAcceptMode(QtWidgets.QFileDialog.AcceptMode.AcceptSave)
-        if suffix:
-            dlg.setDefaultSuffix(suffix)
-    else:
-        dlg.setFileMode(QtWidgets.QFileDialog.FileMode.ExistingFile)
-    dlg.fileSelected.connect(on_selected)
-    dlg.finished.connect(dlg.deleteLater)
-    parent.file_dialog = dlg  # type: ignore[attr-defined]  # the hook tests answer the dialog through
-    dlg.open()
-    return dlg

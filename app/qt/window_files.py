@@ -24,6 +24,7 @@ from ..core.state import ShadingState
 from ..render.lod import FrameBudget, Stopped
 from ..render.mesh_plan import MeshPlan, plan_mesh
 from .export_dialog import ExportDialog
+from .file_dialog import file_dialog
 from .file_errors import LoadError, lead, status_text, summary
 from .language import again, composed, from_templates, mark, tr
 from .loading import MeshLoader, read_mesh
@@ -32,7 +33,6 @@ from .panels.readout import PointReadout
 from .settings import AppSettings
 from .status import StatusBar
 from .view import QuadView, SceneView
-from .widgets import file_dialog
 
 __all__ = ["WindowFiles", "OPEN_FILTERS", "MESH_PATTERNS", "sort_warnings"]
 

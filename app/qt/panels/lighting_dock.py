@@ -22,9 +22,10 @@ from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...core.options import STATE_OPTIONS
 from ...core.state import PRESETS, ShadingState, ShadingStateError
+from ..file_dialog import file_dialog
 from ..language import option_label, option_tip, tr
 from ..signals import signals_blocked
-from ..widgets import ColorButton, Combo, Section, SliderSpin, combo_for, file_dialog, set_combo, slider_for, spin_for
+from ..widgets import ColorButton, Combo, Section, SliderSpin, combo_for, set_combo, slider_for, spin_for
 from .lights_box import LightsBox
 
 __all__ = ["LightingPanel", "SLIDERS", "COMBOS", "COLORS"]
