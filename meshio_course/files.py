@@ -157,7 +157,7 @@ def _copy_named(fd: int, folder: str) -> str:
         while chunk := os.pread(fd, 1 << 20, offset):
             os.write(out, chunk)
             offset += len(chunk)
-        os.fchmod(out, 0o666 & ~_UMASK)
+        os.fchmod(out, stat.S_IMODE(os.fstat(fd).st_mode))       # the mode given to the unnamed file
         os.fsync(out)
     except BaseException:
         os.close(out)
@@ -200,21 +200,25 @@ def _into_place(fd: int, target: str) -> None:
 @contextlib.contextmanager
 def atomic_path(path: str | os.PathLike[str], suffix: str = "") -> Iterator[str]:
     """Yield a temporary path for a file beside `path` (beside the file it links to, for a link);
-    on success fsync it and put it in that file's place."""
+    on success fsync it and put it in that file's place, with the permissions of the file it
+    replaces (else the umask's).  OSError, before anything is written, where `path` names
+    something other than a regular file (a device, a pipe: replacing it would destroy it) or a
+    file this process may not write (as a shell's `>` would refuse)."""
     path = os.fspath(path)
     target = os.path.realpath(path)
     folder = os.path.dirname(target)
+    mode = _replaced_mode(path, target)
     try:
         fd = _unnamed(folder)
     except OSError as e:
         raise OSError(e.errno, f"cannot write here: {e.strerror}", path) from None
     if fd is None:
-        with _named(path, target, folder, suffix) as tmp:
+        with _named(path, target, folder, suffix, mode) as tmp:
             yield tmp
         return
     try:
         yield f"/proc/self/fd/{fd}"
-        os.fchmod(fd, 0o666 & ~_UMASK)
+        os.fchmod(fd, mode)
         os.fsync(fd)
         _into_place(fd, target)
     except OSError as e:
@@ -223,8 +227,26 @@ def atomic_path(path: str | os.PathLike[str], suffix: str = "") -> Iterator[str]
         os.close(fd)
 
 
+def _replaced_mode(path: str, target: str) -> int:
+    """The permission bits the written file takes: those of the regular file at `target` it
+    replaces, else the umask's; OSError for a target that is no regular file or not writable."""
+    try:
+        st = os.stat(target)
+    except FileNotFoundError:
+        return 0o666 & ~_UMASK
+    except OSError as e:
+        raise OSError(e.errno, e.strerror, path) from None
+    if stat.S_ISDIR(st.st_mode):
+        raise OSError(errno.EISDIR, "is a folder", path)
+    if not stat.S_ISREG(st.st_mode):
+        raise OSError(errno.EPERM, "not a regular file (a device, pipe or socket): not written over", path)
+    if not os.access(target, os.W_OK):
+        raise OSError(errno.EACCES, "the file is read-only: not written over", path)
+    return stat.S_IMODE(st.st_mode)
+
+
 @contextlib.contextmanager
-def _named(path: str, target: str, folder: str, suffix: str):
+def _named(path: str, target: str, folder: str, suffix: str, mode: int):
     """The portable scheme: a hidden named file beside the target, renamed over it."""
     try:
         fd, tmp = tempfile.mkstemp(prefix=_PREFIX, suffix=suffix, dir=folder)
@@ -234,7 +256,7 @@ def _named(path: str, target: str, folder: str, suffix: str):
         raise OSError(e.errno, f"cannot write here: {e.strerror}", path) from None
     try:
         yield tmp
-        os.chmod(tmp, 0o666 & ~_UMASK)
+        os.chmod(tmp, mode)
         fd = os.open(tmp, os.O_RDONLY)
         try:
             os.fsync(fd)

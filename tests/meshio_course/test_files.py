@@ -118,3 +118,32 @@ def test_the_umask_is_read_without_changing_it():
         os.umask(mask)
     assert r.stdout.strip() == "0o27"
 
+
+
+def test_a_device_or_pipe_is_never_replaced(tmp_path):
+    # as root, a write "to" /dev/null once replaced the device node with a regular file
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    with pytest.raises(OSError, match="not a regular file"):
+        with files.atomic_path(fifo, ".ply") as tmp:
+            open(tmp, "wb").close()
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode) and sorted(p.name for p in tmp_path.iterdir()) == ["pipe"]
+
+
+@pytest.mark.parametrize("scheme", ["unnamed", "named"])
+def test_a_replaced_file_keeps_its_permissions(tmp_path, monkeypatch, scheme):
+    _scheme(monkeypatch, tmp_path, scheme)
+    private = tmp_path / "m.obj"
+    private.write_text("old")
+    private.chmod(0o600)
+    mc.write(private, _mesh())
+    assert mc.read(private).n_faces == 1 and stat.S_IMODE(private.stat().st_mode) == 0o600
+
+
+def test_a_file_this_process_may_not_write_is_not_replaced(tmp_path, monkeypatch):
+    target = tmp_path / "m.obj"
+    target.write_text("old")
+    monkeypatch.setattr(files.os, "access", lambda path, how: how != os.W_OK)     # as for a user, not root
+    with pytest.raises(OSError, match="read-only"):
+        mc.write(target, _mesh())
+    assert target.read_text() == "old"
