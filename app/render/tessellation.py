@@ -14,6 +14,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -26,7 +27,7 @@ from ..core.camera import model_matrix_for
 from ..core.state import ShadingState
 from .headless import HeadlessView
 
-__all__ = ["MEAN_TOL", "MAX_TOL", "EDGE_PX", "LADDERS", "fixed_levels", "mesher", "interior_error",
+__all__ = ["MEAN_TOL", "MAX_TOL", "EDGE_PX", "LADDERS", "fixed_levels", "max_level", "mesher", "interior_error",
            "DetailChoice", "choose_level"]
 
 MEAN_TOL = 1.0 / 255.0
@@ -56,9 +57,34 @@ def fixed_levels(name: str) -> list[int]:
     return list(candidates) + [reference]
 
 
-def mesher(name: str) -> Callable[[int], CourseMesh]:
-    """level -> CourseMesh of the built-in surface `name`, with its exact unit normals."""
+def max_level(name: str) -> int:
+    """The finest level `mesher(name)` makes: four times the reference of a surface sampled on a
+    (u, v) grid (its triangles grow with the square: a few million at most), the reference of an
+    implicit one (its grid grows with the cube) and of the subdivided sphere."""
+    reference = LADDERS[name][1]
     surf = surfaces.builtin(name)
+    gridded = isinstance(surf, (surfaces.BezierSurface, surfaces.ParametricSurface))
+    return 4 * reference if gridded else reference
+
+
+def mesher(name: str) -> Callable[[int], CourseMesh]:
+    """level -> CourseMesh of the built-in surface `name`, with its exact unit normals;
+    ValueError for a level above `max_level(name)` (before any memory is taken; the subdivided
+    sphere says so in its own words)."""
+    surf = surfaces.builtin(name)
+    made = _mesher(surf)
+    top = max_level(name)
+    if isinstance(surf, surfaces.SubdividedSphere):
+        return made
+
+    def make(level: int) -> CourseMesh:
+        if int(level) > top:
+            raise ValueError(f"levels go up to {top}, got {int(level)}")
+        return made(level)
+    return make
+
+
+def _mesher(surf: Any) -> Callable[[int], CourseMesh]:
     if isinstance(surf, surfaces.BezierSurface):
         def make(level: int) -> CourseMesh:
             points, faces, normals = surf.tessellate(int(level))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from shading_lab.render.tessellation import mesher
+from shading_lab.render.tessellation import LADDERS, max_level, mesher
 
 
 def _independent_error(a, b, edge):
@@ -92,3 +92,12 @@ def test_teapot_level_needs_more_detail_when_bigger_on_screen():
 def test_the_subdivided_sphere_mesh_has_the_exact_normals():
     m = mesher("sphere-tetra")(3)
     np.testing.assert_allclose(m.normals, m.points, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", sorted(LADDERS))
+def test_a_level_past_the_finest_is_refused_before_any_memory_is_taken(name):
+    # --level 99999 once asked NumPy for 7 PiB (a traceback) and 1000 was killed for memory
+    assert max_level(name) >= LADDERS[name][1]                # the reference is always allowed
+    words = "must be 0 to 8" if name == "sphere-tetra" else f"levels go up to {max_level(name)}, got 99999"
+    with pytest.raises(ValueError, match=words):
+        mesher(name)(99999)
