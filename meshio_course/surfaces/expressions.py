@@ -66,11 +66,15 @@ def parse_expression(text: str, variables: tuple[str, ...], what: str) -> tuple[
     local.update({"abs": sp.Abs, "Abs": sp.Abs, "cbrt": sp.cbrt, "E": sp.E, "pi": sp.pi})
     for fn in FUNCTIONS:
         local.setdefault(fn, getattr(sp, fn, None))
+    names = {"Integer": sp.Integer, "Float": sp.Float, "Rational": sp.Rational, "Symbol": sp.Symbol}
     try:
-        expr = parse_expr(s, local_dict=local, global_dict={"Integer": sp.Integer,
-                                                             "Float": sp.Float,
-                                                             "Rational": sp.Rational,
-                                                             "Symbol": sp.Symbol},
+        # first unevaluated, so that a tower of powers (9**9**9**9) is refused before sympy
+        # computes its integer, which would run for ever
+        _check_powers(parse_expr(s, local_dict=local, global_dict={**names, "Add": sp.Add, "Mul": sp.Mul,
+                                                                     "Pow": sp.Pow},
+                                 transformations=standard_transformations + (convert_xor,), evaluate=False),
+                      text, what)
+        expr = parse_expr(s, local_dict=local, global_dict=dict(names),
                           transformations=standard_transformations + (convert_xor,),
                           evaluate=True)
     except SurfaceError:
@@ -85,6 +89,24 @@ def parse_expression(text: str, variables: tuple[str, ...], what: str) -> tuple[
     if not isinstance(expr, sp.Expr):
         raise SurfaceError(f"bad {what} expression {text!r}: not a numeric expression")
     return expr, [local[v] for v in variables]
+
+
+MAX_EXPONENT = 1000     # the largest exponent of a constant raised to a constant power
+
+
+def _check_powers(expr: Any, text: str, what: str) -> None:
+    """SurfaceError for a constant raised to a constant above MAX_EXPONENT in size (checked
+    innermost first, so that no exponent is computed before its own powers passed)."""
+    sp = sympy()
+    for node in sp.postorder_traversal(expr):
+        if isinstance(node, sp.Pow) and not node.exp.free_symbols and not node.base.free_symbols:
+            try:
+                size = abs(complex(node.exp.evalf(15)))
+            except (TypeError, ValueError, OverflowError):
+                size = float("inf")
+            if not size <= MAX_EXPONENT:
+                raise SurfaceError(f"bad {what} expression {text!r}: a constant raised to a power above "
+                                   f"{MAX_EXPONENT}")
 
 
 def split_components(text: str) -> list[str]:
@@ -112,9 +134,12 @@ def lambdify(syms: Sequence[Any], exprs: Sequence[Any]) -> Callable[..., np.ndar
 
     def call(*args):
         args = np.broadcast_arrays(*[np.asarray(a, dtype=np.float64) for a in args])
-        with np.errstate(all="ignore"):
-            out = [np.broadcast_to(np.asarray(fn(*args), dtype=np.float64), args[0].shape)
-                   for fn in fns]
+        try:
+            with np.errstate(all="ignore"):
+                out = [np.broadcast_to(np.asarray(fn(*args), dtype=np.float64), args[0].shape)
+                       for fn in fns]
+        except OverflowError:          # an integer of the expression beyond any float
+            raise SurfaceError("a number of the expression is too large for a float (about 1.8e308 at most)") from None
         return np.stack(out, axis=-1)
     return call
 

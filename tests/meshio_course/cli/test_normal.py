@@ -57,6 +57,11 @@ def test_cli_parametric_pole_prints_the_limit():
     (["normal", "--parametric", "v*cos(u), v*sin(u), v", "--at", "0.5,0", "--v-range", "0,1"],
      "no normal defined"),
     (["normal", "--parametric", "u, v, u*v", "--at", "0,0", "--v-range", "1,0"], "low < high"),
+    # an integer beyond any float was an OverflowError (a traceback); a tower of powers hung
+    (["normal", "--implicit", "x + 10**400", "--at", "1,1,1"], "too large for a float"),
+    (["normal", "--parametric", "u + 10**400, v, u", "--at", "1,1"], "too large for a float"),
+    (["normal", "--implicit", "9**9**9**9", "--at", "1,1,1"], "a constant raised to a power above 1000"),
+    (["normal", "--implicit", "x**(9**9**9) + y", "--at", "1,1,1"], "a constant raised to a power above 1000"),
 ])
 def test_cli_errors_are_one_line_value_errors(argv, match):
     with pytest.raises(ValueError, match=match) as exc:
