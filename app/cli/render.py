@@ -269,6 +269,10 @@ def plan(args: argparse.Namespace) -> tuple[list[Input], list[Picture], tuple[in
     combos = combinations(sweeps)
     states = [_swept_state(state, updates, combo) for combo in combos]
     names = output_names(args.output, inputs, combos)
+    if args.state:                       # an input too: read before the first picture is written
+        for n in names + ([args.contact_sheet] if args.contact_sheet else []):
+            if os.path.realpath(n) == os.path.realpath(args.state):
+                raise UsageError(f"{n}: is the --state file; the pictures never write over an input")
     if args.transparent:
         for n in names + ([args.contact_sheet] if args.contact_sheet else []):
             if not format_for(n)[1]:

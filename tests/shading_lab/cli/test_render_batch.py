@@ -123,6 +123,15 @@ def test_the_pictures_never_write_over_an_input(tmp_path, capsys):
     assert rc == 2 and "is one of the inputs" in err and picture.read_bytes() == b"not a mesh"
 
 
+@pytest.mark.parametrize("where", ["-o", "--contact-sheet"])
+def test_the_pictures_never_write_over_the_state_file(tmp_path, capsys, where):
+    state = tmp_path / "st.png"                  # a state file under a picture's name
+    state.write_text('{"ka": 0.2}')
+    argv = ["-o", tmp_path / "p.png", where, state] if where == "--contact-sheet" else ["-o", state]
+    rc, _, err = _run([*argv, "--state", state, *SMALL], capsys)
+    assert rc == 2 and "is the --state file" in err and state.read_text() == '{"ka": 0.2}'
+
+
 def test_the_contact_sheet_holds_each_picture_and_its_caption(tmp_path, capsys, three):
     sheet = tmp_path / "sheet.png"
     rc, _, err = _run([three[0], three[1], "-o", tmp_path / "{stem}-{ks}.png", *SMALL, "--sweep", "ks=0,0.9",
