@@ -178,6 +178,20 @@ def _vtk_writer(fmt: str):
     return legacy
 
 
+# the formats whose files hold coordinates as float32 (PLY as this package writes it, STL always)
+FLOAT32_FORMATS = ("ply", "stl")
+
+
+def _check_float32(path: str, fmt: str, mesh: CourseMesh) -> None:
+    """ValueError where a coordinate lies beyond float32's range: written, it would become an
+    infinity that no reader takes back."""
+    big = float(np.abs(mesh.points).max()) if mesh.n_points else 0.0
+    top = float(np.finfo(np.float32).max)
+    if big > top:
+        raise ValueError(f"{path}: a coordinate of {big:.3g} is beyond the {top:.3g} that {fmt.upper()} stores "
+                         "(float32); write the course format, VTP or legacy VTK instead")
+
+
 def save_any(path: str | os.PathLike[str], mesh: CourseMesh, fmt: str | None = None) -> None:
     """Write `mesh` as `fmt` (default: by extension), atomically."""
     path = os.fspath(path)
@@ -185,6 +199,8 @@ def save_any(path: str | os.PathLike[str], mesh: CourseMesh, fmt: str | None = N
     if fmt == "course":
         write(path, mesh)
         return
+    if fmt in FLOAT32_FORMATS:
+        _check_float32(path, fmt, mesh)
     if fmt == "ply":          # vtkPLYWriter adds '.ply' to a name without it: written here
         with atomic_path(path, FORMATS[fmt]) as tmp:
             formats.reader("ply").write(tmp, mesh)

@@ -271,3 +271,15 @@ def test_a_path_that_is_no_mesh_file_is_a_format_neutral_error(tmp_path, kind):
     with pytest.raises(mc.CourseFormatError) as err:
         mc.read(path)
     assert err.value.format == "course" and str(err.value) == f"{path}: {line}"
+
+
+@pytest.mark.parametrize("fmt", ["ply", "stl"])
+def test_a_coordinate_beyond_float32_is_refused_by_a_float32_format(tmp_path, fmt):
+    # it was cast to an infinity (with NumPy's RuntimeWarning on stderr, even with -q) that no
+    # reader, this package's included, takes back
+    mesh = mc.CourseMesh([[1.7e308, 0, 0], [0, 1, 0], [0, 0, 1]], [[0, 1, 2]])
+    with pytest.raises(ValueError, match=f"beyond the 3.4e\\+38 that {fmt.upper()} stores"):
+        convert.save_any(tmp_path / f"m.{fmt}", mesh)
+    assert list(tmp_path.iterdir()) == []
+    convert.save_any(tmp_path / "m.vtp", mesh)                    # float64 there: written
+    assert convert.load_any(tmp_path / "m.vtp").points[0, 0] == 1.7e308
