@@ -11,7 +11,7 @@ a winding that runs against the normals on most faces.
 What counts as a problem is what changes the picture: faces wound against their given
 normals (shaded inside out) and non-manifold edges (normals averaged across a fold).
 Degenerate faces (a patch's pole), unused vertices and boundary edges (an open surface) are
-reported but are no problem: the bundled teapot has all three kinds.
+reported but are no problem: the bundled teapot has degenerate faces and boundary edges.
 """
 from __future__ import annotations
 

@@ -55,8 +55,8 @@ def info_command(args: argparse.Namespace) -> int:
         out.result()
         out.result("Check:")
         for key, value in check.items():
-            if key == "faces_wound_against_normals" and value is not None:
-                value = f"{100 * value:.1f}%"
+            if key == "faces_wound_against_normals":
+                value = "- (no normals given)" if value is None else f"{100 * value:.1f}%"
             out.result(f"  {key.replace('_', ' ')}: {value}")
         for w in mesh.warnings:
             out.result(f"  warning: {w}")
