@@ -24,7 +24,7 @@ from .. import __version__
 from ..core.state import ShadingState
 from ..qt.display import display_available, platform_problem
 from ..render.headless import render_image
-from ..render.images import save_image
+from ..render.images import format_for, save_image
 from .topics import add_help_topic
 
 __all__ = ["main", "build_parser", "headless"]
@@ -46,18 +46,22 @@ def _first_line(e: BaseException) -> str:
 
 def headless(path: str, output: str | None, why: str, out: Output | None = None) -> int:
     """No window: say so (stderr), write the headless render, print the HW#21 report (stdout);
-    `out` (-q: errors only; -v: the steps and their times)."""
+    `out` (-q: errors only; -v: the steps and their times).  Bad input (the file, the output's
+    name or folder) is found first, so that it gets its one line alone."""
     out = out or Output("shading-lab")
-    if not out.quiet:
-        print(f"shading-lab: {why}; writing the headless render instead of opening the window",
-              file=sys.stderr)
+    target = Path(output) if output else _free_name(Path.cwd() / (Path(path).stem + ".png"))
     try:
+        format_for(target)
+        if not target.parent.is_dir():
+            raise ValueError(f"{target}: cannot write: the folder {target.parent} does not exist")
         with out.step("read"):
             mesh = load_any(path)
     except (ValueError, OSError) as e:
         print(f"shading-lab: error: {_first_line(e)}", file=sys.stderr)
         return 2
-    target = Path(output) if output else _free_name(Path.cwd() / (Path(path).stem + ".png"))
+    if not out.quiet:
+        print(f"shading-lab: {why}; writing the headless render instead of opening the window",
+              file=sys.stderr)
     try:
         with out.step("render"), defer_interrupts():
             image = render_image(mesh, ShadingState(), (800, 600))

@@ -47,4 +47,16 @@ def test_quiet_and_verbose_in_the_headless_fallback(tmp_path, capsys):
     assert out.splitlines() == report_lines(mc.read(TEAPOT))
     steps = [line.split(":")[1].strip() for line in err.splitlines() if line.endswith(" s")]
     assert steps == ["read", "render", "write"], err
-    assert err.splitlines()[0] == "shading-lab: no display; writing the headless render instead of opening the window"
+    # the notice comes once the file has been read, so that bad input gets its one line alone
+    assert err.splitlines()[1] == "shading-lab: no display; writing the headless render instead of opening the window"
+
+
+def test_bad_input_in_the_headless_fallback_is_one_line(tmp_path, capsys):
+    from shading_lab.cli import window
+    bad = tmp_path / "bad.course"
+    bad.write_text("3 1\n0 0")
+    for path, output in ((str(bad), None), (str(TEAPOT), str(tmp_path / "x.bmp")),
+                         (str(TEAPOT), str(tmp_path / "no" / "x.png"))):
+        assert window.headless(path, output, "no display") == 2
+        out, err = capsys.readouterr()
+        assert out == "" and err.count("\n") == 1 and err.startswith("shading-lab: error: "), err
