@@ -53,14 +53,18 @@ def build_parser() -> OneLineParser:
     return p
 
 
-def _run(cmd: list[str], env: dict[str, str]) -> int:
-    """pvbatch's exit status; on Ctrl-C its process group is stopped (SIGTERM, then SIGKILL
-    after STOP_S) and the interrupt goes on."""
+def _run(cmd: list[str], env: dict[str, str], keep: bool) -> tuple[int, bytes]:
+    """pvbatch's exit status, and with `keep` what it wrote on stderr (held back, so that the
+    stack of a crash for want of a display is not shown where one line says so; else its stderr
+    is the command's, as it comes); on Ctrl-C its process group is stopped (SIGTERM, then
+    SIGKILL after STOP_S) and the interrupt goes on."""
     proc = None
     try:
         with defer_interrupts():        # Ctrl-C once pvbatch is started, so that it can be stopped
-            proc = subprocess.Popen(cmd, env=env, start_new_session=True)
-        return proc.wait()
+            proc = subprocess.Popen(cmd, env=env, start_new_session=True,
+                                    stderr=subprocess.PIPE if keep else None)
+        _, err = proc.communicate()
+        return proc.returncode, err or b""
     except KeyboardInterrupt:
         if proc is not None:
             _stop(proc)
@@ -121,8 +125,11 @@ def main(argv: list[str] | None = None) -> int:
         env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
         env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     out.detail(f"running: {shlex.join(cmd)}")
-    status = _run(cmd, env)
+    status, err = _run(cmd, env, keep=not env.get("DISPLAY"))
     if status not in (0, 2) and not env.get("DISPLAY"):
-        print("shading-lab: pvbatch failed and no DISPLAY is set: a ParaView built for X only "
+        print("shading-lab: error: pvbatch failed and no DISPLAY is set: a ParaView built for X only "
               "(Debian's) needs one (xvfb-run, or DISPLAY)", file=sys.stderr)
+        return 2
+    sys.stderr.buffer.write(err)
+    sys.stderr.flush()
     return status

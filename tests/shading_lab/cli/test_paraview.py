@@ -2,7 +2,9 @@
 before anything is started (the runs themselves are in tests/paraview)."""
 from __future__ import annotations
 
+import os
 import shlex
+import subprocess
 import sys
 import time
 
@@ -78,3 +80,17 @@ def test_quiet_and_verbose_are_accepted(tmp_path, capsys):
     assert main(["paraview", "-o", "o.png", "--print", "-q"]) == 0
     assert main(["paraview", "-o", "o.png", "--print", "-v"]) == 0
     assert main(["paraview", "-o", "o.png", "-q", "-v"]) == 2
+
+
+@pytest.mark.slow
+def test_a_pvbatch_that_dies_for_want_of_a_display_ends_with_one_line(tmp_path):
+    # Debian's pvbatch without DISPLAY aborts with a 40-line stack from Loguru before ours
+    fake = tmp_path / "pvbatch"
+    fake.write_text(f"#!{sys.executable}\nimport os, sys\n"
+                    "sys.stderr.write('Loguru caught a signal: SIGABRT\\n' + 'stack line\\n' * 40)\nos._exit(134)\n")
+    fake.chmod(0o755)
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    done = subprocess.run([sys.executable, "-m", "shading_lab", "paraview", "-o", str(tmp_path / "o.png"),
+                           "--pvbatch", str(fake)], env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and done.stderr.count("\n") == 1, done.stderr
+    assert "no DISPLAY is set" in done.stderr and not (tmp_path / "o.png").exists()
