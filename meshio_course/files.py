@@ -237,7 +237,7 @@ def _replaced_mode(path: str, target: str) -> int:
     except OSError as e:
         raise OSError(e.errno, e.strerror, path) from None
     if stat.S_ISDIR(st.st_mode):
-        raise OSError(errno.EISDIR, "is a folder", path)
+        raise OSError(errno.EISDIR, os.strerror(errno.EISDIR), path)
     if not stat.S_ISREG(st.st_mode):
         raise OSError(errno.EPERM, "not a regular file (a device, pipe or socket): not written over", path)
     if not os.access(target, os.W_OK):
