@@ -133,6 +133,10 @@ def load_any(path: str | os.PathLike[str], *, progress: Callable[[int, int], obj
 
 def _load(path: str, progress, index_base) -> CourseMesh:
     fmt = sniff(path)
+    named = _EXT_FORMAT.get(os.path.splitext(path)[1].lower(), "course")
+    if fmt == "course" and named not in ("course", "obj") and os.path.isfile(path) and os.path.getsize(path) == 0:
+        # nothing to recognise: the course reader's words ('n m' expected) would not fit a .ply
+        raise MeshFileError(path, None, None, f"empty file: expected a mesh in {named.upper()} format", "empty")
     if fmt == "course":
         return read(path, progress=progress, index_base=index_base)
     with open_mesh(path) as f:

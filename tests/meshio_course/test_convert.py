@@ -283,3 +283,13 @@ def test_a_coordinate_beyond_float32_is_refused_by_a_float32_format(tmp_path, fm
     assert list(tmp_path.iterdir()) == []
     convert.save_any(tmp_path / "m.vtp", mesh)                    # float64 there: written
     assert convert.load_any(tmp_path / "m.vtp").points[0, 0] == 1.7e308
+
+
+@pytest.mark.parametrize("ext", [".ply", ".stl", ".vtp", ".vtk"])
+def test_an_empty_file_of_another_format_is_named_by_its_format(tmp_path, ext):
+    # it got the course reader's words: "expected a header line 'n m'"
+    empty = tmp_path / f"empty{ext}"
+    empty.write_bytes(b"")
+    with pytest.raises(mc.MeshFileError, match=f"empty file: expected a mesh in {ext[1:].upper()} format") as e:
+        convert.load_any(empty)
+    assert e.value.kind == "empty" and "'n m'" not in str(e.value)
