@@ -8,6 +8,7 @@ in the cell as an iframe of that page.  `view.state` is the ShadingState: read i
 """
 from __future__ import annotations
 
+import asyncio
 import itertools
 import os
 import socket
@@ -36,6 +37,11 @@ class LabView:
     def __init__(self, mesh: CourseMesh | str | os.PathLike | None = None,
                  state: ShadingState | dict[str, Any] | None = None, *, height: int = 640,
                  host: str = "127.0.0.1") -> None:
+        try:
+            asyncio.get_running_loop()
+        except RuntimeError:
+            raise RuntimeError("shading_lab.show() runs in a Jupyter notebook, whose kernel runs the event loop "
+                               "its page is served on; outside one, run `shading-lab web`") from None
         if isinstance(mesh, (str, os.PathLike)):
             mesh = load_any(mesh)
         if isinstance(state, dict):

@@ -29,3 +29,10 @@ def test_show_makes_independent_labs_in_a_kernel():
     assert html.startswith("<iframe src=\"http://127.0.0.1:") and "Shading Lab" in html
     assert second[0]["text"].split() == ["0.9", "0.2", "True"]
     assert third[0]["text"].split() == ["True", "0.9"]
+
+
+def test_show_outside_a_notebook_says_where_it_runs():
+    # it ended in trame's bare "RuntimeError: no running event loop"
+    import shading_lab
+    with pytest.raises(RuntimeError, match="runs in a Jupyter notebook.*shading-lab web"):
+        shading_lab.show()
