@@ -249,15 +249,16 @@ def _resolve(path, obj, fields, per_face, column, kind, word, total):
     idx = fields[:, column]
     before = np.repeat(obj.before[:, column], per_face)
     out = np.where(idx < 0, before + idx, idx - 1)
-    given = idx != 0
+    given = idx != 0 if column else np.ones(idx.shape, bool)     # a vertex is never left out: 0 is bad
     bad = given & ((out < 0) | (out >= total))
     if bad.any():
         k = int(np.argmax(bad))
         face = int(np.searchsorted(np.cumsum(per_face), k, side="right"))
         expect = (f"expected 1..{total}, or a negative index counting back" if total
                   else f"the file has no '{word}' lines")
+        shown = "2^53 or more in size" if abs(int(idx[k])) >= _HUGE else int(idx[k])   # as clamped on reading
         raise ObjError(path, int(obj.lines[b"f"][face]), None,
-                                f"OBJ: face {face}: {kind} index {int(idx[k])} out of range: {expect}", "index")
+                                f"OBJ: face {face}: {kind} index {shown} out of range: {expect}", "index")
     return out, given
 
 
