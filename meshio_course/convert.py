@@ -99,7 +99,7 @@ def _sniff_head(head: bytes, size: int) -> str:
         (count,) = struct.unpack("<I", head[80:84])
         if size == 84 + 50 * count or _truncated_binary_stl(head, size, count):
             return "stl"
-    if stripped[:5].lower() == b"solid" and b"facet" in head:
+    if stripped[:5].lower() == b"solid" and (b"facet" in head or b"endsolid" in head.lower()):
         return "stl"
     if sniff_wavefront(head):
         return "obj"

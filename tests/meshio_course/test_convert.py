@@ -293,3 +293,12 @@ def test_an_empty_file_of_another_format_is_named_by_its_format(tmp_path, ext):
     with pytest.raises(mc.MeshFileError, match=f"empty file: expected a mesh in {ext[1:].upper()} format") as e:
         convert.load_any(empty)
     assert e.value.kind == "empty" and "'n m'" not in str(e.value)
+
+
+def test_an_ascii_stl_of_no_facet_is_recognised_and_refused_as_holding_no_triangle(tmp_path, capsys):
+    # "solid x / endsolid x" went to the course reader: "header: expected a number, found 'solid'"
+    stl = tmp_path / "e.stl"
+    stl.write_text("solid x\nendsolid x\n")
+    assert convert.sniff(stl) == "stl" and convert.load_any(stl).n_faces == 0
+    assert cli_main(["info", str(stl)]) == 2
+    assert "the file holds no triangle" in capsys.readouterr().err
