@@ -199,8 +199,11 @@ class _Reader:
         """(n, m) from the two header values, or the error that names the bad one."""
         for k in range(2):
             v = head[k]
+            what = "number of vertices n" if k == 0 else "number of faces m"
+            if not head_nonint(k) and np.isfinite(v) and v > 2.0 ** 53 and v == int(v):
+                raise self.error_at_token(k - 2, f"header: the {what} is larger than any file can hold "
+                                          "(2^53 at most)", "header")
             if head_nonint(k) or not (np.isfinite(v) and 0 <= v <= 2.0 ** 53 and v == int(v)):
-                what = "number of vertices n" if k == 0 else "number of faces m"
                 raise self.error_at_token(k - 2, f"header: expected a non-negative integer ({what})", "header")
         return int(head[0]), int(head[1])
 

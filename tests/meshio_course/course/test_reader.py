@@ -355,3 +355,12 @@ def test_a_large_read_reports_rising_progress_and_stops_when_told(tmp_path, monk
     with pytest.raises(mc.ReadCancelled):
         mc.read(path, progress=stop_after_three)
     assert len(calls) == 3 and calls[-1] < total / 4          # it stopped, it did not read on
+
+
+def test_a_header_count_too_large_for_any_file_says_so(tmp_path):
+    # 2^60 got "expected a non-negative integer", which it is
+    path = tmp_path / "h.course"
+    path.write_text("1152921504606846976 1\n0 0 0\n")
+    with pytest.raises(mc.CourseFormatError, match=r"larger than any file can hold \(2\^53 at most\)") as e:
+        mc.read(path)
+    assert (e.value.line, e.value.col, e.value.kind) == (1, 1, "header")
