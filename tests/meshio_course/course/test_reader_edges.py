@@ -38,7 +38,7 @@ def test_a_header_count_beyond_2_53_is_a_header_error_in_both_tokenizers(tmp_pat
     path.write_bytes(b"99999999999999999999 1\n" + b"0 0 0\n" * 10)
     err = error_of(path)
     assert (err.line, err.col) == (1, 1)
-    assert "header: expected a non-negative integer (number of vertices n)" in err.message
+    assert "header: the number of vertices n is larger than any file can hold (2^53 at most)" in err.message
     assert "found '99999999999999999999'" in err.message
 
 
