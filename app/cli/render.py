@@ -48,6 +48,7 @@ from .render_batch import (
     heartbeat,
     output_names,
     parse_sweep,
+    read_paths,
     swept_label,
 )
 from .topics import add_help_topic
@@ -268,17 +269,14 @@ def plan(args: argparse.Namespace) -> tuple[list[Input], list[Picture], tuple[in
             raise UsageError(f"--sweep {sweep.name}: the option is also given on its own; give only the sweep")
     combos = combinations(sweeps)
     states = [_swept_state(state, updates, combo) for combo in combos]
-    names = output_names(args.output, inputs, combos)
-    if args.state:                       # an input too: read before the first picture is written
-        for n in names + ([args.contact_sheet] if args.contact_sheet else []):
-            if os.path.realpath(n) == os.path.realpath(args.state):
-                raise UsageError(f"{n}: is the --state file; the pictures never write over an input")
+    read = read_paths(inputs, args.state)
+    names = output_names(args.output, inputs, combos, read)
     if args.transparent:
         for n in names + ([args.contact_sheet] if args.contact_sheet else []):
             if not format_for(n)[1]:
                 raise UsageError(f"{n}: JPEG cannot store transparency; use .png or .tiff")
     if args.contact_sheet:
-        check_output(args.contact_sheet, {os.path.realpath(i.path) for i in inputs if i.path})
+        check_output(args.contact_sheet, read)
         if os.path.realpath(args.contact_sheet) in {os.path.realpath(n) for n in names}:
             raise UsageError(f"--contact-sheet {args.contact_sheet}: is also a picture's name")
     pictures = [Picture(i, names[i * len(combos) + k], states[k], combos[k])

@@ -31,8 +31,8 @@ from ..render.headless import HeadlessView
 from ..render.images import format_for, save_image
 from .args import UsageError
 
-__all__ = ["Sweep", "Input", "Picture", "Drawn", "parse_sweep", "combinations", "output_names", "check_output", "draw",
-           "heartbeat", "swept_label"]
+__all__ = ["Sweep", "Input", "Picture", "Drawn", "parse_sweep", "combinations", "output_names", "read_paths",
+           "check_output", "draw", "heartbeat", "swept_label"]
 
 FIELDS = ("stem", "name", "index")
 Tick = Callable[[int, int], None]
@@ -98,9 +98,20 @@ def _fields(template: str) -> list[str]:
         raise UsageError(f"-o {template!r}: {e} (write {{{{ and }}}} for a brace)") from None
 
 
-def output_names(template: str, inputs: Sequence[Input], combos: Sequence[dict[str, str]]) -> list[str]:
+def read_paths(inputs: Sequence[Input], state: str | None = None) -> dict[str, str]:
+    """What the command reads, by real path, and what each is: the input meshes and the
+    `--state` file, none of which a picture may be written over."""
+    read = {os.path.realpath(i.path): "one of the inputs" for i in inputs if i.path}
+    if state:
+        read[os.path.realpath(state)] = "the --state file"
+    return read
+
+
+def output_names(template: str, inputs: Sequence[Input], combos: Sequence[dict[str, str]],
+                 read: dict[str, str] | None = None) -> list[str]:
     """The file of each picture, inputs in order and for each the combinations in order; a
-    UsageError when a field is unknown, two pictures would share a file, or a file cannot be one."""
+    UsageError when a field is unknown, two pictures would share a file, or a file cannot be one
+    (`check_output`, against `read`: by default `read_paths(inputs)`)."""
     fields = _fields(template)
     known = [*FIELDS, *(combos[0] if combos else {})]
     for f in fields:
@@ -114,19 +125,19 @@ def output_names(template: str, inputs: Sequence[Input], combos: Sequence[dict[s
         twice = next(n for n in names if names.count(n) > 1)
         raise UsageError(f"-o {template!r}: {len(names)} pictures, but several would be written to {twice}; "
                          f"name them with fields such as {{stem}}, {{index}} or a swept option")
-    inputs_paths = {os.path.realpath(i.path) for i in inputs if i.path}
+    read = read_paths(inputs) if read is None else read
     for n in names:
-        check_output(n, inputs_paths)
+        check_output(n, read)
     return names
 
 
-def check_output(path: str, inputs: set[str]) -> None:
+def check_output(path: str, read: dict[str, str]) -> None:
     """A UsageError unless a picture can be written to `path` (an image type, a folder that
-    exists, not a folder itself, not one of the inputs)."""
+    exists, not a folder itself, nothing the command reads: `read_paths`)."""
     if os.path.isdir(path):
         raise UsageError(f"{path}: is a folder, not a file name")
-    if os.path.realpath(path) in inputs:
-        raise UsageError(f"{path}: is one of the inputs; the pictures never write over an input")
+    if os.path.realpath(path) in read:
+        raise UsageError(f"{path}: is {read[os.path.realpath(path)]}; the pictures never write over an input")
     format_for(path)
     folder = os.path.dirname(path) or "."
     if not os.path.isdir(folder):
