@@ -61,8 +61,10 @@ def max_level(name: str) -> int:
     """The finest level `mesher(name)` makes: four times the reference of a surface sampled on a
     (u, v) grid (its triangles grow with the square: a few million at most), the reference of an
     implicit one (its grid grows with the cube) and of the subdivided sphere."""
-    reference = LADDERS[name][1]
-    surf = surfaces.builtin(name)
+    return _max_level(surfaces.builtin(name), LADDERS[name][1])
+
+
+def _max_level(surf: Any, reference: int) -> int:
     gridded = isinstance(surf, (surfaces.BezierSurface, surfaces.ParametricSurface))
     return 4 * reference if gridded else reference
 
@@ -73,9 +75,9 @@ def mesher(name: str) -> Callable[[int], CourseMesh]:
     sphere says so in its own words)."""
     surf = surfaces.builtin(name)
     made = _mesher(surf)
-    top = max_level(name)
     if isinstance(surf, surfaces.SubdividedSphere):
         return made
+    top = _max_level(surf, LADDERS[name][1])
 
     def make(level: int) -> CourseMesh:
         if int(level) > top:
