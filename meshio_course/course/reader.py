@@ -200,11 +200,11 @@ class _Reader:
         for k in range(2):
             v = head[k]
             what = "number of vertices n" if k == 0 else "number of faces m"
-            if not head_nonint(k) and np.isfinite(v) and v > 2.0 ** 53 and v == int(v):
+            if head_nonint(k) or not (np.isfinite(v) and v >= 0 and v == int(v)):
+                raise self.error_at_token(k - 2, f"header: expected a non-negative integer ({what})", "header")
+            if v > 2.0 ** 53:
                 raise self.error_at_token(k - 2, f"header: the {what} is larger than any file can hold "
                                           "(2^53 at most)", "header")
-            if head_nonint(k) or not (np.isfinite(v) and 0 <= v <= 2.0 ** 53 and v == int(v)):
-                raise self.error_at_token(k - 2, f"header: expected a non-negative integer ({what})", "header")
         return int(head[0]), int(head[1])
 
     def no_header(self, count: int) -> CourseFormatError:
